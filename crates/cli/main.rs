@@ -1,0 +1,3 @@
+//! The `indoorsim` command-line tool.
+
+fn main() {}

@@ -1,0 +1,1 @@
+//! Python bindings of indoorsim, built by maturin as `indoorsim._indoorsim`.

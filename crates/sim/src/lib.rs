@@ -1,0 +1,1 @@
+//! The mission loop, scenarios, metrics and the benchmark runner of indoorsim.
