@@ -69,3 +69,9 @@ pub trait TimedChecker: CollisionChecker {
     /// place) over `[t0, t1]`.
     fn segment_free_during(&self, a: Point, b: Point, t0: Real, t1: Real) -> bool;
 }
+
+mod brute_force;
+
+pub use brute_force::{
+    BruteForceChecker, point_box_distance, point_segment_distance, segment_box_distance, segment_meets_box,
+};
