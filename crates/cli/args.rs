@@ -1,0 +1,167 @@
+//! Command-line arguments. The `///` comments are the `--help` text.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+/// Simulate indoor missions of a differential-drive robot in an unknown building
+/// and benchmark sampling-based planners on them.
+#[derive(Debug, Parser)]
+#[command(name = "indoorsim", version, about, long_about = None, propagate_version = true)]
+pub(crate) struct Cli {
+    #[command(subcommand)]
+    pub(crate) command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub(crate) enum Command {
+    /// Run N missions per planner on one or more scenarios and summarise them.
+    ///
+    /// Example: indoorsim bench --scenario A --scenario B --runs 100 --planner rrt,rrt-connect
+    Bench(BenchArgs),
+    /// Run one mission and print its metrics.
+    ///
+    /// Example: indoorsim run --scenario A --planner rrt-star --seed 42 --trace trace.json
+    Run(RunArgs),
+    /// Plan on a fully known map (no simulation): a planner-only comparison.
+    ///
+    /// Example: indoorsim plan --map maps/scenario_a.png --start 40,60 --goal 700,520 --planner rrt --runs 100
+    Plan(PlanArgs),
+    /// List the planners, or show one planner's parameters.
+    ///
+    /// Example: indoorsim planners --show rrt-star
+    Planners(ShowArgs),
+    /// List the built-in scenarios, or print one with every default filled in.
+    ///
+    /// Example: indoorsim scenarios --show A
+    Scenarios(ShowArgs),
+    /// Inspect or convert a map file.
+    ///
+    /// Example: indoorsim map info tests/data/real/nav2_depot/depot.yaml
+    #[command(subcommand)]
+    Map(MapCommand),
+}
+
+/// Options shared by the commands that simulate missions.
+#[derive(Debug, Args)]
+pub(crate) struct PlannerParams {
+    /// Override a planner parameter: PLANNER.KEY=VALUE (e.g. rrt-star.refine_samples=0); repeatable.
+    #[arg(long = "param", value_name = "PLANNER.KEY=VALUE")]
+    pub(crate) params: Vec<String>,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct BenchArgs {
+    /// Scenario: a built-in name (A, B, …) or a path to a .toml file; repeatable.
+    #[arg(long = "scenario", required = true, value_name = "NAME|FILE")]
+    pub(crate) scenarios: Vec<String>,
+    /// Missions per planner and scenario.
+    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..))]
+    pub(crate) runs: u64,
+    /// Planners, comma-separated, or `all`.
+    #[arg(long, default_value = "all", value_delimiter = ',')]
+    pub(crate) planner: Vec<String>,
+    /// Base seed; run i uses run_seed(seed, i).
+    #[arg(long, default_value_t = 0)]
+    pub(crate) seed: u64,
+    /// Worker threads (default: all cores).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    pub(crate) threads: Option<u64>,
+    #[command(flatten)]
+    pub(crate) params: PlannerParams,
+    /// Print JSON Lines (meta, run and summary records; see docs/json-schema.md) instead of a table.
+    #[arg(long)]
+    pub(crate) json: bool,
+    /// Also write the JSON Lines to this file (written whole or not at all).
+    #[arg(long, value_name = "FILE")]
+    pub(crate) out: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct RunArgs {
+    /// Scenario: a built-in name or a path to a .toml file.
+    #[arg(long, value_name = "NAME|FILE")]
+    pub(crate) scenario: String,
+    /// Planner name (see `indoorsim planners`).
+    #[arg(long, default_value = "rrt")]
+    pub(crate) planner: String,
+    /// Mission seed (a bench record's `seed` reproduces that record).
+    #[arg(long, default_value_t = 0)]
+    pub(crate) seed: u64,
+    #[command(flatten)]
+    pub(crate) params: PlannerParams,
+    /// Print the metrics as one JSON record.
+    #[arg(long)]
+    pub(crate) json: bool,
+    /// Write a JSON trace (timed poses, routes, sensing points, outcome) to this file.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) trace: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct PlanArgs {
+    /// Map file: image, ROS .yaml or MovingAI .map.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) map: PathBuf,
+    /// Start X,Y in cells.
+    #[arg(long, value_name = "X,Y")]
+    pub(crate) start: String,
+    /// Goal X,Y in cells.
+    #[arg(long, value_name = "X,Y")]
+    pub(crate) goal: String,
+    /// Planner name.
+    #[arg(long, default_value = "rrt")]
+    pub(crate) planner: String,
+    /// Base seed.
+    #[arg(long, default_value_t = 0)]
+    pub(crate) seed: u64,
+    /// Planning queries (fresh planner, seed run_seed(seed, i)).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    pub(crate) runs: u64,
+    /// Robot radius in cells.
+    #[arg(long, default_value_t = 0.0)]
+    pub(crate) radius: f64,
+    #[command(flatten)]
+    pub(crate) params: PlannerParams,
+    /// Print JSON Lines.
+    #[arg(long)]
+    pub(crate) json: bool,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct ShowArgs {
+    /// Show this one in full.
+    #[arg(long, value_name = "NAME")]
+    pub(crate) show: Option<String>,
+}
+
+#[derive(Debug, Subcommand)]
+pub(crate) enum MapCommand {
+    /// Size, resolution/origin and cell counts of a map.
+    Info {
+        /// The map file.
+        file: PathBuf,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Convert a map to a 0/255 ground-truth image (the OMPL harness's input).
+    Convert {
+        /// Input map file.
+        input: PathBuf,
+        /// Output file.
+        output: PathBuf,
+        /// Output format (default: from OUTPUT's extension).
+        #[arg(long)]
+        format: Option<ImageFormat>,
+    },
+}
+
+/// Image formats `map convert` writes.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub(crate) enum ImageFormat {
+    /// PNG, 8-bit grey.
+    Png,
+    /// Binary PGM (P5), 8-bit grey.
+    Pgm,
+}
