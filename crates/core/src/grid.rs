@@ -3,6 +3,11 @@
 
 use std::path::PathBuf;
 
+pub mod image;
+pub mod load;
+pub mod movingai;
+pub mod ros_yaml;
+
 use crate::error::MapError;
 use crate::math::{Point, Real};
 
@@ -179,7 +184,10 @@ impl OccupancyGrid {
                     '#' | '@' => CellState::Occupied as u8,
                     '?' => CellState::Unknown as u8,
                     other => {
-                        return Err(MapError::Ascii { line: line_no, message: format!("unknown cell character {other:?}") });
+                        return Err(MapError::Ascii {
+                            line: line_no,
+                            message: format!("unknown cell character {other:?}"),
+                        });
                     }
                 });
             }
