@@ -3,6 +3,11 @@
 
 use std::path::PathBuf;
 
+pub mod image;
+pub mod load;
+pub mod movingai;
+pub mod ros_yaml;
+
 use crate::error::MapError;
 use crate::math::{Point, Real};
 
