@@ -1,11 +1,19 @@
 #![doc = include_str!("../README.md")]
 
+pub mod collision_judge;
 pub mod error;
 pub mod grid;
+pub mod kinematics;
+pub mod local_map;
 pub mod math;
 pub mod obstacles;
+pub mod world;
 
+pub use collision_judge::{Collision, CollisionJudge, CollisionWith, first_mover_contact, first_static_contact};
 pub use error::{CoreError, MapError};
 pub use grid::{CellState, GeoReference, Occupancy, OccupancyGrid};
+pub use kinematics::{DiffDrive, MotionSegment, TurnAndTravel, WheelSpeeds};
+pub use local_map::{LocalMap, LocalMapUpdate};
 pub use math::{Point, Pose, Real, Vector, wrap_angle};
-pub use obstacles::{MoverShape, MoverState};
+pub use obstacles::{MoverShape, MoverState, MovingObstacle, PathMode};
+pub use world::{World, WorldAt};

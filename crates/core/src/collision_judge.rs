@@ -1,0 +1,791 @@
+//! The exact collision judge (SPEC §12): does the robot's disc footprint,
+//! swept along a timed motion segment, touch a ground-truth blocked cell or a
+//! moving obstacle at the same time?
+//!
+//! Rules, shared with every checker and the sensor:
+//! - a cell is the **closed** square `[c, c+1] × [r, r+1]`; touching counts;
+//! - cells outside the map count as blocked, so the blocked outside is the
+//!   closed set `x ≤ 0 ∪ x ≥ W ∪ y ≤ 0 ∪ y ≥ H` (a robot touching the map's
+//!   border collides);
+//! - the footprint is a disc of radius `r ≥ 0` (`r = 0`: a point).
+//!
+//! Method, all exact up to floating-point rounding (no sampling):
+//! - *static, straight travel*: the capsule swept by the disc touches a
+//!   square iff the centre's segment enters the square grown by `r` (a
+//!   rounded box: two rectangles and four corner discs). Only the cells near
+//!   the segment are tested: for each row, a bounding box of the part of the
+//!   capsule in that row. The outside is four half-planes, solved linearly;
+//! - *static, turning in place*: the robot stands still, so only its position
+//!   at the start matters;
+//! - *movers*: each mover's motion is piecewise linear in time
+//!   ([`MovingObstacle::next_change_after`]); on each piece the robot's centre
+//!   relative to the mover moves linearly, so contact is a ray entering a
+//!   disc of radius `r + R` (a quadratic in `t`) or, for a box mover, the box
+//!   grown by `r` (treated exactly, as a rounded box). While turning in place
+//!   the robot stands still but the movers move: any overlap is a collision.
+//!
+//! The judge reports the first contact time; a contact at the very start of a
+//! segment is reported at its start time.
+
+use crate::error::CoreError;
+use crate::grid::Occupancy;
+use crate::kinematics::MotionSegment;
+use crate::math::{Point, Real, Vector};
+use crate::obstacles::{MoverShape, MovingObstacle};
+use crate::world::World;
+
+/// Slack (cells) by which candidate cell ranges are widened so rounding can
+/// never drop a cell that the exact test would find; the exact test decides.
+const RANGE_SLACK: Real = 1e-9;
+
+/// What the robot ran into.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum CollisionWith {
+    /// A blocked ground-truth cell or the outside of the map.
+    Static,
+    /// The moving obstacle with this id.
+    Mover {
+        /// [`MovingObstacle::id`] of the obstacle.
+        id: usize,
+    },
+}
+
+/// The first contact along a motion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Collision {
+    /// Simulated time of first contact, seconds.
+    pub time_s: Real,
+    /// Static map or which mover.
+    pub with: CollisionWith,
+    /// The robot's centre at that time, cells.
+    pub position: Point,
+}
+
+/// The exact judge for a robot disc of a fixed radius.
+///
+/// ```
+/// use indoorsim_core::{CollisionJudge, CollisionWith, DiffDrive, OccupancyGrid, Point, Pose, World};
+/// let world = World::from_grid(OccupancyGrid::from_ascii("
+///     ........
+///     ........
+///     ....#...
+///     ........
+///     ........
+///     ........
+/// ").unwrap());
+/// let drive = DiffDrive::new(1.0, 1.0, 1.0).unwrap();
+/// let judge = CollisionJudge::new(0.0).unwrap();
+/// // A point robot on the line x + y = 6.1 clips the corner (4, 2) of the blocked cell by 0.1 cell.
+/// let motion = drive.turn_and_travel(Pose::new(1.5, 4.6, 0.0), Point::new(5.5, 0.6), 0.0).unwrap();
+/// let hit = judge.first_collision_along(&world, &motion.segments()).unwrap();
+/// assert_eq!(hit.with, CollisionWith::Static);
+/// // On x + y = 5.9 it passes the corner.
+/// let motion = drive.turn_and_travel(Pose::new(1.5, 4.4, 0.0), Point::new(5.5, 0.4), 0.0).unwrap();
+/// assert_eq!(judge.first_collision_along(&world, &motion.segments()), None);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CollisionJudge {
+    radius: Real,
+}
+
+impl CollisionJudge {
+    /// A judge for a disc footprint of `radius` cells (`0` = point robot).
+    /// Fails (naming `robot.radius`) when the radius is negative or not finite.
+    pub fn new(radius: Real) -> Result<Self, CoreError> {
+        if radius.is_finite() && radius >= 0.0 {
+            Ok(Self { radius })
+        } else {
+            Err(CoreError::InvalidParameter {
+                name: "robot.radius".to_owned(),
+                value: radius,
+                expected: ">= 0 and finite".to_owned(),
+            })
+        }
+    }
+
+    /// The footprint radius, cells.
+    pub fn radius(&self) -> Real {
+        self.radius
+    }
+
+    /// Whether the footprint at `p` touches the static ground truth.
+    pub fn position_blocked(&self, world: &World, p: Point) -> bool {
+        first_static_contact(world.grid(), p, p, self.radius).is_some()
+    }
+
+    /// The first contact of the footprint swept along `segment` with the
+    /// static map or a mover, or `None` if it stays clear. On a tie the
+    /// static contact is reported. Non-finite segments are reported as a
+    /// static contact at the segment's start (they cannot be judged).
+    pub fn first_collision(&self, world: &World, segment: &MotionSegment) -> Option<Collision> {
+        let (a, b) = match *segment {
+            MotionSegment::Turn { position, .. } => (position, position),
+            MotionSegment::Straight { start, end, .. } => (start, end),
+        };
+        let (t0, duration) = (segment.start_s(), segment.duration_s());
+        let finite = [a.x, a.y, b.x, b.y, t0, duration].iter().all(|v| v.is_finite());
+        if !finite || duration < 0.0 {
+            return Some(Collision { time_s: t0, with: CollisionWith::Static, position: a });
+        }
+        let mut best: Option<(Real, CollisionWith)> = first_static_contact(world.grid(), a, b, self.radius)
+            .map(|fraction| (t0 + fraction * duration, CollisionWith::Static));
+        for mover in world.movers() {
+            if let Some(t) = first_mover_contact(mover, self.radius, a, b, t0, t0 + duration)
+                && best.is_none_or(|(bt, _)| t < bt)
+            {
+                best = Some((t, CollisionWith::Mover { id: mover.id() }));
+            }
+        }
+        best.map(|(time_s, with)| Collision { time_s, with, position: segment.pose_at(time_s).position() })
+    }
+
+    /// The first contact along consecutive segments (e.g.
+    /// [`crate::TurnAndTravel::segments`]), checked in order.
+    pub fn first_collision_along(&self, world: &World, segments: &[MotionSegment]) -> Option<Collision> {
+        segments.iter().find_map(|s| self.first_collision(world, s))
+    }
+}
+
+/// First fraction `f ∈ [0, 1]` at which a disc of radius `radius` centred on
+/// `a + f·(b − a)` touches a blocked cell of `grid` (closed squares) or the
+/// outside of the map, or `None`. `a == b` checks one position. This is the
+/// static half of the judge, usable on any [`Occupancy`] (e.g. the raw local
+/// map for an exact-footprint check).
+///
+/// ```
+/// use indoorsim_core::{OccupancyGrid, Point, first_static_contact};
+/// let grid = OccupancyGrid::from_ascii("...\n.#.\n...").unwrap();
+/// // From (0.5, 1.5) rightwards, a disc of radius 0.25 first touches x = 1 from x = 0.75: fraction 0.125.
+/// let f = first_static_contact(&grid, Point::new(0.5, 1.5), Point::new(2.5, 1.5), 0.25).unwrap();
+/// assert!((f - 0.125).abs() < 1e-12);
+/// assert_eq!(first_static_contact(&grid, Point::new(0.5, 0.5), Point::new(2.5, 0.5), 0.25), None);
+/// ```
+pub fn first_static_contact<O: Occupancy + ?Sized>(grid: &O, a: Point, b: Point, radius: Real) -> Option<Real> {
+    let (w, h) = (grid.width() as Real, grid.height() as Real);
+    let d = b - a;
+    // The outside: four closed half-planes.
+    let mut best = [
+        linear_entry(a.x - radius, d.x),
+        linear_entry(w - a.x - radius, -d.x),
+        linear_entry(a.y - radius, d.y),
+        linear_entry(h - a.y - radius, -d.y),
+    ]
+    .into_iter()
+    .flatten()
+    .reduce(Real::min);
+    if best == Some(0.0) || grid.width() == 0 || grid.height() == 0 {
+        return best;
+    }
+    let half = Vector::new(0.5, 0.5);
+    let (y_min, y_max) = (a.y.min(b.y), a.y.max(b.y));
+    let row_lo = clamp_index(y_min - radius - 1.0 - RANGE_SLACK, CeilOrFloor::Ceil, grid.height());
+    let row_hi = clamp_index(y_max + radius + RANGE_SLACK, CeilOrFloor::Floor, grid.height());
+    for row in row_lo..=row_hi {
+        // Segment points whose disc can reach row `row` have y in this band.
+        let (band_lo, band_hi) = (row as Real - radius - RANGE_SLACK, row as Real + 1.0 + radius + RANGE_SLACK);
+        let (f_lo, f_hi) = if d.y == 0.0 {
+            if a.y < band_lo || a.y > band_hi {
+                continue;
+            }
+            (0.0, 1.0)
+        } else {
+            let (f1, f2) = ((band_lo - a.y) / d.y, (band_hi - a.y) / d.y);
+            let (lo, hi) = (f1.min(f2).max(0.0), f1.max(f2).min(1.0));
+            if lo > hi {
+                continue;
+            }
+            (lo, hi)
+        };
+        let (x1, x2) = (a.x + d.x * f_lo, a.x + d.x * f_hi);
+        let col_lo = clamp_index(x1.min(x2) - radius - 1.0 - RANGE_SLACK, CeilOrFloor::Ceil, grid.width());
+        let col_hi = clamp_index(x1.max(x2) + radius + RANGE_SLACK, CeilOrFloor::Floor, grid.width());
+        for col in col_lo..=col_hi {
+            if !grid.is_blocked(col, row) {
+                continue;
+            }
+            let center = Point::new(col as Real + 0.5, row as Real + 0.5);
+            if let Some(f) = rounded_box_entry(a - center, d, 1.0, half, radius)
+                && best.is_none_or(|b| f < b)
+            {
+                best = Some(f);
+                if f == 0.0 {
+                    return best;
+                }
+            }
+        }
+    }
+    best
+}
+
+/// First time in `[t0, t1]` (seconds) at which a disc of radius `radius`
+/// moving at constant velocity from `a` (at `t0`) to `b` (at `t1`) touches
+/// `mover`, or `None`. `a == b` is a robot standing still (turning in place).
+///
+/// ```
+/// use indoorsim_core::{MoverShape, MovingObstacle, PathMode, Point, first_mover_contact};
+/// // A person walking down x = 5 from y = 0 at 1 cell/s; the robot drives along y = 4.
+/// let person = MovingObstacle::new(0, MoverShape::Disc { radius: 0.5 },
+///     vec![Point::new(5.0, 0.0), Point::new(5.0, 10.0)], 1.0, PathMode::PingPong).unwrap();
+/// let t = first_mover_contact(&person, 0.5, Point::new(0.0, 4.0), Point::new(10.0, 4.0), 0.0, 10.0).unwrap();
+/// // Robot (t, 4), person (5, t): distance² (t − 5)² + (4 − t)² first equals (0.5 + 0.5)² at t = 4.
+/// assert!((t - 4.0).abs() < 1e-12);
+/// ```
+pub fn first_mover_contact(
+    mover: &MovingObstacle,
+    radius: Real,
+    a: Point,
+    b: Point,
+    t0: Real,
+    t1: Real,
+) -> Option<Real> {
+    if !(t0.is_finite() && t1.is_finite()) {
+        return None;
+    }
+    let duration = t1 - t0;
+    let robot_velocity = if duration > 0.0 { (b - a) / duration } else { Vector::zeros() };
+    let shape = mover.shape();
+    let mut t = t0;
+    loop {
+        let mut end = mover.next_change_after(t).map_or(t1, |c| c.min(t1));
+        if end < t {
+            end = t;
+        }
+        // The mover moves linearly on [t, end]; read its velocity mid-piece.
+        let mid = 0.5 * (t + end);
+        let state = mover.state_at(mid);
+        let mover_at_t = state.center - state.velocity * (mid - t);
+        let robot_at_t = a + robot_velocity * (t - t0);
+        let relative = robot_at_t - mover_at_t;
+        let relative_velocity = robot_velocity - state.velocity;
+        let hit = match shape {
+            MoverShape::Disc { radius: mover_radius } => {
+                disc_entry(relative, relative_velocity, end - t, radius + mover_radius)
+            }
+            MoverShape::Box { half_width, half_height } => {
+                rounded_box_entry(relative, relative_velocity, end - t, Vector::new(half_width, half_height), radius)
+            }
+        };
+        if let Some(dt) = hit {
+            return Some(t + dt);
+        }
+        if end >= t1 {
+            return None;
+        }
+        t = end;
+    }
+}
+
+enum CeilOrFloor {
+    Ceil,
+    Floor,
+}
+
+/// `value` rounded and clamped to a valid index `0..len` (`len > 0`).
+fn clamp_index(value: Real, rounding: CeilOrFloor, len: usize) -> usize {
+    let rounded = match rounding {
+        CeilOrFloor::Ceil => value.ceil(),
+        CeilOrFloor::Floor => value.floor(),
+    };
+    rounded.clamp(0.0, (len - 1) as Real) as usize
+}
+
+/// First `f ∈ [0, 1]` with `g0 + dg·f <= 0`, or `None`.
+fn linear_entry(g0: Real, dg: Real) -> Option<Real> {
+    if g0 <= 0.0 {
+        Some(0.0)
+    } else if dg < 0.0 {
+        let f = g0 / -dg;
+        (f <= 1.0).then_some(f)
+    } else {
+        None
+    }
+}
+
+/// First `τ ∈ [0, tmax]` at which `p + v·τ` lies in the closed disc of radius
+/// `rho` about the origin.
+fn disc_entry(p: Vector, v: Vector, tmax: Real, rho: Real) -> Option<Real> {
+    let c = p.norm_squared() - rho * rho;
+    if c <= 0.0 {
+        return Some(0.0);
+    }
+    let a = v.norm_squared();
+    let half_b = p.dot(&v);
+    if a == 0.0 || half_b >= 0.0 {
+        return None;
+    }
+    let disc = half_b * half_b - a * c;
+    if disc < 0.0 {
+        return None;
+    }
+    // Smaller root of a τ² + 2 half_b τ + c, in the cancellation-free form.
+    let tau = c / (-half_b + disc.sqrt());
+    (tau <= tmax).then_some(tau)
+}
+
+/// First `τ ∈ [0, tmax]` at which `p + v·τ` lies in the closed box
+/// `[lo.x, hi.x] × [lo.y, hi.y]` (slab method).
+fn box_entry(p: Vector, v: Vector, tmax: Real, lo: Vector, hi: Vector) -> Option<Real> {
+    let (mut enter, mut exit) = (0.0 as Real, tmax);
+    for axis in 0..2 {
+        if v[axis] == 0.0 {
+            if p[axis] < lo[axis] || p[axis] > hi[axis] {
+                return None;
+            }
+        } else {
+            let (t1, t2) = ((lo[axis] - p[axis]) / v[axis], (hi[axis] - p[axis]) / v[axis]);
+            enter = enter.max(t1.min(t2));
+            exit = exit.min(t1.max(t2));
+            if enter > exit {
+                return None;
+            }
+        }
+    }
+    Some(enter)
+}
+
+/// First `τ ∈ [0, tmax]` at which `p + v·τ` comes within distance `r` of the
+/// closed box of half extents `half` centred on the origin (the box grown by
+/// `r`: two rectangles and four corner discs).
+fn rounded_box_entry(p: Vector, v: Vector, tmax: Real, half: Vector, r: Real) -> Option<Real> {
+    let wide = Vector::new(half.x + r, half.y);
+    let tall = Vector::new(half.x, half.y + r);
+    let mut best = [box_entry(p, v, tmax, -wide, wide), box_entry(p, v, tmax, -tall, tall)]
+        .into_iter()
+        .flatten()
+        .reduce(Real::min);
+    if r > 0.0 {
+        for corner in [half, Vector::new(-half.x, half.y), -half, Vector::new(half.x, -half.y)] {
+            if let Some(t) = disc_entry(p - corner, v, best.unwrap_or(tmax), r) {
+                best = Some(best.map_or(t, |b: Real| b.min(t)));
+            }
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::OccupancyGrid;
+    use crate::kinematics::DiffDrive;
+    use crate::math::Pose;
+    use crate::obstacles::PathMode;
+    use proptest::prelude::*;
+
+    // ---------- independent brute-force reference ----------
+
+    fn cross(o: Point, a: Point, b: Point) -> Real {
+        (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x)
+    }
+
+    fn on_segment(p: Point, a: Point, b: Point) -> bool {
+        p.x >= a.x.min(b.x) && p.x <= a.x.max(b.x) && p.y >= a.y.min(b.y) && p.y <= a.y.max(b.y)
+    }
+
+    fn segments_intersect(a: Point, b: Point, c: Point, d: Point) -> bool {
+        let (d1, d2, d3, d4) = (cross(c, d, a), cross(c, d, b), cross(a, b, c), cross(a, b, d));
+        if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0)) {
+            return true;
+        }
+        (d1 == 0.0 && on_segment(a, c, d))
+            || (d2 == 0.0 && on_segment(b, c, d))
+            || (d3 == 0.0 && on_segment(c, a, b))
+            || (d4 == 0.0 && on_segment(d, a, b))
+    }
+
+    fn point_segment_distance(p: Point, a: Point, b: Point) -> Real {
+        let d = b - a;
+        let len2 = d.norm_squared();
+        let t = if len2 == 0.0 { 0.0 } else { ((p - a).dot(&d) / len2).clamp(0.0, 1.0) };
+        (p - (a + d * t)).norm()
+    }
+
+    fn point_box_distance(p: Point, lo: Point, hi: Point) -> Real {
+        let dx = (lo.x - p.x).max(p.x - hi.x).max(0.0);
+        let dy = (lo.y - p.y).max(p.y - hi.y).max(0.0);
+        (dx * dx + dy * dy).sqrt()
+    }
+
+    /// Distance between segment `a b` and the closed box `[lo, hi]`.
+    fn segment_box_distance(a: Point, b: Point, lo: Point, hi: Point) -> Real {
+        let corners = [lo, Point::new(hi.x, lo.y), hi, Point::new(lo.x, hi.y)];
+        if point_box_distance(a, lo, hi) == 0.0 || point_box_distance(b, lo, hi) == 0.0 {
+            return 0.0;
+        }
+        for i in 0..4 {
+            if segments_intersect(a, b, corners[i], corners[(i + 1) % 4]) {
+                return 0.0;
+            }
+        }
+        let mut best = point_box_distance(a, lo, hi).min(point_box_distance(b, lo, hi));
+        for c in corners {
+            best = best.min(point_segment_distance(c, a, b));
+        }
+        best
+    }
+
+    /// Distance from segment `a b` to the nearest blocked square: EVERY
+    /// blocked cell of the grid plus every outside cell in a wide ring.
+    fn reference_distance(grid: &OccupancyGrid, a: Point, b: Point, radius: Real) -> Real {
+        let pad = radius.ceil() as i64 + 4;
+        let (w, h) = (grid.width() as i64, grid.height() as i64);
+        let mut best = Real::INFINITY;
+        for row in -pad..h + pad {
+            for col in -pad..w + pad {
+                if grid.is_blocked_or_outside(col, row) {
+                    let lo = Point::new(col as Real, row as Real);
+                    let hi = Point::new(col as Real + 1.0, row as Real + 1.0);
+                    best = best.min(segment_box_distance(a, b, lo, hi));
+                }
+            }
+        }
+        best
+    }
+
+    /// Mover position by walking the unfolded cycle vertex by vertex.
+    fn reference_mover_center(waypoints: &[Point], mode: PathMode, speed: Real, phase: Real, t: Real) -> Point {
+        let mut cycle: Vec<Point> = waypoints.to_vec();
+        match mode {
+            PathMode::PingPong => cycle.extend(waypoints.iter().rev().skip(1)),
+            PathMode::Loop => cycle.push(waypoints[0]),
+        }
+        let total: Real = cycle.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        if total == 0.0 || speed == 0.0 {
+            return waypoints[0];
+        }
+        let mut s = ((t + phase) * speed).rem_euclid(total);
+        for w in cycle.windows(2) {
+            let len = (w[1] - w[0]).norm();
+            if s <= len && len > 0.0 {
+                return w[0] + (w[1] - w[0]) * (s / len);
+            }
+            s -= len;
+        }
+        waypoints[0]
+    }
+
+    fn grid_from(width: usize, height: usize, bits: &[bool]) -> OccupancyGrid {
+        let cells = (0..width * height).map(|i| u8::from(bits[i % bits.len()])).collect();
+        OccupancyGrid::from_cells(width, height, cells).unwrap()
+    }
+
+    // ---------- hand-computed cases ----------
+
+    fn world(text: &str) -> World {
+        World::from_grid(OccupancyGrid::from_ascii(text).unwrap())
+    }
+
+    const OPEN_10: &str = "
+        ..........
+        ..........
+        ..........
+        ..........
+        .....#....
+        ..........
+        ..........
+        ..........
+        ..........
+        ..........";
+
+    fn straight(a: Point, b: Point, start_s: Real, duration_s: Real) -> MotionSegment {
+        let d = b - a;
+        MotionSegment::Straight { start: a, end: b, heading: d.y.atan2(d.x), start_s, duration_s }
+    }
+
+    #[test]
+    fn first_collision_corner_clipped_by_a_tenth_is_a_collision() {
+        let w = world(OPEN_10);
+        let point = CollisionJudge::new(0.0).unwrap();
+        // Blocked square [5,6]x[4,5]; the line x + y = 9.1 cuts the corner (5, 4) by 0.1 cell.
+        let clip = straight(Point::new(2.0, 7.1), Point::new(7.1, 2.0), 0.0, 1.0);
+        let hit = point.first_collision(&w, &clip).unwrap();
+        assert_eq!(hit.with, CollisionWith::Static);
+        assert!((hit.position.x - 5.0).abs() < 1e-9 && (hit.position.y - 4.1).abs() < 1e-9);
+        let miss = straight(Point::new(2.0, 6.9), Point::new(6.9, 2.0), 0.0, 1.0);
+        assert_eq!(point.first_collision(&w, &miss), None);
+        // A disc of radius 0.5 whose centre passes 0.4 from the corner (4,4)-side diagonal collides, 0.6 not.
+        let disc = CollisionJudge::new(0.5).unwrap();
+        let s = 0.4 * std::f64::consts::SQRT_2; // offset along x + y to get a distance of 0.4
+        let near = straight(Point::new(1.0, 8.0 - s), Point::new(8.0 - s, 1.0), 0.0, 1.0);
+        assert!(disc.first_collision(&w, &near).is_some());
+        let s = 0.6 * std::f64::consts::SQRT_2;
+        let far = straight(Point::new(1.5, 7.5 - s), Point::new(7.5 - s, 1.5), 0.0, 1.0);
+        assert_eq!(disc.first_collision(&w, &far), None);
+    }
+
+    #[test]
+    fn first_collision_touching_an_edge_counts() {
+        let w = world(OPEN_10);
+        let judge = CollisionJudge::new(0.5).unwrap();
+        // Centre on y = 3.5, disc reaches y = 4 = top of the blocked square: touching.
+        let touch = straight(Point::new(1.5, 3.5), Point::new(8.5, 3.5), 0.0, 7.0);
+        let hit = judge.first_collision(&w, &touch).unwrap();
+        assert!((hit.time_s - 3.5).abs() < 1e-12, "{hit:?}"); // x = 5 reached after 3.5 cells
+        let clear = straight(Point::new(1.5, 3.49), Point::new(8.5, 3.49), 0.0, 7.0);
+        assert_eq!(judge.first_collision(&w, &clear), None);
+        // Point robot sliding along the square's top edge.
+        let point = CollisionJudge::new(0.0).unwrap();
+        assert!(point.first_collision(&w, &straight(Point::new(1.0, 4.0), Point::new(9.0, 4.0), 0.0, 1.0)).is_some());
+    }
+
+    #[test]
+    fn first_collision_time_of_a_head_on_wall_hit() {
+        let w = world(OPEN_10);
+        let drive = DiffDrive::new(1.0, 2.0, 1.0).unwrap();
+        let judge = CollisionJudge::new(0.25).unwrap();
+        let motion = drive.turn_and_travel(Pose::new(0.5, 4.5, 0.0), Point::new(8.5, 4.5), 3.0).unwrap();
+        let hit = judge.first_collision_along(&w, &motion.segments()).unwrap();
+        // Contact at x = 4.75: 4.25 cells at 2 cells/s after no turn.
+        assert!((hit.time_s - (3.0 + 4.25 / 2.0)).abs() < 1e-12);
+        assert!((hit.position.x - 4.75).abs() < 1e-12);
+    }
+
+    #[test]
+    fn first_collision_map_border_is_blocked() {
+        let w = world(OPEN_10);
+        let point = CollisionJudge::new(0.0).unwrap();
+        assert!(point.position_blocked(&w, Point::new(0.0, 3.0)));
+        assert!(!point.position_blocked(&w, Point::new(0.01, 3.0)));
+        let judge = CollisionJudge::new(0.5).unwrap();
+        let seg = straight(Point::new(7.5, 1.5), Point::new(9.5, 1.5), 0.0, 2.0);
+        let hit = judge.first_collision(&w, &seg).unwrap();
+        assert!((hit.time_s - 2.0).abs() < 1e-12);
+        // Far outside the map: no huge loops, immediate contact.
+        let far = straight(Point::new(-1e9, -1e9), Point::new(1e9, 2e9), 0.0, 1.0);
+        assert_eq!(judge.first_collision(&w, &far).map(|c| c.time_s), Some(0.0));
+    }
+
+    #[test]
+    fn first_collision_head_on_disc_mover() {
+        let mover = MovingObstacle::new(
+            3,
+            MoverShape::Disc { radius: 0.5 },
+            vec![Point::new(10.0, 5.0), Point::new(0.0, 5.0)],
+            1.0,
+            PathMode::PingPong,
+        )
+        .unwrap();
+        let w = World::new(OccupancyGrid::new_free(12, 12), vec![mover]);
+        let judge = CollisionJudge::new(0.5).unwrap();
+        let seg = straight(Point::new(1.0, 5.0), Point::new(9.0, 5.0), 0.0, 8.0);
+        // Gap 9 closes at 2 cells/s until the distance is 1: t = 4.
+        let hit = judge.first_collision(&w, &seg).unwrap();
+        assert_eq!(hit.with, CollisionWith::Mover { id: 3 });
+        assert!((hit.time_s - 4.0).abs() < 1e-12);
+        assert!((hit.position.x - 5.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn first_collision_while_turning_in_place_mover_arrives() {
+        let mover = MovingObstacle::new(
+            0,
+            MoverShape::Disc { radius: 0.5 },
+            vec![Point::new(8.0, 5.0), Point::new(0.0, 5.0)],
+            1.0,
+            PathMode::Loop,
+        )
+        .unwrap();
+        let w = World::new(OccupancyGrid::new_free(12, 12), vec![mover]);
+        let judge = CollisionJudge::new(0.5).unwrap();
+        let turn = MotionSegment::Turn {
+            position: Point::new(5.0, 5.0),
+            start_heading: 0.0,
+            angle: 2.5,
+            start_s: 0.0,
+            duration_s: 2.5,
+        };
+        let hit = judge.first_collision(&w, &turn).unwrap();
+        assert!((hit.time_s - 2.0).abs() < 1e-12);
+        let short = MotionSegment::Turn {
+            position: Point::new(5.0, 5.0),
+            start_heading: 0.0,
+            angle: 1.5,
+            start_s: 0.0,
+            duration_s: 1.5,
+        };
+        assert_eq!(judge.first_collision(&w, &short), None);
+    }
+
+    #[test]
+    fn first_mover_contact_box_mover_edge_and_corner() {
+        let mover = MovingObstacle::new(
+            0,
+            MoverShape::Box { half_width: 1.0, half_height: 0.5 },
+            vec![Point::new(5.0, 0.0), Point::new(5.0, 10.0)],
+            1.0,
+            PathMode::PingPong,
+        )
+        .unwrap();
+        let stand = |x: Real, y: Real| first_mover_contact(&mover, 0.5, Point::new(x, y), Point::new(x, y), 0.0, 9.0);
+        // Bottom edge y + 0.5 reaches 4 - 0.5 at y = 3.
+        assert!((stand(5.0, 4.0).unwrap() - 3.0).abs() < 1e-12);
+        // Corner (6, y + 0.5) comes within 0.5 of (6.3, 4) at y = 3.1.
+        assert!((stand(6.3, 4.0).unwrap() - 3.1).abs() < 1e-12);
+        assert_eq!(stand(6.6, 4.0), None);
+    }
+
+    #[test]
+    fn first_mover_contact_follows_the_path_around_a_waypoint() {
+        // Mover goes right along y = 0 to (4, 0), then down to (4, 6). Robot stands at (4, 5).
+        let mover = MovingObstacle::new(
+            0,
+            MoverShape::Disc { radius: 0.5 },
+            vec![Point::new(0.0, 0.0), Point::new(4.0, 0.0), Point::new(4.0, 6.0)],
+            2.0,
+            PathMode::PingPong,
+        )
+        .unwrap();
+        let p = Point::new(4.0, 5.0);
+        // Contact when the mover reaches y = 4: 4 + 4 cells at 2 cells/s = 4 s.
+        let t = first_mover_contact(&mover, 0.5, p, p, 0.0, 10.0).unwrap();
+        assert!((t - 4.0).abs() < 1e-12);
+        // Still touching when it comes back up through (4, 4) at t = 6.
+        let t = first_mover_contact(&mover, 0.5, p, p, 6.0, 20.0).unwrap();
+        assert!((t - 6.0).abs() < 1e-9, "{t}");
+        // From t = 6.5 (heading back up, past the robot) the next visit is at t = 14.
+        let t = first_mover_contact(&mover, 0.5, p, p, 6.5, 20.0).unwrap();
+        assert!((t - 14.0).abs() < 1e-9, "{t}");
+    }
+
+    #[test]
+    fn first_collision_reports_the_earlier_of_static_and_mover() {
+        let mover =
+            MovingObstacle::new(1, MoverShape::Disc { radius: 0.5 }, vec![Point::new(3.0, 4.5)], 0.0, PathMode::Loop)
+                .unwrap();
+        let mut w = World::new(OccupancyGrid::from_ascii(OPEN_10).unwrap(), vec![mover]);
+        let judge = CollisionJudge::new(0.5).unwrap();
+        let seg = straight(Point::new(1.0, 4.5), Point::new(9.0, 4.5), 0.0, 8.0);
+        let hit = judge.first_collision(&w, &seg).unwrap();
+        assert_eq!(hit.with, CollisionWith::Mover { id: 1 });
+        assert!((hit.time_s - 1.0).abs() < 1e-12);
+        w = World::from_grid(w.grid().clone());
+        let hit = judge.first_collision(&w, &seg).unwrap();
+        assert_eq!(hit.with, CollisionWith::Static);
+        assert!((hit.time_s - 3.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn new_rejects_negative_and_nan_radius() {
+        assert!(CollisionJudge::new(-0.1).is_err());
+        assert!(CollisionJudge::new(Real::NAN).is_err());
+        let w = world(OPEN_10);
+        let judge = CollisionJudge::new(0.0).unwrap();
+        let bad = straight(Point::new(Real::NAN, 1.0), Point::new(2.0, 2.0), 0.0, 1.0);
+        assert_eq!(judge.first_collision(&w, &bad).map(|c| c.with), Some(CollisionWith::Static));
+    }
+
+    // ---------- property tests against the brute force ----------
+
+    fn coordinate(max: u32) -> impl Strategy<Value = Real> {
+        prop_oneof![
+            3 => (0..=max).prop_map(Real::from),
+            2 => (0..=2 * max).prop_map(|h| Real::from(h) * 0.5),
+            2 => 0.0..=Real::from(max),
+            1 => ((0..=max), prop::sample::select(vec![-0.1, 0.1, 1e-9, -1e-9])).prop_map(|(i, e)| Real::from(i) + e),
+        ]
+    }
+
+    fn radius() -> impl Strategy<Value = Real> {
+        prop_oneof![
+            2 => Just(0.0),
+            2 => prop::sample::select(vec![0.25, 0.5, 1.0, 1.5, std::f64::consts::FRAC_1_SQRT_2]),
+            2 => 0.0..2.5f64,
+        ]
+    }
+
+    prop_compose! {
+        fn static_case()(w in 3usize..12, h in 3usize..12, bits in prop::collection::vec(prop::bool::weighted(0.18), 1..150))
+            (ax in coordinate(w as u32), ay in coordinate(h as u32), bx in coordinate(w as u32), by in coordinate(h as u32),
+             axis in 0..4u8, r in radius(), w in Just(w), h in Just(h), bits in Just(bits))
+            -> (OccupancyGrid, Point, Point, Real)
+        {
+            // axis 0 and 1 force axis-aligned segments.
+            let a = Point::new(ax, ay);
+            let b = match axis { 0 => Point::new(bx, ay), 1 => Point::new(ax, by), _ => Point::new(bx, by) };
+            (grid_from(w, h, &bits), a, b, r)
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(1500))]
+
+        #[test]
+        fn first_static_contact_matches_brute_force((grid, a, b, r) in static_case()) {
+            let reference = reference_distance(&grid, a, b, r);
+            let judged = first_static_contact(&grid, a, b, r);
+            if reference <= r - 1e-9 || reference == r {
+                prop_assert!(judged.is_some(), "missed: reference distance {reference}, r {r}");
+            }
+            if reference > r + 1e-9 {
+                prop_assert!(judged.is_none(), "false contact {judged:?}: reference distance {reference}, r {r}");
+            }
+            if let Some(f) = judged {
+                prop_assert!((0.0..=1.0).contains(&f));
+                let p = a + (b - a) * f;
+                let at = reference_distance(&grid, p, p, r);
+                prop_assert!(at <= r + 1e-9, "no contact at reported fraction {f}: {at}");
+                if f > 1e-6 {
+                    let before = a + (b - a) * (f - 1e-6);
+                    let prefix = reference_distance(&grid, a, before, r);
+                    prop_assert!(prefix >= r - 1e-9, "earlier contact before {f}: {prefix}");
+                }
+            }
+        }
+
+        #[test]
+        fn first_mover_contact_matches_dense_sampling(
+            waypoints in prop::collection::vec((0.0..20.0f64, 0.0..20.0f64), 1..4),
+            speed in prop_oneof![Just(0.0), 0.1..4.0f64],
+            ping_pong in any::<bool>(),
+            phase in -10.0..10.0f64,
+            is_box in any::<bool>(),
+            size in (0.2..2.0f64, 0.2..2.0f64),
+            a in (0.0..20.0f64, 0.0..20.0f64),
+            b in (0.0..20.0f64, 0.0..20.0f64),
+            standing in prop::bool::weighted(0.25),
+            t0 in -5.0..5.0f64,
+            duration in 0.0..12.0f64,
+            r in radius(),
+        ) {
+            let waypoints: Vec<Point> = waypoints.into_iter().map(|(x, y)| Point::new(x, y)).collect();
+            let mode = if ping_pong { PathMode::PingPong } else { PathMode::Loop };
+            let shape = if is_box {
+                MoverShape::Box { half_width: size.0, half_height: size.1 }
+            } else {
+                MoverShape::Disc { radius: size.0 }
+            };
+            let mover = MovingObstacle::new(0, shape, waypoints.clone(), speed, mode).unwrap().with_phase(phase).unwrap();
+            let a = Point::new(a.0, a.1);
+            let b = if standing { a } else { Point::new(b.0, b.1) };
+            let t1 = t0 + duration;
+            let distance_at = |t: Real| {
+                let robot = if duration > 0.0 { a + (b - a) * ((t - t0) / duration) } else { a };
+                let c = reference_mover_center(&waypoints, mode, speed, phase, t);
+                match shape {
+                    MoverShape::Disc { radius } => (robot - c).norm() - radius,
+                    MoverShape::Box { half_width, half_height } => point_box_distance(
+                        robot,
+                        Point::new(c.x - half_width, c.y - half_height),
+                        Point::new(c.x + half_width, c.y + half_height),
+                    ),
+                }
+            };
+            let judged = first_mover_contact(&mover, r, a, b, t0, t1);
+            if let Some(tc) = judged {
+                prop_assert!(tc >= t0 - 1e-12 && tc <= t1 + 1e-12, "time {tc} outside [{t0}, {t1}]");
+                let at = distance_at(tc);
+                prop_assert!(at <= r + 1e-7, "no contact at reported time {tc}: distance {at}");
+            }
+            let horizon = judged.unwrap_or(t1);
+            let samples = 4000;
+            for i in 0..=samples {
+                let t = t0 + duration * Real::from(i) / Real::from(samples);
+                if t >= horizon - 1e-9 {
+                    break;
+                }
+                let d = distance_at(t);
+                prop_assert!(d >= r - 1e-7, "contact at t = {t} (distance {d}) before the judged {judged:?}");
+            }
+        }
+    }
+}
