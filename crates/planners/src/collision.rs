@@ -71,6 +71,17 @@ pub trait TimedChecker: CollisionChecker {
 }
 
 mod brute_force;
+mod error;
+mod grid_dda;
+mod map_checker;
+mod movers;
+mod parry;
+
+pub use error::CollisionError;
+pub use grid_dda::{GridDda, inflate_grid};
+pub use map_checker::{CheckerKind, MapChecker, StaticMapChecker};
+pub use movers::{MoverChecker, TrackedMover};
+pub use parry::{ParryChecker, ParryQuery};
 
 pub use brute_force::{
     BruteForceChecker, point_box_distance, point_segment_distance, segment_box_distance, segment_meets_box,

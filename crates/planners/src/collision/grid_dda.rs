@@ -1,0 +1,445 @@
+//! The grid traversal checker: an exact closed-square segment walk over an
+//! *inflated* occupancy grid, stored as two bit planes.
+//!
+//! A segment is blocked when it touches (corner included) the closed square
+//! of an inflated cell, or when the robot's disc would leave the map's
+//! extent. The walk steps along the segment's *minor* axis one strip at a
+//! time (Amanatides–Woo with strips instead of single cells): inside a strip
+//! `[k, k+1]` the segment covers one interval of the major axis, and all the
+//! cells of that interval are tested at once with a word mask on the bit
+//! plane whose bits run along the major axis (row-major for shallow
+//! segments, column-major for steep ones). A 50-cell segment costs at most
+//! ~36 strip steps (|minor extent| + 1), each one or two 64-bit loads.
+//!
+//! At radius 0 over the raw grid it is exact: it agrees with
+//! [`crate::collision::BruteForceChecker`] at radius 0, ties included for
+//! integer and dyadic endpoints (every crossing is computed as
+//! `p + ((k − p_u)·dv)/du`, which is exact whenever the true value is an
+//! integer). At radius `r > 0` over a grid inflated with the rule of
+//! [`inflate_grid`] it is conservative: whenever the exact capsule is blocked,
+//! some point `p` of the segment lies within `r` of an occupied square `S`,
+//! and the cell containing `p` nearest to `S` is strictly closer than `p`, so
+//! it is inflated and the segment touches it.
+
+use indoorsim_core::{Occupancy, OccupancyGrid, Point, Real};
+
+use crate::collision::CollisionChecker;
+use crate::collision::error::{CollisionError, non_negative};
+
+/// A bit per cell, `lines` lines of `len` bits each.
+#[derive(Debug, Clone, PartialEq)]
+struct BitPlane {
+    words_per_line: usize,
+    words: Vec<u64>,
+}
+
+impl BitPlane {
+    fn new(lines: usize, len: usize) -> Self {
+        let words_per_line = len.div_ceil(64);
+        Self { words_per_line, words: vec![0; words_per_line * lines] }
+    }
+
+    #[inline]
+    fn set(&mut self, line: usize, i: usize, value: bool) {
+        let word = &mut self.words[line * self.words_per_line + (i >> 6)];
+        let bit = 1u64 << (i & 63);
+        if value {
+            *word |= bit;
+        } else {
+            *word &= !bit;
+        }
+    }
+
+    #[inline]
+    fn get(&self, line: usize, i: usize) -> bool {
+        self.words[line * self.words_per_line + (i >> 6)] >> (i & 63) & 1 == 1
+    }
+
+    /// Whether any bit `lo..=hi` of `line` is set (`lo <= hi < len`).
+    #[inline]
+    fn any(&self, line: usize, lo: usize, hi: usize) -> bool {
+        let words = &self.words[line * self.words_per_line..(line + 1) * self.words_per_line];
+        let (w0, w1) = (lo >> 6, hi >> 6);
+        let first = !0u64 << (lo & 63);
+        let last = !0u64 >> (63 - (hi & 63));
+        if w0 == w1 {
+            return words[w0] & first & last != 0;
+        }
+        words[w0] & first != 0 || words[w0 + 1..w1].iter().any(|&w| w != 0) || words[w1] & last != 0
+    }
+}
+
+/// Cell offsets `(dc, dr)` whose squares lie within distance `< radius` of
+/// the square at `(0, 0)`, the origin included (a cell inflates itself).
+///
+/// Two unit squares `dc` columns and `dr` rows apart have gaps
+/// `max(0, |dc| − 1)` and `max(0, |dr| − 1)`; their distance is the hypot.
+pub(crate) fn inflation_stencil(radius: Real) -> Vec<(i64, i64)> {
+    let reach = ((radius + 1.0).ceil() as i64 - 1).max(0);
+    let gap = |d: i64| (d.abs() - 1).max(0) as Real;
+    let mut stencil = Vec::new();
+    for dr in -reach..=reach {
+        for dc in -reach..=reach {
+            let (gx, gy) = (gap(dc), gap(dr));
+            if (dc == 0 && dr == 0) || gx * gx + gy * gy < radius * radius {
+                stencil.push((dc, dr));
+            }
+        }
+    }
+    stencil
+}
+
+/// Inflates the blocked cells of `raw` by `radius` cells: a cell of the
+/// result is occupied when it is blocked in `raw` or its closed square lies
+/// within distance `< radius` of a blocked square (SPEC §12, the rule the
+/// local map's inflated view uses). A negative or NaN radius inflates
+/// nothing.
+///
+/// ```
+/// use indoorsim_core::{Occupancy, OccupancyGrid};
+/// use indoorsim_planners::collision::inflate_grid;
+/// let raw = OccupancyGrid::from_ascii(".....\n.....\n..#..\n.....\n.....").unwrap();
+/// let inflated = inflate_grid(&raw, 1.0);
+/// assert!(inflated.is_blocked(1, 1)); // diagonal neighbour: distance 0 (shared corner)
+/// assert!(!inflated.is_blocked(0, 2)); // two columns away: distance 1, not < 1
+/// ```
+pub fn inflate_grid(raw: &impl Occupancy, radius: Real) -> OccupancyGrid {
+    let (w, h) = (raw.width(), raw.height());
+    let mut out = OccupancyGrid::new_free(w, h);
+    let stencil = inflation_stencil(if radius.is_nan() { 0.0 } else { radius });
+    let cells = out.cells_mut();
+    for row in 0..h {
+        for col in 0..w {
+            if !raw.is_blocked(col, row) {
+                continue;
+            }
+            for &(dc, dr) in &stencil {
+                let (c, r) = (col as i64 + dc, row as i64 + dr);
+                if c >= 0 && r >= 0 && (c as usize) < w && (r as usize) < h {
+                    cells[r as usize * w + c as usize] = 1;
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The grid traversal checker (module docs): a disc robot of `radius` cells
+/// over an inflated occupancy grid.
+///
+/// ```
+/// use indoorsim_core::{OccupancyGrid, Point};
+/// use indoorsim_planners::collision::{CollisionChecker, GridDda};
+/// let raw = OccupancyGrid::from_ascii("......\n..#...\n......\n......").unwrap();
+/// let exact = GridDda::new(&raw, 0.0).unwrap();
+/// // Touching the blocked square's corner (3, 2) is blocked.
+/// assert!(!exact.segment_free(Point::new(2.0, 3.0), Point::new(4.0, 1.0)));
+/// assert!(exact.segment_free(Point::new(0.5, 3.5), Point::new(5.5, 3.5)));
+/// // Radius 1: built from the raw grid, inflated inside.
+/// let robot = GridDda::from_raw(&raw, 1.0).unwrap();
+/// assert!(!robot.segment_free(Point::new(1.5, 3.0), Point::new(4.5, 3.0)));
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridDda {
+    width: usize,
+    height: usize,
+    radius: Real,
+    /// Row-major: line = row, bit = column (for shallow segments).
+    rows: BitPlane,
+    /// Column-major: line = column, bit = row (for steep segments).
+    cols: BitPlane,
+    /// Raw-cell offsets that [`GridDda::mark_occupied`] inflates.
+    stencil: Vec<(i64, i64)>,
+}
+
+impl GridDda {
+    /// A checker over `inflated` (already inflated by `radius`, e.g. the
+    /// local map's inflated view) for a disc of `radius` cells. The radius is
+    /// used for the map-extent test and by [`GridDda::mark_occupied`].
+    ///
+    /// Fails when `radius` is negative or not finite.
+    pub fn new(inflated: &impl Occupancy, radius: Real) -> Result<Self, CollisionError> {
+        let radius = non_negative("robot_radius", radius)?;
+        let (width, height) = (inflated.width(), inflated.height());
+        let mut checker = Self {
+            width,
+            height,
+            radius,
+            rows: BitPlane::new(height, width),
+            cols: BitPlane::new(width, height),
+            stencil: inflation_stencil(radius),
+        };
+        for row in 0..height {
+            for col in 0..width {
+                if inflated.is_blocked(col, row) {
+                    checker.set_cell(col, row, true);
+                }
+            }
+        }
+        Ok(checker)
+    }
+
+    /// A checker over the raw grid `raw`, inflated here by `radius` with
+    /// [`inflate_grid`]'s rule.
+    pub fn from_raw(raw: &impl Occupancy, radius: Real) -> Result<Self, CollisionError> {
+        let radius = non_negative("robot_radius", radius)?;
+        Self::new(&inflate_grid(raw, radius), radius)
+    }
+
+    /// The robot radius, cells.
+    pub fn radius(&self) -> Real {
+        self.radius
+    }
+
+    /// Whether inflated cell `(col, row)` is blocked (cells outside the grid are).
+    pub fn is_cell_blocked(&self, col: i64, row: i64) -> bool {
+        if col < 0 || row < 0 || col as usize >= self.width || row as usize >= self.height {
+            return true;
+        }
+        self.rows.get(row as usize, col as usize)
+    }
+
+    fn set_cell(&mut self, col: usize, row: usize, value: bool) {
+        self.rows.set(row, col, value);
+        self.cols.set(col, row, value);
+    }
+
+    /// Incremental update: raw cells `(col, row)` became occupied; marks
+    /// every cell within the inflation radius of each one (the rule of
+    /// [`inflate_grid`]). Cells outside the grid are ignored.
+    pub fn mark_occupied(&mut self, raw_cells: &[(usize, usize)]) {
+        for &(col, row) in raw_cells {
+            if col >= self.width || row >= self.height {
+                continue;
+            }
+            for k in 0..self.stencil.len() {
+                let (dc, dr) = self.stencil[k];
+                let (c, r) = (col as i64 + dc, row as i64 + dr);
+                if c >= 0 && r >= 0 && (c as usize) < self.width && (r as usize) < self.height {
+                    self.set_cell(c as usize, r as usize, true);
+                }
+            }
+        }
+    }
+
+    /// Incremental update from an inflated view maintained elsewhere: raw
+    /// cells `raw_cells` changed (either way), so every cell in the square of
+    /// half-side `ceil(radius) + 1` around each (one more than the inflation
+    /// reach, so a `<= r` rule is covered too) is re-read from `inflated`.
+    /// Cells outside the grid are ignored. Use this when the inflated grid's
+    /// own rule must win.
+    pub fn refresh_around(&mut self, inflated: &impl Occupancy, raw_cells: &[(usize, usize)]) {
+        let (w, h) = (self.width.min(inflated.width()), self.height.min(inflated.height()));
+        let reach = self.radius.ceil() as usize + 1;
+        for &(col, row) in raw_cells {
+            if col >= w || row >= h {
+                continue;
+            }
+            for r in row.saturating_sub(reach)..(row + reach + 1).min(h) {
+                for c in col.saturating_sub(reach)..(col + reach + 1).min(w) {
+                    let blocked = inflated.is_blocked(c, r);
+                    self.set_cell(c, r, blocked);
+                }
+            }
+        }
+    }
+
+    /// Whether the disc of `radius` centred anywhere on `a → b` stays inside
+    /// `[0, width] × [0, height]` (NaN is outside).
+    #[inline]
+    fn inside(&self, p: Point) -> bool {
+        let r = self.radius;
+        p.x - r >= 0.0 && p.y - r >= 0.0 && p.x + r <= self.width as Real && p.y + r <= self.height as Real
+    }
+}
+
+/// Walks the strips `[k, k+1]` of the minor axis `u` that the segment
+/// `(au, av) → (bu, bv)` crosses and tests the covered interval of the major
+/// axis `v` in `plane` (line = strip index, bit = `v` cell). Returns whether
+/// no bit is hit. Both ends lie in `[0, lines] × [0, len]`.
+#[inline]
+fn strips_free(plane: &BitPlane, lines: usize, len: usize, a: (Real, Real), b: (Real, Real)) -> bool {
+    let ((pu, pv), (qu, qv)) = if a.0 <= b.0 { (a, b) } else { (b, a) };
+    let (du, dv) = (qu - pu, qv - pv);
+    let first = (pu.ceil() as i64 - 1).max(0) as usize;
+    let last = (qu.floor() as usize).min(lines - 1);
+    let max_cell = len as i64 - 1;
+    for line in first..=last {
+        let lo = (line as Real).max(pu);
+        let hi = ((line + 1) as Real).min(qu);
+        let v0 = if lo <= pu { pv } else { pv + ((lo - pu) * dv) / du };
+        let v1 = if hi >= qu { qv } else { pv + ((hi - pu) * dv) / du };
+        let (vlo, vhi) = if v0 <= v1 { (v0, v1) } else { (v1, v0) };
+        let c0 = (vlo.ceil() as i64 - 1).max(0);
+        let c1 = (vhi.floor() as i64).min(max_cell);
+        if c0 <= c1 && plane.any(line, c0 as usize, c1 as usize) {
+            return false;
+        }
+    }
+    true
+}
+
+impl CollisionChecker for GridDda {
+    fn is_free(&self, p: Point) -> bool {
+        self.segment_free(p, p)
+    }
+
+    fn resolution(&self) -> Real {
+        1.0
+    }
+
+    fn segment_free(&self, a: Point, b: Point) -> bool {
+        if !self.inside(a) || !self.inside(b) || self.width == 0 || self.height == 0 {
+            return false;
+        }
+        if (b.x - a.x).abs() >= (b.y - a.y).abs() {
+            strips_free(&self.rows, self.height, self.width, (a.y, a.x), (b.y, b.x))
+        } else {
+            strips_free(&self.cols, self.width, self.height, (a.x, a.y), (b.x, b.y))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::collision::BruteForceChecker;
+    use proptest::prelude::*;
+
+    fn grid() -> OccupancyGrid {
+        OccupancyGrid::from_ascii(
+            "......
+             ..#...
+             ......
+             ......",
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn segment_touching_corner_is_blocked() {
+        let checker = GridDda::new(&grid(), 0.0).unwrap();
+        assert!(!checker.segment_free(Point::new(2.0, 3.0), Point::new(4.0, 1.0)));
+        assert!(checker.segment_free(Point::new(2.0, 3.5), Point::new(4.5, 1.0)));
+        // Along the square's bottom edge and ending on its top-left corner.
+        assert!(!checker.segment_free(Point::new(0.5, 2.0), Point::new(5.5, 2.0)));
+        assert!(!checker.segment_free(Point::new(0.0, 0.0), Point::new(2.0, 1.0)));
+        assert!(checker.segment_free(Point::new(0.0, 0.0), Point::new(1.99, 1.0)));
+    }
+
+    #[test]
+    fn map_border_is_free_at_radius_zero_and_outside_is_blocked() {
+        let checker = GridDda::new(&grid(), 0.0).unwrap();
+        assert!(checker.segment_free(Point::new(0.0, 0.0), Point::new(0.0, 4.0)));
+        assert!(checker.segment_free(Point::new(0.0, 4.0), Point::new(6.0, 4.0)));
+        assert!(!checker.segment_free(Point::new(-0.1, 3.0), Point::new(1.0, 3.0)));
+        assert!(!checker.is_free(Point::new(6.5, 3.0)));
+        assert!(!checker.is_free(Point::new(Real::NAN, 3.0)));
+    }
+
+    #[test]
+    fn radius_keeps_the_disc_inside_the_map() {
+        let checker = GridDda::from_raw(&OccupancyGrid::new_free(10, 10), 1.5).unwrap();
+        assert!(checker.is_free(Point::new(1.5, 1.5)));
+        assert!(!checker.is_free(Point::new(1.4, 5.0)));
+        assert!(!checker.segment_free(Point::new(5.0, 5.0), Point::new(5.0, 8.6)));
+    }
+
+    #[test]
+    fn negative_or_nan_radius_is_an_error() {
+        assert!(matches!(GridDda::new(&grid(), -1.0), Err(CollisionError::InvalidParameter { .. })));
+        assert!(GridDda::from_raw(&grid(), Real::NAN).is_err());
+    }
+
+    #[test]
+    fn stencil_matches_square_distance() {
+        let stencil = inflation_stencil(3.0);
+        // (4, 0): gap 3, not < 3; (3, 3): gaps 2, 2 → 2.83 < 3; (4, 1) gap (3, 0) → no.
+        assert!(!stencil.contains(&(4, 0)));
+        assert!(stencil.contains(&(3, 3)));
+        assert!(stencil.contains(&(3, -2)));
+        assert_eq!(inflation_stencil(0.0), vec![(0, 0)]);
+    }
+
+    #[test]
+    fn incremental_update_matches_full_build() {
+        let raw = grid();
+        let mut incremental = GridDda::from_raw(&OccupancyGrid::new_free(6, 4), 1.0).unwrap();
+        incremental.mark_occupied(&[(2, 1), (99, 0)]);
+        assert_eq!(incremental, GridDda::from_raw(&raw, 1.0).unwrap());
+
+        let mut refreshed = GridDda::new(&OccupancyGrid::new_free(6, 4), 1.0).unwrap();
+        refreshed.refresh_around(&inflate_grid(&raw, 1.0), &[(2, 1)]);
+        assert_eq!(refreshed, incremental);
+        refreshed.refresh_around(&OccupancyGrid::new_free(6, 4), &[(2, 1)]);
+        assert_eq!(refreshed, GridDda::from_raw(&OccupancyGrid::new_free(6, 4), 1.0).unwrap());
+    }
+
+    #[test]
+    fn bit_plane_range_queries_cross_words() {
+        let mut plane = BitPlane::new(2, 200);
+        plane.set(1, 130, true);
+        assert!(plane.any(1, 0, 199));
+        assert!(plane.any(1, 130, 130));
+        assert!(!plane.any(1, 0, 129));
+        assert!(!plane.any(1, 131, 199));
+        assert!(!plane.any(0, 0, 199));
+        assert!(plane.any(1, 64, 191));
+    }
+
+    /// A random grid (about `density` occupied) with its size.
+    fn random_grid() -> impl Strategy<Value = OccupancyGrid> {
+        (3usize..14, 3usize..14, 0.05f64..0.4).prop_flat_map(|(w, h, density)| {
+            proptest::collection::vec(proptest::bool::weighted(density), w * h).prop_map(move |cells| {
+                OccupancyGrid::from_cells(w, h, cells.into_iter().map(u8::from).collect()).unwrap()
+            })
+        })
+    }
+
+    /// Segment end points favouring the tie cases: integer, axis-aligned,
+    /// through lattice corners, and generic; some leave the map.
+    fn segment(w: usize, h: usize) -> impl Strategy<Value = (Point, Point)> {
+        let (wf, hf) = (w as Real, h as Real);
+        let int = move || (0..=w as i64 + 1, 0..=h as i64 + 1).prop_map(|(x, y)| Point::new(x as Real, y as Real));
+        prop_oneof![
+            (int(), int()),
+            (int(), 0..=w as i64).prop_map(|(a, x)| (a, Point::new(x as Real, a.y))),
+            (int(), 0..=h as i64).prop_map(|(a, y)| (a, Point::new(a.x, y as Real))),
+            // Through a lattice corner, symmetric quarter-integer offsets.
+            (int(), -8i64..=8, -8i64..=8).prop_map(|(k, dx, dy)| {
+                let d = Point::new(dx as Real * 0.25, dy as Real * 0.25);
+                (Point::new(k.x - d.x, k.y - d.y), Point::new(k.x + d.x, k.y + d.y))
+            }),
+            (-0.5..wf + 0.5, -0.5..hf + 0.5, -0.5..wf + 0.5, -0.5..hf + 0.5)
+                .prop_map(|(ax, ay, bx, by)| (Point::new(ax, ay), Point::new(bx, by))),
+        ]
+    }
+
+    fn case() -> impl Strategy<Value = (OccupancyGrid, Point, Point)> {
+        random_grid().prop_flat_map(|g| {
+            let (w, h) = (g.width(), g.height());
+            (Just(g), segment(w, h)).prop_map(|(g, (a, b))| (g, a, b))
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(3000))]
+
+        #[test]
+        fn radius_zero_agrees_with_brute_force((grid, a, b) in case()) {
+            let fast = GridDda::new(&grid, 0.0).unwrap();
+            let reference = BruteForceChecker::new(grid, 0.0);
+            prop_assert_eq!(fast.segment_free(a, b), reference.segment_free(a, b), "{:?} -> {:?}", a, b);
+            prop_assert_eq!(fast.is_free(a), reference.is_free(a));
+        }
+
+        #[test]
+        fn positive_radius_is_conservative((grid, a, b) in case(), radius in prop_oneof![Just(1.0), Just(3.0), 0.1f64..3.5]) {
+            let fast = GridDda::from_raw(&grid, radius).unwrap();
+            let reference = BruteForceChecker::new(grid, radius);
+            if fast.segment_free(a, b) {
+                prop_assert!(reference.segment_free(a, b), "free in the grid, blocked exactly: {:?} -> {:?} r {}", a, b, radius);
+            }
+        }
+    }
+}

@@ -1,0 +1,284 @@
+//! The checker a mission builds from its local map: the static map checker
+//! (grid traversal over the inflated grid, or parry over the raw grid) plus
+//! the tracked movers, updated incrementally after each sensing step.
+//!
+//! **Default: [`CheckerKind::GridDda`]**, by measurement (`cargo bench
+//! --bench collision`, 640×480 multi-room plan, 50-cell segments): the bit
+//! plane walk is several times faster than the parry BVH walk at radius 0
+//! and at radius 3, and its incremental update is cheaper, at the price of a
+//! small false-block rate at `r > 0` (it is conservative, never optimistic).
+//! Exact-footprint queries ([`CollisionChecker::segment_free_exact`], used
+//! for a start inside a fresh inflation margin, SPEC §12) always go to an
+//! exact parry checker over the raw cells, kept beside the grid.
+
+use indoorsim_core::{Occupancy, Point, Real};
+
+use crate::collision::error::CollisionError;
+use crate::collision::{CollisionChecker, GridDda, MoverChecker, ParryChecker, ParryQuery, TrackedMover};
+
+/// Which static map checker a [`MapChecker`] plans with, selectable by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum CheckerKind {
+    /// [`GridDda`] over the inflated grid (`grid-dda`, the default): fastest,
+    /// conservative at `r > 0`.
+    #[default]
+    GridDda,
+    /// [`ParryChecker`] walking the BVH over raw rectangles (`parry`): exact.
+    Parry,
+    /// [`ParryChecker`] with parry's generic compound queries
+    /// (`parry-generic`): for comparison.
+    ParryGeneric,
+}
+
+impl CheckerKind {
+    /// Every kind, default first.
+    pub const ALL: [CheckerKind; 3] = [CheckerKind::GridDda, CheckerKind::Parry, CheckerKind::ParryGeneric];
+
+    /// The kind called `name` (`grid-dda`, `parry`, `parry-generic`).
+    ///
+    /// ```
+    /// use indoorsim_planners::collision::CheckerKind;
+    /// assert_eq!(CheckerKind::from_name("parry").unwrap(), CheckerKind::Parry);
+    /// assert!(CheckerKind::from_name("octree").is_err());
+    /// ```
+    pub fn from_name(name: &str) -> Result<Self, CollisionError> {
+        Self::ALL
+            .into_iter()
+            .find(|k| k.name() == name)
+            .ok_or_else(|| CollisionError::UnknownChecker { name: name.to_owned() })
+    }
+
+    /// The kebab-case name of the kind.
+    pub fn name(self) -> &'static str {
+        match self {
+            CheckerKind::GridDda => "grid-dda",
+            CheckerKind::Parry => "parry",
+            CheckerKind::ParryGeneric => "parry-generic",
+        }
+    }
+}
+
+/// The static part of a [`MapChecker`]: the planning checker of the chosen
+/// kind plus an exact parry checker for exact-footprint queries (the same
+/// object when the kind is a parry one).
+#[derive(Debug, Clone)]
+pub struct StaticMapChecker {
+    kind: CheckerKind,
+    /// The planning checker when the kind is [`CheckerKind::GridDda`].
+    grid: Option<GridDda>,
+    /// Exact checker over the raw cells (the planning checker for parry kinds).
+    exact: ParryChecker,
+}
+
+impl StaticMapChecker {
+    /// Builds the checker of `kind` for a disc robot of `robot_radius` cells
+    /// from the local map's `raw` grid and its `inflated` view (inflated by
+    /// the same radius). Fails on a bad radius or grids of different sizes.
+    ///
+    /// ```
+    /// use indoorsim_core::{OccupancyGrid, Point};
+    /// use indoorsim_planners::collision::{inflate_grid, CheckerKind, CollisionChecker, StaticMapChecker};
+    /// let raw = OccupancyGrid::from_ascii("......\n..#...\n......\n......").unwrap();
+    /// let checker = StaticMapChecker::new(&raw, &inflate_grid(&raw, 1.0), 1.0, CheckerKind::GridDda).unwrap();
+    /// assert!(!checker.is_free(Point::new(2.5, 2.9)));
+    /// assert!(checker.is_free_exact(Point::new(4.2, 2.5)));
+    /// ```
+    pub fn new(
+        raw: &impl Occupancy,
+        inflated: &impl Occupancy,
+        robot_radius: Real,
+        kind: CheckerKind,
+    ) -> Result<Self, CollisionError> {
+        if (raw.width(), raw.height()) != (inflated.width(), inflated.height()) {
+            return Err(CollisionError::SizeMismatch {
+                raw_width: raw.width(),
+                raw_height: raw.height(),
+                inflated_width: inflated.width(),
+                inflated_height: inflated.height(),
+            });
+        }
+        let query = if kind == CheckerKind::ParryGeneric { ParryQuery::Generic } else { ParryQuery::BvhWalk };
+        let exact = ParryChecker::with_query(raw, robot_radius, query)?;
+        let grid = match kind {
+            CheckerKind::GridDda => Some(GridDda::new(inflated, robot_radius)?),
+            CheckerKind::Parry | CheckerKind::ParryGeneric => None,
+        };
+        Ok(Self { kind, grid, exact })
+    }
+
+    /// The kind planned with.
+    pub fn kind(&self) -> CheckerKind {
+        self.kind
+    }
+
+    /// Incremental update after a sensing step: `new_raw_cells` became
+    /// occupied in the raw grid, and `inflated` is the updated inflated view.
+    /// The grid checker re-reads the inflated cells around each new cell;
+    /// the parry checker inserts the new cells as rectangles. (The local map
+    /// only accumulates; after cells become free again, rebuild with
+    /// [`StaticMapChecker::new`].)
+    pub fn update(&mut self, inflated: &impl Occupancy, new_raw_cells: &[(usize, usize)]) {
+        if let Some(grid) = &mut self.grid {
+            grid.refresh_around(inflated, new_raw_cells);
+        }
+        self.exact.mark_occupied(new_raw_cells);
+    }
+}
+
+impl CollisionChecker for StaticMapChecker {
+    fn is_free(&self, p: Point) -> bool {
+        match &self.grid {
+            Some(grid) => grid.is_free(p),
+            None => self.exact.is_free(p),
+        }
+    }
+
+    fn resolution(&self) -> Real {
+        1.0
+    }
+
+    fn segment_free(&self, a: Point, b: Point) -> bool {
+        match &self.grid {
+            Some(grid) => grid.segment_free(a, b),
+            None => self.exact.segment_free(a, b),
+        }
+    }
+
+    fn segment_free_exact(&self, a: Point, b: Point) -> bool {
+        self.exact.segment_free(a, b)
+    }
+
+    fn is_free_exact(&self, p: Point) -> bool {
+        self.exact.is_free(p)
+    }
+}
+
+/// The checker the mission hands its planners: the local map's static
+/// checker plus the tracked movers (static discs for untimed queries,
+/// predicted for [`crate::collision::TimedChecker`]).
+pub type MapChecker = MoverChecker<StaticMapChecker>;
+
+impl MoverChecker<StaticMapChecker> {
+    /// Builds the mission's checker from the local map's `raw` and
+    /// `inflated` grids, the robot radius (cells), the checker kind and the
+    /// movers tracked at `t_observed` (seconds). The safety margin around
+    /// movers is 0; see [`MoverChecker::new`] for another.
+    ///
+    /// ```
+    /// use indoorsim_core::{OccupancyGrid, Point, Vector};
+    /// use indoorsim_planners::collision::{inflate_grid, CheckerKind, CollisionChecker, MapChecker, TrackedMover};
+    /// let raw = OccupancyGrid::new_free(30, 30);
+    /// let person = TrackedMover { center: Point::new(15.0, 15.0), velocity: Vector::zeros(), radius: 1.0 };
+    /// let mut checker =
+    ///     MapChecker::from_local_map(&raw, &inflate_grid(&raw, 1.0), 1.0, CheckerKind::GridDda, vec![person], 0.0).unwrap();
+    /// assert!(!checker.segment_free(Point::new(5.0, 15.0), Point::new(25.0, 15.0)));
+    /// assert!(checker.segment_free(Point::new(5.0, 5.0), Point::new(25.0, 5.0)));
+    /// // The sensor saw a wall cell at (15, 5): update incrementally.
+    /// let mut raw = raw;
+    /// raw.set_state(15, 5, indoorsim_core::CellState::Occupied);
+    /// checker.update_map(&inflate_grid(&raw, 1.0), &[(15, 5)]);
+    /// assert!(!checker.segment_free(Point::new(5.0, 5.0), Point::new(25.0, 5.0)));
+    /// ```
+    pub fn from_local_map(
+        raw: &impl Occupancy,
+        inflated: &impl Occupancy,
+        robot_radius: Real,
+        kind: CheckerKind,
+        movers: Vec<TrackedMover>,
+        t_observed: Real,
+    ) -> Result<Self, CollisionError> {
+        let map = StaticMapChecker::new(raw, inflated, robot_radius, kind)?;
+        MoverChecker::new(map, robot_radius, 0.0, movers, t_observed)
+    }
+
+    /// Incremental map update (see [`StaticMapChecker::update`]).
+    pub fn update_map(&mut self, inflated: &impl Occupancy, new_raw_cells: &[(usize, usize)]) {
+        self.map_mut().update(inflated, new_raw_cells);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::collision::{BruteForceChecker, inflate_grid};
+    use indoorsim_core::OccupancyGrid;
+
+    fn rooms() -> OccupancyGrid {
+        OccupancyGrid::from_ascii(
+            "####################
+             #........#.........#
+             #........#.........#
+             #..................#
+             #........#....##...#
+             ##########.........#
+             #..................#
+             ####################",
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn every_kind_agrees_with_the_reference_on_a_sweep() {
+        let raw = rooms();
+        for radius in [0.0, 0.5, 1.0] {
+            let inflated = inflate_grid(&raw, radius);
+            let reference = BruteForceChecker::new(raw.clone(), radius);
+            for kind in CheckerKind::ALL {
+                let checker = StaticMapChecker::new(&raw, &inflated, radius, kind).unwrap();
+                for (i, j) in (0..40).flat_map(|i| (0..40).map(move |j| (i, j))) {
+                    let a = Point::new(1.0 + (i % 10) as Real * 1.8, 1.0 + (i / 10) as Real * 1.5);
+                    let b = Point::new(1.0 + (j % 10) as Real * 1.8, 1.0 + (j / 10) as Real * 1.5);
+                    let exact = reference.segment_free(a, b);
+                    assert_eq!(checker.segment_free_exact(a, b), exact, "{kind:?} r {radius} {a:?} {b:?}");
+                    if kind == CheckerKind::GridDda && radius > 0.0 {
+                        assert!(!checker.segment_free(a, b) || exact, "grid optimistic at {a:?} {b:?}");
+                    } else if kind != CheckerKind::ParryGeneric {
+                        assert_eq!(checker.segment_free(a, b), exact, "{kind:?} r {radius} {a:?} {b:?}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn size_mismatch_is_an_error() {
+        let err = StaticMapChecker::new(&rooms(), &OccupancyGrid::new_free(3, 3), 0.0, CheckerKind::Parry).unwrap_err();
+        assert_eq!(err.to_string(), "inflated grid is 3x3 cells, raw grid is 20x8");
+    }
+
+    #[test]
+    fn names_round_trip() {
+        for kind in CheckerKind::ALL {
+            assert_eq!(CheckerKind::from_name(kind.name()).unwrap(), kind);
+        }
+        assert_eq!(CheckerKind::default(), CheckerKind::GridDda);
+        assert_eq!(
+            CheckerKind::from_name("grid").unwrap_err().to_string(),
+            "unknown collision checker \"grid\" (expected one of: grid-dda, parry, parry-generic)"
+        );
+    }
+
+    #[test]
+    fn update_matches_a_fresh_build() {
+        let mut raw = OccupancyGrid::new_free(20, 8);
+        let full = rooms();
+        for kind in CheckerKind::ALL {
+            let mut checker = MapChecker::from_local_map(&raw, &raw, 1.0, kind, vec![], 0.0).unwrap();
+            let new: Vec<(usize, usize)> =
+                (0..20).flat_map(|c| (0..8).map(move |r| (c, r))).filter(|&(c, r)| full.is_blocked(c, r)).collect();
+            for &(c, r) in &new {
+                raw.set_state(c, r, indoorsim_core::CellState::Occupied);
+            }
+            let inflated = inflate_grid(&raw, 1.0);
+            checker.update_map(&inflated, &new);
+            let fresh = MapChecker::from_local_map(&raw, &inflated, 1.0, kind, vec![], 0.0).unwrap();
+            for i in 0..200 {
+                let a = Point::new(1.0 + (i % 17) as Real, 1.0 + (i % 6) as Real);
+                let b = Point::new(18.5 - (i % 13) as Real, 6.5 - (i % 5) as Real);
+                assert_eq!(checker.segment_free(a, b), fresh.segment_free(a, b), "{kind:?} {a:?} {b:?}");
+                assert_eq!(checker.segment_free_exact(a, b), fresh.segment_free_exact(a, b));
+            }
+            raw = OccupancyGrid::new_free(20, 8);
+        }
+    }
+}
