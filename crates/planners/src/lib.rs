@@ -2,3 +2,25 @@
 //! checking they plan with. Planners never read map cells directly.
 
 pub mod collision;
+
+mod nearest;
+pub mod params;
+mod planner;
+mod registry;
+mod rrt;
+mod rrt_connect;
+mod rrt_dynamic;
+mod rrt_star;
+mod steer;
+mod tree;
+
+pub use params::{ParamDoc, RrtConnectParams, RrtDynamicParams, RrtParams, RrtStarParams};
+pub use planner::{
+    Bounds, Budget, MotionLimits, Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, TreeSnapshot,
+    route_length,
+};
+pub use registry::{by_name, planner_names};
+pub use rrt::Rrt;
+pub use rrt_connect::RrtConnect;
+pub use rrt_dynamic::RrtDynamic;
+pub use rrt_star::RrtStar;

@@ -1,0 +1,74 @@
+//! Planner benchmarks on a deterministic 640 × 480 floor plan (8 × 6 rooms
+//! of 80 cells, 12-cell doors): a same-room pair and a far pair across the
+//! plan, λ = 50, default budget, robot radius 1. Each iteration plans with
+//! the next seed, so the figures average over seeds.
+//!
+//! Run with `cargo bench --bench planners`.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use indoorsim_core::{OccupancyGrid, Point};
+use indoorsim_planners::{Bounds, PlanRequest, Planner, RrtStar, RrtStarParams, by_name};
+use rand::SeedableRng;
+
+#[path = "../crates/planners/tests/support/grid_checker.rs"]
+#[allow(dead_code, unreachable_pub)]
+mod grid_checker;
+
+use grid_checker::{GridChecker, room_centre, rooms};
+
+/// The 640 × 480 plan: [`rooms`] cropped to the size, outer walls kept.
+fn floor_plan() -> OccupancyGrid {
+    let big = rooms(8, 6, 80, 12, 2020);
+    let (w, h) = (640, 480);
+    let mut cells = vec![0u8; w * h];
+    for y in 0..h {
+        for x in 0..w {
+            let border = x == w - 1 || y == h - 1;
+            cells[y * w + x] = if border { 1 } else { big.cells()[y * 641 + x] };
+        }
+    }
+    // A few pillars, so rooms are not empty boxes.
+    for (cx, cy) in [(60, 20), (200, 120), (360, 280), (520, 360), (600, 440), (120, 300)] {
+        for y in cy - 6..cy + 6 {
+            for x in cx - 6..cx + 6 {
+                cells[y * w + x] = 1;
+            }
+        }
+    }
+    OccupancyGrid::from_cells(w, h, cells).expect("valid plan")
+}
+
+fn bench_planners(c: &mut Criterion) {
+    let grid = floor_plan();
+    let checker = GridChecker::new(&grid, 1.0);
+    let bounds = Bounds::of_map(640, 480);
+    let pairs = [
+        ("same-room", Point::new(15.5, 15.5), Point::new(65.5, 65.5)),
+        ("far", room_centre(0, 0, 80), Point::new(600.5, 400.5)),
+    ];
+    let mut group = c.benchmark_group("planners");
+    group.sample_size(20);
+    for (pair, start, goal) in pairs {
+        let req = PlanRequest::new(&checker, start, goal, bounds);
+        let mut planners: Vec<(String, Box<dyn Planner>)> = ["rrt", "rrt-connect", "rrt-star", "rrt-dynamic"]
+            .iter()
+            .map(|&n| (n.to_string(), by_name(n).expect("known planner")))
+            .collect();
+        let first = RrtStar::new(RrtStarParams { refine_samples: 0, ..Default::default() }).expect("valid");
+        planners.push(("rrt-star-first".into(), Box::new(first)));
+        for (name, mut planner) in planners {
+            let mut seed = 0u64;
+            group.bench_function(format!("{name}/{pair}"), |b| {
+                b.iter(|| {
+                    seed += 1;
+                    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+                    planner.plan(&req, &mut rng).expect("solvable pair")
+                })
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_planners);
+criterion_main!(benches);
