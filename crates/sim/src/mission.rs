@@ -1,0 +1,489 @@
+//! The mission loop of SPEC §6 as an explicit state machine.
+//!
+//! 1. **Sense** with the range sensor, update the local map (static hits
+//!    only) and the tracked movers (those seen in this scan).
+//! 2. **Evaluate**: at the goal → done; no route → plan; the segment to the
+//!    next control point is blocked on the local map (or meets a tracked
+//!    mover) → replan from here; otherwise keep following.
+//! 3. **Move**: turn in place toward the next control point, then travel
+//!    straight to it (turn-and-travel), each one motion command judged for
+//!    collisions against the ground truth; sense after every travel (and
+//!    after a turn when movers exist, and every `sense_every` cells).
+//! 4. Stop with an [`Outcome`].
+//!
+//! [`Mission::step`] makes exactly one transition; [`Mission::run`] loops to
+//! the end. Simulated time comes from the kinematics; wall time is measured
+//! only around `plan()` (planning time) and around the local-map and checker
+//! updates (map-update time).
+
+use std::time::Instant;
+
+use indoorsim_core::kinematics::{DiffDrive, MotionSegment};
+use indoorsim_core::sensor::{HitKind, RangeSensor, Scan};
+use indoorsim_core::{
+    CollisionJudge, CollisionWith, LocalMap, MoverState, Occupancy, Point, Pose, Real, World,
+};
+use indoorsim_planners::collision::{
+    CheckerKind, CollisionChecker, MapChecker, TimedChecker, TrackedMover,
+};
+use indoorsim_planners::{Bounds, Budget, MotionLimits, PlanError, PlanRequest, Planner};
+use rand_chacha::ChaCha8Rng;
+
+use crate::error::SimError;
+use crate::observer::{MissionEvent, MissionObserver};
+
+/// How close (cells) the robot must be to the goal to count as there. Routes
+/// end exactly at the goal, so this only absorbs rounding.
+const AT_GOAL_EPS: Real = 1e-9;
+
+/// Headings closer than this (radians) need no turn.
+const ALIGNED_EPS: Real = 1e-12;
+
+/// Everything about a mission that is not the world, the planner or the seed.
+#[derive(Debug, Clone)]
+pub struct MissionConfig {
+    /// Robot footprint radius, cells.
+    pub robot_radius: Real,
+    /// Differential-drive kinematics (track width, v, ω).
+    pub drive: DiffDrive,
+    /// Extra sensing every this many cells of travel; 0 = only after each
+    /// travel command.
+    pub sense_every: Real,
+    /// λ: maximum distance between route points, cells.
+    pub range: Real,
+    /// Distance within which planners try the goal edge, cells.
+    pub goal_tolerance: Real,
+    /// Samples per planner call.
+    pub budget: Budget,
+    /// Motion commands after which the mission ends with `step_limit`.
+    pub max_steps: u64,
+    /// Simulated seconds after which the mission ends with `step_limit`.
+    pub max_time_s: Real,
+    /// The static collision checker planners use.
+    pub checker: CheckerKind,
+    /// Whether planners record their trees (for pictures; costs time).
+    pub record_trees: bool,
+}
+
+/// How a mission ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    /// The robot reached the goal.
+    Reached,
+    /// A planner call failed (no retry).
+    PlannerFailed(PlanError),
+    /// The robot touched an obstacle of the ground truth.
+    Collision(CollisionWith),
+    /// Too many motion commands or too much simulated time.
+    StepLimit,
+}
+
+/// The state of the mission loop.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MissionState {
+    /// Take a scan and update the local map.
+    Sense,
+    /// Decide what to do next.
+    Evaluate,
+    /// Call the planner from the current position.
+    Plan,
+    /// Rotate in place toward `target`.
+    Turn {
+        /// The control point to face, cells.
+        target: Point,
+    },
+    /// Drive straight toward `target` (the whole way, or `sense_every` cells).
+    Travel {
+        /// The control point to reach, cells.
+        target: Point,
+    },
+    /// The mission is over.
+    Done(Outcome),
+}
+
+/// Running totals of one mission (SPEC §7, §12 definitions).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct MissionTally {
+    /// Planner calls, including a failing one.
+    pub plans: u64,
+    /// Route points reached, excluding each route's start, including the goal.
+    pub control_points: u64,
+    /// Distance travelled, cells.
+    pub distance: Real,
+    /// Sum of absolute turn angles, radians.
+    pub rotation_rad: Real,
+    /// Tree vertices summed over all plans.
+    pub tree_size: u64,
+    /// Scans taken.
+    pub sensor_updates: u64,
+    /// Motion commands executed (turns and travels).
+    pub motion_commands: u64,
+    /// Wall time inside `plan()`, seconds.
+    pub planning_time_s: Real,
+    /// Wall time updating the local map and the checker, seconds.
+    pub map_update_time_s: Real,
+}
+
+/// One mission: a robot in a world, a planner, a seed.
+pub struct Mission<'w> {
+    world: &'w World,
+    sensor: &'w RangeSensor,
+    config: &'w MissionConfig,
+    goal: Point,
+    judge: CollisionJudge,
+    planner: Box<dyn Planner>,
+    rng: ChaCha8Rng,
+    local: LocalMap,
+    checker: MapChecker,
+    scan: Scan,
+    movers_now: Vec<MoverState>,
+    pose: Pose,
+    time_s: Real,
+    route: Vec<Point>,
+    next: usize,
+    state: MissionState,
+    tally: MissionTally,
+}
+
+impl std::fmt::Debug for Mission<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Mission")
+            .field("planner", &self.planner.name())
+            .field("pose", &self.pose)
+            .field("time_s", &self.time_s)
+            .field("state", &self.state)
+            .field("tally", &self.tally)
+            .finish_non_exhaustive()
+    }
+}
+
+impl<'w> Mission<'w> {
+    /// A mission from `start` (heading 0) to `goal` in `world`, sensing with
+    /// `sensor` (prepared on the world's grid), planning with `planner`
+    /// seeded by `rng`. Start and goal are expected to have been validated
+    /// against the global map (see [`crate::validate_endpoints`]).
+    pub fn new(
+        world: &'w World,
+        sensor: &'w RangeSensor,
+        config: &'w MissionConfig,
+        start: Point,
+        goal: Point,
+        mut planner: Box<dyn Planner>,
+        rng: ChaCha8Rng,
+    ) -> Result<Self, SimError> {
+        let grid = world.grid();
+        let local = LocalMap::new(grid.width(), grid.height(), config.robot_radius)?;
+        let checker = MapChecker::from_local_map(
+            local.raw(),
+            local.inflated(),
+            config.robot_radius,
+            config.checker,
+            Vec::new(),
+            0.0,
+        )?;
+        planner.set_record_tree(config.record_trees);
+        Ok(Self {
+            world,
+            sensor,
+            config,
+            goal,
+            judge: CollisionJudge::new(config.robot_radius)?,
+            planner,
+            rng,
+            local,
+            checker,
+            scan: Scan::new(),
+            movers_now: Vec::new(),
+            pose: Pose::new(start.x, start.y, 0.0),
+            time_s: 0.0,
+            route: Vec::new(),
+            next: 0,
+            state: MissionState::Sense,
+            tally: MissionTally::default(),
+        })
+    }
+
+    /// The current state.
+    pub fn state(&self) -> &MissionState {
+        &self.state
+    }
+
+    /// The robot's pose (cells, radians).
+    pub fn pose(&self) -> Pose {
+        self.pose
+    }
+
+    /// Simulated time, seconds.
+    pub fn time_s(&self) -> Real {
+        self.time_s
+    }
+
+    /// What the robot knows.
+    pub fn local_map(&self) -> &LocalMap {
+        &self.local
+    }
+
+    /// The route being followed (empty before the first plan).
+    pub fn route(&self) -> &[Point] {
+        &self.route
+    }
+
+    /// The running totals.
+    pub fn tally(&self) -> &MissionTally {
+        &self.tally
+    }
+
+    /// The outcome, once the mission is done.
+    pub fn outcome(&self) -> Option<&Outcome> {
+        match &self.state {
+            MissionState::Done(outcome) => Some(outcome),
+            _ => None,
+        }
+    }
+
+    /// Runs the mission to its end and returns the outcome.
+    pub fn run(&mut self, observer: &mut dyn MissionObserver) -> Outcome {
+        loop {
+            if let MissionState::Done(outcome) = self.step(observer) {
+                return outcome.clone();
+            }
+        }
+    }
+
+    /// Makes exactly one transition and returns the new state.
+    pub fn step(&mut self, observer: &mut dyn MissionObserver) -> &MissionState {
+        let from = self.state.clone();
+        let next = match from {
+            MissionState::Sense => self.sense(observer),
+            MissionState::Evaluate => self.evaluate(),
+            MissionState::Plan => self.plan(observer),
+            MissionState::Turn { target } => self.turn(target, observer),
+            MissionState::Travel { target } => self.travel(target, observer),
+            MissionState::Done(_) => from.clone(),
+        };
+        if let MissionState::Done(outcome) = &next
+            && !matches!(from, MissionState::Done(_))
+        {
+            observer.on_event(&MissionEvent::Finished { outcome });
+        }
+        observer.on_transition(&from, &next);
+        self.state = next;
+        &self.state
+    }
+
+    fn sense(&mut self, observer: &mut dyn MissionObserver) -> MissionState {
+        self.world.movers_at(self.time_s, &mut self.movers_now);
+        self.sensor.sweep(self.pose, &self.movers_now, &mut self.scan);
+        self.tally.sensor_updates += 1;
+
+        let started = Instant::now();
+        let update = self.local.insert_hits(self.scan.static_cells());
+        if update.new_hits > 0 {
+            self.checker.update_map(self.local.inflated(), self.local.changed_raw());
+        }
+        if self.world.has_movers() {
+            let tracked = self.tracked_movers();
+            // Tracked movers come from the ground truth and are finite.
+            self.checker.set_movers(tracked, self.time_s).expect("ground-truth movers are finite");
+        }
+        self.tally.map_update_time_s += started.elapsed().as_secs_f64();
+
+        observer.on_event(&MissionEvent::Sensed { time_s: self.time_s, scan: &self.scan, local_map: &self.local });
+        MissionState::Evaluate
+    }
+
+    /// The movers seen in the latest scan, with position and velocity from
+    /// the ground truth (perception is not what we study, SPEC §12).
+    fn tracked_movers(&self) -> Vec<TrackedMover> {
+        let mut seen: Vec<usize> = self
+            .scan
+            .readings()
+            .iter()
+            .flatten()
+            .filter_map(|hit| match hit.kind {
+                HitKind::Mover { id } => Some(id),
+                HitKind::Static { .. } => None,
+            })
+            .collect();
+        seen.sort_unstable();
+        seen.dedup();
+        self.movers_now.iter().filter(|m| seen.binary_search(&m.id).is_ok()).map(TrackedMover::from_state).collect()
+    }
+
+    fn evaluate(&mut self) -> MissionState {
+        let position = self.pose.position();
+        if (position - self.goal).norm() <= AT_GOAL_EPS {
+            return MissionState::Done(Outcome::Reached);
+        }
+        let Some(&target) = self.route.get(self.next) else {
+            return MissionState::Plan;
+        };
+        if !self.next_segment_free(target) {
+            return MissionState::Plan;
+        }
+        self.motion_toward(target)
+    }
+
+    /// The §6 replanning trigger: is the straight segment to `target` free on
+    /// the local map (and clear of tracked movers)? A robot whose exact
+    /// footprint is free but sits in a freshly inflated margin checks this
+    /// segment with its exact footprint (SPEC §12).
+    fn next_segment_free(&self, target: Point) -> bool {
+        let position = self.pose.position();
+        if !(self.planner.predicts_movers() && self.world.has_movers()) {
+            return footprint_segment_free(&self.checker, position, target);
+        }
+        let Ok(motion) = self.config.drive.turn_and_travel(self.pose, target, self.time_s) else {
+            return false;
+        };
+        let turn_end = motion.turn().end_s();
+        footprint_segment_free(self.checker.map(), position, target)
+            && self.checker.segment_free_during(position, position, self.time_s, turn_end)
+            && self.checker.segment_free_during(position, target, turn_end, motion.end_s())
+    }
+
+    /// Turn first when the heading is off, otherwise travel.
+    fn motion_toward(&self, target: Point) -> MissionState {
+        let offset = target - self.pose.position();
+        let heading = offset.y.atan2(offset.x);
+        if indoorsim_core::wrap_angle(heading - self.pose.theta).abs() > ALIGNED_EPS {
+            MissionState::Turn { target }
+        } else {
+            MissionState::Travel { target }
+        }
+    }
+
+    fn plan(&mut self, observer: &mut dyn MissionObserver) -> MissionState {
+        let grid = self.world.grid();
+        let drive = &self.config.drive;
+        let timed: Option<&dyn TimedChecker> = self.world.has_movers().then_some(&self.checker as &dyn TimedChecker);
+        let request = PlanRequest {
+            checker: &self.checker,
+            timed,
+            start: self.pose.position(),
+            start_heading: self.pose.theta,
+            goal: self.goal,
+            bounds: Bounds::of_map(grid.width(), grid.height()),
+            range: self.config.range,
+            goal_tolerance: self.config.goal_tolerance,
+            budget: self.config.budget,
+            t_now: self.time_s,
+            motion: MotionLimits { speed: drive.linear_speed(), angular_speed: drive.angular_speed() },
+        };
+        let started = Instant::now();
+        let result = self.planner.plan(&request, &mut self.rng);
+        self.tally.planning_time_s += started.elapsed().as_secs_f64();
+        self.tally.plans += 1;
+        match result {
+            Ok(plan) => {
+                self.tally.tree_size += plan.stats.tree_size as u64;
+                observer.on_event(&MissionEvent::Planned { time_s: self.time_s, plan: &plan });
+                self.route = plan.route;
+                self.next = 1;
+                match self.route.get(self.next) {
+                    Some(&target) => self.motion_toward(target),
+                    None => MissionState::Evaluate,
+                }
+            }
+            Err(error) => {
+                observer.on_event(&MissionEvent::PlanFailed { time_s: self.time_s, error: &error });
+                MissionState::Done(Outcome::PlannerFailed(error))
+            }
+        }
+    }
+
+    /// Whether another motion command is allowed.
+    fn within_limits(&self) -> bool {
+        self.tally.motion_commands < self.config.max_steps && self.time_s <= self.config.max_time_s
+    }
+
+    fn turn(&mut self, target: Point, observer: &mut dyn MissionObserver) -> MissionState {
+        if !self.within_limits() {
+            return MissionState::Done(Outcome::StepLimit);
+        }
+        let motion = match self.config.drive.turn_and_travel(self.pose, target, self.time_s) {
+            Ok(motion) => motion,
+            Err(_) => return MissionState::Done(Outcome::Collision(CollisionWith::Static)),
+        };
+        let segment = *motion.turn();
+        if let Some(state) = self.execute(&segment, observer) {
+            return state;
+        }
+        if self.world.has_movers() { MissionState::Sense } else { MissionState::Travel { target } }
+    }
+
+    fn travel(&mut self, target: Point, observer: &mut dyn MissionObserver) -> MissionState {
+        if !self.within_limits() {
+            return MissionState::Done(Outcome::StepLimit);
+        }
+        let position = self.pose.position();
+        let remaining = (target - position).norm();
+        let chunk = self.config.sense_every;
+        let arrives = chunk <= 0.0 || remaining <= chunk;
+        let end = if arrives { target } else { position + (target - position) * (chunk / remaining) };
+        let heading = self.pose.theta;
+        let duration_s = (end - position).norm() / self.config.drive.linear_speed();
+        let segment = MotionSegment::Straight { start: position, end, heading, start_s: self.time_s, duration_s };
+        if let Some(state) = self.execute(&segment, observer) {
+            return state;
+        }
+        if arrives {
+            self.tally.control_points += 1;
+            observer.on_event(&MissionEvent::ControlPointReached { index: self.next });
+            self.next += 1;
+        }
+        MissionState::Sense
+    }
+
+    /// Executes one motion command: judges it against the ground truth, then
+    /// moves the robot and the clock. Returns the final state on a collision.
+    fn execute(&mut self, segment: &MotionSegment, observer: &mut dyn MissionObserver) -> Option<MissionState> {
+        self.tally.motion_commands += 1;
+        if let Some(collision) = self.judge.first_collision(self.world, segment) {
+            let reached = truncate(segment, collision.time_s);
+            self.apply(&reached);
+            observer.on_event(&MissionEvent::Moved { segment: &reached });
+            return Some(MissionState::Done(Outcome::Collision(collision.with)));
+        }
+        self.apply(segment);
+        observer.on_event(&MissionEvent::Moved { segment });
+        None
+    }
+
+    fn apply(&mut self, segment: &MotionSegment) {
+        self.pose = segment.end_pose();
+        self.time_s = segment.end_s();
+        self.tally.distance += segment.distance();
+        self.tally.rotation_rad += segment.rotation_rad();
+    }
+}
+
+/// Whether the robot can follow `a → b` on `checker`: with the planning
+/// footprint, or — when only a freshly inflated margin covers `a` — with its
+/// exact footprint (SPEC §12).
+fn footprint_segment_free(checker: &dyn CollisionChecker, a: Point, b: Point) -> bool {
+    if checker.is_free(a) {
+        checker.segment_free(a, b)
+    } else {
+        checker.is_free_exact(a) && checker.segment_free_exact(a, b)
+    }
+}
+
+/// The part of `segment` executed up to time `t_s` (where a collision stopped it).
+fn truncate(segment: &MotionSegment, t_s: Real) -> MotionSegment {
+    let done_s = (t_s - segment.start_s()).clamp(0.0, segment.duration_s());
+    let fraction = if segment.duration_s() > 0.0 { done_s / segment.duration_s() } else { 1.0 };
+    match *segment {
+        MotionSegment::Turn { position, start_heading, angle, start_s, .. } => {
+            MotionSegment::Turn { position, start_heading, angle: angle * fraction, start_s, duration_s: done_s }
+        }
+        MotionSegment::Straight { start, end, heading, start_s, .. } => MotionSegment::Straight {
+            start,
+            end: start + (end - start) * fraction,
+            heading,
+            start_s,
+            duration_s: done_s,
+        },
+        _ => *segment,
+    }
+}
