@@ -4,6 +4,8 @@ pub mod error;
 pub mod grid;
 pub mod math;
 pub mod obstacles;
+pub mod sensor;
+pub mod traverse;
 
 pub use error::{CoreError, MapError};
 pub use grid::{CellState, GeoReference, Occupancy, OccupancyGrid};

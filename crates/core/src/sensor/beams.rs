@@ -1,0 +1,711 @@
+//! The beams model: one exact ray per degree.
+//!
+//! The result of a beam is defined by the plain walk ([`cast_exact`]): the
+//! first blocked cell the [`CellWalk`] of the beam touches inside the map,
+//! at its entry distance, within max range. [`BeamSensor::sweep`] computes the
+//! same bits faster:
+//!
+//! 1. **Sphere tracing on a distance field**, eight beams at a time in
+//!    portable SIMD (`wide::f32x8`): from the cell under the beam, a
+//!    chessboard distance `k ≥ 2` to the nearest blocked cell means the beam
+//!    touches nothing blocked for `(k − 1)/max(|dx|, |dy|)` cells, so it jumps
+//!    (a little less, to absorb `f32` rounding).
+//! 2. **Exact finish** in `f64`: the walk is resumed where the jumps stopped
+//!    ([`CellWalk::resume`]) and run cell by cell, jumping again whenever it
+//!    enters open space. The cells skipped are provably free and a resumed
+//!    walk yields exactly the cells and entries of the full one, so the hit
+//!    cell and distance are bit-identical to [`cast_exact`].
+//!
+//! Movers are intersected analytically (disc: quadratic; box: slab) on the
+//! part of the beam inside the map; a mover wins when strictly nearer than
+//! the static hit.
+
+use wide::{CmpGe, f32x8, i32x8};
+
+use super::{DistanceField, Hit, HitKind, READINGS, Scan, Sense, SweepStats, check_range, pose_is_finite, rotate};
+use crate::error::CoreError;
+use crate::grid::{Occupancy, OccupancyGrid};
+use crate::math::{Point, Pose, Real, Vector};
+use crate::obstacles::{MoverShape, MoverState};
+use crate::traverse::{CellWalk, clip_to_box};
+
+/// A static hit: `(distance, col, row)`.
+type StaticHit = (Real, usize, usize);
+
+/// Margin (cells) kept by the `f32` SIMD jumps against rounding.
+const SIMD_MARGIN: f32 = 0.05;
+/// Margin (cells) kept by the `f64` jumps of the exact finish.
+const F64_MARGIN: Real = 1e-3;
+/// Smallest distance-field value at which the exact finish jumps.
+const FINISH_JUMP_MIN: u8 = 3;
+/// Beams per SIMD vector.
+const LANES: usize = 8;
+
+/// The first blocked cell (inside `grid`) that the ray `origin + t · dir`
+/// touches for `t ∈ [0, max_range]`, as `(entry distance, col, row)` — the
+/// plain exact DDA, the reference for every faster path. Ties between cells
+/// entered at the same distance go to the smallest `(row, col)`. `dir` should
+/// be a unit vector for distances in cells.
+///
+/// ```
+/// use indoorsim_core::{OccupancyGrid, Point, Vector, sensor::beams::cast_exact};
+/// let grid = OccupancyGrid::from_ascii("
+///     ..#
+///     ...
+/// ").unwrap();
+/// // Along y = 1 the ray grazes the bottom edge of (2, 0): touching counts.
+/// let hit = cast_exact(&grid, Point::new(0.0, 1.0), Vector::new(1.0, 0.0), 9.0);
+/// assert_eq!(hit, Some((2.0, 2, 0)));
+/// ```
+pub fn cast_exact<O: Occupancy + ?Sized>(grid: &O, origin: Point, dir: Vector, max_range: Real) -> Option<StaticHit> {
+    let (t_in, t_out) = clip_to_box(origin, dir, max_range, grid.width(), grid.height())?;
+    CellWalk::new(origin, dir, t_in, t_out)
+        .find(|c| grid.contains_cell(c.col, c.row) && grid.is_blocked(c.col as usize, c.row as usize))
+        .map(|c| (c.t, c.col as usize, c.row as usize))
+}
+
+/// Sweeps all readings with the plain exact DDA ([`cast_exact`]) on any
+/// [`Occupancy`], plus movers: the reference path, generic and unoptimised.
+///
+/// ```
+/// use indoorsim_core::{OccupancyGrid, Pose};
+/// use indoorsim_core::sensor::{Scan, beams::sweep_exact};
+/// let grid = OccupancyGrid::from_ascii("#..").unwrap();
+/// let mut scan = Scan::new();
+/// sweep_exact(&grid, 5.0, Pose::new(2.5, 0.5, 0.0), &[], &mut scan);
+/// assert_eq!(scan.reading(179).unwrap().distance, 1.5); // straight behind
+/// ```
+pub fn sweep_exact<O: Occupancy + ?Sized>(
+    grid: &O,
+    max_range: Real,
+    pose: Pose,
+    movers: &[MoverState],
+    scan: &mut Scan,
+) {
+    scan.reset(pose, max_range);
+    if !pose_is_finite(&pose) || max_range.is_nan() || max_range < 0.0 {
+        return;
+    }
+    let (cos_t, sin_t) = (pose.theta.cos(), pose.theta.sin());
+    let origin = pose.position();
+    let mut cells = 0u64;
+    for i in 0..READINGS {
+        let dir = rotate(cos_t, sin_t, i);
+        let Some((t_in, t_out)) = clip_to_box(origin, dir, max_range, grid.width(), grid.height()) else {
+            continue;
+        };
+        let mut hit = None;
+        for c in CellWalk::new(origin, dir, t_in, t_out) {
+            cells += 1;
+            if grid.contains_cell(c.col, c.row) && grid.is_blocked(c.col as usize, c.row as usize) {
+                hit = Some((c.t, c.col as usize, c.row as usize));
+                break;
+            }
+        }
+        scan.readings[i] = combine(hit, nearest_mover(movers, origin, dir, t_in, t_out));
+    }
+    scan.stats = SweepStats { cells_visited: cells, field_lookups: 0 };
+}
+
+/// The static hit or the mover hit, whichever is nearer (static on a tie).
+#[inline]
+fn combine(static_hit: Option<StaticHit>, mover: Option<(Real, usize)>) -> Option<Hit> {
+    match (static_hit, mover) {
+        (Some((d, _, _)), Some((dm, id))) if dm < d => Some(Hit { distance: dm, kind: HitKind::Mover { id } }),
+        (Some((d, col, row)), _) => Some(Hit { distance: d, kind: HitKind::Static { col, row } }),
+        (None, Some((dm, id))) => Some(Hit { distance: dm, kind: HitKind::Mover { id } }),
+        (None, None) => None,
+    }
+}
+
+/// Entry of the ray into one mover within `[t_lo, t_hi]`, analytic.
+/// Movers with non-finite or negative sizes are invisible.
+pub(crate) fn mover_entry(m: &MoverState, origin: Point, dir: Vector, t_lo: Real, t_hi: Real) -> Option<Real> {
+    let (t0, t1) = match m.shape {
+        MoverShape::Disc { radius } => {
+            if !(radius >= 0.0 && radius.is_finite()) {
+                return None;
+            }
+            let f = origin - m.center;
+            let a = dir.norm_squared();
+            let b = f.dot(&dir);
+            let c = f.norm_squared() - radius * radius;
+            let disc = b * b - a * c;
+            if disc.is_nan() || disc < 0.0 || a == 0.0 {
+                return None;
+            }
+            let sq = disc.sqrt();
+            ((-b - sq) / a, (-b + sq) / a)
+        }
+        MoverShape::Box { half_width, half_height } => {
+            if !(half_width >= 0.0 && half_height >= 0.0 && half_width.is_finite() && half_height.is_finite()) {
+                return None;
+            }
+            let (xi, xo) = interval(origin.x, dir.x, m.center.x - half_width, m.center.x + half_width)?;
+            let (yi, yo) = interval(origin.y, dir.y, m.center.y - half_height, m.center.y + half_height)?;
+            (xi.max(yi), xo.min(yo))
+        }
+    };
+    let entry = t0.max(t_lo);
+    (entry <= t1.min(t_hi)).then_some(entry)
+}
+
+/// Parameter interval over which `o + t d` lies in `[lo, hi]` on one axis.
+fn interval(o: Real, d: Real, lo: Real, hi: Real) -> Option<(Real, Real)> {
+    if d == 0.0 {
+        return (o >= lo && o <= hi).then_some((Real::NEG_INFINITY, Real::INFINITY));
+    }
+    let (a, b) = ((lo - o) / d, (hi - o) / d);
+    Some((a.min(b), a.max(b)))
+}
+
+/// The nearest mover along the ray within `[t_lo, t_hi]` as `(distance, id)`;
+/// the first in slice order on a tie.
+fn nearest_mover(movers: &[MoverState], origin: Point, dir: Vector, t_lo: Real, t_hi: Real) -> Option<(Real, usize)> {
+    let mut best: Option<(Real, usize)> = None;
+    for m in movers {
+        if !(m.center.x.is_finite() && m.center.y.is_finite()) {
+            continue;
+        }
+        if let Some(t) = mover_entry(m, origin, dir, t_lo, t_hi)
+            && best.is_none_or(|(bt, _)| t < bt)
+        {
+            best = Some((t, m.id));
+        }
+    }
+    best
+}
+
+/// The beams model prepared for one static map: the chessboard distance
+/// field of the grid (which also holds the blocked cells, as zeros) and the
+/// max range.
+///
+/// ```
+/// use indoorsim_core::{OccupancyGrid, Pose};
+/// use indoorsim_core::sensor::{BeamSensor, Scan};
+/// let grid = OccupancyGrid::from_ascii("
+///     @@@@@
+///     @...@
+///     @@@@@
+/// ").unwrap();
+/// let sensor = BeamSensor::new(&grid, 50.0).unwrap();
+/// let (mut fast, mut plain) = (Scan::new(), Scan::new());
+/// sensor.sweep(Pose::new(2.5, 1.5, 0.2), &[], &mut fast);
+/// sensor.sweep_exact(Pose::new(2.5, 1.5, 0.2), &[], &mut plain);
+/// assert_eq!(fast.readings(), plain.readings());
+/// ```
+#[derive(Debug, Clone)]
+pub struct BeamSensor {
+    field: DistanceField,
+    max_range: Real,
+}
+
+/// The distance field seen as an [`Occupancy`] (blocked = distance 0).
+#[derive(Debug, Clone, Copy)]
+struct FieldGrid<'a>(&'a DistanceField);
+
+impl Occupancy for FieldGrid<'_> {
+    fn width(&self) -> usize {
+        self.0.width()
+    }
+    fn height(&self) -> usize {
+        self.0.height()
+    }
+    fn is_blocked(&self, col: usize, row: usize) -> bool {
+        self.0.get(col, row) == 0
+    }
+}
+
+impl BeamSensor {
+    /// Prepares the beams model on `grid` with range `max_range` cells
+    /// (computes the distance field). Fails when `max_range` is not positive
+    /// and finite.
+    pub fn new(grid: &OccupancyGrid, max_range: Real) -> Result<Self, CoreError> {
+        check_range(max_range)?;
+        Ok(Self { field: DistanceField::new(grid), max_range })
+    }
+
+    /// The max range, cells.
+    pub fn max_range(&self) -> Real {
+        self.max_range
+    }
+
+    /// The distance field the fast path jumps on.
+    pub fn field(&self) -> &DistanceField {
+        &self.field
+    }
+
+    /// The reference sweep: the plain exact DDA for every beam
+    /// ([`sweep_exact`]). Same readings as [`BeamSensor::sweep`], slower.
+    pub fn sweep_exact(&self, pose: Pose, movers: &[MoverState], scan: &mut Scan) {
+        sweep_exact(&FieldGrid(&self.field), self.max_range, pose, movers, scan);
+    }
+
+    /// The fast sweep (module docs): SIMD distance-field jumps, then the
+    /// exact walk for the last cells. Bit-identical to
+    /// [`BeamSensor::sweep_exact`].
+    pub fn sweep(&self, pose: Pose, movers: &[MoverState], scan: &mut Scan) {
+        scan.reset(pose, self.max_range);
+        if !pose_is_finite(&pose) {
+            return;
+        }
+        let (w, h) = (self.field.width(), self.field.height());
+        let (cos_t, sin_t) = (pose.theta.cos(), pose.theta.sin());
+        let origin = pose.position();
+        let mut stats = SweepStats::default();
+        for base in (0..READINGS).step_by(LANES) {
+            let mut lanes = [Lane::EMPTY; LANES];
+            for (l, lane) in lanes.iter_mut().enumerate() {
+                let dir = rotate(cos_t, sin_t, base + l);
+                lane.dir = dir;
+                if let Some((t_in, t_out)) = clip_to_box(origin, dir, self.max_range, w, h) {
+                    *lane = Lane { dir, t_in, t_out, t_land: t_in, open: false, live: true };
+                }
+            }
+            self.jump_simd(origin, &mut lanes, &mut stats);
+            for (l, lane) in lanes.iter().enumerate() {
+                if !lane.live {
+                    continue;
+                }
+                let hit = if lane.open { None } else { self.finish(origin, lane, &mut stats) };
+                scan.readings[base + l] = combine(hit, nearest_mover(movers, origin, lane.dir, lane.t_in, lane.t_out));
+            }
+        }
+        scan.stats = stats;
+    }
+
+    /// Phase 1: jumps all live lanes along their beams while the distance
+    /// field allows; sets `t_land`, or `open` when a lane passed its end.
+    fn jump_simd(&self, origin: Point, lanes: &mut [Lane; LANES], stats: &mut SweepStats) {
+        let w = self.field.width();
+        let h = self.field.height();
+        let field = self.field.as_slice();
+        let f32s = |f: &dyn Fn(&Lane) -> f32| f32x8::new(std::array::from_fn(|l| f(&lanes[l])));
+        let dx = f32s(&|l| l.dir.x as f32);
+        let dy = f32s(&|l| l.dir.y as f32);
+        let inv_maxc = f32s(&|l| 1.0 / (l.dir.x.abs().max(l.dir.y.abs()) as f32));
+        let t_end = f32s(&|l| round_down(l.t_out));
+        let mut t = f32s(&|l| l.t_in as f32);
+        let ox = f32x8::splat(origin.x as f32);
+        let oy = f32x8::splat(origin.y as f32);
+        let (max_c, max_r) = (i32x8::splat(w as i32 - 1), i32x8::splat(h as i32 - 1));
+        let zero = i32x8::splat(0);
+        let width = i32x8::splat(w as i32);
+        let two = f32x8::splat(2.0);
+        let back = f32x8::splat(1.0 + SIMD_MARGIN);
+        let mut live = lanes.map(|l| l.live);
+        let mut passed = [false; LANES];
+        while live.iter().any(|&x| x) {
+            let col = (ox + t * dx).floor().trunc_int().max(zero).min(max_c);
+            let row = (oy + t * dy).floor().trunc_int().max(zero).min(max_r);
+            let idx = (row * width + col).to_array();
+            let mut k = [0f32; LANES];
+            for l in 0..LANES {
+                if live[l] {
+                    k[l] = f32::from(field[idx[l] as usize]);
+                    stats.field_lookups += 1;
+                }
+            }
+            let k = f32x8::new(k);
+            let jump = k.cmp_ge(two);
+            let t_next = t + jump.blend((k - back) * inv_maxc, f32x8::splat(0.0));
+            let past = t_next.cmp_ge(t_end).to_array();
+            let jumped = jump.to_array();
+            let tn = t_next.to_array();
+            let mut ta = t.to_array();
+            for l in 0..LANES {
+                if !live[l] {
+                    continue;
+                }
+                if jumped[l] == 0.0 {
+                    live[l] = false;
+                } else if past[l] != 0.0 {
+                    live[l] = false;
+                    passed[l] = true;
+                } else {
+                    ta[l] = tn[l];
+                }
+            }
+            t = f32x8::new(ta);
+        }
+        let ta = t.to_array();
+        for l in 0..LANES {
+            if lanes[l].live {
+                lanes[l].open = passed[l];
+                lanes[l].t_land = Real::from(ta[l]).clamp(lanes[l].t_in, lanes[l].t_out);
+            }
+        }
+    }
+
+    /// Phase 2: the exact walk from the landing point, jumping again in open
+    /// space; returns the same hit as [`cast_exact`].
+    fn finish(&self, origin: Point, lane: &Lane, stats: &mut SweepStats) -> Option<StaticHit> {
+        let (w, h) = (self.field.width() as i64, self.field.height() as i64);
+        let field = self.field.as_slice();
+        let inv_maxc = 1.0 / lane.dir.x.abs().max(lane.dir.y.abs());
+        let mut walk = CellWalk::resume(origin, lane.dir, lane.t_in, lane.t_land, lane.t_out);
+        loop {
+            while let Some(c) = walk.next_pending() {
+                stats.cells_visited += 1;
+                if c.col >= 0 && c.row >= 0 && c.col < w && c.row < h && field[(c.row * w + c.col) as usize] == 0 {
+                    return Some((c.t, c.col as usize, c.row as usize));
+                }
+            }
+            let (cc, cr) = walk.current_cell();
+            if cc >= 0 && cr >= 0 && cc < w && cr < h {
+                let k = field[(cr * w + cc) as usize];
+                stats.field_lookups += 1;
+                if k >= FINISH_JUMP_MIN {
+                    let t_next = walk.time() + (Real::from(k) - 1.0 - F64_MARGIN) * inv_maxc;
+                    if t_next > lane.t_out {
+                        return None;
+                    }
+                    walk.skip_to(lane.t_in, t_next);
+                    continue;
+                }
+            }
+            if !walk.advance() {
+                return None;
+            }
+        }
+    }
+}
+
+/// `v` as the largest `f32` not above it.
+fn round_down(v: Real) -> f32 {
+    let f = v as f32;
+    if Real::from(f) > v { f.next_down() } else { f }
+}
+
+/// One beam of a SIMD group.
+#[derive(Debug, Clone, Copy)]
+struct Lane {
+    dir: Vector,
+    /// Part of the beam inside the map and range.
+    t_in: Real,
+    t_out: Real,
+    /// Where the jumps stopped.
+    t_land: Real,
+    /// The jumps passed `t_out`: nothing static on this beam.
+    open: bool,
+    /// The beam meets the map at all.
+    live: bool,
+}
+
+impl Lane {
+    const EMPTY: Lane =
+        Lane { dir: Vector::new(1.0, 0.0), t_in: 0.0, t_out: 0.0, t_land: 0.0, open: false, live: false };
+}
+
+impl Sense for BeamSensor {
+    fn max_range(&self) -> Real {
+        self.max_range
+    }
+    fn sweep(&self, pose: Pose, movers: &[MoverState], scan: &mut Scan) {
+        BeamSensor::sweep(self, pose, movers, scan)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::Vector;
+    use crate::sensor::beam_direction;
+    use crate::sensor::floor_plan::{SplitMix, floor_plan_cells, free_poses};
+    use proptest::prelude::*;
+
+    /// Independent reference for one beam: the analytic slab test of the ray
+    /// against the closed square of EVERY blocked cell; the smallest entry
+    /// within range, ties by smallest `(row, col)`.
+    fn reference_beam(grid: &OccupancyGrid, o: Point, d: Vector, max_range: Real) -> Option<(Real, usize, usize)> {
+        let axis = |o: Real, d: Real, lo: Real| -> Option<(Real, Real)> {
+            if d == 0.0 {
+                return (o >= lo && o <= lo + 1.0).then_some((Real::NEG_INFINITY, Real::INFINITY));
+            }
+            let (a, b) = ((lo - o) / d, (lo + 1.0 - o) / d);
+            Some((a.min(b), a.max(b)))
+        };
+        let mut best: Option<(Real, usize, usize)> = None;
+        for row in 0..grid.height() {
+            for col in 0..grid.width() {
+                if !grid.is_blocked(col, row) {
+                    continue;
+                }
+                let Some((x0, x1)) = axis(o.x, d.x, col as Real) else { continue };
+                let Some((y0, y1)) = axis(o.y, d.y, row as Real) else { continue };
+                let t_in = x0.max(y0).max(0.0);
+                if t_in <= x1.min(y1) && t_in <= max_range {
+                    let better = match best {
+                        None => true,
+                        Some((bt, bc, br)) => (t_in, row, col) < (bt, br, bc),
+                    };
+                    if better {
+                        best = Some((t_in, col, row));
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    fn grid_from(w: usize, h: usize, seed: u64, density: u64) -> OccupancyGrid {
+        let mut rng = SplitMix(seed);
+        let cells = (0..w * h).map(|_| u8::from(rng.range(0, 100) < density as usize)).collect();
+        OccupancyGrid::from_cells(w, h, cells).unwrap()
+    }
+
+    fn assert_matches_reference(grid: &OccupancyGrid, pose: Pose, max_range: Real, scan: &Scan) {
+        for i in 0..READINGS {
+            let d = beam_direction(pose.theta, i);
+            let expected = reference_beam(grid, pose.position(), d, max_range);
+            let got = scan.reading(i).map(|h| (h.distance, h.cell().unwrap()));
+            match (expected, got) {
+                (None, None) => {}
+                (Some((t, c, r)), Some((gt, cell))) => {
+                    assert_eq!(cell, (c, r), "reading {i} at {pose:?}");
+                    assert!((t - gt).abs() <= 1e-9, "reading {i} at {pose:?}: {t} vs {gt}");
+                }
+                other => panic!("reading {i} at {pose:?}: reference/got {other:?}"),
+            }
+        }
+    }
+
+    fn coord(max: u32) -> impl Strategy<Value = Real> {
+        prop_oneof![
+            (0..=max).prop_map(Real::from),
+            (0..=2 * max).prop_map(|v| Real::from(v) * 0.5),
+            0.0..Real::from(max),
+            -2.0..Real::from(max) + 2.0,
+        ]
+    }
+
+    fn heading() -> impl Strategy<Value = Real> {
+        prop_oneof![
+            (0u32..8).prop_map(|k| Real::from(k) * std::f64::consts::FRAC_PI_4),
+            (0u32..360).prop_map(|k| Real::from(k).to_radians()),
+            -7.0..7.0f64,
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(300))]
+
+        #[test]
+        fn beams_match_slab_reference_over_every_cell(
+            w in 2usize..14, h in 2usize..14, seed in any::<u64>(), density in 0u64..45,
+            x in coord(14), y in coord(14), theta in heading(),
+            max_range in prop_oneof![Just(30.0), Just(3.0), 0.5..20.0f64],
+        ) {
+            let grid = grid_from(w, h, seed, density);
+            let sensor = BeamSensor::new(&grid, max_range).unwrap();
+            let pose = Pose::new(x, y, theta);
+            let (mut fast, mut plain) = (Scan::new(), Scan::new());
+            sensor.sweep(pose, &[], &mut fast);
+            sensor.sweep_exact(pose, &[], &mut plain);
+            assert_matches_reference(&grid, pose, max_range, &plain);
+            prop_assert_eq!(fast.readings(), plain.readings());
+            let mut generic = Scan::new();
+            sweep_exact(&grid, max_range, pose, &[], &mut generic);
+            prop_assert_eq!(generic.readings(), plain.readings());
+        }
+
+        #[test]
+        fn fast_path_equals_plain_dda_in_sparse_large_maps(
+            seed in any::<u64>(), density in 0u64..3, x in coord(120), y in coord(90), theta in heading(),
+        ) {
+            let grid = grid_from(120, 90, seed, density);
+            let sensor = BeamSensor::new(&grid, 100.0).unwrap();
+            let pose = Pose::new(x, y, theta);
+            let (mut fast, mut plain) = (Scan::new(), Scan::new());
+            sensor.sweep(pose, &[], &mut fast);
+            sensor.sweep_exact(pose, &[], &mut plain);
+            prop_assert_eq!(fast.readings(), plain.readings());
+        }
+    }
+
+    #[test]
+    fn fast_path_equals_plain_dda_bit_for_bit_on_floor_plan() {
+        let (w, h) = (640, 480);
+        let cells = floor_plan_cells(w, h, 7);
+        let grid = OccupancyGrid::from_cells(w, h, cells.clone()).unwrap();
+        let sensor = BeamSensor::new(&grid, 300.0).unwrap();
+        let (mut fast, mut plain) = (Scan::new(), Scan::new());
+        let mut poses: Vec<Pose> =
+            free_poses(&cells, w, h, 300, 11).into_iter().map(|(x, y, t)| Pose::new(x, y, t)).collect();
+        // Integer and half-integer positions with axis-aligned headings too.
+        poses.extend(free_poses(&cells, w, h, 100, 12).into_iter().map(|(x, y, t)| {
+            Pose::new(
+                x.floor(),
+                (y * 2.0).floor() / 2.0,
+                (t * 4.0 / std::f64::consts::PI).floor() * std::f64::consts::FRAC_PI_4,
+            )
+        }));
+        for pose in poses {
+            sensor.sweep(pose, &[], &mut fast);
+            sensor.sweep_exact(pose, &[], &mut plain);
+            assert_eq!(fast.readings(), plain.readings(), "pose {pose:?}");
+        }
+    }
+
+    #[test]
+    fn fast_path_equals_plain_dda_in_open_map_beyond_field_cap() {
+        let mut grid = OccupancyGrid::new_free(700, 700);
+        for c in 0..700 {
+            grid.cells_mut()[699 * 700 + c] = 1;
+            grid.cells_mut()[c * 700 + 699] = 1;
+        }
+        let sensor = BeamSensor::new(&grid, 1000.0).unwrap();
+        let (mut fast, mut plain) = (Scan::new(), Scan::new());
+        for pose in [Pose::new(0.5, 0.5, 0.3), Pose::new(3.0, 3.0, 0.0), Pose::new(350.25, 10.0, 1.0)] {
+            sensor.sweep(pose, &[], &mut fast);
+            sensor.sweep_exact(pose, &[], &mut plain);
+            assert_eq!(fast.readings(), plain.readings());
+            assert!(fast.stats().cells_visited < plain.stats().cells_visited / 10);
+        }
+        sensor.sweep(Pose::new(3.0, 10.5, 0.0), &[], &mut fast);
+        assert_eq!(fast.reading(359).unwrap(), Hit { distance: 696.0, kind: HitKind::Static { col: 699, row: 10 } });
+    }
+
+    fn grid(text: &str) -> OccupancyGrid {
+        OccupancyGrid::from_ascii(text).unwrap()
+    }
+
+    #[test]
+    fn near_wall_hides_the_wall_behind_it() {
+        let g = grid(
+            "
+            ..........
+            ...#...#..
+            ..........",
+        );
+        let sensor = BeamSensor::new(&g, 20.0).unwrap();
+        let mut scan = Scan::new();
+        sensor.sweep(Pose::new(0.5, 1.5, 0.0), &[], &mut scan);
+        let hit = scan.reading(359).unwrap();
+        assert_eq!((hit.kind, hit.distance), (HitKind::Static { col: 3, row: 1 }, 2.5));
+    }
+
+    #[test]
+    fn tie_along_grid_line_goes_to_smaller_row() {
+        // The beam runs along y = 1 between rows 0 and 1; both (3, 0) and
+        // (3, 1) are entered at distance 2.5.
+        let g = grid(
+            "
+            ...#.
+            ...#.",
+        );
+        let mut scan = Scan::new();
+        BeamSensor::new(&g, 20.0).unwrap().sweep(Pose::new(0.5, 1.0, 0.0), &[], &mut scan);
+        let hit = scan.reading(359).unwrap();
+        assert_eq!((hit.kind, hit.distance), (HitKind::Static { col: 3, row: 0 }, 2.5));
+    }
+
+    #[test]
+    fn tie_at_corner_goes_to_smaller_row_then_column() {
+        // A beam from (0, 0) along +x+y through corner (2, 2): cells (2, 1),
+        // (1, 2) and (2, 2) are all entered at the corner.
+        let g = grid(
+            "
+            ....
+            ..#.
+            .##.
+            ....",
+        );
+        let d = Vector::new(1.0, 1.0).normalize();
+        let hit = cast_exact(&g, Point::new(0.0, 0.0), d, 10.0).unwrap();
+        assert_eq!((hit.1, hit.2), (2, 1));
+        assert!((hit.0 - 8f64.sqrt()).abs() < 1e-12);
+        // Only the diagonal cell blocked: the corner touch still counts.
+        let g = grid(
+            "
+            ....
+            ....
+            ..#.
+            ....",
+        );
+        let hit = cast_exact(&g, Point::new(0.0, 0.0), d, 10.0).unwrap();
+        assert_eq!((hit.1, hit.2), (2, 2));
+    }
+
+    #[test]
+    fn beams_outside_map_end_at_the_edge_without_hit() {
+        let g = grid("...\n...");
+        let mut scan = Scan::new();
+        BeamSensor::new(&g, 50.0).unwrap().sweep(Pose::new(1.5, 1.0, 0.0), &[], &mut scan);
+        assert!(scan.readings().iter().all(Option::is_none));
+    }
+
+    #[test]
+    fn hit_at_exactly_max_range_counts_and_beyond_does_not() {
+        let g = grid("....#");
+        let sensor = BeamSensor::new(&g, 3.5).unwrap();
+        let mut scan = Scan::new();
+        sensor.sweep(Pose::new(0.5, 0.5, 0.0), &[], &mut scan);
+        assert_eq!(scan.reading(359).unwrap().distance, 3.5);
+        let sensor = BeamSensor::new(&g, 3.49).unwrap();
+        sensor.sweep(Pose::new(0.5, 0.5, 0.0), &[], &mut scan);
+        assert_eq!(scan.reading(359), None);
+    }
+
+    #[test]
+    fn non_finite_pose_sees_nothing() {
+        let g = grid("#.#\n...");
+        let sensor = BeamSensor::new(&g, 5.0).unwrap();
+        let mut scan = Scan::new();
+        sensor.sweep(Pose::new(Real::NAN, 0.5, 0.0), &[], &mut scan);
+        assert!(scan.readings().iter().all(Option::is_none));
+        sensor.sweep_exact(Pose::new(1.0, 0.5, Real::INFINITY), &[], &mut scan);
+        assert!(scan.readings().iter().all(Option::is_none));
+    }
+
+    fn disc(id: usize, x: Real, y: Real, radius: Real) -> MoverState {
+        MoverState { id, shape: MoverShape::Disc { radius }, center: Point::new(x, y), velocity: Vector::zeros() }
+    }
+
+    #[test]
+    fn mover_in_front_of_wall_wins_and_behind_it_is_hidden() {
+        let g = grid("..........\n..........\n..........");
+        let mut g2 = g.clone();
+        g2.cells_mut()[10 + 8] = 1; // (8, 1)
+        let sensor = BeamSensor::new(&g2, 20.0).unwrap();
+        let mut scan = Scan::new();
+        let pose = Pose::new(0.5, 1.5, 0.0);
+        sensor.sweep(pose, &[disc(4, 4.5, 1.5, 1.0)], &mut scan);
+        let hit = scan.reading(359).unwrap();
+        assert_eq!(hit.kind, HitKind::Mover { id: 4 });
+        assert!((hit.distance - 3.0).abs() < 1e-12);
+        sensor.sweep(pose, &[disc(4, 9.6, 1.5, 0.3)], &mut scan);
+        assert_eq!(scan.reading(359).unwrap().kind, HitKind::Static { col: 8, row: 1 });
+        // Box mover; the plain path agrees.
+        let boxed = MoverState {
+            id: 2,
+            shape: MoverShape::Box { half_width: 0.5, half_height: 2.0 },
+            center: Point::new(3.0, 1.0),
+            velocity: Vector::zeros(),
+        };
+        sensor.sweep(pose, &[boxed], &mut scan);
+        assert_eq!(scan.reading(359).unwrap(), Hit { distance: 2.0, kind: HitKind::Mover { id: 2 } });
+        let mut plain = Scan::new();
+        sensor.sweep_exact(pose, &[boxed], &mut plain);
+        assert_eq!(scan.readings(), plain.readings());
+    }
+
+    #[test]
+    fn mover_tie_with_static_goes_to_static_and_invalid_movers_are_ignored() {
+        let g = grid("...#");
+        let sensor = BeamSensor::new(&g, 20.0).unwrap();
+        let mut scan = Scan::new();
+        let movers = [disc(1, 3.5, 0.5, 0.5), disc(2, 1.5, 0.5, Real::NAN), disc(3, 1.5, 0.5, -1.0)];
+        sensor.sweep(Pose::new(0.5, 0.5, 0.0), &movers, &mut scan);
+        assert_eq!(scan.reading(359).unwrap(), Hit { distance: 2.5, kind: HitKind::Static { col: 3, row: 0 } });
+    }
+
+    #[test]
+    fn sensor_inside_mover_sees_it_at_zero() {
+        let g = grid("....");
+        let sensor = BeamSensor::new(&g, 20.0).unwrap();
+        let mut scan = Scan::new();
+        sensor.sweep(Pose::new(1.5, 0.5, 0.0), &[disc(0, 1.5, 0.5, 0.2)], &mut scan);
+        assert!(scan.readings().iter().all(|r| *r == Some(Hit { distance: 0.0, kind: HitKind::Mover { id: 0 } })));
+    }
+}
