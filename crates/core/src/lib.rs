@@ -7,6 +7,8 @@ pub mod kinematics;
 pub mod local_map;
 pub mod math;
 pub mod obstacles;
+pub mod sensor;
+pub mod traverse;
 pub mod world;
 
 pub use collision_judge::{Collision, CollisionJudge, CollisionWith, first_mover_contact, first_static_contact};
@@ -17,5 +19,6 @@ pub use grid::{CellState, GeoReference, Occupancy, OccupancyGrid};
 pub use kinematics::{DiffDrive, MotionSegment, TurnAndTravel, WheelSpeeds};
 pub use local_map::{LocalMap, LocalMapUpdate};
 pub use math::{Point, Pose, Real, Vector, wrap_angle};
+pub use sensor::{Hit, HitKind, RangeSensor, Scan, SensorModel};
 pub use obstacles::{MoverShape, MoverState, MovingObstacle, PathMode};
 pub use world::{World, WorldAt};
