@@ -11,7 +11,7 @@ use indoorsim_planners::{Bounds, PlanRequest, Planner, RrtStar, RrtStarParams, b
 use rand::SeedableRng;
 
 #[path = "../crates/planners/tests/support/grid_checker.rs"]
-#[allow(dead_code, unreachable_pub)]
+#[allow(dead_code)]
 mod grid_checker;
 
 use grid_checker::{GridChecker, room_centre, rooms};

@@ -116,7 +116,10 @@ impl RrtParams {
         set_validated(
             self,
             |p| match name {
-                "goal_bias" => Ok(p.goal_bias = parse_real(name, value, PROBABILITY)?),
+                "goal_bias" => {
+                    p.goal_bias = parse_real(name, value, PROBABILITY)?;
+                    Ok(())
+                }
                 _ => Err(unknown("rrt", name)),
             },
             Self::validate,
@@ -198,9 +201,18 @@ impl RrtStarParams {
         set_validated(
             self,
             |p| match name {
-                "goal_bias" => Ok(p.goal_bias = parse_real(name, value, PROBABILITY)?),
-                "refine_samples" => Ok(p.refine_samples = parse_count(name, value)?),
-                "rewire_factor" => Ok(p.rewire_factor = parse_real(name, value, FACTOR)?),
+                "goal_bias" => {
+                    p.goal_bias = parse_real(name, value, PROBABILITY)?;
+                    Ok(())
+                }
+                "refine_samples" => {
+                    p.refine_samples = parse_count(name, value)?;
+                    Ok(())
+                }
+                "rewire_factor" => {
+                    p.rewire_factor = parse_real(name, value, FACTOR)?;
+                    Ok(())
+                }
                 _ => Err(unknown(planner, name)),
             },
             Self::validate,

@@ -145,10 +145,10 @@ impl Planner for RrtConnect {
                     Some(tree.add(target, v, cost))
                 }
             };
-            if let Some(v) = new {
-                if let Some(w) = connect(other, &mut checks, tree.point(v), range) {
-                    meeting = Some(if grow == 0 { (v, w) } else { (w, v) });
-                }
+            if let Some(v) = new
+                && let Some(w) = connect(other, &mut checks, tree.point(v), range)
+            {
+                meeting = Some(if grow == 0 { (v, w) } else { (w, v) });
             }
             grow = 1 - grow;
         }

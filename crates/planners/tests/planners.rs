@@ -4,7 +4,7 @@
 //! reproducibility. No timing asserts.
 
 mod support {
-    pub mod grid_checker;
+    pub(crate) mod grid_checker;
 }
 
 use indoorsim_core::{OccupancyGrid, Point, Real};
@@ -37,7 +37,7 @@ fn far_pair_map() -> OccupancyGrid {
     rooms(4, 3, 40, 5, 7)
 }
 
-fn far_request(checker: &dyn CollisionChecker, grid: &OccupancyGrid) -> PlanRequest<'_> {
+fn far_request<'a>(checker: &'a dyn CollisionChecker, grid: &OccupancyGrid) -> PlanRequest<'a> {
     PlanRequest::new(checker, room_centre(0, 0, 40), room_centre(3, 2, 40), Bounds::of_map(grid.width(), grid.height()))
 }
 
@@ -117,8 +117,9 @@ fn rrt_star_routes_are_shorter_than_rrt_and_refinement_helps() {
 fn unreachable_goal_exhausts_the_budget_for_every_planner() {
     // The goal room has no door.
     let mut grid = rooms(2, 1, 30, 4, 3);
+    let width = grid.width();
     for y in 1..30 {
-        grid.cells_mut()[y * grid.width() + 30] = 1;
+        grid.cells_mut()[y * width + 30] = 1;
     }
     let checker = GridChecker::new(&grid, 0.0);
     for &name in planner_names() {
@@ -196,7 +197,7 @@ impl CollisionChecker for MarginChecker {
 
 #[test]
 fn start_in_the_inflated_margin_plans_with_an_exact_first_edge() {
-    let grid = rooms(2, 1, 30, 4, 3);
+    let grid = rooms(2, 1, 30, 8, 3); // doors wide enough for the radius-2 disc
     let checker = MarginChecker { inflated: GridChecker::new(&grid, 2.0), exact: GridChecker::new(&grid, 0.5) };
     let start = Point::new(1.6, 15.0); // 0.6 from the outer wall
     for &name in planner_names() {

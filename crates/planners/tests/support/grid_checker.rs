@@ -10,7 +10,7 @@ use indoorsim_planners::collision::{CollisionChecker, segment_box_distance};
 
 /// Exact disc-footprint checker over a grid, with a summed-area table.
 #[derive(Debug, Clone)]
-pub struct GridChecker {
+pub(crate) struct GridChecker {
     width: usize,
     height: usize,
     blocked: Vec<bool>,
@@ -21,7 +21,7 @@ pub struct GridChecker {
 
 impl GridChecker {
     /// A checker for a disc of `radius` cells over the blocked cells of `grid`.
-    pub fn new(grid: &OccupancyGrid, radius: Real) -> Self {
+    pub(crate) fn new(grid: &OccupancyGrid, radius: Real) -> Self {
         let (w, h) = (grid.width(), grid.height());
         let blocked: Vec<bool> = (0..w * h).map(|i| grid.is_blocked(i % w, i / w)).collect();
         let mut sat = vec![0u32; (w + 1) * (h + 1)];
@@ -105,7 +105,7 @@ impl CollisionChecker for GridChecker {
 /// wall between neighbouring rooms, at an offset drawn from `seed`.
 /// Returns the grid; room `(i, j)` has its centre at
 /// `(i·room + room/2 + 0.5, j·room + room/2 + 0.5)`.
-pub fn rooms(cols: usize, rows: usize, room: usize, door: usize, seed: u64) -> OccupancyGrid {
+pub(crate) fn rooms(cols: usize, rows: usize, room: usize, door: usize, seed: u64) -> OccupancyGrid {
     let (w, h) = (cols * room + 1, rows * room + 1);
     let mut g = OccupancyGrid::new_free(w, h);
     let mut state = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
@@ -148,6 +148,6 @@ pub fn rooms(cols: usize, rows: usize, room: usize, door: usize, seed: u64) -> O
 }
 
 /// Centre of room `(i, j)` of a [`rooms`] plan with rooms of `room` cells.
-pub fn room_centre(i: usize, j: usize, room: usize) -> Point {
+pub(crate) fn room_centre(i: usize, j: usize, room: usize) -> Point {
     Point::new((i * room + room / 2) as Real + 0.5, (j * room + room / 2) as Real + 0.5)
 }
