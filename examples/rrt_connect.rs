@@ -2,7 +2,7 @@
 //!
 //! Run with `cargo run --example rrt_connect`.
 
-use indoorsim_core::{OccupancyGrid, Point};
+use indoorsim_core::{Occupancy, OccupancyGrid, Point};
 use indoorsim_planners::collision::BruteForceChecker;
 use indoorsim_planners::{Bounds, PlanRequest, Planner, RrtConnect};
 use rand::SeedableRng;

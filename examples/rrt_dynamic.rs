@@ -2,7 +2,7 @@
 //!
 //! Run with `cargo run --example rrt_dynamic`.
 
-use indoorsim_core::{OccupancyGrid, Point};
+use indoorsim_core::{Occupancy, OccupancyGrid, Point};
 use indoorsim_planners::collision::BruteForceChecker;
 use indoorsim_planners::{Bounds, MotionLimits, PlanRequest, Planner, RrtDynamic};
 use rand::SeedableRng;
