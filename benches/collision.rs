@@ -87,13 +87,15 @@ fn segments(n: usize, seed: u64) -> Vec<(Point, Point)> {
 /// wall fragments around (320, 240) (the update a sensing step makes).
 fn new_cells(raw: &OccupancyGrid) -> Vec<(usize, usize)> {
     let mut cells = Vec::new();
-    for deg in 0..360 {
-        let t = (deg as Real).to_radians();
-        let radius = if deg % 90 < 45 { 40.0 } else { 55.0 };
+    let mut step = 0;
+    while cells.len() < 360 {
+        let t = (step as Real * 0.5).to_radians();
+        let radius = if (step / 4) % 2 == 0 { 40.0 } else { 55.0 } + (step / 720) as Real * 3.0;
         let (c, r) = ((320.0 + radius * t.cos()) as usize, (240.0 + radius * t.sin()) as usize);
         if !raw.is_blocked(c, r) && !cells.contains(&(c, r)) {
             cells.push((c, r));
         }
+        step += 1;
     }
     cells
 }

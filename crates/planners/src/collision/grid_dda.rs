@@ -10,6 +10,9 @@
 //! plane whose bits run along the major axis (row-major for shallow
 //! segments, column-major for steep ones). A 50-cell segment costs at most
 //! ~36 strip steps (|minor extent| + 1), each one or two 64-bit loads.
+//! A coarse level (one bit per 8×8 block) is walked first the same way: a
+//! segment that touches no blocked block is free after ~6 strip steps, and
+//! only the others are walked cell by cell.
 //!
 //! At radius 0 over the raw grid it is exact: it agrees with
 //! [`crate::collision::BruteForceChecker`] at radius 0, ties included for
@@ -25,6 +28,9 @@ use indoorsim_core::{Occupancy, OccupancyGrid, Point, Real};
 
 use crate::collision::CollisionChecker;
 use crate::collision::error::{CollisionError, non_negative};
+
+/// Side of the coarse blocks, cells (a power of two, so scaling is exact).
+const BLOCK: usize = 8;
 
 /// A bit per cell, `lines` lines of `len` bits each.
 #[derive(Debug, Clone, PartialEq)]
@@ -148,6 +154,10 @@ pub struct GridDda {
     rows: BitPlane,
     /// Column-major: line = column, bit = row (for steep segments).
     cols: BitPlane,
+    /// Coarse level: one bit per `BLOCK × BLOCK` block, set when any of its
+    /// cells is; row-major and column-major like the fine planes.
+    coarse_rows: BitPlane,
+    coarse_cols: BitPlane,
     /// Raw-cell offsets that [`GridDda::mark_occupied`] inflates.
     stencil: Vec<(i64, i64)>,
 }
@@ -167,6 +177,8 @@ impl GridDda {
             radius,
             rows: BitPlane::new(height, width),
             cols: BitPlane::new(width, height),
+            coarse_rows: BitPlane::new(height.div_ceil(BLOCK), width.div_ceil(BLOCK)),
+            coarse_cols: BitPlane::new(width.div_ceil(BLOCK), height.div_ceil(BLOCK)),
             stencil: inflation_stencil(radius),
         };
         for row in 0..height {
@@ -202,6 +214,13 @@ impl GridDda {
     fn set_cell(&mut self, col: usize, row: usize, value: bool) {
         self.rows.set(row, col, value);
         self.cols.set(col, row, value);
+        let (bc, br) = (col / BLOCK, row / BLOCK);
+        let block = value || {
+            let (c0, c1) = (bc * BLOCK, ((bc + 1) * BLOCK).min(self.width) - 1);
+            (br * BLOCK..((br + 1) * BLOCK).min(self.height)).any(|r| self.rows.any(r, c0, c1))
+        };
+        self.coarse_rows.set(br, bc, block);
+        self.coarse_cols.set(bc, br, block);
     }
 
     /// Incremental update: raw cells `(col, row)` became occupied; marks
@@ -238,7 +257,9 @@ impl GridDda {
             for r in row.saturating_sub(reach)..(row + reach + 1).min(h) {
                 for c in col.saturating_sub(reach)..(col + reach + 1).min(w) {
                     let blocked = inflated.is_blocked(c, r);
-                    self.set_cell(c, r, blocked);
+                    if blocked != self.rows.get(r, c) {
+                        self.set_cell(c, r, blocked);
+                    }
                 }
             }
         }
@@ -292,7 +313,20 @@ impl CollisionChecker for GridDda {
         if !self.inside(a) || !self.inside(b) || self.width == 0 || self.height == 0 {
             return false;
         }
-        if (b.x - a.x).abs() >= (b.y - a.y).abs() {
+        let shallow = (b.x - a.x).abs() >= (b.y - a.y).abs();
+        // Coarse pass first (exact scaling by a power of two): a segment that
+        // touches no blocked block touches no blocked cell.
+        let (ca, cb) = (a / BLOCK as Real, b / BLOCK as Real);
+        let (cw, ch) = (self.width.div_ceil(BLOCK), self.height.div_ceil(BLOCK));
+        let coarse_free = if shallow {
+            strips_free(&self.coarse_rows, ch, cw, (ca.y, ca.x), (cb.y, cb.x))
+        } else {
+            strips_free(&self.coarse_cols, cw, ch, (ca.x, ca.y), (cb.x, cb.y))
+        };
+        if coarse_free {
+            return true;
+        }
+        if shallow {
             strips_free(&self.rows, self.height, self.width, (a.y, a.x), (b.y, b.x))
         } else {
             strips_free(&self.cols, self.width, self.height, (a.x, a.y), (b.x, b.y))
