@@ -354,6 +354,14 @@ pub trait Planner: Send + std::fmt::Debug {
         let _ = on;
     }
 
+    /// Whether the planner predicts tracked movers over time (through
+    /// [`PlanRequest::timed`]) rather than seeing them as static discs. The
+    /// mission then judges its route with the same timed checks when it
+    /// decides whether to replan. Default: no.
+    fn predicts_movers(&self) -> bool {
+        false
+    }
+
     /// Plans a route from `req.start` to `req.goal`.
     fn plan(&mut self, req: &PlanRequest<'_>, rng: &mut dyn rand::Rng) -> Result<Plan, PlanError>;
 }

@@ -239,6 +239,10 @@ impl Planner for RrtDynamic {
         "rrt-dynamic"
     }
 
+    fn predicts_movers(&self) -> bool {
+        true
+    }
+
     fn info(&self) -> PlannerInfo {
         PlannerInfo {
             name: self.name(),
