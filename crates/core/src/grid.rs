@@ -179,7 +179,10 @@ impl OccupancyGrid {
                     '#' | '@' => CellState::Occupied as u8,
                     '?' => CellState::Unknown as u8,
                     other => {
-                        return Err(MapError::Ascii { line: line_no, message: format!("unknown cell character {other:?}") });
+                        return Err(MapError::Ascii {
+                            line: line_no,
+                            message: format!("unknown cell character {other:?}"),
+                        });
                     }
                 });
             }

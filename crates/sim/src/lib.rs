@@ -1,1 +1,19 @@
 //! The mission loop, scenarios, metrics and the benchmark runner of indoorsim.
+
+pub mod bench;
+pub mod error;
+pub mod metrics;
+pub mod scenario;
+pub mod seed;
+pub mod summary;
+
+pub use bench::{BenchOptions, BenchOutput, Job, Progress, ProgressFn, make_jobs, run_jobs};
+pub use error::{ScenarioError, SimError};
+pub use metrics::{CollisionKind, RunMetrics, RunStatus};
+pub use scenario::{
+    BEAM_RESOLVED_RANGE, BuiltinScenario, DEFAULTS, LimitsSpec, MoverMode, MoverShapeKind, MoverSpec, PlannerSpec,
+    RobotSpec, Scenario, ScenarioDefaults, ScenarioFile, ScenarioRegistry, ScenarioWarning, SensorKind, SensorSpec,
+    builtin_scenarios, fnv1a64,
+};
+pub use seed::{StreamId, derive_seed, run_seed, stream_rng};
+pub use summary::{BenchSummary, MetricStats, summarize};

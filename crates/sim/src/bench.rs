@@ -1,0 +1,334 @@
+//! The parallel benchmark runner: scenarios × planners × runs on a rayon
+//! pool, results in a fixed order whatever the thread count (SPEC §11).
+//!
+//! The runner knows nothing about missions: it takes a list of [`Job`]s and
+//! a function that turns one job into a [`RunMetrics`] record. Run `i` of
+//! every planner uses the same seed, [`run_seed`]`(base, i)`.
+//!
+//! ```
+//! use indoorsim_sim::{BenchOptions, RunMetrics, RunStatus, make_jobs, run_jobs};
+//! let jobs = make_jobs(&["B"], &["rrt", "rrt-star"], 3, 42);
+//! assert_eq!(jobs.len(), 6);
+//! let out = run_jobs(&jobs, &BenchOptions::new(2), |job| {
+//!     let mut m = RunMetrics::new(&job.scenario, &job.planner, job.run_index, job.seed);
+//!     m.status = RunStatus::Reached;
+//!     m.plans = 1 + job.seed % 3;
+//!     m
+//! })
+//! .unwrap();
+//! assert!(!out.cancelled);
+//! assert_eq!(out.runs.len(), 6);
+//! assert_eq!(out.summaries.len(), 2);
+//! assert_eq!(out.runs[3].planner, "rrt-star");
+//! ```
+
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+use rayon::prelude::*;
+
+use crate::error::SimError;
+use crate::metrics::RunMetrics;
+use crate::seed::run_seed;
+use crate::summary::{BenchSummary, summarize};
+
+/// One benchmark run to perform: which scenario, which planner, which run.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Job {
+    /// Position of the job in the job list (0-based).
+    pub index: usize,
+    /// Index of the scenario in the caller's scenario list.
+    pub scenario_index: usize,
+    /// Scenario name (goes into the record).
+    pub scenario: String,
+    /// Index of the planner in the caller's planner list.
+    pub planner_index: usize,
+    /// Planner name (goes into the record).
+    pub planner: String,
+    /// Run number within (scenario, planner), 0-based.
+    pub run_index: u64,
+    /// The run's seed, `run_seed(base, run_index)`: the same for every
+    /// planner and scenario at this run index.
+    pub seed: u64,
+}
+
+/// The jobs of a benchmark, scenario-major, then planner, then run index:
+/// for each scenario, for each planner, runs `0 … runs − 1` with seed
+/// [`run_seed`]`(base_seed, run_index)`.
+///
+/// ```
+/// use indoorsim_sim::{make_jobs, run_seed};
+/// let jobs = make_jobs(&["A", "B"], &["rrt"], 2, 7);
+/// let order: Vec<(&str, u64)> = jobs.iter().map(|j| (j.scenario.as_str(), j.run_index)).collect();
+/// assert_eq!(order, [("A", 0), ("A", 1), ("B", 0), ("B", 1)]);
+/// assert_eq!(jobs[3].seed, run_seed(7, 1));
+/// ```
+pub fn make_jobs<S: AsRef<str>, P: AsRef<str>>(scenarios: &[S], planners: &[P], runs: u64, base_seed: u64) -> Vec<Job> {
+    let mut jobs = Vec::new();
+    for (si, scenario) in scenarios.iter().enumerate() {
+        for (pi, planner) in planners.iter().enumerate() {
+            for run_index in 0..runs {
+                jobs.push(Job {
+                    index: jobs.len(),
+                    scenario_index: si,
+                    scenario: scenario.as_ref().to_string(),
+                    planner_index: pi,
+                    planner: planner.as_ref().to_string(),
+                    run_index,
+                    seed: run_seed(base_seed, run_index),
+                });
+            }
+        }
+    }
+    jobs
+}
+
+/// Progress of a benchmark, reported after each finished job.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Progress {
+    /// Jobs finished so far (including this one).
+    pub done: usize,
+    /// Jobs in the benchmark.
+    pub total: usize,
+    /// Index of the job that just finished.
+    pub job_index: usize,
+}
+
+/// A progress callback; called from worker threads, so it must be `Sync`.
+pub type ProgressFn<'a> = dyn Fn(Progress) + Sync + 'a;
+
+/// How to run a benchmark.
+#[derive(Clone, Copy)]
+pub struct BenchOptions<'a> {
+    /// Worker threads; 0 = one per core (rayon's default).
+    pub threads: usize,
+    /// Called after every finished job.
+    pub progress: Option<&'a ProgressFn<'a>>,
+    /// When set to `true` (e.g. by a Ctrl-C handler), jobs not yet started
+    /// are skipped; checked before each job.
+    pub cancel: Option<&'a AtomicBool>,
+}
+
+impl std::fmt::Debug for BenchOptions<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("BenchOptions")
+            .field("threads", &self.threads)
+            .field("progress", &self.progress.map(|_| "<callback>"))
+            .field("cancel", &self.cancel)
+            .finish()
+    }
+}
+
+impl<'a> BenchOptions<'a> {
+    /// `threads` workers (0 = one per core), no progress callback, no cancellation.
+    pub fn new(threads: usize) -> Self {
+        Self { threads, progress: None, cancel: None }
+    }
+
+    /// With a progress callback.
+    pub fn with_progress(mut self, progress: &'a ProgressFn<'a>) -> Self {
+        self.progress = Some(progress);
+        self
+    }
+
+    /// With a cancellation flag.
+    pub fn with_cancel(mut self, cancel: &'a AtomicBool) -> Self {
+        self.cancel = Some(cancel);
+        self
+    }
+}
+
+/// What a benchmark produced.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BenchOutput {
+    /// The records of the finished jobs, in job order (all of them unless cancelled).
+    pub runs: Vec<RunMetrics>,
+    /// Indices of the jobs that were skipped because of cancellation, ascending.
+    pub skipped: Vec<usize>,
+    /// Whether the cancellation flag stopped the benchmark before every job ran.
+    pub cancelled: bool,
+    /// One summary per (scenario, planner) over the finished runs, in job order.
+    pub summaries: Vec<BenchSummary>,
+}
+
+/// Runs every job with `run` on a pool of `options.threads` threads and
+/// returns the records in job order, so the output is identical for any
+/// thread count as long as `run` is a deterministic function of its job.
+///
+/// Fails only if the thread pool cannot be built. A panic inside `run`
+/// propagates to the caller.
+pub fn run_jobs<F>(jobs: &[Job], options: &BenchOptions<'_>, run: F) -> Result<BenchOutput, SimError>
+where
+    F: Fn(&Job) -> RunMetrics + Sync,
+{
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(options.threads)
+        .build()
+        .map_err(|e| SimError::ThreadPool { threads: options.threads, message: e.to_string() })?;
+    let done = AtomicUsize::new(0);
+    let total = jobs.len();
+    let results: Vec<Option<RunMetrics>> = pool.install(|| {
+        jobs.par_iter()
+            .with_max_len(1)
+            .map(|job| {
+                if options.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                    return None;
+                }
+                let record = run(job);
+                let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
+                if let Some(progress) = options.progress {
+                    progress(Progress { done: finished, total, job_index: job.index });
+                }
+                Some(record)
+            })
+            .collect()
+    });
+    let mut runs = Vec::with_capacity(results.len());
+    let mut skipped = Vec::new();
+    for (i, result) in results.into_iter().enumerate() {
+        match result {
+            Some(record) => runs.push(record),
+            None => skipped.push(i),
+        }
+    }
+    let summaries = summarize(&runs);
+    Ok(BenchOutput { cancelled: !skipped.is_empty(), runs, skipped, summaries })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::metrics::{CollisionKind, RunStatus};
+    use crate::seed::{StreamId, stream_rng};
+    use rand::{Rng, RngExt};
+    use std::sync::Mutex;
+
+    /// A deterministic stand-in for a mission: everything derives from the
+    /// job's seed and names through the planner stream.
+    fn fake_mission(job: &Job) -> RunMetrics {
+        let mut rng = stream_rng(job.seed ^ ((job.planner_index as u64) << 32), StreamId::Planner);
+        let mut m = RunMetrics::new(&job.scenario, &job.planner, job.run_index, job.seed);
+        // Burn a variable amount of work so threads finish out of order.
+        let spins = rng.random_range(0..2000u32);
+        let mut acc = 0u64;
+        for _ in 0..spins {
+            acc = acc.wrapping_add(rng.next_u64());
+        }
+        m.status = match acc % 5 {
+            0 => RunStatus::Collision,
+            1 => RunStatus::PlannerFailed,
+            _ => RunStatus::Reached,
+        };
+        if m.status == RunStatus::Collision {
+            m.collisions = 1;
+            m.collision_with = Some(CollisionKind::Static);
+        }
+        m.plans = rng.random_range(1..6);
+        m.control_points = rng.random_range(5..40);
+        m.distance = rng.random_range(100.0..400.0);
+        m.distance_ratio = m.distance / 100.0;
+        m.tree_size = rng.random_range(10..5000);
+        m
+    }
+
+    fn to_jsonl(out: &BenchOutput) -> String {
+        let mut text = String::new();
+        for r in &out.runs {
+            text.push_str(&serde_json::to_string(r).unwrap());
+            text.push('\n');
+        }
+        for s in &out.summaries {
+            text.push_str(&serde_json::to_string(s).unwrap());
+            text.push('\n');
+        }
+        text
+    }
+
+    #[test]
+    fn run_jobs_one_and_two_threads_give_identical_output() {
+        let jobs = make_jobs(&["A", "B"], &["rrt", "rrt-star", "rrt-connect"], 12, 2024);
+        let one = run_jobs(&jobs, &BenchOptions::new(1), fake_mission).unwrap();
+        let two = run_jobs(&jobs, &BenchOptions::new(2), fake_mission).unwrap();
+        let four = run_jobs(&jobs, &BenchOptions::new(4), fake_mission).unwrap();
+        assert_eq!(one, two);
+        assert_eq!(one, four);
+        assert_eq!(to_jsonl(&one), to_jsonl(&two));
+        assert_eq!(one.runs.len(), jobs.len());
+        assert_eq!(one.summaries.len(), 6);
+        for (job, record) in jobs.iter().zip(&one.runs) {
+            assert_eq!(
+                (&record.scenario, &record.planner, record.run_index),
+                (&job.scenario, &job.planner, job.run_index)
+            );
+        }
+        assert!(!one.cancelled && one.skipped.is_empty());
+    }
+
+    #[test]
+    fn make_jobs_same_seed_for_every_planner_at_a_run_index() {
+        let jobs = make_jobs(&["A"], &["rrt", "rrt-star"], 4, 9);
+        for j in &jobs {
+            assert_eq!(j.seed, run_seed(9, j.run_index));
+        }
+        assert_eq!(jobs[1].seed, jobs[5].seed);
+        assert!(jobs.iter().enumerate().all(|(i, j)| j.index == i));
+        assert!(make_jobs(&["A"], &["rrt"], 0, 9).is_empty());
+    }
+
+    #[test]
+    fn run_jobs_reports_progress_for_every_job() {
+        let jobs = make_jobs(&["A"], &["rrt", "rrt-star"], 10, 1);
+        let seen = Mutex::new(Vec::new());
+        let progress = |p: Progress| seen.lock().unwrap().push(p);
+        let out = run_jobs(&jobs, &BenchOptions::new(2).with_progress(&progress), fake_mission).unwrap();
+        assert_eq!(out.runs.len(), 20);
+        let mut seen = seen.into_inner().unwrap();
+        assert_eq!(seen.len(), 20);
+        assert!(seen.iter().all(|p| p.total == 20));
+        let mut dones: Vec<usize> = seen.iter().map(|p| p.done).collect();
+        dones.sort_unstable();
+        assert_eq!(dones, (1..=20).collect::<Vec<_>>());
+        seen.sort_by_key(|p| p.job_index);
+        assert_eq!(seen.iter().map(|p| p.job_index).collect::<Vec<_>>(), (0..20).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn run_jobs_cancel_before_start_skips_everything() {
+        let jobs = make_jobs(&["A"], &["rrt"], 5, 1);
+        let cancel = AtomicBool::new(true);
+        let out = run_jobs(&jobs, &BenchOptions::new(2).with_cancel(&cancel), fake_mission).unwrap();
+        assert!(out.cancelled);
+        assert!(out.runs.is_empty() && out.summaries.is_empty());
+        assert_eq!(out.skipped, vec![0, 1, 2, 3, 4]);
+    }
+
+    #[test]
+    fn run_jobs_cancel_midway_keeps_finished_runs_in_order() {
+        let jobs = make_jobs(&["A"], &["rrt"], 50, 3);
+        let cancel = AtomicBool::new(false);
+        let run = |job: &Job| {
+            if job.index == 9 {
+                cancel.store(true, Ordering::Relaxed);
+            }
+            fake_mission(job)
+        };
+        let out = run_jobs(&jobs, &BenchOptions::new(1).with_cancel(&cancel), run).unwrap();
+        // One thread runs jobs in order: 0..=9 finish, the flag stops the rest.
+        assert!(out.cancelled);
+        assert_eq!(out.runs.iter().map(|r| r.run_index).collect::<Vec<_>>(), (0..10).collect::<Vec<_>>());
+        assert_eq!(out.skipped, (10..50).collect::<Vec<_>>());
+        assert_eq!(out.summaries[0].runs, 10);
+
+        cancel.store(false, Ordering::Relaxed);
+        let two = run_jobs(&jobs, &BenchOptions::new(2).with_cancel(&cancel), run).unwrap();
+        let mut indices: Vec<u64> = two.runs.iter().map(|r| r.run_index).collect();
+        let sorted = {
+            let mut s = indices.clone();
+            s.sort_unstable();
+            s
+        };
+        assert_eq!(indices, sorted, "records stay in job order");
+        indices.extend(two.skipped.iter().map(|&i| i as u64));
+        indices.sort_unstable();
+        assert_eq!(indices, (0..50).collect::<Vec<_>>(), "every job is either run or skipped");
+    }
+}

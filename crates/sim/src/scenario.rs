@@ -1,0 +1,424 @@
+//! Scenario files (SPEC §8, §12 "Scenario files"): a mission's map, start,
+//! goal, robot, sensor, planner parameters, limits and moving obstacles, as
+//! plain TOML.
+//!
+//! Two stages keep the file apart from what the simulator runs:
+//!
+//! 1. [`ScenarioFile`] — the parsed text ([`ScenarioConfig`], every key
+//!    optional except `map`, values spanned so errors can name the line).
+//!    Syntax errors, unknown keys and wrong types are reported here.
+//! 2. [`Scenario`] — the resolved, validated scenario in cells, made by
+//!    [`ScenarioFile::resolve`] once the map is loaded: every default filled
+//!    in, `*_m` keys converted with the map's resolution (metres per cell),
+//!    every number checked. [`Scenario::check_placement`] then checks the
+//!    start, goal and mover waypoints against the loaded map.
+//!
+//! Paths are relative to the TOML file. Units are cells, cells/s, rad/s and
+//! seconds (frame: see `indoorsim_core`). Unknown keys are errors.
+//!
+//! # Keys and defaults
+//!
+//! The one table of defaults is [`DEFAULTS`]; [`Scenario::to_toml`] renders
+//! a scenario with every default filled in (`indoorsim scenarios --show`).
+//!
+//! | key | unit | default | valid | `_m` variant |
+//! |---|---|---|---|---|
+//! | `name` | | file stem | non-empty, one line | |
+//! | `description` | | `""` | one line | |
+//! | `map` | path | *required* | image, ROS `.yaml` or MovingAI `.map` | |
+//! | `start`, `goal` | cells `[x, y]` | *required* | finite, ≥ 0; goal farther than `goal_tolerance` from start | |
+//! | `goal_tolerance` | cells | 1.0 | > 0 | yes |
+//! | `robot.radius` | cells | 0.0 (point robot) | ≥ 0 | yes |
+//! | `robot.speed` | cells/s | 20.0 | > 0 | yes |
+//! | `robot.angular_speed` | rad/s | π/2 ≈ 1.5707963 | > 0 | |
+//! | `robot.track_width` | cells | 10.0 | > 0 | yes |
+//! | `sensor.model` | | `"beams"` | `"beams"`, `"bins"` | |
+//! | `sensor.max_range` | cells | 150.0 | > 0 | yes |
+//! | `sensor.sense_every` | cells of travel | 0.0 (off) without movers, 10.0 with movers | ≥ 0 (0 = off) | yes |
+//! | `planner.range` (λ) | cells | 50.0 | > 0 | yes |
+//! | `planner.goal_bias` | probability | 0.05 | in `[0, 1]` | |
+//! | `planner.max_samples` | samples per call | 100000 | ≥ 1 | |
+//! | `planner.refine_samples` | samples | 1000 | ≥ 0 | |
+//! | `limits.max_steps` | motion commands | 10000 | ≥ 1 | |
+//! | `limits.max_time_s` | simulated s | 3600.0 | > 0 | |
+//! | `movers[i].shape` | | `"disc"` | `"disc"`, `"box"` | |
+//! | `movers[i].radius` (disc) | cells | 5.0 | > 0 | yes |
+//! | `movers[i].half_width`, `half_height` (box) | cells | 5.0 | > 0 | yes |
+//! | `movers[i].speed` | cells/s | 12.0 | ≥ 0 | yes |
+//! | `movers[i].path` | cells `[[x, y], …]` | *required* | ≥ 1 point, finite, ≥ 0 | |
+//! | `movers[i].mode` | | `"ping-pong"` | `"ping-pong"`, `"loop"` | |
+//! | `movers[i].phase` | s of head start | 0.0 | ≥ 0 | |
+//!
+//! "Finite" applies everywhere: `nan` and `inf` are rejected. A key and its
+//! `_m` variant may not both be given; `_m` keys need a map with a
+//! resolution (ROS maps). Positions (`start`, `goal`, `path`) are always in
+//! cells: metric positions would need the map's origin, not just its scale.
+//!
+//! ```
+//! use indoorsim_sim::ScenarioFile;
+//! let file = ScenarioFile::parse(
+//!     "map = \"room.png\"\nstart = [1.5, 1.5]\ngoal = [20.5, 8.5]\n[robot]\nradius_m = 0.2\n",
+//!     "maps/room.toml",
+//! ).unwrap();
+//! assert_eq!(file.map_path(), std::path::Path::new("maps/room.png"));
+//! let scenario = file.resolve(Some(0.05)).unwrap();
+//! assert_eq!(scenario.name, "room");
+//! assert!((scenario.robot.radius - 4.0).abs() < 1e-12);
+//! assert_eq!(scenario.planner.range, 50.0);
+//! let err = file.resolve(None).unwrap_err();
+//! assert_eq!(
+//!     err.to_string(),
+//!     "scenario maps/room.toml line 5: robot.radius_m is in metres but the map has no resolution; use robot.radius"
+//! );
+//! ```
+
+mod builtin;
+mod placement;
+mod raw;
+mod render;
+mod resolve;
+
+use std::path::{Path, PathBuf};
+
+use indoorsim_core::{MoverShape, Point, Real};
+use serde::{Deserialize, Serialize};
+
+pub use builtin::{BuiltinScenario, ScenarioRegistry, builtin_scenarios};
+pub use placement::{BEAM_RESOLVED_RANGE, ScenarioWarning};
+pub use raw::{LimitsConfig, MoverConfig, PlannerConfig, RobotConfig, ScenarioConfig, SensorConfig};
+pub use render::fnv1a64;
+
+use crate::error::ScenarioError;
+
+/// Which range-sensor model a scenario uses (SPEC §4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SensorKind {
+    /// One exact DDA ray per degree (default).
+    Beams,
+    /// Every occupied cell in range binned by bearing (the source study's method).
+    Bins,
+}
+
+impl SensorKind {
+    /// The name used in scenario files (`beams`, `bins`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SensorKind::Beams => "beams",
+            SensorKind::Bins => "bins",
+        }
+    }
+}
+
+/// The footprint kind of a mover as written in a scenario file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MoverShapeKind {
+    /// A disc (`radius`).
+    Disc,
+    /// An axis-aligned box (`half_width`, `half_height`).
+    Box,
+}
+
+/// How a mover follows its polyline of waypoints.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MoverMode {
+    /// Back and forth: first → last → first → …
+    PingPong,
+    /// Around: first → last → first (closing segment) → …
+    Loop,
+}
+
+impl MoverMode {
+    /// The name used in scenario files (`ping-pong`, `loop`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            MoverMode::PingPong => "ping-pong",
+            MoverMode::Loop => "loop",
+        }
+    }
+}
+
+/// The robot: a differential drive with a disc footprint.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RobotSpec {
+    /// Footprint disc radius, cells (0 = point robot).
+    pub radius: Real,
+    /// Linear speed `v`, cells/s.
+    pub speed: Real,
+    /// Angular speed `ω` turning in place, rad/s.
+    pub angular_speed: Real,
+    /// Track width `W` (wheel separation), cells.
+    pub track_width: Real,
+}
+
+/// The range sensor.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SensorSpec {
+    /// Sensor model.
+    pub model: SensorKind,
+    /// Maximum range, cells.
+    pub max_range: Real,
+    /// Cells of travel between extra scans; 0 = off.
+    pub sense_every: Real,
+}
+
+/// Parameters common to every planner.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlannerSpec {
+    /// Maximum edge length λ, cells.
+    pub range: Real,
+    /// Probability of sampling the goal, in `[0, 1]`.
+    pub goal_bias: Real,
+    /// Sample budget per planner call.
+    pub max_samples: u64,
+    /// Extra samples after the first solution (RRT*, RRT-Dynamic); 0 = stop at the first.
+    pub refine_samples: u64,
+}
+
+/// When a mission gives up (`step_limit`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LimitsSpec {
+    /// Maximum number of motion commands.
+    pub max_steps: u64,
+    /// Maximum simulated time, seconds.
+    pub max_time_s: Real,
+}
+
+/// One moving obstacle: a shape moving at constant speed along waypoints.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MoverSpec {
+    /// Footprint, cells.
+    pub shape: MoverShape,
+    /// Speed along the path, cells/s (0 = standing still).
+    pub speed: Real,
+    /// Waypoints, cells (at least one).
+    pub path: Vec<Point>,
+    /// Ping-pong or loop.
+    pub mode: MoverMode,
+    /// Head start along the path, seconds.
+    pub phase: Real,
+}
+
+/// The one table of scenario defaults (see the module docs for units and
+/// valid ranges). Every key a scenario file omits takes its value from here.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScenarioDefaults {
+    /// `goal_tolerance`, cells.
+    pub goal_tolerance: Real,
+    /// `[robot]`.
+    pub robot: RobotSpec,
+    /// `[sensor]`, with `sense_every` for scenarios without movers.
+    pub sensor: SensorSpec,
+    /// `sensor.sense_every` for scenarios with movers, cells.
+    pub sense_every_with_movers: Real,
+    /// `[planner]`.
+    pub planner: PlannerSpec,
+    /// `[limits]`.
+    pub limits: LimitsSpec,
+    /// `movers[i].shape`.
+    pub mover_shape: MoverShapeKind,
+    /// `movers[i].radius` (discs), cells.
+    pub mover_radius: Real,
+    /// `movers[i].half_width` and `half_height` (boxes), cells.
+    pub mover_half_extent: Real,
+    /// `movers[i].speed`, cells/s.
+    pub mover_speed: Real,
+    /// `movers[i].mode`.
+    pub mover_mode: MoverMode,
+    /// `movers[i].phase`, seconds.
+    pub mover_phase: Real,
+}
+
+/// The defaults of every optional scenario key (SPEC §12 planner defaults).
+pub const DEFAULTS: ScenarioDefaults = ScenarioDefaults {
+    goal_tolerance: 1.0,
+    robot: RobotSpec { radius: 0.0, speed: 20.0, angular_speed: std::f64::consts::FRAC_PI_2, track_width: 10.0 },
+    sensor: SensorSpec { model: SensorKind::Beams, max_range: 150.0, sense_every: 0.0 },
+    sense_every_with_movers: 10.0,
+    planner: PlannerSpec { range: 50.0, goal_bias: 0.05, max_samples: 100_000, refine_samples: 1000 },
+    limits: LimitsSpec { max_steps: 10_000, max_time_s: 3600.0 },
+    mover_shape: MoverShapeKind::Disc,
+    mover_radius: 5.0,
+    mover_half_extent: 5.0,
+    mover_speed: 12.0,
+    mover_mode: MoverMode::PingPong,
+    mover_phase: 0.0,
+};
+
+impl Default for ScenarioDefaults {
+    /// [`DEFAULTS`].
+    fn default() -> Self {
+        DEFAULTS
+    }
+}
+
+/// A parsed, not yet resolved scenario file: the raw [`ScenarioConfig`] plus
+/// where it came from (for messages and relative paths).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScenarioFile {
+    file: String,
+    base_dir: Option<PathBuf>,
+    default_name: String,
+    text: String,
+    config: ScenarioConfig,
+}
+
+impl ScenarioFile {
+    /// Reads and parses the scenario at `path`. The map path is taken
+    /// relative to the file's directory; the default name is the file stem.
+    pub fn load(path: &Path) -> Result<Self, ScenarioError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| ScenarioError::Io { file: file.clone(), message: e.to_string() })?;
+        Self::parse(&text, &file)
+    }
+
+    /// Parses scenario `text` that came from `file` (a path: its directory is
+    /// the base of the map path and its stem the default name; also the name
+    /// in error messages). Reports TOML syntax, unknown keys, wrong types and
+    /// missing required keys with their line.
+    ///
+    /// ```
+    /// use indoorsim_sim::ScenarioFile;
+    /// let err = ScenarioFile::parse("map = \"m.png\"\nstart = [1, 1]\ngoal = [5, 5]\nspeed = 3\n", "x.toml")
+    ///     .unwrap_err();
+    /// assert!(err.to_string().starts_with("scenario x.toml line 4: unknown field `speed`"), "{err}");
+    /// ```
+    pub fn parse(text: &str, file: &str) -> Result<Self, ScenarioError> {
+        let path = Path::new(file);
+        let base_dir = path.parent().map(Path::to_path_buf);
+        let default_name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        Self::parse_with(text, file.to_string(), base_dir, default_name)
+    }
+
+    /// Parses with an explicit label, base directory and default name (used
+    /// for built-in scenarios, which have no directory).
+    pub(crate) fn parse_with(
+        text: &str,
+        file: String,
+        base_dir: Option<PathBuf>,
+        default_name: String,
+    ) -> Result<Self, ScenarioError> {
+        let config: ScenarioConfig = toml::from_str(text).map_err(|e| ScenarioError::Parse {
+            line: e.span().and_then(|s| line_of(text, s.start)),
+            message: e.message().trim().replace('\n', " "),
+            file: file.clone(),
+        })?;
+        Ok(Self { file, base_dir, default_name, text: text.to_string(), config })
+    }
+
+    /// The name this file goes by in messages (the path as given, or
+    /// `builtin:<name>`).
+    pub fn file(&self) -> &str {
+        &self.file
+    }
+
+    /// The raw parsed configuration.
+    pub fn config(&self) -> &ScenarioConfig {
+        &self.config
+    }
+
+    /// The map's path: the `map` key joined to the scenario file's directory
+    /// (just the `map` key for built-ins).
+    pub fn map_path(&self) -> PathBuf {
+        let map = Path::new(self.config.map.get_ref());
+        match &self.base_dir {
+            Some(dir) => dir.join(map),
+            None => map.to_path_buf(),
+        }
+    }
+
+    /// Whether any `*_m` key is set, i.e. whether [`ScenarioFile::resolve`]
+    /// will need the map's resolution.
+    pub fn uses_metres(&self) -> bool {
+        resolve::uses_metres(&self.config)
+    }
+
+    /// Validates every value, fills in the defaults and converts `*_m` keys
+    /// with `map_resolution` (metres per cell; `None` for maps without one).
+    pub fn resolve(&self, map_resolution: Option<Real>) -> Result<Scenario, ScenarioError> {
+        resolve::resolve(self, map_resolution)
+    }
+}
+
+/// 1-based line of byte `offset` in `text`, if the offset lies in it.
+fn line_of(text: &str, offset: usize) -> Option<usize> {
+    text.get(..offset).map(|before| before.bytes().filter(|&b| b == b'\n').count() + 1)
+}
+
+/// Source lines of the values [`Scenario::check_placement`] reports on.
+#[derive(Debug, Clone, Default, PartialEq)]
+struct PlacementLines {
+    start: Option<usize>,
+    goal: Option<usize>,
+    movers: Vec<Option<usize>>,
+}
+
+/// A resolved, validated scenario: every value in cells (cells/s, rad/s,
+/// seconds), every default filled in.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scenario {
+    /// Short name (file stem by default).
+    pub name: String,
+    /// One-line description.
+    pub description: String,
+    /// The scenario file's name in messages.
+    pub file: String,
+    /// The `map` key as written.
+    pub map: String,
+    /// The map's path, relative to the working directory (see [`ScenarioFile::map_path`]).
+    pub map_path: PathBuf,
+    /// Start position, cells. The robot starts with heading 0.
+    pub start: Point,
+    /// Goal position, cells.
+    pub goal: Point,
+    /// Distance to the goal within which the goal edge is tried and the goal
+    /// counts as reached, cells.
+    pub goal_tolerance: Real,
+    /// The robot.
+    pub robot: RobotSpec,
+    /// The sensor.
+    pub sensor: SensorSpec,
+    /// Common planner parameters.
+    pub planner: PlannerSpec,
+    /// Mission limits.
+    pub limits: LimitsSpec,
+    /// Moving obstacles (empty for static scenarios).
+    pub movers: Vec<MoverSpec>,
+    lines: PlacementLines,
+}
+
+impl Scenario {
+    /// The scenario as TOML with every default filled in and a unit comment
+    /// on each line (what `scenarios --show` prints). Parsing it back and
+    /// resolving without a resolution gives the same values.
+    pub fn to_toml(&self) -> String {
+        render::render(self, true)
+    }
+
+    /// The canonical rendering: [`Scenario::to_toml`] without comments. Its
+    /// bytes define [`Scenario::hash`].
+    pub fn canonical_toml(&self) -> String {
+        render::render(self, false)
+    }
+
+    /// A stable 64-bit hash of the resolved scenario: FNV-1a 64 ([`fnv1a64`])
+    /// of [`Scenario::canonical_toml`]. Covers every resolved value and the
+    /// map's name, not the map's contents (hash those with [`fnv1a64`] too).
+    pub fn hash(&self) -> u64 {
+        fnv1a64(self.canonical_toml().as_bytes())
+    }
+
+    /// [`Scenario::hash`] as 16 lower-case hex digits (the JSON meta line's form).
+    pub fn hash_hex(&self) -> String {
+        format!("{:016x}", self.hash())
+    }
+
+    /// Straight-line start–goal distance, cells (the denominator of the
+    /// distance ratio; validation makes it larger than the goal tolerance).
+    pub fn straight_line_distance(&self) -> Real {
+        (self.goal - self.start).norm()
+    }
+}

@@ -1,0 +1,143 @@
+//! The scenario file as written: every key optional except `map`, every value
+//! [`Spanned`] so validation can name its line. Unknown keys are rejected
+//! (`deny_unknown_fields`). Nothing here is validated or defaulted; that is
+//! [`super::ScenarioFile::resolve`]'s job.
+
+use serde::Deserialize;
+use toml::Spanned;
+
+use super::{MoverMode, MoverShapeKind, SensorKind};
+
+/// A spanned number (cells, cells/s, rad/s, seconds or metres).
+type Num = Option<Spanned<f64>>;
+/// A spanned integer (counts).
+type Int = Option<Spanned<i64>>;
+/// A spanned `[x, y]` position, cells.
+type Pos = Option<Spanned<[f64; 2]>>;
+
+/// The top level of a scenario file.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioConfig {
+    /// `name`: short name.
+    pub name: Option<Spanned<String>>,
+    /// `description`: one line.
+    pub description: Option<Spanned<String>>,
+    /// `map`: path of the map, relative to the scenario file (required).
+    pub map: Spanned<String>,
+    /// `start`: `[x, y]`, cells (required).
+    pub start: Pos,
+    /// `goal`: `[x, y]`, cells (required).
+    pub goal: Pos,
+    /// `goal_tolerance`, cells.
+    pub goal_tolerance: Num,
+    /// `goal_tolerance_m`, metres.
+    pub goal_tolerance_m: Num,
+    /// `[robot]`.
+    #[serde(default)]
+    pub robot: RobotConfig,
+    /// `[sensor]`.
+    #[serde(default)]
+    pub sensor: SensorConfig,
+    /// `[planner]`.
+    #[serde(default)]
+    pub planner: PlannerConfig,
+    /// `[limits]`.
+    #[serde(default)]
+    pub limits: LimitsConfig,
+    /// `[[movers]]`, in file order.
+    #[serde(default)]
+    pub movers: Vec<Spanned<MoverConfig>>,
+}
+
+/// The `[robot]` table.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotConfig {
+    /// `radius`, cells.
+    pub radius: Num,
+    /// `radius_m`, metres.
+    pub radius_m: Num,
+    /// `speed`, cells/s.
+    pub speed: Num,
+    /// `speed_m`, m/s.
+    pub speed_m: Num,
+    /// `angular_speed`, rad/s.
+    pub angular_speed: Num,
+    /// `track_width`, cells.
+    pub track_width: Num,
+    /// `track_width_m`, metres.
+    pub track_width_m: Num,
+}
+
+/// The `[sensor]` table.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SensorConfig {
+    /// `model`: `"beams"` or `"bins"`.
+    pub model: Option<Spanned<SensorKind>>,
+    /// `max_range`, cells.
+    pub max_range: Num,
+    /// `max_range_m`, metres.
+    pub max_range_m: Num,
+    /// `sense_every`, cells of travel.
+    pub sense_every: Num,
+    /// `sense_every_m`, metres of travel.
+    pub sense_every_m: Num,
+}
+
+/// The `[planner]` table.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlannerConfig {
+    /// `range` (λ), cells.
+    pub range: Num,
+    /// `range_m`, metres.
+    pub range_m: Num,
+    /// `goal_bias`, probability.
+    pub goal_bias: Num,
+    /// `max_samples` per call.
+    pub max_samples: Int,
+    /// `refine_samples` after the first solution.
+    pub refine_samples: Int,
+}
+
+/// The `[limits]` table.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LimitsConfig {
+    /// `max_steps`, motion commands.
+    pub max_steps: Int,
+    /// `max_time_s`, simulated seconds.
+    pub max_time_s: Num,
+}
+
+/// One `[[movers]]` table.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MoverConfig {
+    /// `shape`: `"disc"` or `"box"`.
+    pub shape: Option<Spanned<MoverShapeKind>>,
+    /// `radius` (discs), cells.
+    pub radius: Num,
+    /// `radius_m` (discs), metres.
+    pub radius_m: Num,
+    /// `half_width` (boxes), cells.
+    pub half_width: Num,
+    /// `half_width_m` (boxes), metres.
+    pub half_width_m: Num,
+    /// `half_height` (boxes), cells.
+    pub half_height: Num,
+    /// `half_height_m` (boxes), metres.
+    pub half_height_m: Num,
+    /// `speed`, cells/s.
+    pub speed: Num,
+    /// `speed_m`, m/s.
+    pub speed_m: Num,
+    /// `path`: waypoints `[[x, y], …]`, cells (required).
+    pub path: Spanned<Vec<[f64; 2]>>,
+    /// `mode`: `"ping-pong"` or `"loop"`.
+    pub mode: Option<Spanned<MoverMode>>,
+    /// `phase`, seconds of head start.
+    pub phase: Num,
+}

@@ -1,0 +1,158 @@
+//! Rendering a resolved [`Scenario`] back to TOML (every default filled in)
+//! and hashing the canonical rendering.
+
+use std::fmt::Write as _;
+
+use indoorsim_core::{MoverShape, Point, Real};
+
+use super::Scenario;
+
+/// FNV-1a, 64-bit: offset basis `0xcbf29ce484222325`, prime `0x100000001b3`,
+/// one byte at a time (Fowler, Noll & Vo). Stable across platforms and
+/// releases; used for [`Scenario::hash`].
+///
+/// ```
+/// use indoorsim_sim::fnv1a64;
+/// assert_eq!(fnv1a64(b""), 0xcbf29ce484222325);
+/// assert_eq!(fnv1a64(b"a"), 0xaf63dc4c8601ec8c);
+/// assert_eq!(fnv1a64(b"foobar"), 0x85944171f73967e8);
+/// ```
+pub fn fnv1a64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
+}
+
+/// A TOML float: Rust's shortest round-trip form, which is valid TOML for
+/// every finite value (`20.0`, `0.05`, `1e-7`, `1e300`).
+fn float(v: Real) -> String {
+    format!("{v:?}")
+}
+
+/// A TOML basic string with the required escapes.
+fn string(s: &str) -> String {
+    let mut out = String::with_capacity(s.len() + 2);
+    out.push('"');
+    for ch in s.chars() {
+        match ch {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            '\t' => out.push_str("\\t"),
+            '\r' => out.push_str("\\r"),
+            c if c.is_control() => {
+                let _ = write!(out, "\\u{:04X}", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+fn point(p: Point) -> String {
+    format!("[{}, {}]", float(p.x), float(p.y))
+}
+
+/// Accumulates `key = value  # comment` lines.
+struct Out {
+    text: String,
+    comments: bool,
+}
+
+impl Out {
+    fn line(&mut self, key: &str, value: String, comment: &str) {
+        let entry = format!("{key} = {value}");
+        if self.comments && !comment.is_empty() {
+            let _ = writeln!(self.text, "{entry:<36}# {comment}");
+        } else {
+            let _ = writeln!(self.text, "{entry}");
+        }
+    }
+
+    fn header(&mut self, header: &str) {
+        let _ = writeln!(self.text, "\n{header}");
+    }
+}
+
+/// See [`Scenario::to_toml`] (`comments = true`) and [`Scenario::canonical_toml`].
+pub(super) fn render(s: &Scenario, comments: bool) -> String {
+    let mut o = Out { text: String::new(), comments };
+    if comments {
+        o.text.push_str("# indoorsim scenario, every default filled in (units: cells, cells/s, rad/s, seconds)\n");
+    }
+    o.line("name", string(&s.name), "short name");
+    o.line("description", string(&s.description), "one line");
+    o.line("map", string(&s.map), "relative to this file");
+    o.line("start", point(s.start), "x (column), y (row), cells");
+    o.line("goal", point(s.goal), "x (column), y (row), cells");
+    o.line("goal_tolerance", float(s.goal_tolerance), "cells");
+
+    o.header("[robot]");
+    o.line("radius", float(s.robot.radius), "footprint disc, cells (0 = point robot)");
+    o.line("speed", float(s.robot.speed), "linear speed v, cells/s");
+    o.line("angular_speed", float(s.robot.angular_speed), "turning in place ω, rad/s");
+    o.line("track_width", float(s.robot.track_width), "W, cells");
+
+    o.header("[sensor]");
+    o.line("model", string(s.sensor.model.as_str()), "\"beams\" | \"bins\"");
+    o.line("max_range", float(s.sensor.max_range), "cells");
+    o.line("sense_every", float(s.sensor.sense_every), "cells of travel between extra scans; 0 = off");
+
+    o.header("[planner]");
+    o.line("range", float(s.planner.range), "λ, cells");
+    o.line("goal_bias", float(s.planner.goal_bias), "probability of sampling the goal");
+    o.line("max_samples", s.planner.max_samples.to_string(), "sample budget per planner call");
+    o.line(
+        "refine_samples",
+        s.planner.refine_samples.to_string(),
+        "RRT* / RRT-Dynamic samples after the first solution",
+    );
+
+    o.header("[limits]");
+    o.line("max_steps", s.limits.max_steps.to_string(), "motion commands");
+    o.line("max_time_s", float(s.limits.max_time_s), "simulated seconds");
+
+    for m in &s.movers {
+        o.header("[[movers]]");
+        match m.shape {
+            MoverShape::Disc { radius } => {
+                o.line("shape", string("disc"), "\"disc\" | \"box\"");
+                o.line("radius", float(radius), "cells");
+            }
+            MoverShape::Box { half_width, half_height } => {
+                o.line("shape", string("box"), "\"disc\" | \"box\"");
+                o.line("half_width", float(half_width), "cells");
+                o.line("half_height", float(half_height), "cells");
+            }
+        }
+        o.line("speed", float(m.speed), "cells/s");
+        let path: Vec<String> = m.path.iter().map(|p| point(*p)).collect();
+        o.line("path", format!("[{}]", path.join(", ")), "waypoints, cells");
+        o.line("mode", string(m.mode.as_str()), "\"ping-pong\" | \"loop\"");
+        o.line("phase", float(m.phase), "seconds of head start along the path");
+    }
+    o.text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn string_escapes_round_trip_through_toml() {
+        for s in ["plain", "quote \" and \\ backslash", "tab\tand\u{1}", "ünïcödé λ"] {
+            let doc = format!("v = {}", string(s));
+            let table: toml::Table = toml::from_str(&doc).unwrap();
+            assert_eq!(table["v"].as_str(), Some(s), "{doc}");
+        }
+    }
+
+    #[test]
+    fn float_renders_valid_toml_for_extremes() {
+        for v in [0.0, -0.0, std::f64::consts::FRAC_PI_2, 0.05, 1e-7, 1e300, 123456789.125, f64::MIN_POSITIVE, f64::MAX]
+        {
+            let doc = format!("v = {}", float(v));
+            let table: toml::Table = toml::from_str(&doc).unwrap();
+            assert_eq!(table["v"].as_float(), Some(v), "{doc}");
+        }
+    }
+}

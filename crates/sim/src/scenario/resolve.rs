@@ -1,0 +1,364 @@
+//! Turning a parsed [`ScenarioConfig`] into a validated [`Scenario`]:
+//! defaults from [`DEFAULTS`], `*_m` keys converted with the map's
+//! resolution, every number range-checked with its line.
+
+use std::ops::Range;
+
+use indoorsim_core::{MoverShape, Point, Real};
+use toml::Spanned;
+
+use super::raw::{MoverConfig, ScenarioConfig};
+use super::{
+    DEFAULTS, LimitsSpec, MoverShapeKind, MoverSpec, PlacementLines, PlannerSpec, RobotSpec, Scenario, ScenarioFile,
+    SensorSpec, line_of,
+};
+use crate::error::ScenarioError;
+
+/// A key name with its optional spanned number.
+type KeyedNum<'a> = (&'static str, &'a Option<Spanned<f64>>);
+
+/// The valid range of a number.
+#[derive(Debug, Clone, Copy)]
+enum Bound {
+    /// `>= 0`.
+    NonNegative,
+    /// `> 0`.
+    Positive,
+    /// `[0, 1]`.
+    UnitInterval,
+}
+
+impl Bound {
+    fn accepts(self, v: f64) -> bool {
+        match self {
+            Bound::NonNegative => v >= 0.0,
+            Bound::Positive => v > 0.0,
+            Bound::UnitInterval => (0.0..=1.0).contains(&v),
+        }
+    }
+
+    fn words(self) -> &'static str {
+        match self {
+            Bound::NonNegative => ">= 0",
+            Bound::Positive => "> 0",
+            Bound::UnitInterval => "between 0 and 1",
+        }
+    }
+}
+
+/// Whether any `*_m` key is set.
+pub(super) fn uses_metres(c: &ScenarioConfig) -> bool {
+    let top = [
+        &c.goal_tolerance_m,
+        &c.robot.radius_m,
+        &c.robot.speed_m,
+        &c.robot.track_width_m,
+        &c.sensor.max_range_m,
+        &c.sensor.sense_every_m,
+        &c.planner.range_m,
+    ];
+    top.iter().any(|v| v.is_some())
+        || c.movers.iter().map(Spanned::get_ref).any(|m| {
+            m.radius_m.is_some() || m.half_width_m.is_some() || m.half_height_m.is_some() || m.speed_m.is_some()
+        })
+}
+
+/// Validation context: where the text came from and the map's resolution.
+struct Ctx<'a> {
+    file: &'a str,
+    text: &'a str,
+    resolution: Option<Real>,
+}
+
+impl Ctx<'_> {
+    fn line(&self, span: Range<usize>) -> Option<usize> {
+        line_of(self.text, span.start)
+    }
+
+    fn invalid(&self, span: Range<usize>, field: &str, expected: impl Into<String>, value: String) -> ScenarioError {
+        ScenarioError::Invalid {
+            file: self.file.to_string(),
+            line: self.line(span),
+            field: field.to_string(),
+            expected: expected.into(),
+            value,
+        }
+    }
+
+    /// A finite number within `bound`.
+    fn number(&self, field: &str, value: &Spanned<f64>, bound: Bound) -> Result<Real, ScenarioError> {
+        let v = *value.get_ref();
+        if !v.is_finite() {
+            return Err(self.invalid(value.span(), field, "a finite number", v.to_string()));
+        }
+        if !bound.accepts(v) {
+            return Err(self.invalid(value.span(), field, bound.words(), v.to_string()));
+        }
+        Ok(v)
+    }
+
+    /// An optional number within `bound`, or `default`.
+    fn plain(
+        &self,
+        field: &str,
+        value: &Option<Spanned<f64>>,
+        default: Real,
+        bound: Bound,
+    ) -> Result<Real, ScenarioError> {
+        value.as_ref().map_or(Ok(default), |v| self.number(field, v, bound))
+    }
+
+    /// A length or speed given in cells (`field`) or metres (`field_m`), or `default` cells.
+    fn cells(
+        &self,
+        field: &str,
+        cells: &Option<Spanned<f64>>,
+        metres: &Option<Spanned<f64>>,
+        default: Real,
+        bound: Bound,
+    ) -> Result<Real, ScenarioError> {
+        let metric_field = format!("{field}_m");
+        match (cells, metres) {
+            (Some(_), Some(m)) => Err(ScenarioError::Conflict {
+                file: self.file.to_string(),
+                line: self.line(m.span()),
+                field: field.to_string(),
+                other: metric_field,
+            }),
+            (Some(c), None) => self.number(field, c, bound),
+            (None, Some(m)) => {
+                let v = self.number(&metric_field, m, bound)?;
+                let Some(res) = self.resolution else {
+                    return Err(ScenarioError::NeedsResolution {
+                        file: self.file.to_string(),
+                        line: self.line(m.span()),
+                        field: metric_field,
+                        cells_field: field.to_string(),
+                    });
+                };
+                let converted = v / res;
+                if !converted.is_finite() {
+                    return Err(self.invalid(
+                        m.span(),
+                        &metric_field,
+                        format!("small enough to convert to cells at {res} m per cell"),
+                        v.to_string(),
+                    ));
+                }
+                Ok(converted)
+            }
+            (None, None) => Ok(default),
+        }
+    }
+
+    /// An optional count `>= min`, or `default`.
+    fn count(&self, field: &str, value: &Option<Spanned<i64>>, default: u64, min: i64) -> Result<u64, ScenarioError> {
+        match value {
+            None => Ok(default),
+            Some(v) if *v.get_ref() >= min => Ok(*v.get_ref() as u64),
+            Some(v) => Err(self.invalid(v.span(), field, format!(">= {min}"), v.get_ref().to_string())),
+        }
+    }
+
+    /// A point with finite, non-negative coordinates.
+    fn point(&self, field: &str, span: Range<usize>, xy: [f64; 2]) -> Result<Point, ScenarioError> {
+        if xy.iter().all(|c| c.is_finite() && *c >= 0.0) {
+            Ok(Point::new(xy[0], xy[1]))
+        } else {
+            Err(self.invalid(span, field, "finite coordinates >= 0", format!("[{}, {}]", xy[0], xy[1])))
+        }
+    }
+
+    /// A required position.
+    fn position(&self, field: &str, value: &Option<Spanned<[f64; 2]>>) -> Result<Point, ScenarioError> {
+        match value {
+            Some(v) => self.point(field, v.span(), *v.get_ref()),
+            None => Err(ScenarioError::Missing { file: self.file.to_string(), line: None, field: field.to_string() }),
+        }
+    }
+
+    /// A one-line text; `name`s must also be non-empty.
+    fn text(&self, field: &str, value: &Spanned<String>, non_empty: bool) -> Result<String, ScenarioError> {
+        let s = value.get_ref();
+        if non_empty && s.trim().is_empty() {
+            return Err(self.invalid(value.span(), field, "a non-empty string", format!("{s:?}")));
+        }
+        if s.chars().any(char::is_control) {
+            return Err(self.invalid(value.span(), field, "one line without control characters", format!("{s:?}")));
+        }
+        Ok(s.clone())
+    }
+
+    fn mover(&self, index: usize, spanned: &Spanned<MoverConfig>) -> Result<MoverSpec, ScenarioError> {
+        let m = spanned.get_ref();
+        let key = |k: &str| format!("movers[{index}].{k}");
+        let kind = m.shape.as_ref().map_or(DEFAULTS.mover_shape, |s| *s.get_ref());
+        let (shape_name, not_for_shape): (&str, [KeyedNum<'_>; 4]) = match kind {
+            MoverShapeKind::Disc => (
+                "disc",
+                [
+                    ("half_width", &m.half_width),
+                    ("half_width_m", &m.half_width_m),
+                    ("half_height", &m.half_height),
+                    ("half_height_m", &m.half_height_m),
+                ],
+            ),
+            MoverShapeKind::Box => {
+                ("box", [("radius", &m.radius), ("radius_m", &m.radius_m), ("", &None), ("", &None)])
+            }
+        };
+        if let Some((name, Some(v))) = not_for_shape.iter().find(|(_, v)| v.is_some()) {
+            return Err(ScenarioError::Inapplicable {
+                file: self.file.to_string(),
+                line: self.line(v.span()),
+                field: key(name),
+                shape: shape_name.to_string(),
+            });
+        }
+        let shape = match kind {
+            MoverShapeKind::Disc => MoverShape::Disc {
+                radius: self.cells(&key("radius"), &m.radius, &m.radius_m, DEFAULTS.mover_radius, Bound::Positive)?,
+            },
+            MoverShapeKind::Box => MoverShape::Box {
+                half_width: self.cells(
+                    &key("half_width"),
+                    &m.half_width,
+                    &m.half_width_m,
+                    DEFAULTS.mover_half_extent,
+                    Bound::Positive,
+                )?,
+                half_height: self.cells(
+                    &key("half_height"),
+                    &m.half_height,
+                    &m.half_height_m,
+                    DEFAULTS.mover_half_extent,
+                    Bound::Positive,
+                )?,
+            },
+        };
+        if m.path.get_ref().is_empty() {
+            return Err(self.invalid(m.path.span(), &key("path"), "at least one waypoint", "[]".into()));
+        }
+        let path = m
+            .path
+            .get_ref()
+            .iter()
+            .enumerate()
+            .map(|(j, xy)| self.point(&format!("movers[{index}].path[{j}]"), m.path.span(), *xy))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(MoverSpec {
+            shape,
+            speed: self.cells(&key("speed"), &m.speed, &m.speed_m, DEFAULTS.mover_speed, Bound::NonNegative)?,
+            path,
+            mode: m.mode.as_ref().map_or(DEFAULTS.mover_mode, |s| *s.get_ref()),
+            phase: self.plain(&key("phase"), &m.phase, DEFAULTS.mover_phase, Bound::NonNegative)?,
+        })
+    }
+}
+
+/// See [`ScenarioFile::resolve`].
+pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<Scenario, ScenarioError> {
+    if let Some(res) = resolution
+        && !(res.is_finite() && res > 0.0)
+    {
+        return Err(ScenarioError::Invalid {
+            file: file.file.clone(),
+            line: None,
+            field: "map resolution".into(),
+            expected: "> 0 and finite (metres per cell)".into(),
+            value: res.to_string(),
+        });
+    }
+    let ctx = Ctx { file: &file.file, text: &file.text, resolution };
+    let c = &file.config;
+    let d = DEFAULTS;
+
+    let name = match &c.name {
+        Some(n) => ctx.text("name", n, true)?,
+        None if file.default_name.trim().is_empty() => "scenario".to_string(),
+        None => file.default_name.clone(),
+    };
+    let description =
+        c.description.as_ref().map(|s| ctx.text("description", s, false)).transpose()?.unwrap_or_default();
+    let map = ctx.text("map", &c.map, true)?;
+    let start = ctx.position("start", &c.start)?;
+    let goal = ctx.position("goal", &c.goal)?;
+    let goal_tolerance =
+        ctx.cells("goal_tolerance", &c.goal_tolerance, &c.goal_tolerance_m, d.goal_tolerance, Bound::Positive)?;
+    if (goal - start).norm() <= goal_tolerance {
+        let span = c.goal.as_ref().map_or(0..0, Spanned::span);
+        return Err(ctx.invalid(
+            span,
+            "goal",
+            format!("farther than goal_tolerance ({goal_tolerance}) from start"),
+            format!("[{}, {}]", goal.x, goal.y),
+        ));
+    }
+
+    let r = &c.robot;
+    let robot = RobotSpec {
+        radius: ctx.cells("robot.radius", &r.radius, &r.radius_m, d.robot.radius, Bound::NonNegative)?,
+        speed: ctx.cells("robot.speed", &r.speed, &r.speed_m, d.robot.speed, Bound::Positive)?,
+        angular_speed: ctx.plain("robot.angular_speed", &r.angular_speed, d.robot.angular_speed, Bound::Positive)?,
+        track_width: ctx.cells(
+            "robot.track_width",
+            &r.track_width,
+            &r.track_width_m,
+            d.robot.track_width,
+            Bound::Positive,
+        )?,
+    };
+
+    let movers = c.movers.iter().enumerate().map(|(i, m)| ctx.mover(i, m)).collect::<Result<Vec<_>, _>>()?;
+
+    let s = &c.sensor;
+    let sense_default = if movers.is_empty() { d.sensor.sense_every } else { d.sense_every_with_movers };
+    let sensor = SensorSpec {
+        model: s.model.as_ref().map_or(d.sensor.model, |m| *m.get_ref()),
+        max_range: ctx.cells("sensor.max_range", &s.max_range, &s.max_range_m, d.sensor.max_range, Bound::Positive)?,
+        sense_every: ctx.cells(
+            "sensor.sense_every",
+            &s.sense_every,
+            &s.sense_every_m,
+            sense_default,
+            Bound::NonNegative,
+        )?,
+    };
+
+    let p = &c.planner;
+    let planner = PlannerSpec {
+        range: ctx.cells("planner.range", &p.range, &p.range_m, d.planner.range, Bound::Positive)?,
+        goal_bias: ctx.plain("planner.goal_bias", &p.goal_bias, d.planner.goal_bias, Bound::UnitInterval)?,
+        max_samples: ctx.count("planner.max_samples", &p.max_samples, d.planner.max_samples, 1)?,
+        refine_samples: ctx.count("planner.refine_samples", &p.refine_samples, d.planner.refine_samples, 0)?,
+    };
+
+    let l = &c.limits;
+    let limits = LimitsSpec {
+        max_steps: ctx.count("limits.max_steps", &l.max_steps, d.limits.max_steps, 1)?,
+        max_time_s: ctx.plain("limits.max_time_s", &l.max_time_s, d.limits.max_time_s, Bound::Positive)?,
+    };
+
+    let lines = PlacementLines {
+        start: c.start.as_ref().and_then(|v| ctx.line(v.span())),
+        goal: c.goal.as_ref().and_then(|v| ctx.line(v.span())),
+        movers: c.movers.iter().map(|m| ctx.line(m.get_ref().path.span())).collect(),
+    };
+
+    Ok(Scenario {
+        name,
+        description,
+        file: file.file.clone(),
+        map,
+        map_path: file.map_path(),
+        start,
+        goal,
+        goal_tolerance,
+        robot,
+        sensor,
+        planner,
+        limits,
+        movers,
+        lines,
+    })
+}
