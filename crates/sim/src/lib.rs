@@ -3,6 +3,9 @@
 pub mod bench;
 pub mod error;
 pub mod metrics;
+pub mod mission;
+pub mod observer;
+pub mod optimal;
 pub mod scenario;
 pub mod seed;
 pub mod summary;
@@ -15,5 +18,8 @@ pub use scenario::{
     RobotSpec, Scenario, ScenarioDefaults, ScenarioFile, ScenarioRegistry, ScenarioWarning, SensorKind, SensorSpec,
     builtin_scenarios, fnv1a64,
 };
+pub use mission::{Mission, MissionConfig, MissionState, MissionTally, Outcome};
+pub use observer::{MissionEvent, MissionObserver, NoObserver};
+pub use optimal::{OptimalError, OptimalPath, VisibilityGraph, optimal_path, optimal_path_length};
 pub use seed::{StreamId, derive_seed, run_seed, stream_rng};
 pub use summary::{BenchSummary, MetricStats, summarize};
