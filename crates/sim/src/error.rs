@@ -143,6 +143,12 @@ pub enum SimError {
     /// Another world-model error.
     #[error(transparent)]
     Core(#[from] CoreError),
+    /// The collision checker could not be built.
+    #[error(transparent)]
+    Checker(#[from] indoorsim_planners::collision::CollisionError),
+    /// A planner name or parameter is wrong.
+    #[error(transparent)]
+    Planner(#[from] indoorsim_planners::PlanError),
     /// No planner has this name.
     #[error("unknown planner {name:?}; known planners: {known}")]
     UnknownPlanner {
