@@ -39,7 +39,7 @@ pub enum CollisionError {
         expected: &'static str,
     },
     /// A checker name that [`crate::collision::CheckerKind::from_name`] does not know.
-    #[error("unknown collision checker {name:?} (expected one of: grid-dda, parry, parry-generic)")]
+    #[error("unknown collision checker {name:?} (expected one of: parry, grid-dda, parry-generic)")]
     UnknownChecker {
         /// The name given.
         name: String,

@@ -201,7 +201,7 @@ impl ParryChecker {
     /// Incremental update: raw cells `(col, row)` became occupied. New cells
     /// are merged into horizontal runs (row by row) and inserted into the BVH
     /// as new leaves; once the leaves added since the last full merge exceed
-    /// half of that merge's count (at least 256), everything is re-merged with
+    /// that merge's count (at least 1024), everything is re-merged with
     /// [`ParryChecker::rebuild`]. Already occupied or outside cells are ignored.
     pub fn mark_occupied(&mut self, raw_cells: &[(usize, usize)]) {
         let mut fresh: Vec<(usize, usize)> = raw_cells
@@ -232,7 +232,7 @@ impl ParryChecker {
             self.bvh.insert(Aabb::new(rect.min, rect.max), self.rects.len() as u32);
             self.rects.push(rect);
         }
-        if self.rects.len() - self.rects_at_rebuild > (self.rects_at_rebuild / 2).max(256) {
+        if self.rects.len() - self.rects_at_rebuild > self.rects_at_rebuild.max(1024) {
             self.rebuild();
         } else {
             self.rebuild_compound();
