@@ -23,7 +23,7 @@ const HEIGHT: usize = 480;
 /// 3-cell walls and 24-cell doors, and furniture blocks in every room.
 fn floor_plan() -> OccupancyGrid {
     let mut grid = OccupancyGrid::new_free(WIDTH, HEIGHT);
-    let mut fill = |grid: &mut OccupancyGrid, c0: usize, r0: usize, c1: usize, r1: usize| {
+    let fill = |grid: &mut OccupancyGrid, c0: usize, r0: usize, c1: usize, r1: usize| {
         for r in r0..r1.min(HEIGHT) {
             for c in c0..c1.min(WIDTH) {
                 grid.set_state(c, r, CellState::Occupied);
