@@ -1,3 +1,40 @@
-//! The `indoorsim` command-line tool.
+//! The `indoorsim` command-line tool: parse, dispatch, exit code.
 
-fn main() {}
+mod args;
+mod commands;
+mod output;
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+use crate::args::{Cli, Command};
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(err) => {
+            let code = if err.use_stderr() { 2 } else { 0 };
+            let _ = err.print();
+            return ExitCode::from(code);
+        }
+    };
+    let result = match cli.command {
+        Command::Bench(args) => commands::bench::run(args),
+        Command::Run(args) => commands::run::run(args),
+        Command::Plan(args) => commands::plan::run(args),
+        Command::Planners(args) => commands::planners::run(args),
+        Command::Scenarios(args) => commands::scenarios::run(args),
+        Command::Map(command) => commands::map::run(command),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            if output::is_broken_pipe(&err) {
+                return ExitCode::SUCCESS;
+            }
+            eprintln!("error: {}", output::one_line(&err));
+            ExitCode::from(output::exit_code(&err))
+        }
+    }
+}

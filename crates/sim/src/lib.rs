@@ -6,6 +6,7 @@ pub mod metrics;
 pub mod mission;
 pub mod observer;
 pub mod optimal;
+pub mod runner;
 pub mod scenario;
 pub mod seed;
 pub mod summary;
@@ -21,5 +22,6 @@ pub use scenario::{
 pub use mission::{Mission, MissionConfig, MissionState, MissionTally, Outcome};
 pub use observer::{MissionEvent, MissionObserver, NoObserver};
 pub use optimal::{OptimalError, OptimalPath, VisibilityGraph, optimal_path, optimal_path_length};
+pub use runner::{PlannerChoice, PreparedScenario};
 pub use seed::{StreamId, derive_seed, run_seed, stream_rng};
 pub use summary::{BenchSummary, MetricStats, summarize};

@@ -123,7 +123,17 @@ impl Samples {
 /// the header's dimensions before the pixels are decoded.
 pub(crate) fn decode(path: &Path, cell_limit: u64) -> Result<DynamicImage, MapError> {
     let file = File::open(path).map_err(|e| io_error(path, &e))?;
-    let mut reader = ImageReader::new(BufReader::new(file));
+    decode_from(BufReader::new(file), path, cell_limit)
+}
+
+/// Decodes an image from `reader`; `path` names it in errors and hints the
+/// format by its extension.
+fn decode_from<R: std::io::BufRead + std::io::Seek>(
+    reader: R,
+    path: &Path,
+    cell_limit: u64,
+) -> Result<DynamicImage, MapError> {
+    let mut reader = ImageReader::new(reader);
     if let Ok(format) = ImageFormat::from_path(path) {
         reader.set_format(format);
     }
@@ -136,6 +146,31 @@ pub(crate) fn decode(path: &Path, cell_limit: u64) -> Result<DynamicImage, MapEr
     let (width, height) = decoder.dimensions();
     check_size(path, width as usize, height as usize, cell_limit)?;
     DynamicImage::from_decoder(decoder).map_err(|e| image_error(path, e))
+}
+
+/// Decodes an in-memory image (a map compiled into the binary) by the same
+/// pixel rule as [`load_image`]; `label` names it in errors.
+///
+/// ```
+/// use indoorsim_core::grid::image::decode_image_bytes;
+/// use indoorsim_core::grid::load::LoadOptions;
+/// let err = decode_image_bytes(b"not an image", "built-in/x.png", &LoadOptions::default()).unwrap_err();
+/// assert!(err.to_string().contains("built-in/x.png"));
+/// ```
+pub fn decode_image_bytes(
+    bytes: &[u8],
+    label: impl AsRef<Path>,
+    options: &LoadOptions,
+) -> Result<OccupancyGrid, MapError> {
+    let path = label.as_ref();
+    let image = decode_from(std::io::Cursor::new(bytes), path, options.cell_limit())?;
+    let (width, height) = (image.width() as usize, image.height() as usize);
+    let cells = classify(&image, plain_rule);
+    OccupancyGrid::from_cells(width, height, cells).map_err(|_| MapError::Empty {
+        path: path.to_path_buf(),
+        width,
+        height,
+    })
 }
 
 /// Decoder limits for a map of at most `cell_limit` cells: no side longer

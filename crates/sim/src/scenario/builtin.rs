@@ -88,7 +88,26 @@ pub struct ScenarioRegistry {
 /// The scenarios compiled into indoorsim. The maps A, B and the corridor
 /// with people are added here as `BuiltinScenario::new(name,
 /// include_str!(toml), include_bytes!(map), map file name)` entries.
-const BUILTINS: &[BuiltinScenario] = &[];
+const BUILTINS: &[BuiltinScenario] = &[
+    BuiltinScenario::new(
+        "A",
+        include_str!("../../../../maps/scenario_a.toml"),
+        include_bytes!("../../../../maps/scenario_a.png"),
+        "scenario_a.png",
+    ),
+    BuiltinScenario::new(
+        "B",
+        include_str!("../../../../maps/scenario_b.toml"),
+        include_bytes!("../../../../maps/scenario_b.png"),
+        "scenario_b.png",
+    ),
+    BuiltinScenario::new(
+        "corridor-people",
+        include_str!("../../../../maps/corridor_people.toml"),
+        include_bytes!("../../../../maps/corridor_people.png"),
+        "corridor_people.png",
+    ),
+];
 
 /// The registry of the scenarios compiled into indoorsim.
 pub fn builtin_scenarios() -> ScenarioRegistry {

@@ -1,0 +1,9 @@
+//! One module per subcommand.
+
+pub(crate) mod bench;
+pub(crate) mod map;
+pub(crate) mod plan;
+pub(crate) mod planners;
+pub(crate) mod run;
+pub(crate) mod scenarios;
+pub(crate) mod shared;

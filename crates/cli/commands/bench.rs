@@ -1,0 +1,88 @@
+//! `indoorsim bench`: runs × planners × scenarios, a table or JSON Lines.
+
+use std::io::Write;
+use std::sync::atomic::AtomicBool;
+
+use indoorsim_sim::{BenchOptions, NoObserver, PreparedScenario, RunMetrics, make_jobs, run_jobs};
+
+use super::shared::{load_scenario, meta_line, planner_choice, planner_list};
+use crate::args::BenchArgs;
+use crate::output::{mean_ci, run_line, summary_line, table, write_atomically};
+
+pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
+    let planners = planner_list(&args.planner)?;
+    let prepared: Vec<PreparedScenario> = args.scenarios.iter().map(|s| load_scenario(s)).collect::<Result<_, _>>()?;
+    let choices = planners.iter().map(|p| planner_choice(p, &args.params.params)).collect::<Result<Vec<_>, _>>()?;
+    // Fail on bad overrides before any mission runs.
+    for (scenario, choice) in prepared.iter().flat_map(|s| choices.iter().map(move |c| (s, c))) {
+        scenario.planner(choice)?;
+    }
+    let names: Vec<&str> = prepared.iter().map(|p| p.scenario().name.as_str()).collect();
+    let jobs = make_jobs(&names, &planners, args.runs, args.seed);
+    let threads = args.threads.map_or(0, |t| t as usize);
+
+    let progress = indicatif::ProgressBar::new(jobs.len() as u64);
+    progress.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} missions {elapsed_precise} (eta {eta})")
+            .expect("static template"),
+    );
+    let tick = |_: indoorsim_sim::Progress| progress.inc(1);
+    let cancel = AtomicBool::new(false);
+    let options = BenchOptions::new(threads).with_progress(&tick).with_cancel(&cancel);
+    let output = run_jobs(&jobs, &options, |job| -> RunMetrics {
+        let scenario = &prepared[job.scenario_index];
+        scenario
+            .run(&choices[job.planner_index], job.run_index, job.seed, &mut NoObserver)
+            .expect("planner and scenario were validated before the benchmark")
+    })?;
+    progress.finish_and_clear();
+
+    let used_threads = if threads == 0 { rayon_threads() } else { threads };
+    let mut jsonl = meta_line(&prepared.iter().collect::<Vec<_>>(), args.seed, used_threads)?;
+    jsonl.push('\n');
+    for record in &output.runs {
+        jsonl.push_str(&run_line(record)?);
+        jsonl.push('\n');
+    }
+    for summary in &output.summaries {
+        jsonl.push_str(&summary_line(summary)?);
+        jsonl.push('\n');
+    }
+    if let Some(path) = &args.out {
+        write_atomically(path, &jsonl)?;
+    }
+    let mut stdout = std::io::stdout().lock();
+    if args.json {
+        stdout.write_all(jsonl.as_bytes())?;
+    } else {
+        for scenario in &prepared {
+            let name = &scenario.scenario().name;
+            let rows: Vec<Vec<String>> = output
+                .summaries
+                .iter()
+                .filter(|s| &s.scenario == name)
+                .map(|s| {
+                    vec![
+                        s.planner.clone(),
+                        format!("{:.0} %", s.success_rate * 100.0),
+                        mean_ci(s.plans.as_ref(), 2),
+                        mean_ci(s.control_points.as_ref(), 2),
+                        mean_ci(s.distance_ratio.as_ref(), 2),
+                        mean_ci(s.optimality_ratio.as_ref(), 2),
+                        mean_ci(s.planning_time_s.as_ref(), 4),
+                    ]
+                })
+                .collect();
+            writeln!(stdout, "scenario {name}: {} ({} runs per planner, seed {})", scenario.scenario().description, args.runs, args.seed)?;
+            let header =
+                ["planner", "success", "plans", "control pts", "distance ratio", "optimality", "planning time (s)"];
+            writeln!(stdout, "{}", table(&header, &rows))?;
+        }
+    }
+    stdout.flush()?;
+    Ok(())
+}
+
+fn rayon_threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}

@@ -1,0 +1,5 @@
+//! `indoorsim plan`.
+
+pub(crate) fn run<T>(_args: T) -> anyhow::Result<()> {
+    Err(crate::output::bad_input("not implemented yet"))
+}

@@ -1,0 +1,126 @@
+//! Output helpers: error classification, JSON Lines records, terminal tables.
+
+use std::io::Write;
+use std::path::Path;
+
+use indoorsim_sim::{BenchSummary, MetricStats, RunMetrics};
+
+/// Marks an error as bad input (exit code 2).
+#[derive(Debug)]
+pub(crate) struct BadInput(pub(crate) String);
+
+impl std::fmt::Display for BadInput {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for BadInput {}
+
+/// A bad-input error with `message`.
+pub(crate) fn bad_input(message: impl Into<String>) -> anyhow::Error {
+    anyhow::Error::new(BadInput(message.into()))
+}
+
+/// 2 for bad input (library input errors, [`BadInput`]), 1 otherwise.
+pub(crate) fn exit_code(err: &anyhow::Error) -> u8 {
+    let bad = err.chain().any(|cause| {
+        cause.is::<BadInput>()
+            || cause.is::<indoorsim_sim::SimError>()
+            || cause.is::<indoorsim_sim::ScenarioError>()
+            || cause.is::<indoorsim_core::MapError>()
+            || cause.is::<indoorsim_core::CoreError>()
+            || cause.is::<indoorsim_planners::PlanError>()
+    });
+    if bad { 2 } else { 1 }
+}
+
+/// Whether the error is a closed stdout pipe (`indoorsim … | head`).
+pub(crate) fn is_broken_pipe(err: &anyhow::Error) -> bool {
+    err.chain().any(|cause| {
+        cause.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe)
+    })
+}
+
+/// The error and its causes on one line.
+pub(crate) fn one_line(err: &anyhow::Error) -> String {
+    let mut parts: Vec<String> = Vec::new();
+    for cause in err.chain() {
+        let text = cause.to_string();
+        if !parts.iter().any(|p| p.contains(&text)) {
+            parts.push(text);
+        }
+    }
+    parts.join(": ").replace('\n', " ")
+}
+
+/// One JSON Lines `run` record: `{"type":"run", …record keys…}`.
+pub(crate) fn run_line(record: &RunMetrics) -> anyhow::Result<String> {
+    tagged_line("run", serde_json::to_value(record)?)
+}
+
+/// One JSON Lines `summary` record.
+pub(crate) fn summary_line(summary: &BenchSummary) -> anyhow::Result<String> {
+    tagged_line("summary", serde_json::to_value(summary)?)
+}
+
+/// `value` (an object) with `"type": kind` first.
+pub(crate) fn tagged_line(kind: &str, value: serde_json::Value) -> anyhow::Result<String> {
+    let mut object = serde_json::Map::new();
+    object.insert("type".into(), kind.into());
+    if let serde_json::Value::Object(fields) = value {
+        object.extend(fields);
+    }
+    Ok(serde_json::to_string(&serde_json::Value::Object(object))?)
+}
+
+/// Writes `text` to `path` whole or not at all (temp file + rename).
+pub(crate) fn write_atomically(path: &Path, text: &str) -> anyhow::Result<()> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let name = path.file_name().ok_or_else(|| bad_input(format!("{}: not a file name", path.display())))?;
+    let tmp = dir.join(format!(".{}.tmp-{}", name.to_string_lossy(), std::process::id()));
+    let result = std::fs::File::create(&tmp)
+        .and_then(|mut f| f.write_all(text.as_bytes()).and_then(|()| f.sync_all()))
+        .and_then(|()| std::fs::rename(&tmp, path));
+    if let Err(err) = result {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(anyhow::Error::new(err).context(format!("cannot write {}", path.display())));
+    }
+    Ok(())
+}
+
+/// `mean ± ci95` with `digits` decimals, `–` when missing.
+pub(crate) fn mean_ci(stats: Option<&MetricStats>, digits: usize) -> String {
+    match stats {
+        Some(s) => match s.ci95 {
+            Some(ci) => format!("{:.digits$} ± {:.digits$}", s.mean, ci),
+            None => format!("{:.digits$}", s.mean),
+        },
+        None => "–".into(),
+    }
+}
+
+/// A plain text table: header row, then rows, columns padded to width.
+pub(crate) fn table(header: &[&str], rows: &[Vec<String>]) -> String {
+    let mut widths: Vec<usize> = header.iter().map(|h| h.chars().count()).collect();
+    for row in rows {
+        for (w, cell) in widths.iter_mut().zip(row) {
+            *w = (*w).max(cell.chars().count());
+        }
+    }
+    let line = |cells: Vec<String>| {
+        cells.iter().zip(&widths).enumerate().map(|(i, (c, w))| {
+            let pad = w - c.chars().count();
+            if i == 0 { format!("{c}{}", " ".repeat(pad)) } else { format!("{}{c}", " ".repeat(pad)) }
+        }).collect::<Vec<_>>().join("  ")
+    };
+    let mut out = line(header.iter().map(|s| s.to_string()).collect());
+    out.push('\n');
+    out.push_str(&widths.iter().map(|w| "-".repeat(*w)).collect::<Vec<_>>().join("  "));
+    out.push('\n');
+    for row in rows {
+        out.push_str(&line(row.clone()));
+        out.push('\n');
+    }
+    out
+}

@@ -1,0 +1,209 @@
+//! From a scenario to run records: load the map once, prepare the world,
+//! the sensor and the optimal-path yardstick, then run missions.
+
+use std::path::Path;
+use std::time::Instant;
+
+use indoorsim_core::grid::image::decode_image_bytes;
+use indoorsim_core::grid::load::LoadOptions;
+use indoorsim_core::kinematics::DiffDrive;
+use indoorsim_core::sensor::{RangeSensor, SensorModel};
+use indoorsim_core::{CollisionWith, MovingObstacle, OccupancyGrid, PathMode, Real, World};
+use indoorsim_planners::collision::CheckerKind;
+use indoorsim_planners::{Budget, PlanError, Planner, by_name};
+
+use crate::error::SimError;
+use crate::metrics::{CollisionKind, RunMetrics, RunStatus};
+use crate::mission::{Mission, MissionConfig, Outcome};
+use crate::observer::MissionObserver;
+use crate::optimal::optimal_path_length;
+use crate::scenario::{MoverMode, Scenario, ScenarioFile, SensorKind, builtin_scenarios};
+use crate::seed::{StreamId, stream_rng};
+
+/// A planner by name plus `KEY=VALUE` parameter overrides (applied after
+/// the scenario's own planner parameters).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct PlannerChoice {
+    /// Registry name (`rrt`, `rrt-star`, …).
+    pub name: String,
+    /// Overrides in order, e.g. `("refine_samples", "0")`.
+    pub params: Vec<(String, String)>,
+}
+
+impl PlannerChoice {
+    /// The planner `name` with no overrides.
+    pub fn named(name: impl Into<String>) -> Self {
+        Self { name: name.into(), params: Vec::new() }
+    }
+}
+
+/// A scenario ready to run missions on: the resolved scenario, the ground
+/// truth, the prepared sensor, the mission configuration and the optimal
+/// path length on the global map (for `optimality_ratio`).
+#[derive(Debug)]
+pub struct PreparedScenario {
+    scenario: Scenario,
+    world: World,
+    sensor: RangeSensor,
+    config: MissionConfig,
+    optimal_length: Option<Real>,
+}
+
+impl PreparedScenario {
+    /// Loads a built-in scenario by name (`A`, `B`, …) or, when `name` ends in
+    /// `.toml` or names an existing file, a scenario file.
+    pub fn load(name: &str) -> Result<Self, SimError> {
+        let path = Path::new(name);
+        if name.ends_with(".toml") || path.is_file() {
+            let file = ScenarioFile::load(path)?;
+            let grid = indoorsim_core::load(file.map_path())?;
+            let scenario = file.resolve(grid.georef().map(|g| g.resolution))?;
+            return Self::new(scenario, grid);
+        }
+        let builtin = builtin_scenarios().get(name)?;
+        let file = builtin.parse()?;
+        let label = format!("builtin:{}/{}", builtin.name(), builtin.map_file());
+        let grid = decode_image_bytes(builtin.map_bytes(), label, &LoadOptions::default())?;
+        let scenario = file.resolve(grid.georef().map(|g| g.resolution))?;
+        Self::new(scenario, grid)
+    }
+
+    /// Prepares `scenario` on its loaded map: checks start and goal against
+    /// the global map (footprint included), builds movers, sensor and the
+    /// optimal-path yardstick.
+    pub fn new(scenario: Scenario, grid: OccupancyGrid) -> Result<Self, SimError> {
+        scenario.check_placement(&grid)?;
+        let model = match scenario.sensor.model {
+            SensorKind::Beams => SensorModel::Beams,
+            SensorKind::Bins => SensorModel::Bins,
+        };
+        let sensor = RangeSensor::new(&grid, scenario.sensor.max_range, model)?;
+        let movers = scenario
+            .movers
+            .iter()
+            .enumerate()
+            .map(|(id, spec)| {
+                let mode = match spec.mode {
+                    MoverMode::PingPong => PathMode::PingPong,
+                    MoverMode::Loop => PathMode::Loop,
+                };
+                MovingObstacle::new(id, spec.shape, spec.path.clone(), spec.speed, mode)?.with_phase(spec.phase)
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let optimal_length = optimal_path_length(&grid, scenario.robot.radius, scenario.start, scenario.goal)
+            .ok()
+            .flatten();
+        let robot = &scenario.robot;
+        let config = MissionConfig {
+            robot_radius: robot.radius,
+            drive: DiffDrive::new(robot.track_width, robot.speed, robot.angular_speed)?,
+            sense_every: scenario.sensor.sense_every,
+            range: scenario.planner.range,
+            goal_tolerance: scenario.goal_tolerance,
+            budget: Budget { max_samples: scenario.planner.max_samples },
+            max_steps: scenario.limits.max_steps,
+            max_time_s: scenario.limits.max_time_s,
+            checker: CheckerKind::GridDda,
+            record_trees: false,
+        };
+        Ok(Self { scenario, world: World::new(grid, movers), sensor, config, optimal_length })
+    }
+
+    /// The resolved scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The ground truth.
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+
+    /// The mission configuration derived from the scenario.
+    pub fn config(&self) -> &MissionConfig {
+        &self.config
+    }
+
+    /// Mutable mission configuration (checker kind, tree recording).
+    pub fn config_mut(&mut self) -> &mut MissionConfig {
+        &mut self.config
+    }
+
+    /// Exact any-angle optimum on the inflated global map, cells (`None`
+    /// when the goal is unreachable on the global map).
+    pub fn optimal_length(&self) -> Option<Real> {
+        self.optimal_length
+    }
+
+    /// Builds the planner of `choice` with the scenario's planner parameters
+    /// and then the overrides. A scenario parameter the planner does not have
+    /// (`refine_samples` for RRT) is skipped; an unknown override is an error.
+    pub fn planner(&self, choice: &PlannerChoice) -> Result<Box<dyn Planner>, SimError> {
+        let mut planner = by_name(&choice.name)?;
+        let spec = &self.scenario.planner;
+        for (key, value) in [("goal_bias", spec.goal_bias.to_string()), ("refine_samples", spec.refine_samples.to_string())]
+        {
+            match planner.set_param(key, &value) {
+                Ok(()) | Err(PlanError::UnknownParameter { .. }) => {}
+                Err(other) => return Err(other.into()),
+            }
+        }
+        for (key, value) in &choice.params {
+            planner.set_param(key, value)?;
+        }
+        Ok(planner)
+    }
+
+    /// Runs one mission with `choice` and `seed` and returns its record.
+    /// `observer` sees every transition (pass [`crate::NoObserver`]).
+    pub fn run(
+        &self,
+        choice: &PlannerChoice,
+        run_index: u64,
+        seed: u64,
+        observer: &mut dyn MissionObserver,
+    ) -> Result<RunMetrics, SimError> {
+        let started = Instant::now();
+        let planner = self.planner(choice)?;
+        let rng = stream_rng(seed, StreamId::Planner);
+        let mut mission = Mission::new(
+            &self.world,
+            &self.sensor,
+            &self.config,
+            self.scenario.start,
+            self.scenario.goal,
+            planner,
+            rng,
+        )?;
+        let outcome = mission.run(observer);
+        let tally = mission.tally();
+        let mut record = RunMetrics::new(&self.scenario.name, &choice.name, run_index, seed);
+        record.status = match outcome {
+            Outcome::Reached => RunStatus::Reached,
+            Outcome::PlannerFailed(_) => RunStatus::PlannerFailed,
+            Outcome::Collision(_) => RunStatus::Collision,
+            Outcome::StepLimit => RunStatus::StepLimit,
+        };
+        if let Outcome::Collision(with) = outcome {
+            record.collisions = 1;
+            record.collision_with = Some(match with {
+                CollisionWith::Static => CollisionKind::Static,
+                CollisionWith::Mover { .. } => CollisionKind::Mover,
+            });
+        }
+        record.plans = tally.plans;
+        record.control_points = tally.control_points;
+        record.distance = tally.distance;
+        record.distance_ratio = tally.distance / self.scenario.straight_line_distance();
+        record.optimality_ratio = self.optimal_length.filter(|l| *l > 0.0).map(|l| tally.distance / l);
+        record.planning_time_s = tally.planning_time_s;
+        record.map_update_time_s = tally.map_update_time_s;
+        record.mission_time_s = mission.time_s();
+        record.rotation_rad = tally.rotation_rad;
+        record.tree_size = tally.tree_size;
+        record.sensor_updates = tally.sensor_updates;
+        record.distance_m = self.world.grid().georef().map(|g| tally.distance * g.resolution);
+        record.wall_time_s = started.elapsed().as_secs_f64();
+        Ok(record)
+    }
+}
