@@ -1,1 +1,2 @@
 //! End-to-end tests of indoorsim, one binary organised by area.
+mod maps;
