@@ -165,10 +165,10 @@ pub fn first_static_contact<O: Occupancy + ?Sized>(grid: &O, a: Point, b: Point,
     let d = b - a;
     // The outside: four closed half-planes.
     let mut best = [
-        linear_entry(a.x - radius, d.x),
-        linear_entry(w - a.x - radius, -d.x),
-        linear_entry(a.y - radius, d.y),
-        linear_entry(h - a.y - radius, -d.y),
+        linear_entry(a.x - radius, b.x - radius),
+        linear_entry(w - a.x - radius, w - b.x - radius),
+        linear_entry(a.y - radius, b.y - radius),
+        linear_entry(h - a.y - radius, h - b.y - radius),
     ]
     .into_iter()
     .flatten()
@@ -213,6 +213,11 @@ pub fn first_static_contact<O: Occupancy + ?Sized>(grid: &O, a: Point, b: Point,
                 }
             }
         }
+    }
+    if best.is_none() && a != b {
+        // A contact exactly at the end point can be lost to rounding in the
+        // entry fractions; the stationary test at `b` is exact comparisons.
+        return first_static_contact(grid, b, b, radius).map(|_| 1.0);
     }
     best
 }
@@ -289,13 +294,14 @@ fn clamp_index(value: Real, rounding: CeilOrFloor, len: usize) -> usize {
     rounded.clamp(0.0, (len - 1) as Real) as usize
 }
 
-/// First `f ∈ [0, 1]` with `g0 + dg·f <= 0`, or `None`.
-fn linear_entry(g0: Real, dg: Real) -> Option<Real> {
+/// First `f ∈ [0, 1]` at which the linear function with values `g0` at 0
+/// and `g1` at 1 is `<= 0`, or `None`. Both end values are computed directly
+/// by the caller, so a contact exactly at the end is never lost to rounding.
+fn linear_entry(g0: Real, g1: Real) -> Option<Real> {
     if g0 <= 0.0 {
         Some(0.0)
-    } else if dg < 0.0 {
-        let f = g0 / -dg;
-        (f <= 1.0).then_some(f)
+    } else if g1 <= 0.0 {
+        Some((g0 / (g0 - g1)).min(1.0))
     } else {
         None
     }
