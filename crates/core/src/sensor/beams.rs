@@ -253,6 +253,12 @@ impl BeamSensor {
         let (cos_t, sin_t) = (pose.theta.cos(), pose.theta.sin());
         let origin = pose.position();
         let mut stats = SweepStats::default();
+        // The f32 jumps keep a 0.05-cell margin: only use them where f32
+        // positions are accurate to well under that (coordinates < 2^16);
+        // elsewhere the exact finish (f64 jumps) does all the work.
+        let limit = Real::from(1u32 << 16);
+        let simd =
+            origin.x.abs().max(origin.y.abs()) + self.max_range < limit && (w as Real) < limit && (h as Real) < limit;
         for base in (0..READINGS).step_by(LANES) {
             let mut lanes = [Lane::EMPTY; LANES];
             for (l, lane) in lanes.iter_mut().enumerate() {
@@ -262,7 +268,9 @@ impl BeamSensor {
                     *lane = Lane { dir, t_in, t_out, t_land: t_in, open: false, live: true };
                 }
             }
-            self.jump_simd(origin, &mut lanes, &mut stats);
+            if simd {
+                self.jump_simd(origin, &mut lanes, &mut stats);
+            }
             for (l, lane) in lanes.iter().enumerate() {
                 if !lane.live {
                     continue;
@@ -564,6 +572,20 @@ mod tests {
         }
         sensor.sweep(Pose::new(3.0, 10.5, 0.0), &[], &mut fast);
         assert_eq!(fast.reading(359).unwrap(), Hit { distance: 696.0, kind: HitKind::Static { col: 699, row: 10 } });
+    }
+
+    #[test]
+    fn fast_path_equals_plain_dda_from_far_outside_the_map() {
+        let cells = floor_plan_cells(200, 150, 3);
+        let grid = OccupancyGrid::from_cells(200, 150, cells).unwrap();
+        let sensor = BeamSensor::new(&grid, 2e5).unwrap();
+        let (mut fast, mut plain) = (Scan::new(), Scan::new());
+        for pose in [Pose::new(-70_000.25, 75.5, 0.0005), Pose::new(100.0, 90_000.0, -1.5707)] {
+            sensor.sweep(pose, &[], &mut fast);
+            sensor.sweep_exact(pose, &[], &mut plain);
+            assert_eq!(fast.readings(), plain.readings());
+            assert!(fast.readings().iter().any(Option::is_some));
+        }
     }
 
     fn grid(text: &str) -> OccupancyGrid {

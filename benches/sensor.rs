@@ -1,0 +1,151 @@
+//! Criterion benchmarks of the range sensor (SPEC §9): one 360-beam sweep at
+//! range 300 cells from 100 seeded free poses, on a deterministic 640×480
+//! multi-room floor plan and on the real `nav2_warehouse` map.
+//!
+//! `cargo bench --bench sensor`. Besides criterion's timings it prints the
+//! mean work per sweep (cells walked exactly, distance-field look-ups).
+
+use std::hint::black_box;
+use std::path::Path;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use indoorsim_core::sensor::{BeamSensor, BinSensor, Scan};
+use indoorsim_core::{OccupancyGrid, Pose};
+
+#[allow(dead_code, unreachable_pub)]
+#[path = "../crates/core/src/sensor/floor_plan.rs"]
+mod floor_plan;
+
+const RANGE: f64 = 300.0;
+const POSES: usize = 100;
+const WAREHOUSE: &str = "/work/shared/maps-real/nav2_warehouse/warehouse.pgm";
+
+/// A bench input: grid plus 100 seeded free poses.
+struct Input {
+    name: &'static str,
+    grid: OccupancyGrid,
+    poses: Vec<Pose>,
+}
+
+fn floor_plan_input() -> Input {
+    let (w, h) = (640, 480);
+    let cells = floor_plan::floor_plan_cells(w, h, 7);
+    let poses =
+        floor_plan::free_poses(&cells, w, h, POSES, 2024).into_iter().map(|(x, y, t)| Pose::new(x, y, t)).collect();
+    Input { name: "floor640", grid: OccupancyGrid::from_cells(w, h, cells).expect("floor plan"), poses }
+}
+
+/// Reads a binary 8-bit PGM by hand (bench input only): value < 250 is
+/// occupied.
+fn warehouse_input() -> Option<Input> {
+    let bytes = std::fs::read(Path::new(WAREHOUSE)).ok()?;
+    let mut fields = Vec::new();
+    let mut pos = 0;
+    while fields.len() < 4 {
+        while pos < bytes.len() && bytes[pos].is_ascii_whitespace() {
+            pos += 1;
+        }
+        if bytes.get(pos) == Some(&b'#') {
+            while pos < bytes.len() && bytes[pos] != b'\n' {
+                pos += 1;
+            }
+            continue;
+        }
+        let start = pos;
+        while pos < bytes.len() && !bytes[pos].is_ascii_whitespace() {
+            pos += 1;
+        }
+        fields.push(String::from_utf8_lossy(&bytes[start..pos]).into_owned());
+    }
+    pos += 1;
+    if fields[0] != "P5" || fields[3] != "255" {
+        return None;
+    }
+    let (w, h): (usize, usize) = (fields[1].parse().ok()?, fields[2].parse().ok()?);
+    let pixels = bytes.get(pos..pos + w * h)?;
+    let cells: Vec<u8> = pixels.iter().map(|&v| u8::from(v < 250)).collect();
+    let poses =
+        floor_plan::free_poses(&cells, w, h, POSES, 2024).into_iter().map(|(x, y, t)| Pose::new(x, y, t)).collect();
+    Some(Input { name: "warehouse", grid: OccupancyGrid::from_cells(w, h, cells).ok()?, poses })
+}
+
+/// Mean work per sweep over the input's poses.
+fn report_work(input: &Input, label: &str, sweep: impl Fn(Pose, &mut Scan)) {
+    let mut scan = Scan::new();
+    let (mut cells, mut lookups, mut hits) = (0u64, 0u64, 0usize);
+    for &pose in &input.poses {
+        sweep(pose, &mut scan);
+        cells += scan.stats().cells_visited;
+        lookups += scan.stats().field_lookups;
+        hits += scan.readings().iter().flatten().count();
+    }
+    let n = input.poses.len() as f64;
+    // Thread CPU time per sweep (immune to other processes taking the cores):
+    // median over 15 rounds of one sweep from every pose.
+    let mut rounds: Vec<f64> = (0..15)
+        .filter_map(|_| {
+            let start = thread_cpu_ns()?;
+            for &pose in &input.poses {
+                sweep(black_box(pose), &mut scan);
+            }
+            Some((thread_cpu_ns()? - start) as f64 / n / 1000.0)
+        })
+        .collect();
+    rounds.sort_by(f64::total_cmp);
+    let cpu = rounds.get(rounds.len() / 2).map_or("n/a".to_string(), |us| format!("{us:.1} µs"));
+    eprintln!(
+        "{}/{label}: {:.0} cells visited, {:.0} field look-ups, {:.1} hits per sweep; median thread CPU time {cpu} per sweep",
+        input.name,
+        cells as f64 / n,
+        lookups as f64 / n,
+        hits as f64 / n
+    );
+}
+
+/// CPU time consumed by this thread, ns (Linux `schedstat`; `None` elsewhere).
+fn thread_cpu_ns() -> Option<u64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    text.split_whitespace().next()?.parse().ok()
+}
+
+fn bench_input(c: &mut Criterion, input: &Input) {
+    let beams = BeamSensor::new(&input.grid, RANGE).expect("range");
+    let bins = BinSensor::new(&input.grid, RANGE).expect("range");
+    report_work(input, "beams", |p, s| beams.sweep(p, &[], s));
+    report_work(input, "beams_plain", |p, s| beams.sweep_exact(p, &[], s));
+    report_work(input, "bins", |p, s| bins.sweep(p, &[], s));
+
+    let mut group = c.benchmark_group(format!("sensor/{}", input.name));
+    let mut scan = Scan::new();
+    let mut i = 0;
+    group.bench_function("beams", |b| {
+        b.iter(|| {
+            i = (i + 1) % input.poses.len();
+            beams.sweep(black_box(input.poses[i]), &[], &mut scan);
+        })
+    });
+    group.bench_function("beams_plain", |b| {
+        b.iter(|| {
+            i = (i + 1) % input.poses.len();
+            beams.sweep_exact(black_box(input.poses[i]), &[], &mut scan);
+        })
+    });
+    group.bench_function("bins", |b| {
+        b.iter(|| {
+            i = (i + 1) % input.poses.len();
+            bins.sweep(black_box(input.poses[i]), &[], &mut scan);
+        })
+    });
+    group.finish();
+}
+
+fn sensor_benches(c: &mut Criterion) {
+    bench_input(c, &floor_plan_input());
+    match warehouse_input() {
+        Some(input) => bench_input(c, &input),
+        None => eprintln!("skipping the warehouse bench: {WAREHOUSE} not readable"),
+    }
+}
+
+criterion_group!(benches, sensor_benches);
+criterion_main!(benches);
