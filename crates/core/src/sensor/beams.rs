@@ -580,7 +580,9 @@ mod tests {
         let grid = OccupancyGrid::from_cells(200, 150, cells).unwrap();
         let sensor = BeamSensor::new(&grid, 2e5).unwrap();
         let (mut fast, mut plain) = (Scan::new(), Scan::new());
-        for pose in [Pose::new(-70_000.25, 75.5, 0.0005), Pose::new(100.0, 90_000.0, -1.5707)] {
+        for pose in
+            [Pose::new(-70_000.25, 75.5, 0.0005), Pose::new(100.0, 90_000.0, -std::f64::consts::FRAC_PI_2 + 1e-4)]
+        {
             sensor.sweep(pose, &[], &mut fast);
             sensor.sweep_exact(pose, &[], &mut plain);
             assert_eq!(fast.readings(), plain.readings());
