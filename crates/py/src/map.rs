@@ -28,14 +28,6 @@ pub struct Map {
     grid: OccupancyGrid,
 }
 
-impl Map {
-    /// The grid behind this map (for bindings that plan or simulate on it).
-    #[allow(dead_code)]
-    pub(crate) fn grid(&self) -> &OccupancyGrid {
-        &self.grid
-    }
-}
-
 #[pymethods]
 impl Map {
     /// Builds a map from a 2-d numpy array indexed ``[row, col]``.
@@ -62,6 +54,7 @@ impl Map {
         origin: Option<(f64, f64, f64)>,
     ) -> PyResult<Self> {
         let georef = georef_from_args(resolution, origin)?;
+        // The copy keeps the GIL: `cells` is memory that Python threads may write.
         let (width, height, values) = cells_from_array(cells)?;
         let grid = OccupancyGrid::from_cells(width, height, values).map_err(map_error_to_py)?;
         let grid = match georef {
