@@ -20,12 +20,8 @@ use std::time::Instant;
 
 use indoorsim_core::kinematics::{DiffDrive, MotionSegment};
 use indoorsim_core::sensor::{HitKind, RangeSensor, Scan};
-use indoorsim_core::{
-    CollisionJudge, CollisionWith, LocalMap, MoverState, Occupancy, Point, Pose, Real, World,
-};
-use indoorsim_planners::collision::{
-    CheckerKind, CollisionChecker, MapChecker, TimedChecker, TrackedMover,
-};
+use indoorsim_core::{CollisionJudge, CollisionWith, LocalMap, MoverState, Occupancy, Point, Pose, Real, World};
+use indoorsim_planners::collision::{CheckerKind, CollisionChecker, MapChecker, TimedChecker, TrackedMover};
 use indoorsim_planners::{Bounds, Budget, MotionLimits, PlanError, PlanRequest, Planner};
 use rand_chacha::ChaCha8Rng;
 
@@ -161,7 +157,7 @@ impl<'w> Mission<'w> {
     /// A mission from `start` (heading 0) to `goal` in `world`, sensing with
     /// `sensor` (prepared on the world's grid), planning with `planner`
     /// seeded by `rng`. Start and goal are expected to have been validated
-    /// against the global map (see [`crate::validate_endpoints`]).
+    /// against the global map (see [`crate::Scenario::check_placement`]).
     pub fn new(
         world: &'w World,
         sensor: &'w RangeSensor,
