@@ -1,0 +1,128 @@
+//! Missions end to end on the built-in scenarios (SPEC §6–8, §12): the
+//! acceptance figures of the mission-simulator issue, over 100 seeds.
+
+use indoorsim_core::Occupancy as _;
+use indoorsim_planners::planner_names;
+use indoorsim_sim::{
+    MissionEvent, MissionObserver, NoObserver, PlannerChoice, PreparedScenario, RunMetrics, RunStatus, run_seed,
+};
+
+const RUNS: u64 = 100;
+
+fn bench(scenario: &PreparedScenario, planner: &str, runs: u64) -> Vec<RunMetrics> {
+    let choice = PlannerChoice::named(planner);
+    (0..runs).map(|i| scenario.run(&choice, i, run_seed(0, i), &mut NoObserver).unwrap()).collect()
+}
+
+fn mean(records: &[RunMetrics], metric: impl Fn(&RunMetrics) -> f64) -> f64 {
+    records.iter().map(metric).sum::<f64>() / records.len() as f64
+}
+
+#[test]
+fn scenarios_a_and_b_every_planner_always_reaches_the_goal_without_collision() {
+    for name in ["A", "B"] {
+        let scenario = PreparedScenario::load(name).unwrap();
+        for planner in planner_names() {
+            let records = bench(&scenario, planner, RUNS);
+            for r in &records {
+                assert_eq!(r.status, RunStatus::Reached, "{name} {planner} run {}: {r:?}", r.run_index);
+                assert_eq!(r.collisions, 0);
+                let ratio = r.optimality_ratio.expect("A and B have an optimal path");
+                assert!(ratio >= 1.0 - 1e-9, "{name} {planner} run {}: optimality ratio {ratio} < 1", r.run_index);
+            }
+            if name == "A" {
+                assert!(mean(&records, |r| r.plans as f64) > 1.0, "{planner} never replanned on A");
+            }
+        }
+    }
+}
+
+#[test]
+fn scenario_b_straight_route_planners_stay_near_the_straight_line() {
+    let scenario = PreparedScenario::load("B").unwrap();
+    let ratio = |planner: &str| mean(&bench(&scenario, planner, RUNS), |r| r.distance_ratio);
+    let (rrt, rrt_star, connect) = (ratio("rrt"), ratio("rrt-star"), ratio("rrt-connect"));
+    assert!(connect <= 1.15, "rrt-connect distance ratio {connect}");
+    assert!(rrt_star <= 1.40 && rrt_star <= rrt, "rrt-star {rrt_star} vs rrt {rrt}");
+    assert!(ratio("rrt-dynamic") <= 1.40);
+}
+
+/// Records the routes a mission plans and the local map when each was planned.
+#[derive(Default)]
+struct RouteLog {
+    routes: Vec<Vec<indoorsim_core::Point>>,
+}
+
+impl MissionObserver for RouteLog {
+    fn on_event(&mut self, event: &MissionEvent<'_>) {
+        if let MissionEvent::Planned { plan, .. } = event {
+            self.routes.push(plan.route.clone());
+        }
+    }
+}
+
+#[test]
+fn scenario_a_first_route_crosses_an_unseen_wall_and_is_replanned() {
+    let scenario = PreparedScenario::load("A").unwrap();
+    let grid = scenario.world().grid();
+    let truth = indoorsim_planners::collision::BruteForceChecker::new(grid.clone(), 0.0);
+    let mut log = RouteLog::default();
+    let record = scenario.run(&PlannerChoice::named("rrt"), 0, run_seed(0, 0), &mut log).unwrap();
+    assert_eq!(record.status, RunStatus::Reached);
+    assert!(log.routes.len() >= 2, "no replan");
+    let first = &log.routes[0];
+    let crosses = first.windows(2).any(|w| {
+        use indoorsim_planners::collision::CollisionChecker;
+        !truth.segment_free(w[0], w[1])
+    });
+    assert!(crosses, "the first route of A should run through walls the robot has not seen yet");
+    assert!(grid.width() >= 600, "scenario A is a floor plan");
+}
+
+#[test]
+fn same_seed_gives_the_same_record_apart_from_time_fields() {
+    let scenario = PreparedScenario::load("A").unwrap();
+    for planner in planner_names() {
+        let choice = PlannerChoice::named(*planner);
+        let mask = |mut r: RunMetrics| {
+            r.planning_time_s = 0.0;
+            r.map_update_time_s = 0.0;
+            r.wall_time_s = 0.0;
+            r
+        };
+        let a = mask(scenario.run(&choice, 3, run_seed(0, 3), &mut NoObserver).unwrap());
+        let b = mask(scenario.run(&choice, 3, run_seed(0, 3), &mut NoObserver).unwrap());
+        assert_eq!(a, b);
+    }
+}
+
+/// Counts the local map's hits at each plan.
+#[derive(Default)]
+struct HitsAtPlans {
+    hits_now: usize,
+    at_plans: Vec<usize>,
+}
+
+impl MissionObserver for HitsAtPlans {
+    fn on_event(&mut self, event: &MissionEvent<'_>) {
+        match event {
+            MissionEvent::Sensed { local_map, .. } => self.hits_now = local_map.hit_count(),
+            MissionEvent::Planned { .. } | MissionEvent::PlanFailed { .. } => self.at_plans.push(self.hits_now),
+            _ => {}
+        }
+    }
+}
+
+#[test]
+fn static_scenario_replans_only_after_the_local_map_changed() {
+    let scenario = PreparedScenario::load("A").unwrap();
+    for planner in planner_names() {
+        for i in 0..10 {
+            let mut log = HitsAtPlans::default();
+            scenario.run(&PlannerChoice::named(*planner), i, run_seed(0, i), &mut log).unwrap();
+            for pair in log.at_plans.windows(2) {
+                assert!(pair[1] > pair[0], "{planner} run {i}: replanned on an unchanged local map {:?}", log.at_plans);
+            }
+        }
+    }
+}
