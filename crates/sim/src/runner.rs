@@ -102,7 +102,7 @@ impl PreparedScenario {
             budget: Budget { max_samples: scenario.planner.max_samples },
             max_steps: scenario.limits.max_steps,
             max_time_s: scenario.limits.max_time_s,
-            checker: CheckerKind::GridDda,
+            checker: CheckerKind::default(),
             record_trees: false,
         };
         Ok(Self { scenario, world: World::new(grid, movers), sensor, config, optimal_length })

@@ -2,14 +2,15 @@
 //! (grid traversal over the inflated grid, or parry over the raw grid) plus
 //! the tracked movers, updated incrementally after each sensing step.
 //!
-//! **Default: [`CheckerKind::Parry`]** (BVH walk), by measurement (`cargo
-//! bench --bench collision`, 640×480 multi-room plan, 1000 random 50-cell
-//! segments): about 0.5–0.7 µs per segment against 0.8–1.3 µs for the grid
-//! walk, at radius 0 and 3 alike, and it is exact (the grid walk falsely
-//! blocks 2.4 % of the free segments at radius 3). The grid walk's
-//! incremental update is cheaper (0.04–0.7 ms against ~0.2 ms per scan,
-//! several ms when parry re-merges), but a plan makes thousands of segment
-//! checks per map update, so query speed wins. Exact-footprint queries
+//! **Default: [`CheckerKind::GridDda`]**, for missions. On a full floor plan
+//! (`cargo bench --bench collision`, 1000 random 50-cell segments) the parry
+//! BVH walk answers faster (about 0.5–0.7 µs against 0.8–1.3 µs per segment)
+//! and is exact, while the grid walk falsely blocks 2.4 % of the free
+//! segments at radius 3. But planning happens on a *partial* map: an exact
+//! checker lets a route graze a seen cell by a hair and clip the unseen
+//! corner beside it (scenario A: 8 of 400 missions collided with `parry`,
+//! none with `grid-dda`), and the grid walk's cell-granular margin prevents
+//! that. Its incremental update is also cheaper. Exact-footprint queries
 //! ([`CollisionChecker::segment_free_exact`], used for a start inside a
 //! fresh inflation margin, SPEC §12) always go to the exact parry checker
 //! over the raw cells, kept beside the grid when the grid walk is chosen.
@@ -22,12 +23,12 @@ use crate::collision::{CollisionChecker, GridDda, MoverChecker, ParryChecker, Pa
 /// Which static map checker a [`MapChecker`] plans with, selectable by name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum CheckerKind {
-    /// [`GridDda`] over the inflated grid (`grid-dda`): conservative at
-    /// `r > 0`, cheapest to update.
-    GridDda,
-    /// [`ParryChecker`] walking the BVH over raw rectangles (`parry`, the
-    /// default): exact and the fastest query on the measured plan.
+    /// [`GridDda`] over the inflated grid (`grid-dda`, the default):
+    /// conservative at `r > 0`, cheapest to update.
     #[default]
+    GridDda,
+    /// [`ParryChecker`] walking the BVH over raw rectangles (`parry`):
+    /// exact and the fastest query on the measured plan.
     Parry,
     /// [`ParryChecker`] with parry's generic compound queries
     /// (`parry-generic`): for comparison.
@@ -36,7 +37,7 @@ pub enum CheckerKind {
 
 impl CheckerKind {
     /// Every kind, default first.
-    pub const ALL: [CheckerKind; 3] = [CheckerKind::Parry, CheckerKind::GridDda, CheckerKind::ParryGeneric];
+    pub const ALL: [CheckerKind; 3] = [CheckerKind::GridDda, CheckerKind::Parry, CheckerKind::ParryGeneric];
 
     /// The kind called `name` (`grid-dda`, `parry`, `parry-generic`).
     ///
@@ -255,7 +256,7 @@ mod tests {
         for kind in CheckerKind::ALL {
             assert_eq!(CheckerKind::from_name(kind.name()).unwrap(), kind);
         }
-        assert_eq!(CheckerKind::default(), CheckerKind::Parry);
+        assert_eq!(CheckerKind::default(), CheckerKind::GridDda);
         assert_eq!(
             CheckerKind::from_name("grid").unwrap_err().to_string(),
             "unknown collision checker \"grid\" (expected one of: parry, grid-dda, parry-generic)"
