@@ -342,7 +342,9 @@ impl<'w> Mission<'w> {
     fn motion_toward(&self, target: Point) -> MissionState {
         let offset = target - self.pose.position();
         let heading = offset.y.atan2(offset.x);
-        if indoorsim_core::wrap_angle(heading - self.pose.theta).abs() > ALIGNED_EPS {
+        // A route point the robot already stands on needs no turn (its
+        // heading is undefined): travelling the empty segment reaches it.
+        if offset.norm() > AT_GOAL_EPS && indoorsim_core::wrap_angle(heading - self.pose.theta).abs() > ALIGNED_EPS {
             MissionState::Turn { target }
         } else {
             MissionState::Travel { target }
