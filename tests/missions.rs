@@ -126,3 +126,27 @@ fn static_scenario_replans_only_after_the_local_map_changed() {
         }
     }
 }
+
+#[test]
+fn corridor_people_rrt_dynamic_avoids_people_that_static_planners_hit() {
+    let scenario = PreparedScenario::load("corridor-people").unwrap();
+    let dynamic = bench(&scenario, "rrt-dynamic", RUNS);
+    let success = dynamic.iter().filter(|r| r.status == RunStatus::Reached).count();
+    let collided = dynamic.iter().filter(|r| r.collisions > 0).count();
+    assert!(success >= 90, "rrt-dynamic reached the goal in {success} of {RUNS} runs");
+    assert!(collided <= 2, "rrt-dynamic collided in {collided} of {RUNS} runs");
+    let rrt = bench(&scenario, "rrt", RUNS);
+    let rrt_collided = rrt.iter().filter(|r| r.status == RunStatus::Collision).count();
+    assert!(rrt_collided >= 20, "rrt collided in only {rrt_collided} of {RUNS} runs: the scenario tests nothing");
+}
+
+#[test]
+fn issue_4_route_point_under_the_robot_does_not_loop_to_the_step_limit() {
+    // Seeds 4 and 6 of rrt on the corridor once turned in place forever
+    // toward a route point the robot already stood on.
+    let scenario = PreparedScenario::load("corridor-people").unwrap();
+    for i in [4, 6] {
+        let record = scenario.run(&PlannerChoice::named("rrt"), i, run_seed(0, i), &mut NoObserver).unwrap();
+        assert_ne!(record.status, RunStatus::StepLimit, "run {i}: {record:?}");
+    }
+}
