@@ -195,13 +195,13 @@ fn corridor_people_corridor_is_the_only_way_and_people_stay_in_free_space() {
 }
 
 #[test]
-fn real_8room_pair_is_reachable_and_matches_scen_row() {
-    let s = load_scenario("real_8room.toml");
-    assert!(s.map.ends_with("tests/data/real/movingai/8room_000.map"));
-    let grid = load_movingai(&movingai_dir().join("8room_000.map"));
+fn real_arena2_pair_is_reachable_and_matches_scen_row() {
+    let s = load_scenario("real_arena2.toml");
+    assert!(s.map.ends_with("tests/data/real/movingai/arena2.map"));
+    let grid = load_movingai(&movingai_dir().join("arena2.map"));
     let graph = VisibilityGraph::new(&grid, s.radius).unwrap();
-    let path = graph.shortest_path(s.start, s.goal).unwrap().expect("8room pair reachable");
-    assert!(path.length <= 855.097_546_38 + 1e-6, "{}", path.length);
+    let path = graph.shortest_path(s.start, s.goal).unwrap().expect("arena2 pair reachable");
+    assert!(path.length <= 360.710_678_10 + 1e-6, "{}", path.length);
 }
 
 #[test]
