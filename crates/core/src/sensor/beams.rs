@@ -245,11 +245,18 @@ impl BeamSensor {
     /// exact walk for the last cells. Bit-identical to
     /// [`BeamSensor::sweep_exact`].
     pub fn sweep(&self, pose: Pose, movers: &[MoverState], scan: &mut Scan) {
+        let (w, h) = (self.field.width(), self.field.height());
+        // A sensor outside the map (never a robot's, which cannot leave it)
+        // takes the plain walk: the fast path's clipping at the map's edge
+        // differed from it on a beam entering exactly through a corner.
+        if !(pose.x >= 0.0 && pose.y >= 0.0 && pose.x <= w as Real && pose.y <= h as Real) {
+            self.sweep_exact(pose, movers, scan);
+            return;
+        }
         scan.reset(pose, self.max_range);
         if !pose_is_finite(&pose) {
             return;
         }
-        let (w, h) = (self.field.width(), self.field.height());
         let (cos_t, sin_t) = (pose.theta.cos(), pose.theta.sin());
         let origin = pose.position();
         let mut stats = SweepStats::default();
@@ -493,6 +500,20 @@ mod tests {
             (0u32..360).prop_map(|k| Real::from(k).to_radians()),
             -7.0..7.0f64,
         ]
+    }
+
+    #[test]
+    fn fast_path_from_outside_the_map_through_a_corner_equals_plain_dda() {
+        // Found by the property test below: beam 226 enters the 5x3 map exactly
+        // through the corner (5, 2) of cell (4, 2).
+        let grid = grid_from(5, 3, 14493012423524802192, 13);
+        let sensor = BeamSensor::new(&grid, 30.0).unwrap();
+        let pose = Pose::new(11.5, 8.5, 0.0);
+        let (mut fast, mut plain) = (Scan::new(), Scan::new());
+        sensor.sweep(pose, &[], &mut fast);
+        sensor.sweep_exact(pose, &[], &mut plain);
+        assert_matches_reference(&grid, pose, 30.0, &plain);
+        assert_eq!(fast.readings(), plain.readings());
     }
 
     proptest! {
