@@ -6,8 +6,10 @@
 //! was wrong" from "the planner gave up".
 
 use indoorsim_core::MapError;
+use indoorsim_planners::PlanError;
+use indoorsim_sim::SimError;
 use pyo3::PyErr;
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::exceptions::{PyFileNotFoundError, PyRuntimeError, PyValueError};
 
 pyo3::create_exception!(
     indoorsim,
@@ -23,4 +25,36 @@ pyo3::create_exception!(
 /// the error's one-line message (which names the file, field or value).
 pub(crate) fn map_error_to_py(err: MapError) -> PyErr {
     PyValueError::new_err(err.to_string())
+}
+
+/// Converts a simulator error into a Python exception with the CLI's
+/// message: a missing map file raises `FileNotFoundError`, an unknown or
+/// badly parameterised planner and every scenario problem raise
+/// `ValueError`, a failing thread pool raises `RuntimeError`.
+pub(crate) fn sim_error_to_py(err: SimError) -> PyErr {
+    match err {
+        SimError::Map(MapError::NotFound { .. }) => PyFileNotFoundError::new_err(err.to_string()),
+        SimError::ThreadPool { .. } => PyRuntimeError::new_err(err.to_string()),
+        other => PyValueError::new_err(other.to_string()),
+    }
+}
+
+/// Converts a map-loading error: `FileNotFoundError` for a missing file,
+/// `ValueError` with the loader's message otherwise.
+pub(crate) fn load_error_to_py(err: MapError) -> PyErr {
+    match err {
+        MapError::NotFound { .. } => PyFileNotFoundError::new_err(err.to_string()),
+        other => PyValueError::new_err(other.to_string()),
+    }
+}
+
+/// Converts a planner error: bad names or parameters are the caller's input
+/// (`ValueError`); everything else is a failed search ([`PlanningError`]).
+pub(crate) fn plan_error_to_py(err: PlanError) -> PyErr {
+    match err {
+        PlanError::UnknownPlanner { .. } | PlanError::UnknownParameter { .. } | PlanError::InvalidParameter { .. } => {
+            PyValueError::new_err(err.to_string())
+        }
+        other => PlanningError::new_err(other.to_string()),
+    }
 }

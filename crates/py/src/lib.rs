@@ -15,6 +15,9 @@
 
 mod errors;
 mod map;
+mod pyplanner;
+mod run;
+mod scenario;
 
 /// The native module `indoorsim._indoorsim`; import `indoorsim` instead.
 #[pyo3::pymodule]
@@ -24,7 +27,11 @@ mod _indoorsim {
     #[pymodule_export]
     use crate::errors::PlanningError;
     #[pymodule_export]
-    use crate::map::Map;
+    use crate::map::{Map, load_map};
+    #[pymodule_export]
+    use crate::run::{RunResult, bench, plan, run, sense, summarize};
+    #[pymodule_export]
+    use crate::scenario::{PyScenario, load_scenario, scenario, scenarios};
 
     /// Adds the attributes that are not classes or functions.
     #[pymodule_init]

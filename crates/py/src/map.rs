@@ -28,6 +28,18 @@ pub struct Map {
     grid: OccupancyGrid,
 }
 
+impl Map {
+    /// Wraps a grid loaded or built on the Rust side.
+    pub(crate) fn from_grid(grid: OccupancyGrid) -> Self {
+        Self { grid }
+    }
+
+    /// The wrapped grid.
+    pub(crate) fn grid(&self) -> &OccupancyGrid {
+        &self.grid
+    }
+}
+
 #[pymethods]
 impl Map {
     /// Builds a map from a 2-d numpy array indexed ``[row, col]``.
@@ -221,4 +233,15 @@ fn cells_from_array(cells: &Bound<'_, PyAny>) -> PyResult<(usize, usize, Vec<u8>
         return Err(PyValueError::new_err(format!("cells must have dtype bool or uint8, got {dtype}")));
     };
     Ok((width, height, values))
+}
+
+/// Loads a map file: an image (PNG, GIF, PGM/PNM, BMP), a ROS map
+/// (``.yaml`` + image, with resolution and origin) or a MovingAI ``.map``.
+///
+/// Raises ``FileNotFoundError`` for a missing file and ``ValueError`` for
+/// anything else wrong with it (same messages as the CLI). Runs without the GIL.
+#[pyfunction]
+pub(crate) fn load_map(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Map> {
+    let grid = py.detach(|| indoorsim_core::load(&path)).map_err(crate::errors::load_error_to_py)?;
+    Ok(Map::from_grid(grid))
 }

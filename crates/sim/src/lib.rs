@@ -14,14 +14,14 @@ pub mod summary;
 pub use bench::{BenchOptions, BenchOutput, Job, Progress, ProgressFn, make_jobs, run_jobs};
 pub use error::{ScenarioError, SimError};
 pub use metrics::{CollisionKind, RunMetrics, RunStatus};
+pub use mission::{Mission, MissionConfig, MissionState, MissionTally, Outcome};
+pub use observer::{MissionEvent, MissionObserver, NoObserver};
+pub use optimal::{OptimalError, OptimalPath, VisibilityGraph, optimal_path, optimal_path_length};
+pub use runner::{PlannerChoice, PreparedScenario};
 pub use scenario::{
     BEAM_RESOLVED_RANGE, BuiltinScenario, DEFAULTS, LimitsSpec, MoverMode, MoverShapeKind, MoverSpec, PlannerSpec,
     RobotSpec, Scenario, ScenarioDefaults, ScenarioFile, ScenarioRegistry, ScenarioWarning, SensorKind, SensorSpec,
     builtin_scenarios, fnv1a64,
 };
-pub use mission::{Mission, MissionConfig, MissionState, MissionTally, Outcome};
-pub use observer::{MissionEvent, MissionObserver, NoObserver};
-pub use optimal::{OptimalError, OptimalPath, VisibilityGraph, optimal_path, optimal_path_length};
-pub use runner::{PlannerChoice, PreparedScenario};
 pub use seed::{StreamId, derive_seed, run_seed, stream_rng};
 pub use summary::{BenchSummary, MetricStats, summarize};

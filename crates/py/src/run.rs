@@ -1,0 +1,475 @@
+//! Missions and benchmarks from Python: `run`, `bench`, `summarize`, plus
+//! the planner-only `plan` and the sensor-only `sense`.
+//!
+//! Missions run without the GIL. Records cross the boundary as the CLI's
+//! JSON (serde_json, parsed by Python's `json`), so their keys and key order
+//! are exactly those of `indoorsim bench --json` ([`RunMetrics::KEYS`]).
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use indoorsim_core::sensor::{RangeSensor, Scan};
+use indoorsim_core::{CollisionWith, LocalMap, Occupancy, Point, Pose, Real};
+use indoorsim_planners::collision::{CheckerKind, MapChecker, inflate_grid};
+use indoorsim_planners::{Bounds, PlanRequest, Planner, by_name, planner_names};
+use indoorsim_sim::{
+    BenchOptions, CollisionKind, Mission, MissionEvent, MissionObserver, Outcome, PlannerChoice, RunMetrics, RunStatus,
+    SensorKind, SimError, StreamId, make_jobs, run_jobs, stream_rng,
+};
+use numpy::ndarray::{Array1, Array2};
+use numpy::{PyArray1, PyArray2};
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+
+use crate::errors::{plan_error_to_py, sim_error_to_py};
+use crate::map::Map;
+use crate::pyplanner::{ErrorSlot, PyPlanner, check_planner_object, planner_object_name};
+use crate::scenario::{Prepared, PyScenario, sensor_model};
+
+/// A planner argument: a registry name or a Python object.
+enum PlannerArg {
+    Named(PlannerChoice),
+    Python { object: Py<PyAny>, name: String },
+}
+
+impl PlannerArg {
+    fn extract(value: &Bound<'_, PyAny>) -> PyResult<Self> {
+        if let Ok(name) = value.extract::<String>() {
+            return Ok(Self::Named(PlannerChoice::named(name)));
+        }
+        check_planner_object(value)?;
+        Ok(Self::Python { object: value.clone().unbind(), name: planner_object_name(value) })
+    }
+
+    fn name(&self) -> &str {
+        match self {
+            Self::Named(choice) => &choice.name,
+            Self::Python { name, .. } => name,
+        }
+    }
+
+    /// The planner for one mission seeded by `seed`. Needs no GIL for a
+    /// named planner; reacquires it to clone a Python object's reference.
+    fn build(&self, prepared: &Prepared, seed: u64, errors: &ErrorSlot) -> Result<Box<dyn Planner>, SimError> {
+        match self {
+            Self::Named(choice) => prepared.prepared.planner(choice),
+            Self::Python { object, .. } => {
+                let object = Python::attach(|py| object.clone_ref(py));
+                Ok(Box::new(PyPlanner::new(object, seed, errors.clone())))
+            }
+        }
+    }
+}
+
+/// Collects what `RunResult` exposes beyond the record.
+#[derive(Default)]
+struct Recorder {
+    trace: bool,
+    poses: Vec<[Real; 3]>,
+    routes: Vec<Vec<Point>>,
+}
+
+impl MissionObserver for Recorder {
+    fn on_event(&mut self, event: &MissionEvent<'_>) {
+        match event {
+            MissionEvent::Moved { segment } if self.trace => {
+                let pose = segment.end_pose();
+                self.poses.push([pose.x, pose.y, pose.theta]);
+            }
+            MissionEvent::Planned { plan, .. } => self.routes.push(plan.route.clone()),
+            _ => {}
+        }
+    }
+}
+
+/// Runs one mission of `prepared` with `planner` and builds its record the
+/// way `PreparedScenario::run` does; also returns the final local map.
+fn run_mission(
+    prepared: &Prepared,
+    planner: Box<dyn Planner>,
+    planner_name: &str,
+    run_index: u64,
+    seed: u64,
+    observer: &mut dyn MissionObserver,
+) -> Result<(RunMetrics, LocalMap), SimError> {
+    let started = Instant::now();
+    let p = &prepared.prepared;
+    let scenario = p.scenario();
+    let rng = stream_rng(seed, StreamId::Planner);
+    let mut mission =
+        Mission::new(p.world(), &prepared.sensor, p.config(), scenario.start, scenario.goal, planner, rng)?;
+    let outcome = mission.run(observer);
+    let tally = mission.tally();
+    let mut record = RunMetrics::new(&scenario.name, planner_name, run_index, seed);
+    record.status = match outcome {
+        Outcome::Reached => RunStatus::Reached,
+        Outcome::PlannerFailed(_) => RunStatus::PlannerFailed,
+        Outcome::Collision(_) => RunStatus::Collision,
+        Outcome::StepLimit => RunStatus::StepLimit,
+    };
+    if let Outcome::Collision(with) = outcome {
+        record.collisions = 1;
+        record.collision_with = Some(match with {
+            CollisionWith::Static => CollisionKind::Static,
+            CollisionWith::Mover { .. } => CollisionKind::Mover,
+        });
+    }
+    record.plans = tally.plans;
+    record.control_points = tally.control_points;
+    record.distance = tally.distance;
+    record.distance_ratio = tally.distance / scenario.straight_line_distance();
+    record.optimality_ratio = p.optimal_length().filter(|l| *l > 0.0).map(|l| tally.distance / l);
+    record.planning_time_s = tally.planning_time_s;
+    record.map_update_time_s = tally.map_update_time_s;
+    record.mission_time_s = mission.time_s();
+    record.rotation_rad = tally.rotation_rad;
+    record.tree_size = tally.tree_size;
+    record.sensor_updates = tally.sensor_updates;
+    record.distance_m = p.world().grid().georef().map(|g| tally.distance * g.resolution);
+    record.wall_time_s = started.elapsed().as_secs_f64();
+    Ok((record, mission.local_map().clone()))
+}
+
+/// Takes the exception a Python planner left, if any.
+fn take_error(errors: &ErrorSlot) -> Option<PyErr> {
+    errors.lock().unwrap_or_else(|poisoned| poisoned.into_inner()).take()
+}
+
+/// Serialises `value` with serde_json and parses it with Python's `json`,
+/// keeping the field order.
+fn to_py_json<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
+    let text =
+        serde_json::to_string(value).map_err(|err| PyValueError::new_err(format!("cannot serialise record: {err}")))?;
+    py.import("json")?.call_method1("loads", (text,))
+}
+
+/// An `N × 2` float array of points.
+fn points_array<'py>(py: Python<'py>, points: &[Point]) -> Bound<'py, PyArray2<f64>> {
+    let flat: Vec<f64> = points.iter().flat_map(|p| [p.x, p.y]).collect();
+    let array = Array2::from_shape_vec((points.len(), 2), flat).expect("two coordinates per point");
+    PyArray2::from_owned_array(py, array)
+}
+
+/// The result of one mission.
+#[pyclass(module = "indoorsim", name = "RunResult", frozen)]
+#[derive(Debug)]
+pub struct RunResult {
+    /// The record, a dict with the keys of ``indoorsim bench --json`` run lines.
+    #[pyo3(get)]
+    metrics: Py<PyAny>,
+    /// How the mission ended: ``"reached"``, ``"planner_failed"``, ``"collision"`` or ``"step_limit"``.
+    #[pyo3(get)]
+    status: String,
+    /// ``float64[N, 3]`` poses ``(x, y, θ)`` (cells, radians): the start, then
+    /// the end pose of every motion command; ``None`` unless ``trace=True``.
+    #[pyo3(get)]
+    trajectory: Option<Py<PyAny>>,
+    /// Every planned route as a ``float64[N, 2]`` array of ``(x, y)`` points, cells.
+    #[pyo3(get)]
+    routes: Py<PyAny>,
+    /// ``bool[H, W]`` (``[row, col]``): the cells the robot sensed occupied (not inflated).
+    #[pyo3(get)]
+    local_map: Py<PyAny>,
+}
+
+#[pymethods]
+impl RunResult {
+    /// ``RunResult(status=…, plans=…)``.
+    fn __repr__(&self, py: Python<'_>) -> String {
+        let plans = self.metrics.bind(py).get_item("plans").map(|v| v.to_string()).unwrap_or_default();
+        format!("RunResult(status={:?}, plans={plans})", self.status)
+    }
+}
+
+/// Resolves a scenario argument: a ``Scenario`` or a built-in name.
+fn scenario_arg(py: Python<'_>, value: &Bound<'_, PyAny>) -> PyResult<Arc<Prepared>> {
+    if let Ok(s) = value.cast::<PyScenario>() {
+        return Ok(s.borrow().inner.clone());
+    }
+    if let Ok(name) = value.extract::<String>() {
+        return Ok(crate::scenario::scenario(py, &name)?.inner);
+    }
+    let type_name = value.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
+    Err(PyTypeError::new_err(format!("scenario must be an indoorsim.Scenario or a built-in name, got {type_name}")))
+}
+
+/// Runs one mission of ``scenario`` (a ``Scenario`` or a built-in name) with
+/// ``planner`` (a registry name or an object with ``plan(local_map, start,
+/// goal, seed)``) and the run seed ``seed``, as run 0 of a benchmark.
+///
+/// A failing built-in planner ends the mission with status
+/// ``"planner_failed"``; a Python planner's exception propagates, a
+/// malformed route raises ``ValueError`` and a route that crosses the local
+/// map raises ``PlanningError``. Runs without the GIL (except inside a
+/// Python planner). A Python planner is not guaranteed to terminate.
+#[pyfunction]
+#[pyo3(signature = (scenario, planner = None, seed = 0, trace = false))]
+pub(crate) fn run(
+    py: Python<'_>,
+    scenario: &Bound<'_, PyAny>,
+    planner: Option<&Bound<'_, PyAny>>,
+    seed: u64,
+    trace: bool,
+) -> PyResult<RunResult> {
+    let prepared = scenario_arg(py, scenario)?;
+    let planner = match planner {
+        Some(p) => PlannerArg::extract(p)?,
+        None => PlannerArg::Named(PlannerChoice::named("rrt-connect")),
+    };
+    let errors: ErrorSlot = Arc::default();
+    let mut recorder = Recorder { trace, ..Recorder::default() };
+    let outcome = py.detach(|| {
+        let built = planner.build(&prepared, seed, &errors)?;
+        run_mission(&prepared, built, planner.name(), 0, seed, &mut recorder)
+    });
+    if let Some(err) = take_error(&errors) {
+        return Err(err);
+    }
+    let (record, local) = outcome.map_err(sim_error_to_py)?;
+    let start = prepared.prepared.scenario().start;
+    let trajectory = trace.then(|| {
+        let mut flat = vec![start.x, start.y, 0.0];
+        flat.extend(recorder.poses.iter().flatten());
+        let rows = flat.len() / 3;
+        let array = Array2::from_shape_vec((rows, 3), flat).expect("three values per pose");
+        PyArray2::from_owned_array(py, array).into_any().unbind()
+    });
+    let routes = PyList::new(py, recorder.routes.iter().map(|r| points_array(py, r)))?;
+    let raw = local.raw();
+    let known: Vec<bool> = raw.cells().iter().map(|&v| v != 0).collect();
+    let local_map = Array2::from_shape_vec((raw.height(), raw.width()), known)
+        .map_err(|err| PyValueError::new_err(format!("local map does not fit its shape: {err}")))?;
+    Ok(RunResult {
+        metrics: to_py_json(py, &record)?.unbind(),
+        status: record.status.as_str().to_string(),
+        trajectory,
+        routes: routes.into_any().unbind(),
+        local_map: PyArray2::from_owned_array(py, local_map).into_any().unbind(),
+    })
+}
+
+/// Runs ``runs`` missions of every planner on every scenario on a pool of
+/// ``threads`` threads (``None``: one per core) and returns the run records
+/// in the order of ``indoorsim bench --json`` (scenario, planner, run),
+/// run ``i`` seeded ``run_seed(seed, i)``. ``pandas.DataFrame(records)``
+/// turns them into a table.
+///
+/// ``scenarios`` holds ``Scenario`` objects or built-in names; ``planners``
+/// holds registry names or Python planner objects (``None``: every built-in
+/// planner). Runs without the GIL; Ctrl-C (``KeyboardInterrupt``) stops the
+/// benchmark after the missions under way, and the first exception of a
+/// Python planner stops it and is raised.
+#[pyfunction]
+#[pyo3(signature = (scenarios, planners = None, runs = 100, seed = 0, threads = None))]
+pub(crate) fn bench(
+    py: Python<'_>,
+    scenarios: &Bound<'_, PyAny>,
+    planners: Option<&Bound<'_, PyAny>>,
+    runs: u64,
+    seed: u64,
+    threads: Option<usize>,
+) -> PyResult<Py<PyList>> {
+    let scenario_values: Vec<Bound<'_, PyAny>> = if scenarios.extract::<String>().is_ok() {
+        vec![scenarios.clone()]
+    } else {
+        scenarios.try_iter()?.collect::<PyResult<_>>()?
+    };
+    let prepared: Vec<Arc<Prepared>> = scenario_values.iter().map(|s| scenario_arg(py, s)).collect::<PyResult<_>>()?;
+    let planners: Vec<PlannerArg> = match planners {
+        None => planner_names().iter().map(|n| PlannerArg::Named(PlannerChoice::named(*n))).collect(),
+        Some(p) if p.extract::<String>().is_ok() => vec![PlannerArg::extract(p)?],
+        Some(p) => p.try_iter()?.map(|item| PlannerArg::extract(&item?)).collect::<PyResult<_>>()?,
+    };
+    if threads == Some(0) {
+        return Err(PyValueError::new_err("threads must be >= 1 (or None for one per core), got 0"));
+    }
+    // Bad planner names or parameters fail before any mission starts.
+    for planner in &planners {
+        if let (PlannerArg::Named(choice), Some(first)) = (planner, prepared.first()) {
+            first.prepared.planner(choice).map_err(sim_error_to_py)?;
+        }
+    }
+    let names: Vec<String> = prepared.iter().map(|p| p.prepared.scenario().name.clone()).collect();
+    let planner_labels: Vec<&str> = planners.iter().map(PlannerArg::name).collect();
+    let jobs = make_jobs(&names, &planner_labels, runs, seed);
+    let errors: ErrorSlot = Arc::default();
+    let failure: Mutex<Option<SimError>> = Mutex::new(None);
+    let cancel = AtomicBool::new(false);
+    let options = BenchOptions::new(threads.unwrap_or(0)).with_cancel(&cancel);
+    let mut interrupt = None;
+    let output = std::thread::scope(|scope| {
+        let worker = scope.spawn(|| {
+            run_jobs(&jobs, &options, |job| {
+                let scenario = &prepared[job.scenario_index];
+                let planner = &planners[job.planner_index];
+                let result = planner.build(scenario, job.seed, &errors).and_then(|built| {
+                    run_mission(scenario, built, &job.planner, job.run_index, job.seed, &mut Recorder::default())
+                });
+                let stop = errors.lock().map(|e| e.is_some()).unwrap_or(true);
+                match result {
+                    Ok((record, _)) if !stop => record,
+                    Ok((record, _)) => {
+                        cancel.store(true, Ordering::Relaxed);
+                        record
+                    }
+                    Err(err) => {
+                        cancel.store(true, Ordering::Relaxed);
+                        failure.lock().unwrap_or_else(|p| p.into_inner()).get_or_insert(err);
+                        RunMetrics::new(&job.scenario, &job.planner, job.run_index, job.seed)
+                    }
+                }
+            })
+        });
+        while !worker.is_finished() {
+            py.detach(|| std::thread::sleep(Duration::from_millis(20)));
+            if interrupt.is_none()
+                && let Err(err) = py.check_signals()
+            {
+                cancel.store(true, Ordering::Relaxed);
+                interrupt = Some(err);
+            }
+        }
+        py.detach(|| worker.join())
+    });
+    if let Some(err) = interrupt {
+        return Err(err);
+    }
+    if let Some(err) = take_error(&errors) {
+        return Err(err);
+    }
+    if let Some(err) = failure.into_inner().unwrap_or_else(|p| p.into_inner()) {
+        return Err(sim_error_to_py(err));
+    }
+    let output = match output {
+        Ok(result) => result.map_err(sim_error_to_py)?,
+        Err(panic) => std::panic::resume_unwind(panic),
+    };
+    let list = PyList::empty(py);
+    for record in &output.runs {
+        list.append(to_py_json(py, record)?)?;
+    }
+    Ok(list.unbind())
+}
+
+/// Summarises run records (dicts as returned by ``bench`` or
+/// ``run(...).metrics``) per (scenario, planner), as the summary lines of
+/// ``indoorsim bench --json``: success rate, then mean / median / std / p90
+/// / ci95 of each metric over the successful runs.
+///
+/// Raises ``ValueError`` for a record that is not a valid run record.
+#[pyfunction]
+pub(crate) fn summarize(py: Python<'_>, records: &Bound<'_, PyAny>) -> PyResult<Py<PyList>> {
+    let json = py.import("json")?;
+    let mut runs = Vec::new();
+    for (i, record) in records.try_iter()?.enumerate() {
+        let text: String = json.call_method1("dumps", (record?,))?.extract()?;
+        let run: RunMetrics = serde_json::from_str(&text)
+            .map_err(|err| PyValueError::new_err(format!("records[{i}] is not a run record: {err}")))?;
+        runs.push(run);
+    }
+    let summaries = indoorsim_sim::summarize(&runs);
+    let list = PyList::empty(py);
+    for summary in &summaries {
+        list.append(to_py_json(py, summary)?)?;
+    }
+    Ok(list.unbind())
+}
+
+/// Plans one route on the full ``map`` (unknown cells blocked) from
+/// ``start`` to ``goal`` (cells) for a disc robot of ``radius`` cells, with
+/// the SPEC defaults (λ = 50, 100 000 samples). ``planner`` is a registry
+/// name or a Python planner object; ``seed`` seeds its random stream.
+///
+/// Returns ``(route, stats)``: ``float64[N, 2]`` points from start to goal
+/// and ``{"iterations", "tree_size", "collision_checks", "time_s"}``.
+/// Raises ``PlanningError`` when no route is found, ``ValueError`` for bad
+/// input. Runs without the GIL.
+#[pyfunction]
+#[pyo3(signature = (map, start, goal, planner = None, seed = 0, radius = 0.0))]
+pub(crate) fn plan<'py>(
+    py: Python<'py>,
+    map: &Map,
+    start: (Real, Real),
+    goal: (Real, Real),
+    planner: Option<&Bound<'py, PyAny>>,
+    seed: u64,
+    radius: Real,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyDict>)> {
+    if !(radius.is_finite() && radius >= 0.0) {
+        return Err(PyValueError::new_err(format!("radius must be >= 0 and finite, got {radius}")));
+    }
+    let planner = match planner {
+        Some(p) => PlannerArg::extract(p)?,
+        None => PlannerArg::Named(PlannerChoice::named("rrt-connect")),
+    };
+    let grid = map.grid();
+    let errors: ErrorSlot = Arc::default();
+    let result = py.detach(|| {
+        let checker =
+            MapChecker::from_local_map(grid, &inflate_grid(grid, radius), radius, CheckerKind::GridDda, vec![], 0.0)
+                .map_err(|err| PyValueError::new_err(err.to_string()))?;
+        let mut built: Box<dyn Planner> = match &planner {
+            PlannerArg::Named(choice) => by_name(&choice.name).map_err(plan_error_to_py)?,
+            PlannerArg::Python { object, .. } => {
+                let object = Python::attach(|py| object.clone_ref(py));
+                Box::new(PyPlanner::new(object, seed, errors.clone()))
+            }
+        };
+        let req = PlanRequest::new(
+            &checker,
+            Point::new(start.0, start.1),
+            Point::new(goal.0, goal.1),
+            Bounds::of_map(grid.width(), grid.height()),
+        );
+        let mut rng = stream_rng(seed, StreamId::Planner);
+        built.plan(&req, &mut rng).map_err(plan_error_to_py)
+    });
+    if let Some(err) = take_error(&errors) {
+        return Err(err);
+    }
+    let plan = result?;
+    let stats = PyDict::new(py);
+    stats.set_item("iterations", plan.stats.iterations)?;
+    stats.set_item("tree_size", plan.stats.tree_size)?;
+    stats.set_item("collision_checks", plan.stats.collision_checks)?;
+    stats.set_item("time_s", plan.stats.time_s)?;
+    Ok((points_array(py, &plan.route), stats))
+}
+
+/// One 360-reading sweep of the range sensor on ``map`` (unknown cells
+/// block) from ``pose`` = ``(x, y, θ)`` (cells, radians): reading ``i``
+/// looks along ``θ + i°``. Returns ``float64[360]`` distances, cells,
+/// ``max_range`` where nothing was hit. ``model`` is ``"beams"`` (exact
+/// rays) or ``"bins"`` (cells binned by bearing).
+#[pyfunction]
+#[pyo3(signature = (map, pose, max_range, model = "beams"))]
+pub(crate) fn sense<'py>(
+    py: Python<'py>,
+    map: &Map,
+    pose: (Real, Real, Real),
+    max_range: Real,
+    model: &str,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let kind = match model {
+        "beams" => SensorKind::Beams,
+        "bins" => SensorKind::Bins,
+        other => return Err(PyValueError::new_err(format!("model must be \"beams\" or \"bins\", got {other:?}"))),
+    };
+    let (x, y, theta) = pose;
+    if !(x.is_finite() && y.is_finite() && theta.is_finite()) {
+        return Err(PyValueError::new_err(format!("pose must be finite, got ({x}, {y}, {theta})")));
+    }
+    let grid = map.grid();
+    let distances = py.detach(|| {
+        let sensor = RangeSensor::new(grid, max_range, sensor_model(kind))?;
+        let mut scan = Scan::new();
+        sensor.sweep(Pose::new(x, y, theta), &[], &mut scan);
+        Ok::<_, indoorsim_core::CoreError>(
+            scan.readings().iter().map(|r| r.map_or(max_range, |hit| hit.distance)).collect::<Vec<f64>>(),
+        )
+    });
+    let distances = distances.map_err(|err| PyValueError::new_err(err.to_string()))?;
+    Ok(PyArray1::from_owned_array(py, Array1::from(distances)))
+}

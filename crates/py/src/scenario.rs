@@ -1,0 +1,280 @@
+//! `indoorsim.Scenario`: a resolved scenario prepared on its map, plus the
+//! functions that make one (`scenario`, `load_scenario`, `scenarios`).
+//!
+//! The pyclass keeps the [`PreparedScenario`] (world, sensor, optimal-path
+//! yardstick) behind an [`Arc`], so missions and benchmarks borrow it without
+//! the GIL, and a second [`RangeSensor`] of the same model for missions run
+//! by the bindings themselves (the prepared one is private to the runner).
+//! Changing the start, goal or robot radius rebuilds both from the modified
+//! resolved scenario and the same map.
+
+use std::path::Path;
+use std::sync::Arc;
+
+use indoorsim_core::grid::image::decode_image_bytes;
+use indoorsim_core::grid::load::LoadOptions;
+use indoorsim_core::sensor::{RangeSensor, SensorModel};
+use indoorsim_core::{OccupancyGrid, Point, Real};
+use indoorsim_sim::{PreparedScenario, ScenarioFile, SensorKind, SimError, builtin_scenarios};
+use pyo3::exceptions::{PyFileNotFoundError, PyValueError};
+use pyo3::prelude::*;
+
+use crate::errors::sim_error_to_py;
+use crate::map::Map;
+
+/// What a mission needs besides the planner: the prepared scenario and a
+/// sensor on its map.
+#[derive(Debug)]
+pub(crate) struct Prepared {
+    /// World, mission configuration and yardstick.
+    pub(crate) prepared: PreparedScenario,
+    /// The scenario's range sensor on the ground truth.
+    pub(crate) sensor: RangeSensor,
+}
+
+impl Prepared {
+    /// Prepares `scenario` on `grid` (placement checks, sensor, optimum).
+    fn new(scenario: indoorsim_sim::Scenario, grid: OccupancyGrid) -> Result<Self, SimError> {
+        let model = sensor_model(scenario.sensor.model);
+        let sensor = RangeSensor::new(&grid, scenario.sensor.max_range, model)?;
+        let prepared = PreparedScenario::new(scenario, grid)?;
+        Ok(Self { prepared, sensor })
+    }
+}
+
+/// The core sensor model of a scenario's sensor kind.
+pub(crate) fn sensor_model(kind: SensorKind) -> SensorModel {
+    match kind {
+        SensorKind::Beams => SensorModel::Beams,
+        SensorKind::Bins => SensorModel::Bins,
+    }
+}
+
+/// A mission scenario: map, start, goal, robot, sensor and planner
+/// parameters, resolved (cells, cells/s, rad/s, seconds) and checked against
+/// its map.
+///
+/// ``start``, ``goal`` and ``robot_radius`` can be replaced; the scenario is
+/// then re-checked and re-prepared (``ValueError`` if the new value does not
+/// fit the map). The other values are read-only.
+#[pyclass(module = "indoorsim", name = "Scenario")]
+#[derive(Debug)]
+pub struct PyScenario {
+    pub(crate) inner: Arc<Prepared>,
+}
+
+impl PyScenario {
+    fn scenario(&self) -> &indoorsim_sim::Scenario {
+        self.inner.prepared.scenario()
+    }
+
+    /// Re-prepares a modified copy of the resolved scenario on the same map.
+    fn rebuild(&mut self, edit: impl FnOnce(&mut indoorsim_sim::Scenario)) -> PyResult<()> {
+        let mut scenario = self.scenario().clone();
+        edit(&mut scenario);
+        let grid = self.inner.prepared.world().grid().clone();
+        self.inner = Arc::new(Prepared::new(scenario, grid).map_err(sim_error_to_py)?);
+        Ok(())
+    }
+}
+
+/// Checks that a point given from Python is finite.
+fn finite_point(name: &str, (x, y): (Real, Real)) -> PyResult<Point> {
+    if x.is_finite() && y.is_finite() {
+        Ok(Point::new(x, y))
+    } else {
+        Err(PyValueError::new_err(format!("{name} must be finite, got ({x}, {y})")))
+    }
+}
+
+#[pymethods]
+impl PyScenario {
+    /// Short name (``"A"``, or the file stem).
+    #[getter]
+    fn name(&self) -> String {
+        self.scenario().name.clone()
+    }
+
+    /// One-line description.
+    #[getter]
+    fn description(&self) -> String {
+        self.scenario().description.clone()
+    }
+
+    /// Start position ``(x, y)``, cells; the robot starts with heading 0.
+    #[getter]
+    fn get_start(&self) -> (Real, Real) {
+        let p = self.scenario().start;
+        (p.x, p.y)
+    }
+
+    /// Replaces the start (cells) and re-checks it against the map.
+    #[setter]
+    fn set_start(&mut self, start: (Real, Real)) -> PyResult<()> {
+        let start = finite_point("start", start)?;
+        self.rebuild(|s| s.start = start)
+    }
+
+    /// Goal position ``(x, y)``, cells.
+    #[getter]
+    fn get_goal(&self) -> (Real, Real) {
+        let p = self.scenario().goal;
+        (p.x, p.y)
+    }
+
+    /// Replaces the goal (cells) and re-checks it against the map.
+    #[setter]
+    fn set_goal(&mut self, goal: (Real, Real)) -> PyResult<()> {
+        let goal = finite_point("goal", goal)?;
+        self.rebuild(|s| s.goal = goal)
+    }
+
+    /// Goal tolerance, cells.
+    #[getter]
+    fn goal_tolerance(&self) -> Real {
+        self.scenario().goal_tolerance
+    }
+
+    /// Robot footprint radius, cells (0 = point robot).
+    #[getter]
+    fn get_robot_radius(&self) -> Real {
+        self.scenario().robot.radius
+    }
+
+    /// Replaces the robot radius (cells, finite, >= 0) and re-checks start
+    /// and goal with the new footprint.
+    #[setter]
+    fn set_robot_radius(&mut self, radius: Real) -> PyResult<()> {
+        if !(radius.is_finite() && radius >= 0.0) {
+            return Err(PyValueError::new_err(format!("robot_radius must be >= 0 and finite, got {radius}")));
+        }
+        self.rebuild(|s| s.robot.radius = radius)
+    }
+
+    /// Robot linear speed, cells/s.
+    #[getter]
+    fn robot_speed(&self) -> Real {
+        self.scenario().robot.speed
+    }
+
+    /// Robot angular speed turning in place, rad/s.
+    #[getter]
+    fn robot_angular_speed(&self) -> Real {
+        self.scenario().robot.angular_speed
+    }
+
+    /// Sensor maximum range, cells.
+    #[getter]
+    fn sensor_range(&self) -> Real {
+        self.scenario().sensor.max_range
+    }
+
+    /// Sensor model, ``"beams"`` or ``"bins"``.
+    #[getter]
+    fn sensor_model(&self) -> &'static str {
+        self.scenario().sensor.model.as_str()
+    }
+
+    /// Planner edge length λ, cells.
+    #[getter]
+    fn planner_range(&self) -> Real {
+        self.scenario().planner.range
+    }
+
+    /// Planner goal bias, a probability.
+    #[getter]
+    fn goal_bias(&self) -> Real {
+        self.scenario().planner.goal_bias
+    }
+
+    /// Sample budget per planner call.
+    #[getter]
+    fn max_samples(&self) -> u64 {
+        self.scenario().planner.max_samples
+    }
+
+    /// Refinement samples after the first solution (RRT*, RRT-Dynamic).
+    #[getter]
+    fn refine_samples(&self) -> u64 {
+        self.scenario().planner.refine_samples
+    }
+
+    /// Number of moving obstacles.
+    #[getter]
+    fn movers(&self) -> usize {
+        self.scenario().movers.len()
+    }
+
+    /// The scenario's map (a copy of the ground truth).
+    #[getter]
+    fn map(&self) -> Map {
+        Map::from_grid(self.inner.prepared.world().grid().clone())
+    }
+
+    /// Length of the optimal any-angle path on the inflated global map,
+    /// cells, or ``None`` when the goal is unreachable.
+    #[getter]
+    fn optimal_length(&self) -> Option<Real> {
+        self.inner.prepared.optimal_length()
+    }
+
+    /// The resolved scenario as TOML with every default filled in.
+    fn to_toml(&self) -> String {
+        self.scenario().to_toml()
+    }
+
+    /// ``Scenario(name=…, start=(…), goal=(…), robot_radius=…)``.
+    fn __repr__(&self) -> String {
+        let s = self.scenario();
+        format!(
+            "Scenario(name={:?}, start=({}, {}), goal=({}, {}), robot_radius={})",
+            s.name, s.start.x, s.start.y, s.goal.x, s.goal.y, s.robot.radius
+        )
+    }
+}
+
+/// Prepares a built-in scenario by name (``"A"``, ``"B"``, …).
+fn builtin(name: &str) -> Result<Prepared, SimError> {
+    let builtin = builtin_scenarios().get(name)?;
+    let file = builtin.parse()?;
+    let label = format!("builtin:{}/{}", builtin.name(), builtin.map_file());
+    let grid = decode_image_bytes(builtin.map_bytes(), label, &LoadOptions::default())?;
+    let scenario = file.resolve(grid.georef().map(|g| g.resolution))?;
+    Prepared::new(scenario, grid)
+}
+
+/// Prepares the scenario file at `path` (its map path is relative to it).
+fn from_file(path: &Path) -> Result<Prepared, SimError> {
+    let file = ScenarioFile::load(path)?;
+    let grid = indoorsim_core::load(file.map_path())?;
+    let scenario = file.resolve(grid.georef().map(|g| g.resolution))?;
+    Prepared::new(scenario, grid)
+}
+
+/// The built-in scenario ``name`` (see ``scenarios()``), prepared on its map.
+///
+/// Raises ``ValueError`` for an unknown name.
+#[pyfunction]
+pub(crate) fn scenario(py: Python<'_>, name: &str) -> PyResult<PyScenario> {
+    let prepared = py.detach(|| builtin(name)).map_err(sim_error_to_py)?;
+    Ok(PyScenario { inner: Arc::new(prepared) })
+}
+
+/// Loads a scenario TOML file and its map.
+///
+/// Raises ``FileNotFoundError`` when the file or its map does not exist and
+/// ``ValueError`` for anything wrong inside them (same messages as the CLI).
+#[pyfunction]
+pub(crate) fn load_scenario(py: Python<'_>, path: std::path::PathBuf) -> PyResult<PyScenario> {
+    if !path.exists() {
+        return Err(PyFileNotFoundError::new_err(format!("scenario {}: no such file", path.display())));
+    }
+    let prepared = py.detach(|| from_file(&path)).map_err(sim_error_to_py)?;
+    Ok(PyScenario { inner: Arc::new(prepared) })
+}
+
+/// The names of the built-in scenarios, in order.
+#[pyfunction]
+pub(crate) fn scenarios() -> Vec<&'static str> {
+    builtin_scenarios().names()
+}
