@@ -8,8 +8,43 @@ columns, ``y`` along rows (down), headings in radians from +x toward +y.
 Everything public is re-exported here from the native module
 ``indoorsim._indoorsim``; import from ``indoorsim``, not from the native
 module.
+
+A custom planner is any object with a ``plan(local_map, start, goal, seed)``
+method returning a sequence of ``(x, y)`` points from ``start`` to ``goal``;
+``local_map`` is the inflated local map as ``np.bool_[H, W]`` (True =
+blocked). Pass it as ``planner=`` to ``run``, ``bench`` or ``plan``.
 """
 
-from indoorsim._indoorsim import Map, PlanningError, __version__
+from indoorsim._indoorsim import (
+    Map,
+    PlanningError,
+    RunResult,
+    Scenario,
+    __version__,
+    bench,
+    load_map,
+    load_scenario,
+    plan,
+    run,
+    scenario,
+    scenarios,
+    sense,
+    summarize,
+)
 
-__all__ = ["Map", "PlanningError", "__version__"]
+__all__ = [
+    "Map",
+    "PlanningError",
+    "RunResult",
+    "Scenario",
+    "__version__",
+    "bench",
+    "load_map",
+    "load_scenario",
+    "plan",
+    "run",
+    "scenario",
+    "scenarios",
+    "sense",
+    "summarize",
+]

@@ -1,11 +1,28 @@
 """Type stubs of the native module ``indoorsim._indoorsim`` (checked by mypy.stubtest)."""
 
-from typing import final
+from collections.abc import Iterable
+from os import PathLike
+from typing import Any, Protocol, final
 
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["Map", "PlanningError", "__version__"]
+__all__ = [
+    "Map",
+    "PlanningError",
+    "RunResult",
+    "Scenario",
+    "__version__",
+    "bench",
+    "load_map",
+    "load_scenario",
+    "plan",
+    "run",
+    "scenario",
+    "scenarios",
+    "sense",
+    "summarize",
+]
 
 __version__: str
 """The package version (the Cargo version of the bindings)."""
@@ -60,3 +77,137 @@ class Map:
     def __eq__(self, value: object, /) -> bool:
         """Equal when cells and metric reference are equal."""
     __hash__: None  # type: ignore[assignment]
+
+class _PythonPlanner(Protocol):
+    def plan(
+        self, local_map: npt.NDArray[np.bool_], start: tuple[float, float], goal: tuple[float, float], seed: int, /
+    ) -> Any: ...
+
+_Planner = str | _PythonPlanner
+
+def load_map(path: str | PathLike[str]) -> Map:
+    """Load an image, ROS ``.yaml`` or MovingAI ``.map`` file (FileNotFoundError if missing)."""
+
+class Scenario:
+    """A resolved mission scenario prepared on its map."""
+
+    @property
+    def name(self) -> str:
+        """Short name."""
+    @property
+    def description(self) -> str:
+        """One-line description."""
+    @property
+    def start(self) -> tuple[float, float]:
+        """Start ``(x, y)``, cells."""
+    @start.setter
+    def start(self, value: tuple[float, float]) -> None: ...
+    @property
+    def goal(self) -> tuple[float, float]:
+        """Goal ``(x, y)``, cells."""
+    @goal.setter
+    def goal(self, value: tuple[float, float]) -> None: ...
+    @property
+    def goal_tolerance(self) -> float:
+        """Goal tolerance, cells."""
+    @property
+    def robot_radius(self) -> float:
+        """Robot footprint radius, cells."""
+    @robot_radius.setter
+    def robot_radius(self, value: float) -> None: ...
+    @property
+    def robot_speed(self) -> float:
+        """Linear speed, cells/s."""
+    @property
+    def robot_angular_speed(self) -> float:
+        """Angular speed, rad/s."""
+    @property
+    def sensor_range(self) -> float:
+        """Sensor maximum range, cells."""
+    @property
+    def sensor_model(self) -> str:
+        """``"beams"`` or ``"bins"``."""
+    @property
+    def planner_range(self) -> float:
+        """Planner edge length λ, cells."""
+    @property
+    def goal_bias(self) -> float:
+        """Planner goal bias."""
+    @property
+    def max_samples(self) -> int:
+        """Sample budget per planner call."""
+    @property
+    def refine_samples(self) -> int:
+        """Refinement samples (RRT*, RRT-Dynamic)."""
+    @property
+    def movers(self) -> int:
+        """Number of moving obstacles."""
+    @property
+    def map(self) -> Map:
+        """The scenario's map (a copy)."""
+    @property
+    def optimal_length(self) -> float | None:
+        """Optimal any-angle path length, cells, or ``None``."""
+    def to_toml(self) -> str:
+        """The resolved scenario as TOML."""
+
+def scenario(name: str) -> Scenario:
+    """A built-in scenario by name."""
+
+def load_scenario(path: str | PathLike[str]) -> Scenario:
+    """Load a scenario TOML file and its map."""
+
+def scenarios() -> list[str]:
+    """Names of the built-in scenarios."""
+
+@final
+class RunResult:
+    """The result of one mission."""
+
+    @property
+    def metrics(self) -> dict[str, Any]:
+        """The run record (keys of ``bench --json`` run lines)."""
+    @property
+    def status(self) -> str:
+        """``reached``, ``planner_failed``, ``collision`` or ``step_limit``."""
+    @property
+    def trajectory(self) -> npt.NDArray[np.float64] | None:
+        """``float64[N, 3]`` poses when ``trace=True``."""
+    @property
+    def routes(self) -> list[npt.NDArray[np.float64]]:
+        """Every planned route as ``float64[N, 2]``."""
+    @property
+    def local_map(self) -> npt.NDArray[np.bool_]:
+        """``bool[H, W]``: cells sensed occupied."""
+
+def run(
+    scenario: Scenario | str, planner: _Planner | None = None, seed: int = 0, trace: bool = False
+) -> RunResult:
+    """Run one mission."""
+
+def bench(
+    scenarios: Scenario | str | Iterable[Scenario | str],
+    planners: _Planner | Iterable[_Planner] | None = None,
+    runs: int = 100,
+    seed: int = 0,
+    threads: int | None = None,
+) -> list[dict[str, Any]]:
+    """Run a benchmark; returns run records."""
+
+def summarize(records: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Summaries per (scenario, planner)."""
+
+def plan(
+    map: Map,
+    start: tuple[float, float],
+    goal: tuple[float, float],
+    planner: _Planner | None = None,
+    seed: int = 0,
+    radius: float = 0.0,
+) -> tuple[npt.NDArray[np.float64], dict[str, Any]]:
+    """Plan one route on the full map."""
+
+def sense(
+    map: Map, pose: tuple[float, float, float], max_range: float, model: str = "beams"
+) -> npt.NDArray[np.float64]:
+    """One 360-reading sweep; ``max_range`` where nothing was hit."""
