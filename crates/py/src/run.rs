@@ -440,7 +440,7 @@ pub(crate) fn plan<'py>(
 
 /// One 360-reading sweep of the range sensor on ``map`` (unknown cells
 /// block) from ``pose`` = ``(x, y, θ)`` (cells, radians): reading ``i``
-/// looks along ``θ + i°``. Returns ``float64[360]`` distances, cells,
+/// looks along ``θ + (i + 1)°`` (reading 359 straight ahead). Returns ``float64[360]`` distances, cells,
 /// ``max_range`` where nothing was hit. ``model`` is ``"beams"`` (exact
 /// rays) or ``"bins"`` (cells binned by bearing).
 #[pyfunction]

@@ -1,0 +1,237 @@
+"""Scenarios, missions, benchmarks, planning, sensing and Python planners."""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+import pytest
+
+import indoorsim
+
+TIME_KEYS = {"planning_time_s", "map_update_time_s", "wall_time_s"}
+
+
+def untimed(record: dict[str, Any]) -> dict[str, Any]:
+    return {k: v for k, v in record.items() if k not in TIME_KEYS}
+
+
+class StraightLine:
+    """Straight line to the goal with a waypoint every 50 cells (the bindings check the route)."""
+
+    name = "straight"
+
+    def __init__(self) -> None:
+        self.calls: list[tuple[tuple[int, int], int]] = []
+
+    def plan(
+        self, local_map: npt.NDArray[np.bool_], start: tuple[float, float], goal: tuple[float, float], seed: int
+    ) -> list[tuple[float, float]]:
+        assert local_map.dtype == np.bool_ and not local_map.flags.writeable
+        self.calls.append((local_map.shape, seed))
+        (sx, sy), (gx, gy) = start, goal
+        n = max(1, math.ceil(math.hypot(gx - sx, gy - sy) / 50.0))
+        return [(sx + (gx - sx) * k / n, sy + (gy - sy) * k / n) for k in range(n + 1)]
+
+
+def test_builtin_scenarios_are_listed_and_readable() -> None:
+    names = indoorsim.scenarios()
+    assert {"A", "B"} <= set(names)
+    b = indoorsim.scenario("B")
+    assert b.name == "B"
+    assert b.planner_range == 50.0
+    assert b.sensor_model in {"beams", "bins"}
+    assert b.map.shape == (600, 800)
+    dist = math.dist(b.start, b.goal)
+    assert dist >= 6 * b.planner_range
+
+
+def test_scenario_start_goal_and_radius_are_replaceable() -> None:
+    b = indoorsim.scenario("B")
+    b.start = (b.start[0] + 1.0, b.start[1])
+    b.robot_radius = 1.0
+    assert b.robot_radius == 1.0
+    with pytest.raises(ValueError, match="goal"):
+        b.goal = (-5.0, 3.0)
+    with pytest.raises(ValueError, match="robot_radius"):
+        b.robot_radius = -1.0
+    assert indoorsim.run(b, seed=3).status == "reached"
+
+
+def test_unknown_names_and_missing_files_raise() -> None:
+    with pytest.raises(ValueError, match="unknown scenario"):
+        indoorsim.scenario("no-such")
+    with pytest.raises(FileNotFoundError):
+        indoorsim.load_map("does/not/exist.png")
+    with pytest.raises(FileNotFoundError):
+        indoorsim.load_scenario("does/not/exist.toml")
+    with pytest.raises(ValueError, match="unknown planner"):
+        indoorsim.run("B", planner="prm")
+    with pytest.raises(TypeError):
+        indoorsim.run("B", planner=42)  # type: ignore[arg-type]
+
+
+def test_bad_map_file_raises_value_error(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.png"
+    bad.write_bytes(b"not a png")
+    with pytest.raises(ValueError):
+        indoorsim.load_map(bad)
+
+
+def test_run_matches_the_rust_bench_record_for_the_same_seed() -> None:
+    records = indoorsim.bench(["B"], ["rrt-connect", "rrt"], runs=2, seed=11, threads=2)
+    assert len(records) == 4
+    for record in records[::2]:
+        ours = indoorsim.run("B", planner=record["planner"], seed=record["seed"])
+        assert list(ours.metrics) == list(record)
+        assert untimed(ours.metrics) == untimed(record)
+        assert ours.status == record["status"]
+
+
+def test_run_result_arrays() -> None:
+    result = indoorsim.run("B", seed=5, trace=True)
+    assert result.status == "reached"
+    traj = result.trajectory
+    assert traj is not None and traj.shape[1] == 3 and traj.dtype == np.float64
+    b = indoorsim.scenario("B")
+    assert tuple(traj[0, :2]) == b.start
+    assert np.allclose(traj[-1, :2], b.goal)
+    assert len(result.routes) == result.metrics["plans"]
+    for route in result.routes:
+        assert route.shape[1] == 2
+    assert result.local_map.dtype == np.bool_ and result.local_map.shape == (600, 800)
+    assert result.local_map.any()
+    assert indoorsim.run("B", seed=5).trajectory is None
+
+
+def test_bench_records_are_ordered_and_summarize() -> None:
+    records = indoorsim.bench("B", "rrt-connect", runs=3, seed=2)
+    assert [r["run_index"] for r in records] == [0, 1, 2]
+    summary = indoorsim.summarize(records)
+    assert len(summary) == 1
+    assert summary[0]["runs"] == 3 and summary[0]["planner"] == "rrt-connect"
+    with pytest.raises(ValueError, match="records\\[0\\]"):
+        indoorsim.summarize([{"scenario": "B"}])
+
+
+def test_bench_records_load_into_pandas() -> None:
+    pd = pytest.importorskip("pandas")
+    frame = pd.DataFrame(indoorsim.bench(["B"], ["rrt"], runs=2, seed=1))
+    assert len(frame) == 2 and "distance_ratio" in frame.columns
+
+
+def test_bench_releases_the_gil() -> None:
+    ticks = 0
+    stop = threading.Event()
+
+    def count() -> None:
+        nonlocal ticks
+        while not stop.is_set():
+            ticks += 1
+            time.sleep(0.001)
+
+    thread = threading.Thread(target=count)
+    thread.start()
+    before = ticks
+    indoorsim.bench(["A"], ["rrt-star"], runs=2, seed=0, threads=1)
+    during = ticks - before
+    stop.set()
+    thread.join()
+    assert during > 5
+
+
+def test_custom_python_planner_completes_scenario_b() -> None:
+    planner = StraightLine()
+    result = indoorsim.run("B", planner=planner, seed=4)
+    assert result.status == "reached"
+    assert result.metrics["planner"] == "straight"
+    assert planner.calls and planner.calls[0][0] == (600, 800)
+    seeds = [seed for _, seed in planner.calls]
+    assert len(set(seeds)) == len(seeds)
+    for route in result.routes:
+        assert np.all(np.hypot(*np.diff(route, axis=0).T) <= 50.0 + 1e-9)
+    again = StraightLine()
+    indoorsim.run("B", planner=again, seed=4)
+    assert [s for _, s in again.calls] == seeds
+    records = indoorsim.bench(["B"], [StraightLine()], runs=2, seed=4, threads=2)
+    assert [r["status"] for r in records] == ["reached", "reached"]
+
+
+class Through:
+    """Goes straight through the walls of scenario A."""
+
+    def plan(self, local_map: Any, start: Any, goal: Any, seed: int) -> Any:
+        return [start, goal]
+
+
+class Raising:
+    def plan(self, local_map: Any, start: Any, goal: Any, seed: int) -> Any:
+        raise KeyError("planner bug")
+
+
+class Shapeless:
+    def __init__(self, route: Any) -> None:
+        self.route = route
+
+    def plan(self, local_map: Any, start: Any, goal: Any, seed: int) -> Any:
+        return self.route
+
+
+def test_bad_custom_routes_raise() -> None:
+    m = indoorsim.Map.from_numpy(np.pad(np.zeros((20, 18), dtype=np.uint8), 1, constant_values=1))
+    wall = np.zeros((20, 20), dtype=np.uint8)
+    wall[:, 10] = 1
+    walled = indoorsim.Map.from_numpy(wall)
+    with pytest.raises(indoorsim.PlanningError, match="crosses the local map"):
+        indoorsim.plan(walled, (2.5, 5.5), (17.5, 5.5), planner=Through())
+    with pytest.raises(KeyError, match="planner bug") as info:
+        indoorsim.plan(m, (2.5, 5.5), (15.5, 5.5), planner=Raising())
+    assert info.traceback[-1].name == "plan"
+    for route in ([1.0, 2.0], [[2.5, 5.5, 0.0], [15.5, 5.5, 0.0]], [[2.5, 5.5], [math.nan, 1.0], [15.5, 5.5]]):
+        with pytest.raises(ValueError, match="python planner route"):
+            indoorsim.plan(m, (2.5, 5.5), (15.5, 5.5), planner=Shapeless(route))
+    with pytest.raises(ValueError, match="end at the goal"):
+        indoorsim.plan(m, (2.5, 5.5), (15.5, 5.5), planner=Shapeless([[2.5, 5.5], [3.5, 5.5]]))
+    with pytest.raises(KeyError):
+        indoorsim.run("B", planner=Raising())
+    with pytest.raises(KeyError):
+        indoorsim.bench(["B"], [Raising()], runs=3, threads=2)
+
+
+def test_plan_on_a_full_map() -> None:
+    wall = np.zeros((30, 40), dtype=np.uint8)
+    wall[0:25, 20] = 1
+    m = indoorsim.Map.from_numpy(wall)
+    route, stats = indoorsim.plan(m, (5.5, 5.5), (35.5, 5.5), planner="rrt-connect", seed=1, radius=1.0)
+    assert route.shape[1] == 2
+    assert tuple(route[0]) == (5.5, 5.5) and tuple(route[-1]) == (35.5, 5.5)
+    assert stats["tree_size"] >= 2 and set(stats) == {"iterations", "tree_size", "collision_checks", "time_s"}
+    again, _ = indoorsim.plan(m, (5.5, 5.5), (35.5, 5.5), planner="rrt-connect", seed=1, radius=1.0)
+    assert np.array_equal(route, again)
+    with pytest.raises(indoorsim.PlanningError):
+        indoorsim.plan(m, (20.5, 5.5), (35.5, 5.5))
+    with pytest.raises(ValueError, match="radius"):
+        indoorsim.plan(m, (5.5, 5.5), (35.5, 5.5), radius=-1.0)
+
+
+def test_sense_returns_distances_to_the_walls() -> None:
+    cells = np.zeros((20, 30), dtype=np.uint8)
+    cells[:, 25] = 1
+    m = indoorsim.Map.from_numpy(cells)
+    d = indoorsim.sense(m, (10.0, 10.0, 0.0), 100.0)
+    assert d.shape == (360,) and d.dtype == np.float64
+    # Reading i looks along theta + (i + 1) degrees: 359 straight ahead, 179 straight back.
+    assert d[359] == pytest.approx(15.0)
+    assert d[0] == pytest.approx(15.0 / math.cos(math.radians(1.0)))
+    assert d[89] == pytest.approx(d[269])
+    bins = indoorsim.sense(m, (10.0, 10.0, 0.0), 5.0, model="bins")
+    assert bins[0] == 5.0
+    with pytest.raises(ValueError, match="model"):
+        indoorsim.sense(m, (10.0, 10.0, 0.0), 5.0, model="laser")
+    with pytest.raises(ValueError, match="pose"):
+        indoorsim.sense(m, (math.nan, 10.0, 0.0), 5.0)
