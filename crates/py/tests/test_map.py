@@ -195,7 +195,22 @@ def test_planning_error_is_a_runtime_error() -> None:
 
 
 def test_package_exports() -> None:
-    assert set(indoorsim.__all__) == {"Map", "PlanningError", "__version__"}
+    assert set(indoorsim.__all__) == {
+        "Map",
+        "PlanningError",
+        "RunResult",
+        "Scenario",
+        "__version__",
+        "bench",
+        "load_map",
+        "load_scenario",
+        "plan",
+        "run",
+        "scenario",
+        "scenarios",
+        "sense",
+        "summarize",
+    }
     for name in indoorsim.__all__:
         assert hasattr(indoorsim, name)
     assert indoorsim.Map is indoorsim._indoorsim.Map

@@ -30,9 +30,14 @@ class StraightLine:
         self.calls: list[tuple[tuple[int, int], int]] = []
 
     def plan(
-        self, local_map: npt.NDArray[np.bool_], start: tuple[float, float], goal: tuple[float, float], seed: int
+        self,
+        local_map: npt.NDArray[np.bool_],
+        start: tuple[float, float],
+        goal: tuple[float, float],
+        seed: int,
     ) -> list[tuple[float, float]]:
-        assert local_map.dtype == np.bool_ and not local_map.flags.writeable
+        assert local_map.dtype == np.bool_
+        assert not local_map.flags.writeable
         self.calls.append((local_map.shape, seed))
         (sx, sy), (gx, gy) = start, goal
         n = max(1, math.ceil(math.hypot(gx - sx, gy - sy) / 50.0))
@@ -79,7 +84,7 @@ def test_unknown_names_and_missing_files_raise() -> None:
 def test_bad_map_file_raises_value_error(tmp_path: Path) -> None:
     bad = tmp_path / "bad.png"
     bad.write_bytes(b"not a png")
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"bad\.png"):
         indoorsim.load_map(bad)
 
 
@@ -97,14 +102,17 @@ def test_run_result_arrays() -> None:
     result = indoorsim.run("B", seed=5, trace=True)
     assert result.status == "reached"
     traj = result.trajectory
-    assert traj is not None and traj.shape[1] == 3 and traj.dtype == np.float64
+    assert traj is not None
+    assert traj.shape[1] == 3
+    assert traj.dtype == np.float64
     b = indoorsim.scenario("B")
     assert tuple(traj[0, :2]) == b.start
     assert np.allclose(traj[-1, :2], b.goal)
     assert len(result.routes) == result.metrics["plans"]
     for route in result.routes:
         assert route.shape[1] == 2
-    assert result.local_map.dtype == np.bool_ and result.local_map.shape == (600, 800)
+    assert result.local_map.dtype == np.bool_
+    assert result.local_map.shape == (600, 800)
     assert result.local_map.any()
     assert indoorsim.run("B", seed=5).trajectory is None
 
@@ -114,7 +122,8 @@ def test_bench_records_are_ordered_and_summarize() -> None:
     assert [r["run_index"] for r in records] == [0, 1, 2]
     summary = indoorsim.summarize(records)
     assert len(summary) == 1
-    assert summary[0]["runs"] == 3 and summary[0]["planner"] == "rrt-connect"
+    assert summary[0]["runs"] == 3
+    assert summary[0]["planner"] == "rrt-connect"
     with pytest.raises(ValueError, match="records\\[0\\]"):
         indoorsim.summarize([{"scenario": "B"}])
 
@@ -122,7 +131,8 @@ def test_bench_records_are_ordered_and_summarize() -> None:
 def test_bench_records_load_into_pandas() -> None:
     pd = pytest.importorskip("pandas")
     frame = pd.DataFrame(indoorsim.bench(["B"], ["rrt"], runs=2, seed=1))
-    assert len(frame) == 2 and "distance_ratio" in frame.columns
+    assert len(frame) == 2
+    assert "distance_ratio" in frame.columns
 
 
 def test_bench_releases_the_gil() -> None:
@@ -150,7 +160,8 @@ def test_custom_python_planner_completes_scenario_b() -> None:
     result = indoorsim.run("B", planner=planner, seed=4)
     assert result.status == "reached"
     assert result.metrics["planner"] == "straight"
-    assert planner.calls and planner.calls[0][0] == (600, 800)
+    assert planner.calls
+    assert planner.calls[0][0] == (600, 800)
     seeds = [seed for _, seed in planner.calls]
     assert len(set(seeds)) == len(seeds)
     for route in result.routes:
@@ -192,7 +203,11 @@ def test_bad_custom_routes_raise() -> None:
     with pytest.raises(KeyError, match="planner bug") as info:
         indoorsim.plan(m, (2.5, 5.5), (15.5, 5.5), planner=Raising())
     assert info.traceback[-1].name == "plan"
-    for route in ([1.0, 2.0], [[2.5, 5.5, 0.0], [15.5, 5.5, 0.0]], [[2.5, 5.5], [math.nan, 1.0], [15.5, 5.5]]):
+    for route in (
+        [1.0, 2.0],
+        [[2.5, 5.5, 0.0], [15.5, 5.5, 0.0]],
+        [[2.5, 5.5], [math.nan, 1.0], [15.5, 5.5]],
+    ):
         with pytest.raises(ValueError, match="python planner route"):
             indoorsim.plan(m, (2.5, 5.5), (15.5, 5.5), planner=Shapeless(route))
     with pytest.raises(ValueError, match="end at the goal"):
@@ -209,8 +224,10 @@ def test_plan_on_a_full_map() -> None:
     m = indoorsim.Map.from_numpy(wall)
     route, stats = indoorsim.plan(m, (5.5, 5.5), (35.5, 5.5), planner="rrt-connect", seed=1, radius=1.0)
     assert route.shape[1] == 2
-    assert tuple(route[0]) == (5.5, 5.5) and tuple(route[-1]) == (35.5, 5.5)
-    assert stats["tree_size"] >= 2 and set(stats) == {"iterations", "tree_size", "collision_checks", "time_s"}
+    assert tuple(route[0]) == (5.5, 5.5)
+    assert tuple(route[-1]) == (35.5, 5.5)
+    assert stats["tree_size"] >= 2
+    assert set(stats) == {"iterations", "tree_size", "collision_checks", "time_s"}
     again, _ = indoorsim.plan(m, (5.5, 5.5), (35.5, 5.5), planner="rrt-connect", seed=1, radius=1.0)
     assert np.array_equal(route, again)
     with pytest.raises(indoorsim.PlanningError):
@@ -224,7 +241,8 @@ def test_sense_returns_distances_to_the_walls() -> None:
     cells[:, 25] = 1
     m = indoorsim.Map.from_numpy(cells)
     d = indoorsim.sense(m, (10.0, 10.0, 0.0), 100.0)
-    assert d.shape == (360,) and d.dtype == np.float64
+    assert d.shape == (360,)
+    assert d.dtype == np.float64
     # Reading i looks along theta + (i + 1) degrees: 359 straight ahead, 179 straight back.
     assert d[359] == pytest.approx(15.0)
     assert d[0] == pytest.approx(15.0 / math.cos(math.radians(1.0)))

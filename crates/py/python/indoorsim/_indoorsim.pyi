@@ -2,7 +2,7 @@
 
 from collections.abc import Iterable
 from os import PathLike
-from typing import Any, Protocol, final
+from typing import Any, Protocol, TypeAlias, final
 
 import numpy as np
 import numpy.typing as npt
@@ -80,14 +80,20 @@ class Map:
 
 class _PythonPlanner(Protocol):
     def plan(
-        self, local_map: npt.NDArray[np.bool_], start: tuple[float, float], goal: tuple[float, float], seed: int, /
+        self,
+        local_map: npt.NDArray[np.bool_],
+        start: tuple[float, float],
+        goal: tuple[float, float],
+        seed: int,
+        /,
     ) -> Any: ...
 
-_Planner = str | _PythonPlanner
+_Planner: TypeAlias = str | _PythonPlanner
 
 def load_map(path: str | PathLike[str]) -> Map:
     """Load an image, ROS ``.yaml`` or MovingAI ``.map`` file (FileNotFoundError if missing)."""
 
+@final
 class Scenario:
     """A resolved mission scenario prepared on its map."""
 
