@@ -7,15 +7,15 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use indoorsim_core::sensor::{RangeSensor, Scan};
-use indoorsim_core::{CollisionWith, LocalMap, Occupancy, Point, Pose, Real};
+use indoorsim_core::{LocalMap, Occupancy, Point, Pose, Real};
 use indoorsim_planners::collision::{CheckerKind, MapChecker, inflate_grid};
 use indoorsim_planners::{Bounds, PlanRequest, Planner, by_name, planner_names};
 use indoorsim_sim::{
-    BenchOptions, CollisionKind, Mission, MissionEvent, MissionObserver, Outcome, PlannerChoice, RunMetrics, RunStatus,
-    SensorKind, SimError, StreamId, make_jobs, run_jobs, stream_rng,
+    BenchOptions, MissionEvent, MissionObserver, PlannerChoice, RunMetrics, SensorKind, SimError, StreamId, make_jobs,
+    run_jobs, stream_rng,
 };
 use numpy::ndarray::{Array1, Array2};
 use numpy::{PyArray1, PyArray2};
@@ -84,8 +84,7 @@ impl MissionObserver for Recorder {
     }
 }
 
-/// Runs one mission of `prepared` with `planner` and builds its record the
-/// way `PreparedScenario::run` does; also returns the final local map.
+/// Runs one mission of `prepared` with `planner`; also returns the final local map.
 fn run_mission(
     prepared: &Prepared,
     planner: Box<dyn Planner>,
@@ -94,42 +93,7 @@ fn run_mission(
     seed: u64,
     observer: &mut dyn MissionObserver,
 ) -> Result<(RunMetrics, LocalMap), SimError> {
-    let started = Instant::now();
-    let p = &prepared.prepared;
-    let scenario = p.scenario();
-    let rng = stream_rng(seed, StreamId::Planner);
-    let mut mission =
-        Mission::new(p.world(), &prepared.sensor, p.config(), scenario.start, scenario.goal, planner, rng)?;
-    let outcome = mission.run(observer);
-    let tally = mission.tally();
-    let mut record = RunMetrics::new(&scenario.name, planner_name, run_index, seed);
-    record.status = match outcome {
-        Outcome::Reached => RunStatus::Reached,
-        Outcome::PlannerFailed(_) => RunStatus::PlannerFailed,
-        Outcome::Collision(_) => RunStatus::Collision,
-        Outcome::StepLimit => RunStatus::StepLimit,
-    };
-    if let Outcome::Collision(with) = outcome {
-        record.collisions = 1;
-        record.collision_with = Some(match with {
-            CollisionWith::Static => CollisionKind::Static,
-            CollisionWith::Mover { .. } => CollisionKind::Mover,
-        });
-    }
-    record.plans = tally.plans;
-    record.control_points = tally.control_points;
-    record.distance = tally.distance;
-    record.distance_ratio = tally.distance / scenario.straight_line_distance();
-    record.optimality_ratio = p.optimal_length().filter(|l| *l > 0.0).map(|l| tally.distance / l);
-    record.planning_time_s = tally.planning_time_s;
-    record.map_update_time_s = tally.map_update_time_s;
-    record.mission_time_s = mission.time_s();
-    record.rotation_rad = tally.rotation_rad;
-    record.tree_size = tally.tree_size;
-    record.sensor_updates = tally.sensor_updates;
-    record.distance_m = p.world().grid().georef().map(|g| tally.distance * g.resolution);
-    record.wall_time_s = started.elapsed().as_secs_f64();
-    Ok((record, mission.local_map().clone()))
+    prepared.prepared.run_planner(planner, planner_name, run_index, seed, observer)
 }
 
 /// Takes the exception a Python planner left, if any.

@@ -13,7 +13,7 @@ use std::sync::Arc;
 
 use indoorsim_core::grid::image::decode_image_bytes;
 use indoorsim_core::grid::load::LoadOptions;
-use indoorsim_core::sensor::{RangeSensor, SensorModel};
+use indoorsim_core::sensor::SensorModel;
 use indoorsim_core::{OccupancyGrid, Point, Real};
 use indoorsim_sim::{PreparedScenario, ScenarioFile, SensorKind, SimError, builtin_scenarios};
 use pyo3::exceptions::{PyFileNotFoundError, PyValueError};
@@ -22,23 +22,18 @@ use pyo3::prelude::*;
 use crate::errors::sim_error_to_py;
 use crate::map::Map;
 
-/// What a mission needs besides the planner: the prepared scenario and a
-/// sensor on its map.
+/// What a mission needs besides the planner: the prepared scenario (world,
+/// sensor, mission configuration and yardstick).
 #[derive(Debug)]
 pub(crate) struct Prepared {
-    /// World, mission configuration and yardstick.
+    /// The prepared scenario.
     pub(crate) prepared: PreparedScenario,
-    /// The scenario's range sensor on the ground truth.
-    pub(crate) sensor: RangeSensor,
 }
 
 impl Prepared {
     /// Prepares `scenario` on `grid` (placement checks, sensor, optimum).
     fn new(scenario: indoorsim_sim::Scenario, grid: OccupancyGrid) -> Result<Self, SimError> {
-        let model = sensor_model(scenario.sensor.model);
-        let sensor = RangeSensor::new(&grid, scenario.sensor.max_range, model)?;
-        let prepared = PreparedScenario::new(scenario, grid)?;
-        Ok(Self { prepared, sensor })
+        Ok(Self { prepared: PreparedScenario::new(scenario, grid)? })
     }
 }
 

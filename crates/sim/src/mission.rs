@@ -224,6 +224,11 @@ impl<'w> Mission<'w> {
         &self.route
     }
 
+    /// Ends the mission and keeps what the robot learnt.
+    pub fn into_local_map(self) -> LocalMap {
+        self.local
+    }
+
     /// The running totals.
     pub fn tally(&self) -> &MissionTally {
         &self.tally

@@ -8,7 +8,7 @@ use indoorsim_core::grid::image::decode_image_bytes;
 use indoorsim_core::grid::load::LoadOptions;
 use indoorsim_core::kinematics::DiffDrive;
 use indoorsim_core::sensor::{RangeSensor, SensorModel};
-use indoorsim_core::{CollisionWith, MovingObstacle, OccupancyGrid, PathMode, Real, World};
+use indoorsim_core::{CollisionWith, LocalMap, MovingObstacle, OccupancyGrid, PathMode, Real, World};
 use indoorsim_planners::collision::CheckerKind;
 use indoorsim_planners::{Budget, PlanError, Planner, by_name};
 
@@ -163,8 +163,22 @@ impl PreparedScenario {
         seed: u64,
         observer: &mut dyn MissionObserver,
     ) -> Result<RunMetrics, SimError> {
-        let started = Instant::now();
         let planner = self.planner(choice)?;
+        Ok(self.run_planner(planner, &choice.name, run_index, seed, observer)?.0)
+    }
+
+    /// Runs one mission with an already built `planner` (a custom one, say)
+    /// recorded under `planner_name`; returns the record and the robot's
+    /// final local map.
+    pub fn run_planner(
+        &self,
+        planner: Box<dyn Planner>,
+        planner_name: &str,
+        run_index: u64,
+        seed: u64,
+        observer: &mut dyn MissionObserver,
+    ) -> Result<(RunMetrics, LocalMap), SimError> {
+        let started = Instant::now();
         let rng = stream_rng(seed, StreamId::Planner);
         let mut mission = Mission::new(
             &self.world,
@@ -177,7 +191,7 @@ impl PreparedScenario {
         )?;
         let outcome = mission.run(observer);
         let tally = mission.tally();
-        let mut record = RunMetrics::new(&self.scenario.name, &choice.name, run_index, seed);
+        let mut record = RunMetrics::new(&self.scenario.name, planner_name, run_index, seed);
         record.status = match outcome {
             Outcome::Reached => RunStatus::Reached,
             Outcome::PlannerFailed(_) => RunStatus::PlannerFailed,
@@ -204,6 +218,11 @@ impl PreparedScenario {
         record.sensor_updates = tally.sensor_updates;
         record.distance_m = self.world.grid().georef().map(|g| tally.distance * g.resolution);
         record.wall_time_s = started.elapsed().as_secs_f64();
-        Ok(record)
+        Ok((record, mission.into_local_map()))
+    }
+
+    /// The prepared range sensor (for sensing outside a mission).
+    pub fn sensor(&self) -> &RangeSensor {
+        &self.sensor
     }
 }
