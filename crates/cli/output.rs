@@ -37,9 +37,8 @@ pub(crate) fn exit_code(err: &anyhow::Error) -> u8 {
 
 /// Whether the error is a closed stdout pipe (`indoorsim … | head`).
 pub(crate) fn is_broken_pipe(err: &anyhow::Error) -> bool {
-    err.chain().any(|cause| {
-        cause.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe)
-    })
+    err.chain()
+        .any(|cause| cause.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe))
 }
 
 /// The error and its causes on one line.
@@ -109,10 +108,16 @@ pub(crate) fn table(header: &[&str], rows: &[Vec<String>]) -> String {
         }
     }
     let line = |cells: Vec<String>| {
-        cells.iter().zip(&widths).enumerate().map(|(i, (c, w))| {
-            let pad = w - c.chars().count();
-            if i == 0 { format!("{c}{}", " ".repeat(pad)) } else { format!("{}{c}", " ".repeat(pad)) }
-        }).collect::<Vec<_>>().join("  ")
+        cells
+            .iter()
+            .zip(&widths)
+            .enumerate()
+            .map(|(i, (c, w))| {
+                let pad = w - c.chars().count();
+                if i == 0 { format!("{c}{}", " ".repeat(pad)) } else { format!("{}{c}", " ".repeat(pad)) }
+            })
+            .collect::<Vec<_>>()
+            .join("  ")
     };
     let mut out = line(header.iter().map(|s| s.to_string()).collect());
     out.push('\n');

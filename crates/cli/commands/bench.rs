@@ -73,7 +73,13 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
                     ]
                 })
                 .collect();
-            writeln!(stdout, "scenario {name}: {} ({} runs per planner, seed {})", scenario.scenario().description, args.runs, args.seed)?;
+            writeln!(
+                stdout,
+                "scenario {name}: {} ({} runs per planner, seed {})",
+                scenario.scenario().description,
+                args.runs,
+                args.seed
+            )?;
             let header =
                 ["planner", "success", "plans", "control pts", "distance ratio", "optimality", "planning time (s)"];
             writeln!(stdout, "{}", table(&header, &rows))?;

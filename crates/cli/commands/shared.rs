@@ -37,9 +37,8 @@ pub(crate) fn planner_list(names: &[String]) -> anyhow::Result<Vec<String>> {
 pub(crate) fn planner_choice(planner: &str, params: &[String]) -> anyhow::Result<PlannerChoice> {
     let mut choice = PlannerChoice::named(planner);
     for param in params {
-        let (target, value) = param
-            .split_once('=')
-            .ok_or_else(|| bad_input(format!("--param {param:?}: expected PLANNER.KEY=VALUE")))?;
+        let (target, value) =
+            param.split_once('=').ok_or_else(|| bad_input(format!("--param {param:?}: expected PLANNER.KEY=VALUE")))?;
         let (who, key) = target
             .split_once('.')
             .ok_or_else(|| bad_input(format!("--param {param:?}: expected PLANNER.KEY=VALUE")))?;
@@ -82,5 +81,8 @@ pub(crate) fn meta_line(scenarios: &[&PreparedScenario], base_seed: u64, threads
 /// The CPU model from /proc/cpuinfo, when there is one.
 fn cpu_model() -> Option<String> {
     let text = std::fs::read_to_string("/proc/cpuinfo").ok()?;
-    text.lines().find(|l| l.starts_with("model name")).and_then(|l| l.split_once(':')).map(|(_, v)| v.trim().to_string())
+    text.lines()
+        .find(|l| l.starts_with("model name"))
+        .and_then(|l| l.split_once(':'))
+        .map(|(_, v)| v.trim().to_string())
 }

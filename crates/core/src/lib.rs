@@ -19,6 +19,6 @@ pub use grid::{CellState, GeoReference, Occupancy, OccupancyGrid};
 pub use kinematics::{DiffDrive, MotionSegment, TurnAndTravel, WheelSpeeds};
 pub use local_map::{LocalMap, LocalMapUpdate};
 pub use math::{Point, Pose, Real, Vector, wrap_angle};
-pub use sensor::{Hit, HitKind, RangeSensor, Scan, SensorModel};
 pub use obstacles::{MoverShape, MoverState, MovingObstacle, PathMode};
+pub use sensor::{Hit, HitKind, RangeSensor, Scan, SensorModel};
 pub use world::{World, WorldAt};

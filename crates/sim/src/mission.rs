@@ -20,12 +20,8 @@ use std::time::Instant;
 
 use indoorsim_core::kinematics::{DiffDrive, MotionSegment};
 use indoorsim_core::sensor::{HitKind, RangeSensor, Scan};
-use indoorsim_core::{
-    CollisionJudge, CollisionWith, LocalMap, MoverState, Occupancy, Point, Pose, Real, World,
-};
-use indoorsim_planners::collision::{
-    CheckerKind, CollisionChecker, MapChecker, TimedChecker, TrackedMover,
-};
+use indoorsim_core::{CollisionJudge, CollisionWith, LocalMap, MoverState, Occupancy, Point, Pose, Real, World};
+use indoorsim_planners::collision::{CheckerKind, CollisionChecker, MapChecker, TimedChecker, TrackedMover};
 use indoorsim_planners::{Bounds, Budget, MotionLimits, PlanError, PlanRequest, Planner};
 use rand_chacha::ChaCha8Rng;
 

@@ -90,9 +90,8 @@ impl PreparedScenario {
                 MovingObstacle::new(id, spec.shape, spec.path.clone(), spec.speed, mode)?.with_phase(spec.phase)
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let optimal_length = optimal_path_length(&grid, scenario.robot.radius, scenario.start, scenario.goal)
-            .ok()
-            .flatten();
+        let optimal_length =
+            optimal_path_length(&grid, scenario.robot.radius, scenario.start, scenario.goal).ok().flatten();
         let robot = &scenario.robot;
         let config = MissionConfig {
             robot_radius: robot.radius,
@@ -141,7 +140,8 @@ impl PreparedScenario {
     pub fn planner(&self, choice: &PlannerChoice) -> Result<Box<dyn Planner>, SimError> {
         let mut planner = by_name(&choice.name)?;
         let spec = &self.scenario.planner;
-        for (key, value) in [("goal_bias", spec.goal_bias.to_string()), ("refine_samples", spec.refine_samples.to_string())]
+        for (key, value) in
+            [("goal_bias", spec.goal_bias.to_string()), ("refine_samples", spec.refine_samples.to_string())]
         {
             match planner.set_param(key, &value) {
                 Ok(()) | Err(PlanError::UnknownParameter { .. }) => {}

@@ -73,7 +73,7 @@
 //! ```
 
 mod builtin;
-mod placement;
+pub(crate) mod placement;
 mod raw;
 mod render;
 mod resolve;
