@@ -31,6 +31,7 @@ pub(crate) fn exit_code(err: &anyhow::Error) -> u8 {
             || cause.is::<indoorsim_core::MapError>()
             || cause.is::<indoorsim_core::CoreError>()
             || cause.is::<indoorsim_planners::PlanError>()
+            || cause.is::<indoorsim_sim::QueryError>()
     });
     if bad { 2 } else { 1 }
 }
@@ -75,11 +76,17 @@ pub(crate) fn tagged_line(kind: &str, value: serde_json::Value) -> anyhow::Resul
 
 /// Writes `text` to `path` whole or not at all (temp file + rename).
 pub(crate) fn write_atomically(path: &Path, text: &str) -> anyhow::Result<()> {
+    write_bytes_atomically(path, text.as_bytes())
+}
+
+/// Writes `bytes` to `path` whole or not at all (temp file in the same
+/// directory, synced, then renamed over `path`).
+pub(crate) fn write_bytes_atomically(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     let name = path.file_name().ok_or_else(|| bad_input(format!("{}: not a file name", path.display())))?;
     let tmp = dir.join(format!(".{}.tmp-{}", name.to_string_lossy(), std::process::id()));
     let result = std::fs::File::create(&tmp)
-        .and_then(|mut f| f.write_all(text.as_bytes()).and_then(|()| f.sync_all()))
+        .and_then(|mut f| f.write_all(bytes).and_then(|()| f.sync_all()))
         .and_then(|()| std::fs::rename(&tmp, path));
     if let Err(err) = result {
         let _ = std::fs::remove_file(&tmp);
@@ -99,8 +106,18 @@ pub(crate) fn mean_ci(stats: Option<&MetricStats>, digits: usize) -> String {
     }
 }
 
-/// A plain text table: header row, then rows, columns padded to width.
+/// A plain text table: header row, then rows, columns padded to width;
+/// the first column left-aligned, the others (numbers) right-aligned.
 pub(crate) fn table(header: &[&str], rows: &[Vec<String>]) -> String {
+    aligned_table(header, rows, false)
+}
+
+/// A plain text table with every column left-aligned (for text columns).
+pub(crate) fn text_table(header: &[&str], rows: &[Vec<String>]) -> String {
+    aligned_table(header, rows, true)
+}
+
+fn aligned_table(header: &[&str], rows: &[Vec<String>], all_left: bool) -> String {
     let mut widths: Vec<usize> = header.iter().map(|h| h.chars().count()).collect();
     for row in rows {
         for (w, cell) in widths.iter_mut().zip(row) {
@@ -114,7 +131,7 @@ pub(crate) fn table(header: &[&str], rows: &[Vec<String>]) -> String {
             .enumerate()
             .map(|(i, (c, w))| {
                 let pad = w - c.chars().count();
-                if i == 0 { format!("{c}{}", " ".repeat(pad)) } else { format!("{}{c}", " ".repeat(pad)) }
+                if i == 0 || all_left { format!("{c}{}", " ".repeat(pad)) } else { format!("{}{c}", " ".repeat(pad)) }
             })
             .collect::<Vec<_>>()
             .join("  ")

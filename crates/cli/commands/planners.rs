@@ -1,5 +1,48 @@
-//! `indoorsim planners`.
+//! `indoorsim planners`: the registry, or one planner's parameters.
 
-pub(crate) fn run<T>(_args: T) -> anyhow::Result<()> {
-    Err(crate::output::bad_input("not implemented yet"))
+use std::io::Write;
+
+use indoorsim_planners::{by_name, planner_names};
+
+use crate::args::ShowArgs;
+use crate::output::text_table;
+
+pub(crate) fn run(args: ShowArgs) -> anyhow::Result<()> {
+    let mut stdout = std::io::stdout().lock();
+    match &args.show {
+        None => {
+            let rows = planner_names()
+                .iter()
+                .map(|name| by_name(name).map(|p| vec![name.to_string(), p.info().summary.to_string()]))
+                .collect::<Result<Vec<_>, _>>()?;
+            write!(stdout, "{}", text_table(&["planner", "summary"], &rows))?;
+        }
+        Some(name) => {
+            let info = by_name(name)?.info();
+            writeln!(stdout, "{}: {}", info.name, info.summary)?;
+            writeln!(stdout, "reference: {}", info.reference)?;
+            if info.params.is_empty() {
+                writeln!(stdout, "no parameters")?;
+            } else {
+                let rows: Vec<Vec<String>> = info
+                    .params
+                    .iter()
+                    .map(|p| {
+                        vec![
+                            p.name.to_string(),
+                            p.default.clone(),
+                            p.range.to_string(),
+                            p.unit.to_string(),
+                            p.doc.to_string(),
+                        ]
+                    })
+                    .collect();
+                writeln!(stdout)?;
+                write!(stdout, "{}", text_table(&["parameter", "default", "range", "unit", "meaning"], &rows))?;
+                writeln!(stdout, "\nset with --param {}.KEY=VALUE", info.name)?;
+            }
+        }
+    }
+    stdout.flush()?;
+    Ok(())
 }

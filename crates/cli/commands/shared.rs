@@ -79,7 +79,7 @@ pub(crate) fn meta_line(scenarios: &[&PreparedScenario], base_seed: u64, threads
 }
 
 /// The CPU model from /proc/cpuinfo, when there is one.
-fn cpu_model() -> Option<String> {
+pub(crate) fn cpu_model() -> Option<String> {
     let text = std::fs::read_to_string("/proc/cpuinfo").ok()?;
     text.lines()
         .find(|l| l.starts_with("model name"))
