@@ -1,2 +1,3 @@
 //! End-to-end tests of indoorsim, one binary organised by area.
+mod cli;
 mod maps;
