@@ -119,13 +119,13 @@ fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
             ("wall_time_s", Num, true),
             ("distance_m", OptNum, false),
         ],
-        "summary" if true => {
-            let mut v =
-                vec![("type", Str, true), ("planner", Str, true), ("runs", UInt, true), ("success_rate", Num, true)];
-            v.push(("scenario", Str, false));
-            v.extend(stats(&[]));
-            v
-        }
+        "summary" => vec![
+            ("type", Str, true),
+            ("planner", Str, true),
+            ("runs", UInt, true),
+            ("success_rate", Num, true),
+            ("scenario", Str, false),
+        ],
         "plan" => vec![
             ("type", Str, true),
             ("run_index", UInt, true),
