@@ -25,7 +25,7 @@ pub(crate) enum Command {
     Run(RunArgs),
     /// Plan on a fully known map (no simulation): a planner-only comparison.
     ///
-    /// Example: indoorsim plan --map maps/scenario_a.png --start 40,60 --goal 700,520 --planner rrt --runs 100
+    /// Example: indoorsim plan --map maps/scenario_a.png --start 60.5,200.5 --goal 400.5,480.5 --planner rrt --runs 100
     Plan(PlanArgs),
     /// List the planners, or show one planner's parameters.
     ///
@@ -109,7 +109,7 @@ pub(crate) struct PlanArgs {
     /// Goal X,Y in cells.
     #[arg(long, value_name = "X,Y")]
     pub(crate) goal: String,
-    /// Planner name.
+    /// Planner name, or several comma-separated (each gets the same seeds).
     #[arg(long, default_value = "rrt")]
     pub(crate) planner: String,
     /// Base seed.

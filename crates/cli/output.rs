@@ -106,6 +106,18 @@ pub(crate) fn mean_ci(stats: Option<&MetricStats>, digits: usize) -> String {
     }
 }
 
+/// [`mean_ci`] of the statistics multiplied by `factor` (e.g. s → ms).
+pub(crate) fn mean_ci_scaled(stats: Option<&MetricStats>, factor: f64, digits: usize) -> String {
+    let scaled = stats.map(|s| MetricStats {
+        mean: s.mean * factor,
+        median: s.median * factor,
+        std: s.std.map(|v| v * factor),
+        p90: s.p90 * factor,
+        ci95: s.ci95.map(|v| v * factor),
+    });
+    mean_ci(scaled.as_ref(), digits)
+}
+
 /// A plain text table: header row, then rows, columns padded to width;
 /// the first column left-aligned, the others (numbers) right-aligned.
 pub(crate) fn table(header: &[&str], rows: &[Vec<String>]) -> String {

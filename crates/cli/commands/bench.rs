@@ -7,7 +7,7 @@ use indoorsim_sim::{BenchOptions, NoObserver, PreparedScenario, RunMetrics, make
 
 use super::shared::{load_scenario, meta_line, planner_choice, planner_list};
 use crate::args::BenchArgs;
-use crate::output::{mean_ci, run_line, summary_line, table, write_atomically};
+use crate::output::{mean_ci, mean_ci_scaled, run_line, summary_line, table, write_atomically};
 
 pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     let planners = planner_list(&args.planner)?;
@@ -69,7 +69,7 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
                         mean_ci(s.control_points.as_ref(), 2),
                         mean_ci(s.distance_ratio.as_ref(), 2),
                         mean_ci(s.optimality_ratio.as_ref(), 2),
-                        mean_ci(s.planning_time_s.as_ref(), 4),
+                        mean_ci_scaled(s.planning_time_s.as_ref(), 1e3, 2),
                     ]
                 })
                 .collect();
@@ -81,7 +81,7 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
                 args.seed
             )?;
             let header =
-                ["planner", "success", "plans", "control pts", "distance ratio", "optimality", "planning time (s)"];
+                ["planner", "success", "plans", "control pts", "distance ratio", "optimality", "planning time (ms)"];
             writeln!(stdout, "{}", table(&header, &rows))?;
         }
     }
