@@ -576,3 +576,25 @@ fn map_info_and_convert() {
     assert_bad_input(&["map", "convert", pgm.to_str().unwrap(), dir.join("x.jpg").to_str().unwrap()], "--format");
     assert!(!dir.join("x.jpg").exists());
 }
+
+#[test]
+fn ctrl_c_stops_a_bench() {
+    let dir = scratch("ctrl_c");
+    let out_file = dir.join("bench.jsonl");
+    let child = bin()
+        .args(["bench", "--scenario", "B", "--runs", "100000", "--json", "--out", out_file.to_str().unwrap()])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Give it time to install its handler and start missions, then interrupt.
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let status = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(status.success());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "stderr: {err}");
+    assert!(err.contains("interrupted"), "stderr: {err}");
+    assert!(out.stdout.is_empty(), "nothing on stdout after Ctrl-C");
+    assert!(!out_file.exists(), "no partial --out file");
+}

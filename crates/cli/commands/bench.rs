@@ -1,7 +1,7 @@
 //! `indoorsim bench`: runs × planners × scenarios, a table or JSON Lines.
 
 use std::io::Write;
-use std::sync::atomic::AtomicBool;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use indoorsim_sim::{BenchOptions, NoObserver, PreparedScenario, RunMetrics, make_jobs, run_jobs};
 
@@ -9,7 +9,24 @@ use super::shared::{load_scenario, meta_line, planner_choice, planner_list};
 use crate::args::BenchArgs;
 use crate::output::{mean_ci, mean_ci_scaled, run_line, summary_line, table, write_atomically};
 
+/// Set by the first Ctrl-C: the bench stops starting missions.
+static CANCEL: AtomicBool = AtomicBool::new(false);
+
+/// First Ctrl-C: finish the missions in flight, start no more, exit 1 with
+/// nothing on stdout and no `--out` file. Second Ctrl-C: exit at once.
+fn install_ctrl_c() {
+    let result = ctrlc::set_handler(|| {
+        if CANCEL.swap(true, Ordering::SeqCst) {
+            std::process::exit(130);
+        }
+    });
+    if let Err(err) = result {
+        eprintln!("warning: cannot install the Ctrl-C handler: {err}");
+    }
+}
+
 pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
+    install_ctrl_c();
     let planners = planner_list(&args.planner)?;
     let prepared: Vec<PreparedScenario> = args.scenarios.iter().map(|s| load_scenario(s)).collect::<Result<_, _>>()?;
     let choices = planners.iter().map(|p| planner_choice(p, &args.params.params)).collect::<Result<Vec<_>, _>>()?;
@@ -27,8 +44,7 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
             .expect("static template"),
     );
     let tick = |_: indoorsim_sim::Progress| progress.inc(1);
-    let cancel = AtomicBool::new(false);
-    let options = BenchOptions::new(threads).with_progress(&tick).with_cancel(&cancel);
+    let options = BenchOptions::new(threads).with_progress(&tick).with_cancel(&CANCEL);
     let output = run_jobs(&jobs, &options, |job| -> RunMetrics {
         let scenario = &prepared[job.scenario_index];
         scenario
@@ -36,6 +52,9 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
             .expect("planner and scenario were validated before the benchmark")
     })?;
     progress.finish_and_clear();
+    if output.cancelled {
+        anyhow::bail!("interrupted: {} of {} missions done, nothing written", output.runs.len(), jobs.len());
+    }
 
     let used_threads = if threads == 0 { rayon_threads() } else { threads };
     let mut jsonl = meta_line(&prepared.iter().collect::<Vec<_>>(), args.seed, used_threads)?;
