@@ -6,9 +6,14 @@ use indoorsim_sim::{PlannerChoice, PreparedScenario};
 
 use crate::output::{bad_input, tagged_line};
 
-/// Loads a scenario by built-in name or path, as bad input on failure.
+/// Loads a scenario by built-in name or path, as bad input on failure;
+/// its non-fatal warnings go to stderr.
 pub(crate) fn load_scenario(name: &str) -> anyhow::Result<PreparedScenario> {
-    PreparedScenario::load(name).map_err(anyhow::Error::new)
+    let prepared = PreparedScenario::load(name).map_err(anyhow::Error::new)?;
+    for warning in prepared.scenario().warnings() {
+        eprintln!("warning: {warning}");
+    }
+    Ok(prepared)
 }
 
 /// Expands `all` and checks each name against the registry.
