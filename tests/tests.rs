@@ -1,3 +1,4 @@
 //! End-to-end tests of indoorsim, one binary organised by area.
+mod cli;
 mod maps;
 mod missions;
