@@ -598,3 +598,14 @@ fn ctrl_c_stops_a_bench() {
     assert!(out.stdout.is_empty(), "nothing on stdout after Ctrl-C");
     assert!(!out_file.exists(), "no partial --out file");
 }
+
+#[test]
+fn bench_table_shows_metres_beside_cells_on_a_ros_map() {
+    let house = repo("maps/real_small_house.toml");
+    let out = run(&["bench", "--scenario", &house, "--runs", "1", "--planner", "rrt"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let table = stdout(&out);
+    assert!(table.contains("distance (cells)") && table.contains(" m)"), "{table}");
+    let plain = run(&["bench", "--scenario", "B", "--runs", "1", "--planner", "rrt"]);
+    assert!(!stdout(&plain).contains(" m)"), "B's map has no resolution");
+}

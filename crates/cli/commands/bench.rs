@@ -86,6 +86,7 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
                         format!("{:.0} %", s.success_rate * 100.0),
                         mean_ci(s.plans.as_ref(), 2),
                         mean_ci(s.control_points.as_ref(), 2),
+                        distance_cell(s),
                         mean_ci(s.distance_ratio.as_ref(), 2),
                         mean_ci(s.optimality_ratio.as_ref(), 2),
                         mean_ci_scaled(s.planning_time_s.as_ref(), 1e3, 2),
@@ -99,8 +100,16 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
                 args.runs,
                 args.seed
             )?;
-            let header =
-                ["planner", "success", "plans", "control pts", "distance ratio", "optimality", "planning time (ms)"];
+            let header = [
+                "planner",
+                "success",
+                "plans",
+                "control pts",
+                "distance (cells)",
+                "distance ratio",
+                "optimality",
+                "planning time (ms)",
+            ];
             writeln!(stdout, "{}", table(&header, &rows))?;
         }
     }
@@ -110,4 +119,14 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
 
 fn rayon_threads() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// Mean travelled distance in cells, with metres beside it when the map has
+/// a resolution (ROS maps).
+fn distance_cell(summary: &indoorsim_sim::BenchSummary) -> String {
+    let cells = mean_ci(summary.distance.as_ref(), 0);
+    match &summary.distance_m {
+        Some(Some(m)) => format!("{cells} ({:.1} m)", m.mean),
+        _ => cells,
+    }
 }
