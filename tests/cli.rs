@@ -609,3 +609,15 @@ fn bench_table_shows_metres_beside_cells_on_a_ros_map() {
     let plain = run(&["bench", "--scenario", "B", "--runs", "1", "--planner", "rrt"]);
     assert!(!stdout(&plain).contains(" m)"), "B's map has no resolution");
 }
+
+#[test]
+fn meta_line_names_the_git_commit_when_built_from_a_checkout() {
+    if !Path::new(env!("CARGO_MANIFEST_DIR")).join(".git").exists() {
+        return; // a source tarball: the commit is unknown and stays null
+    }
+    let out = run(&["bench", "--scenario", "B", "--runs", "1", "--planner", "rrt", "--json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let meta = &lines(&stdout(&out))[0];
+    let commit = meta["git_commit"].as_str().expect("git_commit is a string in a checkout");
+    assert!(commit.len() == 40 && commit.chars().all(|c| c.is_ascii_hexdigit()), "{commit}");
+}

@@ -90,7 +90,7 @@ pub(crate) struct RunArgs {
     pub(crate) seed: u64,
     #[command(flatten)]
     pub(crate) params: PlannerParams,
-    /// Print the metrics as one JSON record.
+    /// Print JSON Lines: the meta line, then the run record (docs/json-schema.md).
     #[arg(long)]
     pub(crate) json: bool,
     /// Write a JSON trace (timed poses, routes, sensing points, outcome) to this file.
