@@ -21,7 +21,7 @@ use numpy::ndarray::{Array1, Array2};
 use numpy::{PyArray1, PyArray2};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::{PyBool, PyDict, PyList};
 
 use crate::errors::{plan_error_to_py, sim_error_to_py};
 use crate::map::Map;
@@ -61,6 +61,42 @@ impl PlannerArg {
             }
         }
     }
+}
+
+/// The name of a Python value's type, for messages.
+fn type_name(value: &Bound<'_, PyAny>) -> String {
+    value.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into())
+}
+
+/// Converts a dict of planner parameter overrides (``{"refine_samples":
+/// 0}``) into the `(name, value)` text pairs of [`PlannerChoice::params`],
+/// in the dict's order. Values are ints, floats or strings (the text the
+/// CLI's `--param` takes); `what` names the argument in messages. The
+/// planner itself checks names and values when it is built.
+fn param_pairs(what: &str, params: &Bound<'_, PyAny>) -> PyResult<Vec<(String, String)>> {
+    let dict = params
+        .cast::<PyDict>()
+        .map_err(|_| PyTypeError::new_err(format!("{what} must be a dict, got {}", type_name(params))))?;
+    let mut pairs = Vec::with_capacity(dict.len());
+    for (key, value) in dict.iter() {
+        let key: String = key
+            .extract()
+            .map_err(|_| PyTypeError::new_err(format!("{what} keys must be str, got {}", type_name(&key))))?;
+        let text = if value.is_instance_of::<PyBool>() {
+            None
+        } else if let Ok(v) = value.extract::<i64>() {
+            Some(v.to_string())
+        } else if let Ok(v) = value.extract::<f64>() {
+            Some(v.to_string())
+        } else {
+            value.extract::<String>().ok()
+        };
+        let text = text.ok_or_else(|| {
+            PyTypeError::new_err(format!("{what}[{key:?}] must be an int, a float or a str, got {}", type_name(&value)))
+        })?;
+        pairs.push((key, text));
+    }
+    Ok(pairs)
 }
 
 /// Collects what `RunResult` exposes beyond the record.
@@ -155,8 +191,25 @@ fn scenario_arg(py: Python<'_>, value: &Bound<'_, PyAny>) -> PyResult<Arc<Prepar
     if let Ok(name) = value.extract::<String>() {
         return Ok(crate::scenario::scenario(py, &name)?.inner);
     }
-    let type_name = value.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
-    Err(PyTypeError::new_err(format!("scenario must be an indoorsim.Scenario or a built-in name, got {type_name}")))
+    Err(PyTypeError::new_err(format!(
+        "scenario must be an indoorsim.Scenario or a built-in name, got {}",
+        type_name(value)
+    )))
+}
+
+/// Applies the overrides `params` (a dict, see [`param_pairs`]; `what`
+/// names it in messages) to a named planner; a Python planner takes none
+/// (``ValueError``).
+fn with_params(what: &str, planner: &mut PlannerArg, params: &Bound<'_, PyAny>) -> PyResult<()> {
+    match planner {
+        PlannerArg::Named(choice) => {
+            choice.params = param_pairs(what, params)?;
+            Ok(())
+        }
+        PlannerArg::Python { name, .. } => Err(PyValueError::new_err(format!(
+            "{what}: parameters apply to built-in planners only, not to the python planner {name:?}"
+        ))),
+    }
 }
 
 /// Runs one mission of ``scenario`` (a ``Scenario`` or a built-in name) with
@@ -168,20 +221,31 @@ fn scenario_arg(py: Python<'_>, value: &Bound<'_, PyAny>) -> PyResult<Arc<Prepar
 /// malformed route raises ``ValueError`` and a route that crosses the local
 /// map raises ``PlanningError``. Runs without the GIL (except inside a
 /// Python planner). A Python planner is not guaranteed to terminate.
+///
+/// ``params`` overrides parameters of a built-in planner after the
+/// scenario's ``goal_bias`` and ``refine_samples`` are applied, e.g.
+/// ``{"refine_samples": 0}``; values are ints, floats or strings (the text
+/// of the CLI's ``--param``). An unknown name or a bad value raises
+/// ``ValueError`` (so does ``params`` with a Python planner), a value of
+/// another type ``TypeError``.
 #[pyfunction]
-#[pyo3(signature = (scenario, planner = None, seed = 0, trace = false))]
+#[pyo3(signature = (scenario, planner = None, seed = 0, trace = false, params = None))]
 pub(crate) fn run(
     py: Python<'_>,
     scenario: &Bound<'_, PyAny>,
     planner: Option<&Bound<'_, PyAny>>,
     seed: u64,
     trace: bool,
+    params: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<RunResult> {
     let prepared = scenario_arg(py, scenario)?;
-    let planner = match planner {
+    let mut planner = match planner {
         Some(p) => PlannerArg::extract(p)?,
         None => PlannerArg::Named(PlannerChoice::named("rrt-connect")),
     };
+    if let Some(params) = params {
+        with_params("params", &mut planner, params)?;
+    }
     let errors: ErrorSlot = Arc::default();
     let mut recorder = Recorder { trace, ..Recorder::default() };
     let outcome = py.detach(|| {
@@ -215,7 +279,8 @@ pub(crate) fn run(
 }
 
 /// Runs ``runs`` missions of every planner on every scenario on a pool of
-/// ``threads`` threads (``None``: one per core) and returns the run records
+/// ``threads`` threads (``None`` or 0: one per core, as the CLI's
+/// ``--threads 0``) and returns the run records
 /// in the order of ``indoorsim bench --json`` (scenario, planner, run),
 /// run ``i`` seeded ``run_seed(seed, i)``. ``pandas.DataFrame(records)``
 /// turns them into a table.
@@ -225,8 +290,14 @@ pub(crate) fn run(
 /// planner). Runs without the GIL; Ctrl-C (``KeyboardInterrupt``) stops the
 /// benchmark after the missions under way, and the first exception of a
 /// Python planner stops it and is raised.
+///
+/// ``params`` maps a built-in planner's name to its overrides, e.g.
+/// ``{"rrt-star": {"refine_samples": 0}}`` (the per-planner dicts are those
+/// of ``run(..., params=...)``); a name that is not among ``planners`` or
+/// names a Python planner, and an unknown parameter or bad value, raise
+/// ``ValueError`` before any mission starts.
 #[pyfunction]
-#[pyo3(signature = (scenarios, planners = None, runs = 100, seed = 0, threads = None))]
+#[pyo3(signature = (scenarios, planners = None, runs = 100, seed = 0, threads = None, params = None))]
 pub(crate) fn bench(
     py: Python<'_>,
     scenarios: &Bound<'_, PyAny>,
@@ -234,6 +305,7 @@ pub(crate) fn bench(
     runs: u64,
     seed: u64,
     threads: Option<usize>,
+    params: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Py<PyList>> {
     let scenario_values: Vec<Bound<'_, PyAny>> = if scenarios.extract::<String>().is_ok() {
         vec![scenarios.clone()]
@@ -241,13 +313,32 @@ pub(crate) fn bench(
         scenarios.try_iter()?.collect::<PyResult<_>>()?
     };
     let prepared: Vec<Arc<Prepared>> = scenario_values.iter().map(|s| scenario_arg(py, s)).collect::<PyResult<_>>()?;
-    let planners: Vec<PlannerArg> = match planners {
+    let mut planners: Vec<PlannerArg> = match planners {
         None => planner_names().iter().map(|n| PlannerArg::Named(PlannerChoice::named(*n))).collect(),
         Some(p) if p.extract::<String>().is_ok() => vec![PlannerArg::extract(p)?],
         Some(p) => p.try_iter()?.map(|item| PlannerArg::extract(&item?)).collect::<PyResult<_>>()?,
     };
-    if threads == Some(0) {
-        return Err(PyValueError::new_err("threads must be >= 1 (or None for one per core), got 0"));
+    if let Some(params) = params {
+        let by_planner = params.cast::<PyDict>().map_err(|_| {
+            PyTypeError::new_err(format!("params must be a dict of planner name to dict, got {}", type_name(params)))
+        })?;
+        for (name, overrides) in by_planner.iter() {
+            let name: String = name
+                .extract()
+                .map_err(|_| PyTypeError::new_err(format!("params keys must be str, got {}", type_name(&name))))?;
+            let mut matched = false;
+            for planner in planners.iter_mut().filter(|p| p.name() == name) {
+                with_params(&format!("params[{name:?}]"), planner, &overrides)?;
+                matched = true;
+            }
+            if !matched {
+                let names: Vec<&str> = planners.iter().map(PlannerArg::name).collect();
+                return Err(PyValueError::new_err(format!(
+                    "params names planner {name:?}, which is not benchmarked (planners: {})",
+                    names.join(", ")
+                )));
+            }
+        }
     }
     // Bad planner names or parameters fail before any mission starts.
     for planner in &planners {

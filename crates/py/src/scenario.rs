@@ -5,8 +5,8 @@
 //! yardstick) behind an [`Arc`], so missions and benchmarks borrow it without
 //! the GIL, and a second [`RangeSensor`] of the same model for missions run
 //! by the bindings themselves (the prepared one is private to the runner).
-//! Changing the start, goal or robot radius rebuilds both from the modified
-//! resolved scenario and the same map.
+//! Changing the start, goal, robot, sensor or planner values rebuilds both
+//! from the modified resolved scenario and the same map.
 
 use std::path::Path;
 use std::sync::Arc;
@@ -49,9 +49,12 @@ pub(crate) fn sensor_model(kind: SensorKind) -> SensorModel {
 /// parameters, resolved (cells, cells/s, rad/s, seconds) and checked against
 /// its map.
 ///
-/// ``start``, ``goal`` and ``robot_radius`` can be replaced; the scenario is
-/// then re-checked and re-prepared (``ValueError`` if the new value does not
-/// fit the map). The other values are read-only.
+/// ``start``, ``goal``, ``robot_radius``, ``robot_speed``,
+/// ``robot_angular_speed``, ``sensor_range``, ``sensor_model``,
+/// ``planner_range``, ``goal_bias``, ``max_samples`` and ``refine_samples``
+/// can be replaced; the scenario is then re-checked and re-prepared
+/// (``ValueError`` naming the attribute if the new value is out of range or
+/// does not fit the map). The other values are read-only.
 #[pyclass(module = "indoorsim", name = "Scenario")]
 #[derive(Debug)]
 pub struct PyScenario {
@@ -79,6 +82,23 @@ fn finite_point(name: &str, (x, y): (Real, Real)) -> PyResult<Point> {
         Ok(Point::new(x, y))
     } else {
         Err(PyValueError::new_err(format!("{name} must be finite, got ({x}, {y})")))
+    }
+}
+
+/// Checks that a value given from Python is finite and `> 0`.
+fn positive(name: &str, value: Real) -> PyResult<Real> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(PyValueError::new_err(format!("{name} must be > 0 and finite, got {value}")))
+    }
+}
+
+/// Checks that a count given from Python is at least `min`.
+fn count(name: &str, value: i64, min: u64) -> PyResult<u64> {
+    match u64::try_from(value) {
+        Ok(v) if v >= min => Ok(v),
+        _ => Err(PyValueError::new_err(format!("{name} must be an integer >= {min}, got {value}"))),
     }
 }
 
@@ -148,50 +168,116 @@ impl PyScenario {
 
     /// Robot linear speed, cells/s.
     #[getter]
-    fn robot_speed(&self) -> Real {
+    fn get_robot_speed(&self) -> Real {
         self.scenario().robot.speed
+    }
+
+    /// Replaces the linear speed (cells/s, finite, > 0).
+    #[setter]
+    fn set_robot_speed(&mut self, speed: Real) -> PyResult<()> {
+        let speed = positive("robot_speed", speed)?;
+        self.rebuild(|s| s.robot.speed = speed)
     }
 
     /// Robot angular speed turning in place, rad/s.
     #[getter]
-    fn robot_angular_speed(&self) -> Real {
+    fn get_robot_angular_speed(&self) -> Real {
         self.scenario().robot.angular_speed
+    }
+
+    /// Replaces the angular speed (rad/s, finite, > 0).
+    #[setter]
+    fn set_robot_angular_speed(&mut self, angular_speed: Real) -> PyResult<()> {
+        let angular_speed = positive("robot_angular_speed", angular_speed)?;
+        self.rebuild(|s| s.robot.angular_speed = angular_speed)
     }
 
     /// Sensor maximum range, cells.
     #[getter]
-    fn sensor_range(&self) -> Real {
+    fn get_sensor_range(&self) -> Real {
         self.scenario().sensor.max_range
+    }
+
+    /// Replaces the sensor maximum range (cells, finite, > 0).
+    #[setter]
+    fn set_sensor_range(&mut self, range: Real) -> PyResult<()> {
+        let range = positive("sensor_range", range)?;
+        self.rebuild(|s| s.sensor.max_range = range)
     }
 
     /// Sensor model, ``"beams"`` or ``"bins"``.
     #[getter]
-    fn sensor_model(&self) -> &'static str {
+    fn get_sensor_model(&self) -> &'static str {
         self.scenario().sensor.model.as_str()
+    }
+
+    /// Replaces the sensor model (``"beams"`` or ``"bins"``).
+    #[setter]
+    fn set_sensor_model(&mut self, model: &str) -> PyResult<()> {
+        let kind = match model {
+            "beams" => SensorKind::Beams,
+            "bins" => SensorKind::Bins,
+            other => {
+                return Err(PyValueError::new_err(format!(
+                    "sensor_model must be \"beams\" or \"bins\", got {other:?}"
+                )));
+            }
+        };
+        self.rebuild(|s| s.sensor.model = kind)
     }
 
     /// Planner edge length λ, cells.
     #[getter]
-    fn planner_range(&self) -> Real {
+    fn get_planner_range(&self) -> Real {
         self.scenario().planner.range
+    }
+
+    /// Replaces the planner edge length λ (cells, finite, > 0).
+    #[setter]
+    fn set_planner_range(&mut self, range: Real) -> PyResult<()> {
+        let range = positive("planner_range", range)?;
+        self.rebuild(|s| s.planner.range = range)
     }
 
     /// Planner goal bias, a probability.
     #[getter]
-    fn goal_bias(&self) -> Real {
+    fn get_goal_bias(&self) -> Real {
         self.scenario().planner.goal_bias
+    }
+
+    /// Replaces the goal bias (a probability in ``[0, 1]``).
+    #[setter]
+    fn set_goal_bias(&mut self, bias: Real) -> PyResult<()> {
+        if !(0.0..=1.0).contains(&bias) {
+            return Err(PyValueError::new_err(format!("goal_bias must be between 0 and 1, got {bias}")));
+        }
+        self.rebuild(|s| s.planner.goal_bias = bias)
     }
 
     /// Sample budget per planner call.
     #[getter]
-    fn max_samples(&self) -> u64 {
+    fn get_max_samples(&self) -> u64 {
         self.scenario().planner.max_samples
+    }
+
+    /// Replaces the sample budget per planner call (an integer >= 1).
+    #[setter]
+    fn set_max_samples(&mut self, samples: i64) -> PyResult<()> {
+        let samples = count("max_samples", samples, 1)?;
+        self.rebuild(|s| s.planner.max_samples = samples)
     }
 
     /// Refinement samples after the first solution (RRT*, RRT-Dynamic).
     #[getter]
-    fn refine_samples(&self) -> u64 {
+    fn get_refine_samples(&self) -> u64 {
         self.scenario().planner.refine_samples
+    }
+
+    /// Replaces the refinement samples after the first solution (an integer >= 0).
+    #[setter]
+    fn set_refine_samples(&mut self, samples: i64) -> PyResult<()> {
+        let samples = count("refine_samples", samples, 0)?;
+        self.rebuild(|s| s.planner.refine_samples = samples)
     }
 
     /// Number of moving obstacles.

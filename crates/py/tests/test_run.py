@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 import threading
 import time
 from pathlib import Path
@@ -253,3 +254,99 @@ def test_sense_returns_distances_to_the_walls() -> None:
         indoorsim.sense(m, (10.0, 10.0, 0.0), 5.0, model="laser")
     with pytest.raises(ValueError, match="pose"):
         indoorsim.sense(m, (math.nan, 10.0, 0.0), 5.0)
+
+
+SETTABLE: list[tuple[str, Any, Any]] = [
+    # (attribute, a valid new value, an invalid value)
+    ("robot_speed", 7.5, 0.0),
+    ("robot_angular_speed", 2.0, -1.0),
+    ("sensor_range", 80.0, math.inf),
+    ("sensor_model", "bins", "laser"),
+    ("planner_range", 30.0, math.nan),
+    ("goal_bias", 0.2, 1.5),
+    ("max_samples", 5000, 0),
+    ("refine_samples", 0, -1),
+]
+
+
+@pytest.mark.parametrize(("name", "value", "bad"), SETTABLE)
+def test_scenario_robot_sensor_and_planner_values_are_replaceable(name: str, value: Any, bad: Any) -> None:
+    b = indoorsim.scenario("B")
+    before = getattr(b, name)
+    assert before != value
+    setattr(b, name, value)
+    assert getattr(b, name) == value
+    assert indoorsim.scenario("B").to_toml() != b.to_toml()
+    with pytest.raises(ValueError, match=name):
+        setattr(b, name, bad)
+    assert getattr(b, name) == value
+
+
+def test_replaced_values_reach_the_missions() -> None:
+    b = indoorsim.scenario("B")
+    b.max_samples = 1
+    assert indoorsim.run(b, planner="rrt", seed=3).status == "planner_failed"
+    slow = indoorsim.scenario("B")
+    fast = indoorsim.scenario("B")
+    fast.robot_speed = 2 * slow.robot_speed
+    fast.robot_angular_speed = 2 * slow.robot_angular_speed
+    slow_run = indoorsim.run(slow, planner="rrt-connect", seed=3).metrics
+    fast_run = indoorsim.run(fast, planner="rrt-connect", seed=3).metrics
+    assert slow_run["status"] == fast_run["status"] == "reached"
+    assert fast_run["mission_time_s"] < slow_run["mission_time_s"]
+
+
+def test_run_params_override_the_scenario_planner_values() -> None:
+    plain = indoorsim.scenario("B")
+    edited = indoorsim.scenario("B")
+    edited.refine_samples = 0
+    by_params = indoorsim.run(plain, planner="rrt-star", seed=2, params={"refine_samples": 0}).metrics
+    by_scenario = indoorsim.run(edited, planner="rrt-star", seed=2).metrics
+    default = indoorsim.run(plain, planner="rrt-star", seed=2).metrics
+    assert untimed(by_params) == untimed(by_scenario)
+    assert untimed(by_params) != untimed(default)
+    with pytest.raises(ValueError, match="no parameter refine"):
+        indoorsim.run("B", planner="rrt", params={"refine": 0})
+    with pytest.raises(ValueError, match="refine_samples"):
+        indoorsim.run("B", planner="rrt-star", params={"refine_samples": -3})
+    with pytest.raises(ValueError, match="built-in planners only"):
+        indoorsim.run("B", planner=StraightLine(), params={"goal_bias": 0.1})
+    with pytest.raises(TypeError, match="goal_bias"):
+        indoorsim.run("B", planner="rrt", params={"goal_bias": [0.1]})
+
+
+def test_bench_params_apply_per_planner() -> None:
+    edited = indoorsim.scenario("B")
+    edited.refine_samples = 0
+    records = indoorsim.bench(
+        ["B"], ["rrt-star", "rrt"], runs=1, seed=5, threads=2, params={"rrt-star": {"refine_samples": "0"}}
+    )
+    expected = indoorsim.bench([edited], ["rrt-star"], runs=1, seed=5, threads=1)
+    assert untimed(records[0]) == untimed(expected[0])
+    assert untimed(records[1]) == untimed(indoorsim.bench(["B"], ["rrt"], runs=1, seed=5)[0])
+    with pytest.raises(ValueError, match="not benchmarked"):
+        indoorsim.bench(["B"], ["rrt"], runs=1, params={"rrt-star": {"refine_samples": 0}})
+    with pytest.raises(ValueError, match="no parameter"):
+        indoorsim.bench(["B"], ["rrt"], runs=1, params={"rrt": {"refine_samples": 0}})
+    with pytest.raises(ValueError, match="built-in planners only"):
+        indoorsim.bench(["B"], [StraightLine()], runs=1, params={"straight": {"goal_bias": 0.1}})
+
+
+def test_bench_threads_zero_means_one_per_core() -> None:
+    zero = indoorsim.bench(["B"], ["rrt-connect"], runs=3, seed=8, threads=0)
+    one = indoorsim.bench(["B"], ["rrt-connect"], runs=3, seed=8, threads=1)
+    assert [untimed(r) for r in zero] == [untimed(r) for r in one]
+
+
+@pytest.mark.slow
+def test_bench_with_two_threads_uses_two_cores() -> None:
+    if len(os.sched_getaffinity(0)) < 2:
+        pytest.skip("needs two cores")
+    wall = time.perf_counter()
+    cpu = time.process_time()
+    records = indoorsim.bench(["A", "B"], ["rrt-star"], runs=4, seed=1, threads=2)
+    cpu = time.process_time() - cpu
+    wall = time.perf_counter() - wall
+    assert len(records) == 8
+    # One thread would give cpu <= wall; two busy workers give close to 2x.
+    assert cpu > 1.25 * wall, f"cpu {cpu:.2f} s over wall {wall:.2f} s"

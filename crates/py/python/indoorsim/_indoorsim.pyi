@@ -95,7 +95,12 @@ def load_map(path: str | PathLike[str]) -> Map:
 
 @final
 class Scenario:
-    """A resolved mission scenario prepared on its map."""
+    """A resolved mission scenario prepared on its map.
+
+    Start, goal, robot, sensor and planner values can be replaced; the
+    scenario is then re-checked and re-prepared (``ValueError`` naming the
+    attribute for a bad value).
+    """
 
     @property
     def name(self) -> str:
@@ -124,27 +129,43 @@ class Scenario:
     @property
     def robot_speed(self) -> float:
         """Linear speed, cells/s."""
+    @robot_speed.setter
+    def robot_speed(self, value: float) -> None: ...
     @property
     def robot_angular_speed(self) -> float:
         """Angular speed, rad/s."""
+    @robot_angular_speed.setter
+    def robot_angular_speed(self, value: float) -> None: ...
     @property
     def sensor_range(self) -> float:
         """Sensor maximum range, cells."""
+    @sensor_range.setter
+    def sensor_range(self, value: float) -> None: ...
     @property
     def sensor_model(self) -> str:
         """``"beams"`` or ``"bins"``."""
+    @sensor_model.setter
+    def sensor_model(self, value: str) -> None: ...
     @property
     def planner_range(self) -> float:
         """Planner edge length λ, cells."""
+    @planner_range.setter
+    def planner_range(self, value: float) -> None: ...
     @property
     def goal_bias(self) -> float:
         """Planner goal bias."""
+    @goal_bias.setter
+    def goal_bias(self, value: float) -> None: ...
     @property
     def max_samples(self) -> int:
         """Sample budget per planner call."""
+    @max_samples.setter
+    def max_samples(self, value: int) -> None: ...
     @property
     def refine_samples(self) -> int:
         """Refinement samples (RRT*, RRT-Dynamic)."""
+    @refine_samples.setter
+    def refine_samples(self, value: int) -> None: ...
     @property
     def movers(self) -> int:
         """Number of moving obstacles."""
@@ -186,10 +207,16 @@ class RunResult:
     def local_map(self) -> npt.NDArray[np.bool_]:
         """``bool[H, W]``: cells sensed occupied."""
 
+_ParamValue: TypeAlias = int | float | str
+
 def run(
-    scenario: Scenario | str, planner: _Planner | None = None, seed: int = 0, trace: bool = False
+    scenario: Scenario | str,
+    planner: _Planner | None = None,
+    seed: int = 0,
+    trace: bool = False,
+    params: dict[str, _ParamValue] | None = None,
 ) -> RunResult:
-    """Run one mission."""
+    """Run one mission; ``params`` overrides a built-in planner's parameters."""
 
 def bench(
     scenarios: Scenario | str | Iterable[Scenario | str],
@@ -197,8 +224,12 @@ def bench(
     runs: int = 100,
     seed: int = 0,
     threads: int | None = None,
+    params: dict[str, dict[str, _ParamValue]] | None = None,
 ) -> list[dict[str, Any]]:
-    """Run a benchmark; returns run records."""
+    """Run a benchmark (``threads`` None or 0: one per core); returns run records.
+
+    ``params`` maps a built-in planner's name to its parameter overrides.
+    """
 
 def summarize(records: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
     """Summaries per (scenario, planner)."""
