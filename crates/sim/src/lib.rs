@@ -7,6 +7,7 @@ pub mod mission;
 pub mod observer;
 pub mod optimal;
 pub mod query;
+pub mod render;
 pub mod runner;
 pub mod scenario;
 pub mod seed;
@@ -20,6 +21,7 @@ pub use mission::{Mission, MissionConfig, MissionState, MissionTally, Outcome};
 pub use observer::{MissionEvent, MissionObserver, NoObserver};
 pub use optimal::{OptimalError, OptimalPath, VisibilityGraph, optimal_path, optimal_path_length};
 pub use query::{PlanOutcome, PlanQuery, QueryError};
+pub use render::{MissionScene, RenderError, RenderObserver, render_mission};
 pub use runner::{PlannerChoice, PreparedScenario};
 pub use scenario::{
     BEAM_RESOLVED_RANGE, BuiltinScenario, DEFAULTS, LimitsSpec, MoverMode, MoverShapeKind, MoverSpec, PlannerSpec,
