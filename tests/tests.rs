@@ -2,3 +2,4 @@
 mod cli;
 mod maps;
 mod missions;
+mod render;

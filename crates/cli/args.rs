@@ -23,6 +23,10 @@ pub(crate) enum Command {
     ///
     /// Example: indoorsim run --scenario A --planner rrt-star --seed 42 --trace trace.json
     Run(RunArgs),
+    /// Draw the final state of one mission as a PNG: maps, routes, trajectory, robot, movers.
+    ///
+    /// Example: indoorsim render --scenario A --planner rrt-star --seed 42 -o mission.png --scale 2
+    Render(RenderArgs),
     /// Plan on a fully known map (no simulation): a planner-only comparison.
     ///
     /// Example: indoorsim plan --map maps/scenario_a.png --start 60.5,200.5 --goal 400.5,480.5 --planner rrt --runs 100
@@ -96,6 +100,27 @@ pub(crate) struct RunArgs {
     /// Write a JSON trace (timed poses, routes, sensing points, outcome) to this file.
     #[arg(long, value_name = "FILE")]
     pub(crate) trace: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct RenderArgs {
+    /// Scenario: a built-in name or a path to a .toml file.
+    #[arg(long, value_name = "NAME|FILE")]
+    pub(crate) scenario: String,
+    /// Planner name (see `indoorsim planners`).
+    #[arg(long, default_value = "rrt")]
+    pub(crate) planner: String,
+    /// Mission seed (a bench record's `seed` reproduces that record).
+    #[arg(long, default_value_t = 0)]
+    pub(crate) seed: u64,
+    #[command(flatten)]
+    pub(crate) params: PlannerParams,
+    /// Output picture, a .png file (written whole or not at all).
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    pub(crate) output: PathBuf,
+    /// Pixels per map cell (picture size = map size × scale, rounded).
+    #[arg(long, default_value_t = 1.0)]
+    pub(crate) scale: f64,
 }
 
 #[derive(Debug, Args)]
