@@ -81,8 +81,9 @@ pub(crate) struct BenchArgs {
     pub(crate) out: Option<PathBuf>,
 }
 
+/// What selects one mission: scenario, planner, seed and parameter overrides.
 #[derive(Debug, Args)]
-pub(crate) struct RunArgs {
+pub(crate) struct MissionArgs {
     /// Scenario: a built-in name or a path to a .toml file.
     #[arg(long, value_name = "NAME|FILE")]
     pub(crate) scenario: String,
@@ -94,6 +95,12 @@ pub(crate) struct RunArgs {
     pub(crate) seed: u64,
     #[command(flatten)]
     pub(crate) params: PlannerParams,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct RunArgs {
+    #[command(flatten)]
+    pub(crate) mission: MissionArgs,
     /// Print JSON Lines: the meta line, then the run record (docs/json-schema.md).
     #[arg(long)]
     pub(crate) json: bool,
@@ -104,17 +111,8 @@ pub(crate) struct RunArgs {
 
 #[derive(Debug, Args)]
 pub(crate) struct RenderArgs {
-    /// Scenario: a built-in name or a path to a .toml file.
-    #[arg(long, value_name = "NAME|FILE")]
-    pub(crate) scenario: String,
-    /// Planner name (see `indoorsim planners`).
-    #[arg(long, default_value = "rrt")]
-    pub(crate) planner: String,
-    /// Mission seed (a bench record's `seed` reproduces that record).
-    #[arg(long, default_value_t = 0)]
-    pub(crate) seed: u64,
     #[command(flatten)]
-    pub(crate) params: PlannerParams,
+    pub(crate) mission: MissionArgs,
     /// Output picture, a .png file (written whole or not at all).
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     pub(crate) output: PathBuf,

@@ -4,7 +4,7 @@ use std::io::{Cursor, Write};
 
 use indoorsim_sim::{MissionScene, RenderObserver, render_mission};
 
-use super::shared::{load_scenario, planner_choice, planner_list};
+use super::shared::one_mission;
 use crate::args::RenderArgs;
 use crate::output::{bad_input, write_bytes_atomically};
 
@@ -20,11 +20,7 @@ pub(crate) fn run(args: RenderArgs) -> anyhow::Result<()> {
         }
         _ => return Err(bad_input(format!("-o {}: the output must be a .png file", args.output.display()))),
     }
-    let planner = planner_list(std::slice::from_ref(&args.planner))?;
-    if planner.len() != 1 {
-        return Err(bad_input(format!("--planner {:?}: render takes exactly one planner", args.planner)));
-    }
-    let prepared = load_scenario(&args.scenario)?;
+    let (prepared, choice) = one_mission(&args.mission, "render")?;
     let grid = prepared.world().grid();
     // Check the scale before simulating, so a bad one fails fast.
     indoorsim_sim::render::picture_size(
@@ -33,10 +29,9 @@ pub(crate) fn run(args: RenderArgs) -> anyhow::Result<()> {
         args.scale,
     )
     .map_err(|err| bad_input(format!("--scale: {err}")))?;
-    let choice = planner_choice(&planner[0], &args.params.params)?;
     let built = prepared.planner(&choice)?;
     let mut observer = RenderObserver::new();
-    let (record, local_map) = prepared.run_planner(built, &choice.name, 0, args.seed, &mut observer)?;
+    let (record, local_map) = prepared.run_planner(built, &choice.name, 0, args.mission.seed, &mut observer)?;
     let trace = observer.into_trace();
     let scenario = prepared.scenario();
     let scene = MissionScene {

@@ -4,20 +4,14 @@ use std::io::Write;
 
 use indoorsim_sim::{RunMetrics, TraceObserver};
 
-use super::shared::{load_scenario, meta_line, planner_choice, planner_list};
+use super::shared::{meta_line, one_mission};
 use crate::args::RunArgs;
 use crate::output::{run_line, write_atomically};
 
 pub(crate) fn run(args: RunArgs) -> anyhow::Result<()> {
-    let planner = planner_list(std::slice::from_ref(&args.planner))?;
-    if planner.len() != 1 {
-        return Err(crate::output::bad_input(format!("--planner {:?}: run takes exactly one planner", args.planner)));
-    }
-    let prepared = load_scenario(&args.scenario)?;
-    let choice = planner_choice(&planner[0], &args.params.params)?;
-    prepared.planner(&choice)?;
+    let (prepared, choice) = one_mission(&args.mission, "run")?;
     let mut observer = TraceObserver::new();
-    let record = prepared.run(&choice, 0, args.seed, &mut observer)?;
+    let record = prepared.run(&choice, 0, args.mission.seed, &mut observer)?;
 
     if let Some(path) = &args.trace {
         let scenario = prepared.scenario();
@@ -48,7 +42,7 @@ pub(crate) fn run(args: RunArgs) -> anyhow::Result<()> {
 
     let mut stdout = std::io::stdout().lock();
     if args.json {
-        writeln!(stdout, "{}", meta_line(&[&prepared], args.seed, 1)?)?;
+        writeln!(stdout, "{}", meta_line(&[&prepared], args.mission.seed, 1)?)?;
         writeln!(stdout, "{}", run_line(&record)?)?;
     } else {
         write_text(&mut stdout, &record)?;

@@ -4,7 +4,21 @@
 use indoorsim_planners::planner_names;
 use indoorsim_sim::{PlannerChoice, PreparedScenario};
 
+use crate::args::MissionArgs;
 use crate::output::{bad_input, tagged_line};
+
+/// The scenario and the (validated) planner choice of a one-mission command
+/// (`run`, `render`); `command` names it in errors.
+pub(crate) fn one_mission(args: &MissionArgs, command: &str) -> anyhow::Result<(PreparedScenario, PlannerChoice)> {
+    let planner = planner_list(std::slice::from_ref(&args.planner))?;
+    if planner.len() != 1 {
+        return Err(bad_input(format!("--planner {:?}: {command} takes exactly one planner", args.planner)));
+    }
+    let prepared = load_scenario(&args.scenario)?;
+    let choice = planner_choice(&planner[0], &args.params.params)?;
+    prepared.planner(&choice)?;
+    Ok((prepared, choice))
+}
 
 /// Loads a scenario by built-in name or path, as bad input on failure;
 /// its non-fatal warnings go to stderr.
