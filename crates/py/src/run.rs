@@ -10,7 +10,7 @@ use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use indoorsim_core::sensor::{RangeSensor, Scan};
-use indoorsim_core::{LocalMap, Occupancy, Point, Pose, Real};
+use indoorsim_core::{Occupancy, Point, Pose, Real};
 use indoorsim_planners::collision::{CheckerKind, MapChecker, inflate_grid};
 use indoorsim_planners::{Bounds, PlanRequest, Planner, by_name, planner_names};
 use indoorsim_sim::{
@@ -118,18 +118,6 @@ impl MissionObserver for Recorder {
             _ => {}
         }
     }
-}
-
-/// Runs one mission of `prepared` with `planner`; also returns the final local map.
-fn run_mission(
-    prepared: &Prepared,
-    planner: Box<dyn Planner>,
-    planner_name: &str,
-    run_index: u64,
-    seed: u64,
-    observer: &mut dyn MissionObserver,
-) -> Result<(RunMetrics, LocalMap), SimError> {
-    prepared.prepared.run_planner(planner, planner_name, run_index, seed, observer)
 }
 
 /// Takes the exception a Python planner left, if any.
@@ -250,7 +238,7 @@ pub(crate) fn run(
     let mut recorder = Recorder { trace, ..Recorder::default() };
     let outcome = py.detach(|| {
         let built = planner.build(&prepared, seed, &errors)?;
-        run_mission(&prepared, built, planner.name(), 0, seed, &mut recorder)
+        prepared.prepared.run_planner(built, planner.name(), 0, seed, &mut recorder)
     });
     if let Some(err) = take_error(&errors) {
         return Err(err);
@@ -360,7 +348,13 @@ pub(crate) fn bench(
                 let scenario = &prepared[job.scenario_index];
                 let planner = &planners[job.planner_index];
                 let result = planner.build(scenario, job.seed, &errors).and_then(|built| {
-                    run_mission(scenario, built, &job.planner, job.run_index, job.seed, &mut Recorder::default())
+                    scenario.prepared.run_planner(
+                        built,
+                        &job.planner,
+                        job.run_index,
+                        job.seed,
+                        &mut Recorder::default(),
+                    )
                 });
                 let stop = errors.lock().map(|e| e.is_some()).unwrap_or(true);
                 match result {

@@ -55,14 +55,7 @@ use crate::grid::CellState;
 /// ```
 pub fn load_image(path: impl AsRef<Path>, options: &LoadOptions) -> Result<OccupancyGrid, MapError> {
     let path = path.as_ref();
-    let image = decode(path, options.cell_limit())?;
-    let (width, height) = (image.width() as usize, image.height() as usize);
-    let cells = classify(&image, plain_rule);
-    OccupancyGrid::from_cells(width, height, cells).map_err(|_| MapError::Empty {
-        path: path.to_path_buf(),
-        width,
-        height,
-    })
+    plain_grid(&decode(path, options.cell_limit())?, path)
 }
 
 /// The state of one pixel under the plain-image rule (module docs).
@@ -163,9 +156,14 @@ pub fn decode_image_bytes(
     options: &LoadOptions,
 ) -> Result<OccupancyGrid, MapError> {
     let path = label.as_ref();
-    let image = decode_from(std::io::Cursor::new(bytes), path, options.cell_limit())?;
+    plain_grid(&decode_from(std::io::Cursor::new(bytes), path, options.cell_limit())?, path)
+}
+
+/// A decoded image as a binary map by the plain-image rule; `path` names it
+/// in the error for an empty image.
+fn plain_grid(image: &DynamicImage, path: &Path) -> Result<OccupancyGrid, MapError> {
     let (width, height) = (image.width() as usize, image.height() as usize);
-    let cells = classify(&image, plain_rule);
+    let cells = classify(image, plain_rule);
     OccupancyGrid::from_cells(width, height, cells).map_err(|_| MapError::Empty {
         path: path.to_path_buf(),
         width,
