@@ -169,14 +169,7 @@ impl<'w> Mission<'w> {
     ) -> Result<Self, SimError> {
         let grid = world.grid();
         let local = LocalMap::new(grid.width(), grid.height(), config.robot_radius)?;
-        let checker = MapChecker::from_local_map(
-            local.raw(),
-            local.inflated(),
-            config.robot_radius,
-            config.checker,
-            Vec::new(),
-            0.0,
-        )?;
+        let checker = MapChecker::for_empty_map(grid.width(), grid.height(), config.robot_radius, config.checker)?;
         planner.set_record_tree(config.record_trees);
         Ok(Self {
             world,

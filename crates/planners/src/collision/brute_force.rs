@@ -5,7 +5,7 @@
 //! the exact-footprint check for a start that a newly inflated margin covers
 //! (SPEC §12).
 
-use indoorsim_core::{Occupancy, OccupancyGrid, Point, Real};
+use indoorsim_core::{CellState, Occupancy, OccupancyGrid, Point, Real};
 
 use crate::collision::CollisionChecker;
 
@@ -112,6 +112,16 @@ impl BruteForceChecker {
     /// The grid checked against.
     pub fn grid(&self) -> &OccupancyGrid {
         &self.grid
+    }
+
+    /// Marks raw cells `(col, row)` occupied (a sensing step saw them);
+    /// cells outside the grid are ignored.
+    pub fn mark_occupied(&mut self, cells: &[(usize, usize)]) {
+        for &(col, row) in cells {
+            if col < self.grid.width() && row < self.grid.height() {
+                self.grid.set_state(col, row, CellState::Occupied);
+            }
+        }
     }
 
     /// Whether the capsule of `radius` around `a → b` stays inside the map

@@ -169,9 +169,25 @@ impl GridDda {
     ///
     /// Fails when `radius` is negative or not finite.
     pub fn new(inflated: &impl Occupancy, radius: Real) -> Result<Self, CollisionError> {
+        let mut checker = Self::empty(inflated.width(), inflated.height(), radius)?;
+        for row in 0..checker.height {
+            for col in 0..checker.width {
+                if inflated.is_blocked(col, row) {
+                    checker.set_cell(col, row, true);
+                }
+            }
+        }
+        Ok(checker)
+    }
+
+    /// A checker over an all-free `width × height` map (a mission's local
+    /// map before the first scan) for a disc of `radius` cells, without
+    /// reading any cells.
+    ///
+    /// Fails when `radius` is negative or not finite.
+    pub fn empty(width: usize, height: usize, radius: Real) -> Result<Self, CollisionError> {
         let radius = non_negative("robot_radius", radius)?;
-        let (width, height) = (inflated.width(), inflated.height());
-        let mut checker = Self {
+        Ok(Self {
             width,
             height,
             radius,
@@ -180,15 +196,7 @@ impl GridDda {
             coarse_rows: BitPlane::new(height.div_ceil(BLOCK), width.div_ceil(BLOCK)),
             coarse_cols: BitPlane::new(width.div_ceil(BLOCK), height.div_ceil(BLOCK)),
             stencil: inflation_stencil(radius),
-        };
-        for row in 0..height {
-            for col in 0..width {
-                if inflated.is_blocked(col, row) {
-                    checker.set_cell(col, row, true);
-                }
-            }
-        }
-        Ok(checker)
+        })
     }
 
     /// A checker over the raw grid `raw`, inflated here by `radius` with

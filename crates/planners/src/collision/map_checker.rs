@@ -12,13 +12,18 @@
 //! none with `grid-dda`), and the grid walk's cell-granular margin prevents
 //! that. Its incremental update is also cheaper. Exact-footprint queries
 //! ([`CollisionChecker::segment_free_exact`], used for a start inside a
-//! fresh inflation margin, SPEC §12) always go to the exact parry checker
-//! over the raw cells, kept beside the grid when the grid walk is chosen.
+//! fresh inflation margin, SPEC §12) are rare: with the grid walk they go to
+//! a [`BruteForceChecker`] over a copy of the raw cells (cost proportional to
+//! the query's bounding box, nothing to maintain but one byte per new cell),
+//! with a parry kind to the parry checker itself. Keeping a parry BVH beside
+//! the grid only for those queries cost a third of a mission's CPU time.
 
-use indoorsim_core::{Occupancy, Point, Real};
+use indoorsim_core::{CellState, Occupancy, OccupancyGrid, Point, Real};
 
 use crate::collision::error::CollisionError;
-use crate::collision::{CollisionChecker, GridDda, MoverChecker, ParryChecker, ParryQuery, TrackedMover};
+use crate::collision::{
+    BruteForceChecker, CollisionChecker, GridDda, MoverChecker, ParryChecker, ParryQuery, TrackedMover,
+};
 
 /// Which static map checker a [`MapChecker`] plans with, selectable by name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -64,15 +69,20 @@ impl CheckerKind {
 }
 
 /// The static part of a [`MapChecker`]: the planning checker of the chosen
-/// kind plus an exact parry checker for exact-footprint queries (the same
-/// object when the kind is a parry one).
+/// kind and an exact checker over the raw cells for exact-footprint queries.
 #[derive(Debug, Clone)]
 pub struct StaticMapChecker {
     kind: CheckerKind,
-    /// The planning checker when the kind is [`CheckerKind::GridDda`].
-    grid: Option<GridDda>,
-    /// Exact checker over the raw cells (the planning checker for parry kinds).
-    exact: ParryChecker,
+    planning: Planning,
+}
+
+/// The checkers behind a [`StaticMapChecker`].
+#[derive(Debug, Clone)]
+enum Planning {
+    /// The grid walk plans; exact queries scan the raw cells near them.
+    Grid { grid: GridDda, exact: BruteForceChecker },
+    /// The parry checker plans and answers exact queries.
+    Parry(ParryChecker),
 }
 
 impl StaticMapChecker {
@@ -102,13 +112,35 @@ impl StaticMapChecker {
                 inflated_height: inflated.height(),
             });
         }
-        let query = if kind == CheckerKind::ParryGeneric { ParryQuery::Generic } else { ParryQuery::BvhWalk };
-        let exact = ParryChecker::with_query(raw, robot_radius, query)?;
-        let grid = match kind {
-            CheckerKind::GridDda => Some(GridDda::new(inflated, robot_radius)?),
-            CheckerKind::Parry | CheckerKind::ParryGeneric => None,
+        let planning = match kind {
+            CheckerKind::GridDda => {
+                let grid = GridDda::new(inflated, robot_radius)?;
+                Planning::Grid { grid, exact: BruteForceChecker::new(copy_cells(raw), robot_radius) }
+            }
+            CheckerKind::Parry => Planning::Parry(ParryChecker::with_query(raw, robot_radius, ParryQuery::BvhWalk)?),
+            CheckerKind::ParryGeneric => {
+                Planning::Parry(ParryChecker::with_query(raw, robot_radius, ParryQuery::Generic)?)
+            }
         };
-        Ok(Self { kind, grid, exact })
+        Ok(Self { kind, planning })
+    }
+
+    /// The checker of `kind` over an all-free `width × height` map (a
+    /// mission's local map before its first scan) for a disc robot of
+    /// `robot_radius` cells. The same as [`StaticMapChecker::new`] on free
+    /// grids, without reading any cells on the default kind.
+    pub fn empty(width: usize, height: usize, robot_radius: Real, kind: CheckerKind) -> Result<Self, CollisionError> {
+        match kind {
+            CheckerKind::GridDda => {
+                let grid = GridDda::empty(width, height, robot_radius)?;
+                let exact = BruteForceChecker::new(OccupancyGrid::new_free(width, height), robot_radius);
+                Ok(Self { kind, planning: Planning::Grid { grid, exact } })
+            }
+            CheckerKind::Parry | CheckerKind::ParryGeneric => {
+                let free = OccupancyGrid::new_free(width, height);
+                Self::new(&free, &free, robot_radius, kind)
+            }
+        }
     }
 
     /// The kind planned with.
@@ -118,23 +150,39 @@ impl StaticMapChecker {
 
     /// Incremental update after a sensing step: `new_raw_cells` became
     /// occupied in the raw grid, and `inflated` is the updated inflated view.
-    /// The grid checker re-reads the inflated cells around each new cell;
-    /// the parry checker inserts the new cells as rectangles. (The local map
-    /// only accumulates; after cells become free again, rebuild with
-    /// [`StaticMapChecker::new`].)
+    /// The grid checker re-reads the inflated cells around each new cell
+    /// (and the exact checker's copy marks them); the parry checker inserts
+    /// the new cells as rectangles. (The local map only accumulates; after
+    /// cells become free again, rebuild with [`StaticMapChecker::new`].)
     pub fn update(&mut self, inflated: &impl Occupancy, new_raw_cells: &[(usize, usize)]) {
-        if let Some(grid) = &mut self.grid {
-            grid.refresh_around(inflated, new_raw_cells);
+        match &mut self.planning {
+            Planning::Grid { grid, exact } => {
+                grid.refresh_around(inflated, new_raw_cells);
+                exact.mark_occupied(new_raw_cells);
+            }
+            Planning::Parry(parry) => parry.mark_occupied(new_raw_cells),
         }
-        self.exact.mark_occupied(new_raw_cells);
     }
+}
+
+/// The blocked cells of `raw` as a grid of its own.
+fn copy_cells(raw: &impl Occupancy) -> OccupancyGrid {
+    let mut grid = OccupancyGrid::new_free(raw.width(), raw.height());
+    for row in 0..raw.height() {
+        for col in 0..raw.width() {
+            if raw.is_blocked(col, row) {
+                grid.set_state(col, row, CellState::Occupied);
+            }
+        }
+    }
+    grid
 }
 
 impl CollisionChecker for StaticMapChecker {
     fn is_free(&self, p: Point) -> bool {
-        match &self.grid {
-            Some(grid) => grid.is_free(p),
-            None => self.exact.is_free(p),
+        match &self.planning {
+            Planning::Grid { grid, .. } => grid.is_free(p),
+            Planning::Parry(parry) => parry.is_free(p),
         }
     }
 
@@ -143,18 +191,24 @@ impl CollisionChecker for StaticMapChecker {
     }
 
     fn segment_free(&self, a: Point, b: Point) -> bool {
-        match &self.grid {
-            Some(grid) => grid.segment_free(a, b),
-            None => self.exact.segment_free(a, b),
+        match &self.planning {
+            Planning::Grid { grid, .. } => grid.segment_free(a, b),
+            Planning::Parry(parry) => parry.segment_free(a, b),
         }
     }
 
     fn segment_free_exact(&self, a: Point, b: Point) -> bool {
-        self.exact.segment_free(a, b)
+        match &self.planning {
+            Planning::Grid { exact, .. } => exact.segment_free(a, b),
+            Planning::Parry(parry) => parry.segment_free(a, b),
+        }
     }
 
     fn is_free_exact(&self, p: Point) -> bool {
-        self.exact.is_free(p)
+        match &self.planning {
+            Planning::Grid { exact, .. } => exact.is_free(p),
+            Planning::Parry(parry) => parry.is_free(p),
+        }
     }
 }
 
@@ -194,6 +248,18 @@ impl MoverChecker<StaticMapChecker> {
     ) -> Result<Self, CollisionError> {
         let map = StaticMapChecker::new(raw, inflated, robot_radius, kind)?;
         MoverChecker::new(map, robot_radius, 0.0, movers, t_observed)
+    }
+
+    /// The mission's checker before its first scan: an all-free
+    /// `width × height` local map (see [`StaticMapChecker::empty`]), no movers.
+    pub fn for_empty_map(
+        width: usize,
+        height: usize,
+        robot_radius: Real,
+        kind: CheckerKind,
+    ) -> Result<Self, CollisionError> {
+        let map = StaticMapChecker::empty(width, height, robot_radius, kind)?;
+        MoverChecker::new(map, robot_radius, 0.0, Vec::new(), 0.0)
     }
 
     /// Incremental map update (see [`StaticMapChecker::update`]).
@@ -243,6 +309,28 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn empty_map_checker_matches_a_build_from_free_grids() {
+        let full = rooms();
+        let new: Vec<(usize, usize)> =
+            (0..20).flat_map(|c| (0..8).map(move |r| (c, r))).filter(|&(c, r)| full.is_blocked(c, r)).collect();
+        let inflated = inflate_grid(&full, 1.0);
+        let free = OccupancyGrid::new_free(20, 8);
+        for kind in CheckerKind::ALL {
+            let mut empty = MapChecker::for_empty_map(20, 8, 1.0, kind).unwrap();
+            let mut built = MapChecker::from_local_map(&free, &free, 1.0, kind, vec![], 0.0).unwrap();
+            empty.update_map(&inflated, &new);
+            built.update_map(&inflated, &new);
+            for i in 0..200 {
+                let a = Point::new(0.5 + (i % 19) as Real, 0.5 + (i % 7) as Real);
+                let b = Point::new(19.5 - (i % 13) as Real, 7.5 - (i % 5) as Real);
+                assert_eq!(empty.segment_free(a, b), built.segment_free(a, b), "{kind:?} {a:?} {b:?}");
+                assert_eq!(empty.segment_free_exact(a, b), built.segment_free_exact(a, b), "{kind:?} {a:?} {b:?}");
+            }
+        }
+        assert!(MapChecker::for_empty_map(20, 8, -1.0, CheckerKind::GridDda).is_err());
     }
 
     #[test]
