@@ -273,7 +273,7 @@ impl<'w> Mission<'w> {
         let started = Instant::now();
         let update = self.local.insert_hits(self.scan.static_cells());
         if update.new_hits > 0 {
-            self.checker.update_map(self.local.inflated(), self.local.changed_raw());
+            self.checker.update_map(self.local.changed_raw(), self.local.changed_inflated());
         }
         if self.world.has_movers() {
             let tracked = self.tracked_movers();

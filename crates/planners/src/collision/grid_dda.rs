@@ -249,6 +249,18 @@ impl GridDda {
         }
     }
 
+    /// Incremental update from an inflated view maintained elsewhere: the
+    /// cells `(col, row)` of `inflated_cells` became blocked there (the
+    /// local map lists them after each sensing step). Cells outside the grid
+    /// are ignored.
+    pub fn mark_blocked(&mut self, inflated_cells: &[(usize, usize)]) {
+        for &(col, row) in inflated_cells {
+            if col < self.width && row < self.height {
+                self.set_cell(col, row, true);
+            }
+        }
+    }
+
     /// Incremental update from an inflated view maintained elsewhere: raw
     /// cells `raw_cells` changed (either way), so every cell in the square of
     /// half-side `ceil(radius) + 1` around each (one more than the inflation

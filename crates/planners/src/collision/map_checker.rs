@@ -149,15 +149,17 @@ impl StaticMapChecker {
     }
 
     /// Incremental update after a sensing step: `new_raw_cells` became
-    /// occupied in the raw grid, and `inflated` is the updated inflated view.
-    /// The grid checker re-reads the inflated cells around each new cell
-    /// (and the exact checker's copy marks them); the parry checker inserts
-    /// the new cells as rectangles. (The local map only accumulates; after
-    /// cells become free again, rebuild with [`StaticMapChecker::new`].)
-    pub fn update(&mut self, inflated: &impl Occupancy, new_raw_cells: &[(usize, usize)]) {
+    /// occupied in the raw grid and `newly_inflated` in the inflated view
+    /// (the local map reports both: `changed_raw`, `changed_inflated`). The
+    /// grid checker marks the newly inflated cells, so the local map's
+    /// inflation rule is the one planned with, and the exact checker's copy
+    /// marks the raw ones; the parry checker inserts the raw cells as
+    /// rectangles. (The local map only accumulates; after cells become free
+    /// again, rebuild with [`StaticMapChecker::new`].)
+    pub fn update(&mut self, new_raw_cells: &[(usize, usize)], newly_inflated: &[(usize, usize)]) {
         match &mut self.planning {
             Planning::Grid { grid, exact } => {
-                grid.refresh_around(inflated, new_raw_cells);
+                grid.mark_blocked(newly_inflated);
                 exact.mark_occupied(new_raw_cells);
             }
             Planning::Parry(parry) => parry.mark_occupied(new_raw_cells),
@@ -224,18 +226,17 @@ impl MoverChecker<StaticMapChecker> {
     /// movers is 0; see [`MoverChecker::new`] for another.
     ///
     /// ```
-    /// use indoorsim_core::{OccupancyGrid, Point, Vector};
-    /// use indoorsim_planners::collision::{inflate_grid, CheckerKind, CollisionChecker, MapChecker, TrackedMover};
-    /// let raw = OccupancyGrid::new_free(30, 30);
+    /// use indoorsim_core::{LocalMap, Point, Vector};
+    /// use indoorsim_planners::collision::{CheckerKind, CollisionChecker, MapChecker, TrackedMover};
+    /// let mut local = LocalMap::new(30, 30, 1.0).unwrap();
     /// let person = TrackedMover { center: Point::new(15.0, 15.0), velocity: Vector::zeros(), radius: 1.0 };
     /// let mut checker =
-    ///     MapChecker::from_local_map(&raw, &inflate_grid(&raw, 1.0), 1.0, CheckerKind::GridDda, vec![person], 0.0).unwrap();
+    ///     MapChecker::from_local_map(local.raw(), local.inflated(), 1.0, CheckerKind::GridDda, vec![person], 0.0).unwrap();
     /// assert!(!checker.segment_free(Point::new(5.0, 15.0), Point::new(25.0, 15.0)));
     /// assert!(checker.segment_free(Point::new(5.0, 5.0), Point::new(25.0, 5.0)));
     /// // The sensor saw a wall cell at (15, 5): update incrementally.
-    /// let mut raw = raw;
-    /// raw.set_state(15, 5, indoorsim_core::CellState::Occupied);
-    /// checker.update_map(&inflate_grid(&raw, 1.0), &[(15, 5)]);
+    /// local.insert_hits([(15, 5)]);
+    /// checker.update_map(local.changed_raw(), local.changed_inflated());
     /// assert!(!checker.segment_free(Point::new(5.0, 5.0), Point::new(25.0, 5.0)));
     /// ```
     pub fn from_local_map(
@@ -263,8 +264,8 @@ impl MoverChecker<StaticMapChecker> {
     }
 
     /// Incremental map update (see [`StaticMapChecker::update`]).
-    pub fn update_map(&mut self, inflated: &impl Occupancy, new_raw_cells: &[(usize, usize)]) {
-        self.map_mut().update(inflated, new_raw_cells);
+    pub fn update_map(&mut self, new_raw_cells: &[(usize, usize)], newly_inflated: &[(usize, usize)]) {
+        self.map_mut().update(new_raw_cells, newly_inflated);
     }
 }
 
@@ -272,7 +273,7 @@ impl MoverChecker<StaticMapChecker> {
 mod tests {
     use super::*;
     use crate::collision::{BruteForceChecker, inflate_grid};
-    use indoorsim_core::OccupancyGrid;
+    use indoorsim_core::{LocalMap, OccupancyGrid};
 
     fn rooms() -> OccupancyGrid {
         OccupancyGrid::from_ascii(
@@ -311,24 +312,32 @@ mod tests {
         }
     }
 
+    /// The cells of `rooms()` in two sensing batches (left half, then the rest).
+    fn two_scans() -> [Vec<(usize, usize)>; 2] {
+        let full = rooms();
+        let blocked: Vec<(usize, usize)> =
+            (0..20).flat_map(|c| (0..8).map(move |r| (c, r))).filter(|&(c, r)| full.is_blocked(c, r)).collect();
+        let (left, right) = blocked.into_iter().partition(|&(c, _)| c < 10);
+        [left, right]
+    }
+
+    fn assert_same_answers(checker: &MapChecker, reference: &MapChecker, what: &str) {
+        for i in 0..200 {
+            let a = Point::new(0.5 + (i % 19) as Real, 0.5 + (i % 7) as Real);
+            let b = Point::new(19.5 - (i % 13) as Real, 7.5 - (i % 5) as Real);
+            assert_eq!(checker.segment_free(a, b), reference.segment_free(a, b), "{what} {a:?} {b:?}");
+            assert_eq!(checker.segment_free_exact(a, b), reference.segment_free_exact(a, b), "{what} {a:?} {b:?}");
+            assert_eq!(checker.is_free_exact(a), reference.is_free_exact(a), "{what} {a:?}");
+        }
+    }
+
     #[test]
     fn empty_map_checker_matches_a_build_from_free_grids() {
-        let full = rooms();
-        let new: Vec<(usize, usize)> =
-            (0..20).flat_map(|c| (0..8).map(move |r| (c, r))).filter(|&(c, r)| full.is_blocked(c, r)).collect();
-        let inflated = inflate_grid(&full, 1.0);
         let free = OccupancyGrid::new_free(20, 8);
         for kind in CheckerKind::ALL {
-            let mut empty = MapChecker::for_empty_map(20, 8, 1.0, kind).unwrap();
-            let mut built = MapChecker::from_local_map(&free, &free, 1.0, kind, vec![], 0.0).unwrap();
-            empty.update_map(&inflated, &new);
-            built.update_map(&inflated, &new);
-            for i in 0..200 {
-                let a = Point::new(0.5 + (i % 19) as Real, 0.5 + (i % 7) as Real);
-                let b = Point::new(19.5 - (i % 13) as Real, 7.5 - (i % 5) as Real);
-                assert_eq!(empty.segment_free(a, b), built.segment_free(a, b), "{kind:?} {a:?} {b:?}");
-                assert_eq!(empty.segment_free_exact(a, b), built.segment_free_exact(a, b), "{kind:?} {a:?} {b:?}");
-            }
+            let empty = MapChecker::for_empty_map(20, 8, 1.0, kind).unwrap();
+            let built = MapChecker::from_local_map(&free, &free, 1.0, kind, vec![], 0.0).unwrap();
+            assert_same_answers(&empty, &built, kind.name());
         }
         assert!(MapChecker::for_empty_map(20, 8, -1.0, CheckerKind::GridDda).is_err());
     }
@@ -352,26 +361,19 @@ mod tests {
     }
 
     #[test]
-    fn update_matches_a_fresh_build() {
-        let mut raw = OccupancyGrid::new_free(20, 8);
-        let full = rooms();
+    fn updates_from_the_local_map_match_a_fresh_build() {
         for kind in CheckerKind::ALL {
-            let mut checker = MapChecker::from_local_map(&raw, &raw, 1.0, kind, vec![], 0.0).unwrap();
-            let new: Vec<(usize, usize)> =
-                (0..20).flat_map(|c| (0..8).map(move |r| (c, r))).filter(|&(c, r)| full.is_blocked(c, r)).collect();
-            for &(c, r) in &new {
-                raw.set_state(c, r, indoorsim_core::CellState::Occupied);
+            for radius in [0.0, 1.0, 2.5] {
+                let mut local = LocalMap::new(20, 8, radius).unwrap();
+                let mut checker = MapChecker::for_empty_map(20, 8, radius, kind).unwrap();
+                for scan in two_scans() {
+                    local.insert_hits(scan);
+                    checker.update_map(local.changed_raw(), local.changed_inflated());
+                    let fresh =
+                        MapChecker::from_local_map(local.raw(), local.inflated(), radius, kind, vec![], 0.0).unwrap();
+                    assert_same_answers(&checker, &fresh, kind.name());
+                }
             }
-            let inflated = inflate_grid(&raw, 1.0);
-            checker.update_map(&inflated, &new);
-            let fresh = MapChecker::from_local_map(&raw, &inflated, 1.0, kind, vec![], 0.0).unwrap();
-            for i in 0..200 {
-                let a = Point::new(1.0 + (i % 17) as Real, 1.0 + (i % 6) as Real);
-                let b = Point::new(18.5 - (i % 13) as Real, 6.5 - (i % 5) as Real);
-                assert_eq!(checker.segment_free(a, b), fresh.segment_free(a, b), "{kind:?} {a:?} {b:?}");
-                assert_eq!(checker.segment_free_exact(a, b), fresh.segment_free_exact(a, b));
-            }
-            raw = OccupancyGrid::new_free(20, 8);
         }
     }
 }
