@@ -62,7 +62,8 @@ impl Out {
     fn line(&mut self, key: &str, value: String, comment: &str) {
         let entry = format!("{key} = {value}");
         if self.comments && !comment.is_empty() {
-            let _ = writeln!(self.text, "{entry:<36}# {comment}");
+            // At least two spaces before the comment, also after a long value.
+            let _ = writeln!(self.text, "{:<36}# {comment}", format!("{entry}  "));
         } else {
             let _ = writeln!(self.text, "{entry}");
         }
@@ -144,6 +145,16 @@ mod tests {
             let table: toml::Table = toml::from_str(&doc).unwrap();
             assert_eq!(table["v"].as_str(), Some(s), "{doc}");
         }
+    }
+
+    #[test]
+    fn comments_stay_apart_from_long_values() {
+        let mut out = Out { text: String::new(), comments: true };
+        out.line("short", "1".into(), "unit");
+        out.line("description", string(&"x".repeat(40)), "one line");
+        let lines: Vec<&str> = out.text.lines().collect();
+        assert_eq!(lines[0].find('#'), Some(36));
+        assert!(lines[1].ends_with(&format!("{}  # one line", string(&"x".repeat(40)))), "{}", lines[1]);
     }
 
     #[test]
