@@ -150,3 +150,15 @@ fn issue_4_route_point_under_the_robot_does_not_loop_to_the_step_limit() {
         assert_ne!(record.status, RunStatus::StepLimit, "run {i}: {record:?}");
     }
 }
+
+#[test]
+fn real_small_house_every_planner_reaches_the_goal_over_30_seeds() {
+    let scenario = PreparedScenario::load(concat!(env!("CARGO_MANIFEST_DIR"), "/maps/real_small_house.toml")).unwrap();
+    for planner in planner_names() {
+        for r in bench(&scenario, planner, 30) {
+            assert_eq!(r.status, RunStatus::Reached, "{planner} run {}: {r:?}", r.run_index);
+            assert_eq!(r.collisions, 0);
+            assert!(r.distance_m.is_some(), "a ROS map reports metres");
+        }
+    }
+}
