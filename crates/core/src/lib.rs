@@ -3,6 +3,7 @@
 pub mod collision_judge;
 pub mod error;
 pub mod grid;
+pub mod inflation;
 pub mod kinematics;
 pub mod local_map;
 pub mod math;

@@ -11,22 +11,11 @@
 //! stamps a precomputed disc-of-cells pattern around itself; nothing is ever
 //! rebuilt from scratch.
 //!
-//! **Why strict `<` is still conservative.** A point check against the closed
-//! squares of the inflated view must never miss a pose where the robot's disc
-//! touches an occupied square `S`, i.e. `dist(p, S) ≤ r`. Take such a `p`
-//! outside `S`, with per-axis gaps `gx, gy` to `S` (`gx² + gy² ≤ r²`, not
-//! both 0). In every axis with a positive gap, `p` lies in (or on the border
-//! of) a cell one step nearer to `S`, whose gap in that axis is strictly less
-//! than `p`'s (for an integer coordinate, take the cell on the `S` side of
-//! the shared border; the closed squares both contain `p`). In an axis with
-//! zero gap, some cell containing `p` overlaps `S`'s range. That closed cell
-//! contains `p` and lies at a distance `< dist(p, S) ≤ r` from `S`, so it is
-//! inflated and the point check reports `p` blocked. With `≤ r` instead, a
-//! ring of cells exactly `r` away would be blocked needlessly (for `r = 1`,
-//! every cell two steps from a wall).
+//! The rule and why strict `<` is conservative: [`crate::inflation`].
 
 use crate::error::{CoreError, MapError};
 use crate::grid::{CellState, Occupancy, OccupancyGrid};
+use crate::inflation::InflationStencil;
 use crate::math::Real;
 
 /// What one [`LocalMap::insert_hits`] call changed.
@@ -63,9 +52,8 @@ pub struct LocalMap {
     raw: OccupancyGrid,
     inflated: OccupancyGrid,
     radius: Real,
-    /// The stamp: for each row offset `dr`, the half width `k` of the column
-    /// offsets `-k..=k` it covers.
-    stamp: Vec<(isize, isize)>,
+    /// The cells each new hit inflates.
+    stamp: InflationStencil,
     changed_raw: Vec<(usize, usize)>,
     changed_inflated: Vec<(usize, usize)>,
     hit_count: usize,
@@ -96,7 +84,7 @@ impl LocalMap {
                 other => other,
             },
         )?;
-        let stamp = stamp_pattern(radius, width.max(height));
+        let stamp = InflationStencil::new(radius, width.max(height));
         Ok(Self {
             inflated: raw.clone(),
             raw,
@@ -174,49 +162,19 @@ impl LocalMap {
     }
 
     fn stamp_around(&mut self, col: usize, row: usize) {
-        let (width, height) = (self.inflated.width() as isize, self.inflated.height() as isize);
+        let (width, height) = (self.inflated.width(), self.inflated.height());
         let cells = self.inflated.cells_mut();
-        for &(dr, half) in &self.stamp {
-            let r = row as isize + dr;
-            if r < 0 || r >= height {
-                continue;
-            }
-            let lo = (col as isize - half).max(0) as usize;
-            let hi = (col as isize + half).min(width - 1) as usize;
-            let base = r as usize * width as usize;
-            for (offset, cell) in cells[base + lo..=base + hi].iter_mut().enumerate() {
+        let changed = &mut self.changed_inflated;
+        self.stamp.for_each_span(col, row, width, height, |r, cols| {
+            let (lo, base) = (*cols.start(), r * width);
+            for (offset, cell) in cells[base + cols.start()..=base + cols.end()].iter_mut().enumerate() {
                 if *cell == CellState::Free as u8 {
                     *cell = CellState::Occupied as u8;
-                    self.changed_inflated.push((lo + offset, r as usize));
+                    changed.push((lo + offset, r));
                 }
             }
-        }
+        });
     }
-}
-
-/// The row spans of the cells whose squares lie within `< radius` of the
-/// square at offset (0, 0), always including (0, 0) itself. Offsets are
-/// capped at `max_extent` (nothing farther fits in the map).
-fn stamp_pattern(radius: Real, max_extent: usize) -> Vec<(isize, isize)> {
-    let gap = |k: isize| (k.abs() - 1).max(0) as Real;
-    let r2 = radius * radius;
-    let extent = (radius.ceil() + 1.0).min(max_extent as Real) as isize;
-    let mut spans = Vec::new();
-    for dr in -extent..=extent {
-        let gy = gap(dr);
-        if gy * gy >= r2 {
-            continue;
-        }
-        let mut half = 0;
-        while half < extent && gap(half + 1).powi(2) + gy * gy < r2 {
-            half += 1;
-        }
-        spans.push((dr, half));
-    }
-    if spans.is_empty() {
-        spans.push((0, 0));
-    }
-    spans
 }
 
 impl Occupancy for LocalMap {

@@ -44,7 +44,8 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use indoorsim_core::{Occupancy, Point, Real};
+use indoorsim_core::inflation::inflate_grid;
+use indoorsim_core::{CellState, Occupancy, Point, Real};
 
 /// Side length of the square spatial buckets the corners are filed in, cells.
 const BUCKET: i64 = 16;
@@ -152,7 +153,8 @@ impl VisibilityGraph {
         if width == 0 || height == 0 {
             return Err(OptimalError::EmptyMap { width, height });
         }
-        let blocked = inflate(grid, radius);
+        // Row-major `[row, col]`, the inflation rule of SPEC §12.
+        let blocked = inflate_grid(grid, radius).cells().iter().map(|&v| v != CellState::Free as u8).collect();
         let mut graph = Self {
             width,
             height,
@@ -543,62 +545,6 @@ pub fn optimal_path_length(
     goal: Point,
 ) -> Result<Option<Real>, OptimalError> {
     Ok(optimal_path(grid, radius, start, goal)?.map(|p| p.length))
-}
-
-/// Inflates `grid` by `radius`: cell `c` is blocked when occupied or when the
-/// distance between its closed square and an occupied square is `< radius`
-/// (squares `Δ` cells apart per axis are `max(0, |Δ| − 1)` apart per axis).
-/// Row-major `[row, col]`.
-fn inflate(grid: &impl Occupancy, radius: Real) -> Vec<bool> {
-    let (w, h) = (grid.width(), grid.height());
-    let occupied: Vec<bool> =
-        (0..h).flat_map(|r| (0..w).map(move |c| (r, c))).map(|(r, c)| grid.is_blocked(c, r)).collect();
-    if radius <= 0.0 {
-        return occupied;
-    }
-    // Per row offset |Δr|, the largest |Δc| within reach.
-    let gap_max = |gap: usize| -> Option<usize> {
-        let rest = radius * radius - (gap * gap) as Real;
-        if rest <= 0.0 {
-            return None;
-        }
-        // Largest integer gap_x with gap_x < sqrt(rest).
-        let s = rest.sqrt();
-        let mut gx = s.ceil() as usize;
-        while gx > 0 && (gx as Real) >= s {
-            gx -= 1;
-        }
-        Some(gx + 1)
-    };
-    let mut reach = Vec::new();
-    for dr in 0.. {
-        let gap = dr.max(1) - 1;
-        match gap_max(gap) {
-            Some(dc) => reach.push(dc),
-            None => break,
-        }
-    }
-    // Row prefix sums of occupancy, then OR of horizontal runs over row offsets.
-    let mut prefix = vec![0u32; h * (w + 1)];
-    for r in 0..h {
-        for c in 0..w {
-            prefix[r * (w + 1) + c + 1] = prefix[r * (w + 1) + c] + occupied[r * w + c] as u32;
-        }
-    }
-    let any_in = |r: usize, c: usize, half: usize| {
-        let lo = c.saturating_sub(half);
-        let hi = (c + half + 1).min(w);
-        prefix[r * (w + 1) + hi] > prefix[r * (w + 1) + lo]
-    };
-    let mut blocked = vec![false; w * h];
-    for r in 0..h {
-        for c in 0..w {
-            blocked[r * w + c] = reach.iter().enumerate().any(|(dr, &half)| {
-                (r + dr < h && any_in(r + dr, c, half)) || (dr > 0 && r >= dr && any_in(r - dr, c, half))
-            });
-        }
-    }
-    blocked
 }
 
 /// The range of cell indices whose closed squares contain coordinate `v`:
