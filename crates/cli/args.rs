@@ -23,10 +23,14 @@ pub(crate) enum Command {
     ///
     /// Example: indoorsim run --scenario A --planner rrt-star --seed 42 --trace trace.json
     Run(RunArgs),
-    /// Draw the final state of one mission as a PNG: maps, routes, trajectory, robot, movers.
+    /// Draw one mission: a PNG of the final state, or a GIF with a frame per motion command.
     ///
     /// Example: indoorsim render --scenario A --planner rrt-star --seed 42 -o mission.png --scale 2
     Render(RenderArgs),
+    /// Draw bar charts (PNG or SVG) of `bench --json` results: x = planner, a colour per scenario.
+    ///
+    /// Example: indoorsim plot results.jsonl -o chart.png --metric all
+    Plot(PlotArgs),
     /// Plan on a fully known map (no simulation): a planner-only comparison.
     ///
     /// Example: indoorsim plan --map maps/scenario_a.png --start 60.5,200.5 --goal 400.5,480.5 --planner rrt --runs 100
@@ -79,6 +83,9 @@ pub(crate) struct BenchArgs {
     /// Also write the JSON Lines to this file (written whole or not at all).
     #[arg(long, value_name = "FILE")]
     pub(crate) out: Option<PathBuf>,
+    /// Also chart every metric (as `plot --metric all`) into this .png or .svg file.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) plot: Option<PathBuf>,
 }
 
 /// What selects one mission: scenario, planner, seed and parameter overrides.
@@ -113,12 +120,49 @@ pub(crate) struct RunArgs {
 pub(crate) struct RenderArgs {
     #[command(flatten)]
     pub(crate) mission: MissionArgs,
-    /// Output picture, a .png file (written whole or not at all).
+    /// Output picture: a .png (final state) or a .gif (animation), written whole or not at all.
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     pub(crate) output: PathBuf,
-    /// Pixels per map cell (picture size = map size × scale, rounded).
+    /// Pixels per map cell (map area = map size × scale, rounded; a caption and legend go below).
     #[arg(long, default_value_t = 1.0)]
     pub(crate) scale: f64,
+    /// GIF only: one frame every K motion commands (the last command always gets one;
+    /// K is raised when a mission would exceed 750 frames).
+    #[arg(long, value_name = "K", value_parser = clap::value_parser!(u64).range(1..))]
+    pub(crate) every: Option<u64>,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct PlotArgs {
+    /// Results to chart: the JSON Lines of `bench --json` (its `run` records are summarised).
+    #[arg(value_name = "RESULTS.jsonl")]
+    pub(crate) results: PathBuf,
+    /// Output chart: a .png or .svg file (written whole or not at all).
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    pub(crate) output: PathBuf,
+    /// Metric to chart, or `all` for a 2×3 grid of the six.
+    #[arg(long, value_enum, default_value_t = MetricArg::All)]
+    pub(crate) metric: MetricArg,
+}
+
+/// Metrics `plot` charts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+#[value(rename_all = "snake_case")]
+pub(crate) enum MetricArg {
+    /// Planner calls per mission.
+    Plans,
+    /// Control points reached per mission.
+    ControlPoints,
+    /// Distance / straight-line distance.
+    DistanceRatio,
+    /// Planning time per mission (charted in ms).
+    PlanningTimeS,
+    /// Distance / exact optimum.
+    OptimalityRatio,
+    /// Share of missions reaching the goal (%).
+    SuccessRate,
+    /// All six in a 2×3 grid.
+    All,
 }
 
 #[derive(Debug, Args)]

@@ -4,6 +4,7 @@ pub(crate) mod bench;
 pub(crate) mod map;
 pub(crate) mod plan;
 pub(crate) mod planners;
+pub(crate) mod plot;
 pub(crate) mod render;
 pub(crate) mod run;
 pub(crate) mod scenarios;

@@ -28,6 +28,8 @@ fn install_ctrl_c() {
 pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     install_ctrl_c();
     let planners = planner_list(&args.planner)?;
+    // Check the chart's file name before any mission runs.
+    let chart = args.plot.as_deref().map(|path| super::plot::chart_format(path).map(|f| (path, f))).transpose()?;
     let prepared: Vec<PreparedScenario> = args.scenarios.iter().map(|s| load_scenario(s)).collect::<Result<_, _>>()?;
     let choices = planners.iter().map(|p| planner_choice(p, &args.params.params)).collect::<Result<Vec<_>, _>>()?;
     // Fail on bad overrides before any mission runs.
@@ -69,6 +71,9 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     }
     if let Some(path) = &args.out {
         write_atomically(path, &jsonl)?;
+    }
+    if let Some((path, format)) = chart {
+        super::plot::write_chart(path, &output.summaries, &indoorsim_sim::plot::PlotMetric::ALL, format)?;
     }
     let mut stdout = std::io::stdout().lock();
     if args.json {

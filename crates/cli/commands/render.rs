@@ -1,26 +1,33 @@
-//! `indoorsim render`: a PNG of the final state of one mission.
+//! `indoorsim render`: a PNG of the final state of one mission, or a GIF
+//! with one frame per motion command (or every K).
 
 use std::io::{Cursor, Write};
 
-use indoorsim_sim::{MissionScene, RenderObserver, render_mission};
+use indoorsim_sim::render::animation::render_gif;
+use indoorsim_sim::{Caption, MissionScene, RenderObserver, render_picture};
 
 use super::shared::one_mission;
 use crate::args::RenderArgs;
 use crate::output::{bad_input, write_bytes_atomically};
 
+/// What `-o` asks for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Picture {
+    Png,
+    Gif,
+}
+
 pub(crate) fn run(args: RenderArgs) -> anyhow::Result<()> {
     let extension = args.output.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
-    match extension.as_deref() {
-        Some("png") => {}
-        Some("gif") => {
-            return Err(bad_input(format!(
-                "-o {}: GIF output is not supported yet; write a .png",
-                args.output.display()
-            )));
-        }
-        _ => return Err(bad_input(format!("-o {}: the output must be a .png file", args.output.display()))),
+    let picture = match extension.as_deref() {
+        Some("png") => Picture::Png,
+        Some("gif") => Picture::Gif,
+        _ => return Err(bad_input(format!("-o {}: the output must be a .png or .gif file", args.output.display()))),
+    };
+    if picture == Picture::Png && args.every.is_some() {
+        return Err(bad_input(format!("--every: only for GIF output, not {}", args.output.display())));
     }
-    let (prepared, choice) = one_mission(&args.mission, "render")?;
+    let (mut prepared, choice) = one_mission(&args.mission, "render")?;
     let grid = prepared.world().grid();
     // Check the scale before simulating, so a bad one fails fast.
     indoorsim_sim::render::picture_size(
@@ -29,32 +36,52 @@ pub(crate) fn run(args: RenderArgs) -> anyhow::Result<()> {
         args.scale,
     )
     .map_err(|err| bad_input(format!("--scale: {err}")))?;
+    // Trees are drawn; recording them changes no result (tested).
+    prepared.config_mut().record_trees = true;
     let built = prepared.planner(&choice)?;
-    let mut observer = RenderObserver::new();
+    let mut observer = if picture == Picture::Gif { RenderObserver::animated() } else { RenderObserver::new() };
     let (record, local_map) = prepared.run_planner(built, &choice.name, 0, args.mission.seed, &mut observer)?;
-    let trace = observer.into_trace();
     let scenario = prepared.scenario();
-    let scene = MissionScene {
-        global: grid,
+    let base = MissionScene {
+        global: prepared.world().grid(),
         local_map: &local_map,
-        trace: &trace,
+        poses: &[],
+        routes: &[],
+        tree: None,
+        beams: None,
         movers: prepared.world().movers(),
         start: scenario.start,
         goal: scenario.goal,
         robot_radius: scenario.robot.radius,
-        end_time_s: record.mission_time_s,
+        time_s: record.mission_time_s,
     };
-    let image = render_mission(&scene, args.scale).map_err(|err| bad_input(format!("--scale: {err}")))?;
-    let mut bytes = Vec::new();
-    image.write_to(&mut Cursor::new(&mut bytes), image::ImageFormat::Png)?;
+    let caption = Caption::from_record(&record).text();
+    let (bytes, size) = match picture {
+        Picture::Png => {
+            let image = render_picture(&observer.final_scene(base), args.scale, &caption)?;
+            let mut bytes = Vec::new();
+            image.write_to(&mut Cursor::new(&mut bytes), image::ImageFormat::Png)?;
+            (bytes, format!("{} × {} pixels", image.width(), image.height()))
+        }
+        Picture::Gif => {
+            let every = args.every.map_or(1, |k| usize::try_from(k).unwrap_or(usize::MAX));
+            let animation = render_gif(&observer, base, args.scale, &caption, every)?;
+            let size = format!(
+                "{} frames (every {} of {} motion commands) × {:.2} s",
+                animation.frames,
+                animation.step,
+                observer.motion_commands(),
+                f64::from(animation.delay_cs) / 100.0
+            );
+            (animation.bytes, size)
+        }
+    };
     write_bytes_atomically(&args.output, &bytes)?;
     let mut stdout = std::io::stdout().lock();
     writeln!(
         stdout,
-        "{}: {} × {} pixels, mission {} after {:.1} cells",
+        "{}: {size}, mission {} after {:.1} cells",
         args.output.display(),
-        image.width(),
-        image.height(),
         record.status.as_str(),
         record.distance
     )?;

@@ -2,10 +2,12 @@
 
 pub mod bench;
 pub mod error;
+mod font;
 pub mod metrics;
 pub mod mission;
 pub mod observer;
 pub mod optimal;
+pub mod plot;
 pub mod query;
 pub mod render;
 pub mod runner;
@@ -21,7 +23,7 @@ pub use mission::{Mission, MissionConfig, MissionState, MissionTally, Outcome};
 pub use observer::{MissionEvent, MissionObserver, NoObserver};
 pub use optimal::{OptimalError, OptimalPath, VisibilityGraph, optimal_path, optimal_path_length};
 pub use query::{PlanOutcome, PlanQuery, QueryError};
-pub use render::{MissionScene, RenderError, RenderObserver, render_mission};
+pub use render::{Beams, Caption, MissionScene, RenderError, RenderObserver, render_mission, render_picture};
 pub use runner::{PlannerChoice, PreparedScenario};
 pub use scenario::{
     BEAM_RESOLVED_RANGE, BuiltinScenario, DEFAULTS, LimitsSpec, MoverMode, MoverShapeKind, MoverSpec, PlannerSpec,

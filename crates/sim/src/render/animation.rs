@@ -1,0 +1,181 @@
+//! A GIF of a mission: one frame per motion command (or every `k`-th, the
+//! last command always included), each the picture of the state right after
+//! that command with the beams of the latest scan drawn faintly, and the
+//! simulated time in the caption. The frame delay makes the whole animation
+//! last between 5 and 15 seconds (about 10).
+
+use image::RgbImage;
+use indoorsim_core::Real;
+
+use super::caption::{legend_for, with_footer};
+use super::gif::GifWriter;
+use super::recorder::RenderObserver;
+use super::{
+    BEAM_COLOUR, CONTROL_POINT_COLOUR, FREE_COLOUR, GLOBAL_COLOUR, GOAL_COLOUR, LOCAL_COLOUR, MOVER_COLOUR,
+    MissionScene, ROBOT_COLOUR, ROUTE_COLOUR, RenderError, START_COLOUR, TEXT_COLOUR, TRAJECTORY_COLOUR,
+    render_mission,
+};
+
+/// Most frames an animation has; longer missions get a larger frame step.
+pub const MAX_FRAMES: usize = 750;
+
+/// Shortest and longest frame delay, hundredths of a second.
+const DELAY_CS: (u16, u16) = (2, 500);
+
+/// Intended length of an animation, hundredths of a second.
+const TARGET_CS: f64 = 1000.0;
+
+/// The frame step actually used: `every` (≥ 1), raised so that
+/// `motion_commands` give at most [`MAX_FRAMES`] frames.
+///
+/// ```
+/// use indoorsim_sim::render::animation::frame_step;
+/// assert_eq!(frame_step(100, 1), Ok(1));
+/// assert_eq!(frame_step(1600, 1), Ok(3));
+/// assert!(frame_step(10, 0).is_err());
+/// ```
+pub fn frame_step(motion_commands: usize, every: usize) -> Result<usize, RenderError> {
+    if every == 0 {
+        return Err(RenderError::BadFrameStep(every));
+    }
+    Ok(every.max(motion_commands.div_ceil(MAX_FRAMES)))
+}
+
+/// The motion commands (0-based) that get a frame with step `step`: every
+/// `step`-th, and the last one.
+///
+/// ```
+/// use indoorsim_sim::render::animation::frame_indices;
+/// assert_eq!(frame_indices(7, 3), vec![2, 5, 6]);
+/// assert_eq!(frame_indices(6, 3), vec![2, 5]);
+/// assert_eq!(frame_indices(2, 5), vec![1]);
+/// ```
+pub fn frame_indices(motion_commands: usize, step: usize) -> Vec<usize> {
+    let step = step.max(1);
+    let mut indices: Vec<usize> = (step - 1..motion_commands).step_by(step).collect();
+    if motion_commands > 0 && indices.last() != Some(&(motion_commands - 1)) {
+        indices.push(motion_commands - 1);
+    }
+    indices
+}
+
+/// Delay per frame, hundredths of a second, for `frames` frames: about 10 s
+/// in all, within 2–500 cs per frame. With at most [`MAX_FRAMES`] frames
+/// the animation lasts 5–15 s.
+///
+/// ```
+/// use indoorsim_sim::render::animation::frame_delay_cs;
+/// assert_eq!(frame_delay_cs(100), 10);
+/// assert_eq!(frame_delay_cs(1), 500);
+/// assert_eq!(frame_delay_cs(700), 2);
+/// ```
+pub fn frame_delay_cs(frames: usize) -> u16 {
+    let ideal = (TARGET_CS / frames.max(1) as f64).round();
+    ideal.clamp(f64::from(DELAY_CS.0), f64::from(DELAY_CS.1)) as u16
+}
+
+/// An encoded animation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Animation {
+    /// The GIF file.
+    pub bytes: Vec<u8>,
+    /// Frames in it.
+    pub frames: usize,
+    /// Delay of every frame, hundredths of a second.
+    pub delay_cs: u16,
+    /// Motion commands per frame (after [`frame_step`]).
+    pub step: usize,
+}
+
+/// Draws the animation of the recorded mission (`recording` must come from
+/// [`RenderObserver::animated`]) over `base` (the final state's maps,
+/// movers and markers), `scale` pixels per cell, with `caption` and the
+/// frame's time under each frame. A mission without motion gives one frame
+/// of the final state.
+pub fn render_gif(
+    recording: &RenderObserver,
+    base: MissionScene<'_>,
+    scale: Real,
+    caption: &str,
+    every: usize,
+) -> Result<Animation, RenderError> {
+    let step = frame_step(recording.motion_commands(), every)?;
+    let scenes: Vec<MissionScene<'_>> = match frame_indices(recording.motion_commands(), step) {
+        indices if indices.is_empty() => vec![recording.final_scene(base)],
+        indices => indices.into_iter().filter_map(|i| recording.frame_scene(i, base)).collect(),
+    };
+    // One legend for all frames (beams included when any frame has them).
+    let mut legend_scene = recording.final_scene(base);
+    legend_scene.beams = scenes.iter().find_map(|s| s.beams);
+    let legend = legend_for(&legend_scene);
+    let draw = |scene: &MissionScene<'_>| -> Result<RgbImage, RenderError> {
+        let map = render_mission(scene, scale)?;
+        with_footer(&map, &format!("{caption} · t = {:.1} s", scene.time_s), &legend)
+    };
+    let first = draw(&scenes[0])?;
+    let last = if scenes.len() > 1 { Some(draw(&scenes[scenes.len() - 1])?) } else { None };
+    let fixed = [
+        FREE_COLOUR,
+        GLOBAL_COLOUR,
+        LOCAL_COLOUR,
+        TEXT_COLOUR,
+        START_COLOUR,
+        GOAL_COLOUR,
+        TRAJECTORY_COLOUR,
+        ROUTE_COLOUR,
+        CONTROL_POINT_COLOUR,
+        ROBOT_COLOUR,
+        MOVER_COLOUR,
+        BEAM_COLOUR,
+    ];
+    let samples: Vec<&RgbImage> = std::iter::once(&first).chain(last.as_ref()).collect();
+    let (width, height) = first.dimensions();
+    let mut writer = GifWriter::new(width, height, &fixed, &samples)?;
+    let delay_cs = frame_delay_cs(scenes.len());
+    writer.push(&first, delay_cs)?;
+    for scene in &scenes[1..scenes.len().saturating_sub(1)] {
+        writer.push(&fit_height(draw(scene)?, height), delay_cs)?;
+    }
+    if let Some(last) = &last {
+        writer.push(&fit_height(last.clone(), height), delay_cs)?;
+    }
+    Ok(Animation { bytes: writer.finish()?, frames: scenes.len(), delay_cs, step })
+}
+
+/// `image` cropped or padded (with the background) to `height` rows, in
+/// case a frame's caption wrapped differently from the first one's.
+fn fit_height(image: RgbImage, height: u32) -> RgbImage {
+    if image.height() == height {
+        return image;
+    }
+    let mut fitted = RgbImage::from_pixel(image.width(), height, FREE_COLOUR);
+    image::imageops::replace(&mut fitted, &image, 0, 0);
+    fitted
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn animations_last_five_to_fifteen_seconds() {
+        for commands in [0, 1, 2, 3, 7, 40, 333, 499, 500, 749, 750, 751, 2000, 100_000] {
+            let step = frame_step(commands, 1).unwrap();
+            let frames = frame_indices(commands, step).len().max(1);
+            assert!(frames <= MAX_FRAMES, "{commands} commands: {frames} frames");
+            let total = frames * usize::from(frame_delay_cs(frames));
+            assert!((500..=1500).contains(&total), "{commands} commands: {frames} frames last {total} cs");
+        }
+    }
+
+    #[test]
+    fn frame_indices_end_with_the_last_command_and_respect_the_step() {
+        for (commands, step) in [(10, 1), (10, 3), (9, 3), (1, 4), (25, 7)] {
+            let indices = frame_indices(commands, step);
+            assert_eq!(indices.len(), commands.div_ceil(step), "{commands} / {step}");
+            assert_eq!(indices.last(), Some(&(commands - 1)));
+            assert!(indices.windows(2).all(|w| w[1] > w[0] && w[1] - w[0] <= step));
+        }
+        assert!(frame_indices(0, 2).is_empty());
+    }
+}

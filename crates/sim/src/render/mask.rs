@@ -1,0 +1,143 @@
+//! Pixel masks: which pixels a shape covers, composited with one colour
+//! and one opacity. Shapes are given in continuous cells and drawn at
+//! `scale` pixels per cell (pixel `(px, py)` has its centre at
+//! `((px + 0.5) / scale, (py + 0.5) / scale)` cells).
+
+use image::{Rgb, RgbImage};
+use indoorsim_core::{Occupancy, OccupancyGrid, Point, Real};
+
+/// A pixel mask: which pixels a shape covers, composited later with one
+/// colour and one opacity (so overlapping strokes of one shape do not darken).
+pub(crate) struct Mask {
+    width: u32,
+    height: u32,
+    scale: Real,
+    bits: Vec<bool>,
+}
+
+impl Mask {
+    pub(crate) fn new(width: u32, height: u32, scale: Real) -> Self {
+        Self { width, height, scale, bits: vec![false; width as usize * height as usize] }
+    }
+
+    /// Pixel index range whose centres may lie within `reach` pixels of the
+    /// world interval `[lo, hi]` along one axis of `size` pixels.
+    fn span(&self, lo: Real, hi: Real, reach: Real, size: u32) -> std::ops::Range<u32> {
+        let a = ((lo * self.scale - reach - 0.5).floor().max(0.0)) as u32;
+        let b = ((hi * self.scale + reach + 0.5).ceil().max(0.0) as u32).min(size);
+        a.min(b)..b
+    }
+
+    /// Sets every pixel whose centre satisfies `inside` (given in pixel
+    /// coordinates), within the world box `[x0, x1] × [y0, y1]` widened by `reach` pixels.
+    fn fill_where(&mut self, x0: Real, x1: Real, y0: Real, y1: Real, reach: Real, inside: impl Fn(Real, Real) -> bool) {
+        for py in self.span(y0, y1, reach, self.height) {
+            for px in self.span(x0, x1, reach, self.width) {
+                if inside(px as Real + 0.5, py as Real + 0.5) {
+                    self.bits[py as usize * self.width as usize + px as usize] = true;
+                }
+            }
+        }
+    }
+
+    /// A segment from `a` to `b` (cells), `half_px` pixels either side.
+    pub(crate) fn segment(&mut self, a: Point, b: Point, half_px: Real) {
+        let s = self.scale;
+        // Long segments in short pieces, so each bounding box stays small.
+        let pieces = (((b - a).norm() * s) / 16.0).ceil().max(1.0) as usize;
+        for i in 0..pieces {
+            let p = a + (b - a) * (i as Real / pieces as Real);
+            let q = a + (b - a) * ((i + 1) as Real / pieces as Real);
+            let (px, py, qx, qy) = (p.x * s, p.y * s, q.x * s, q.y * s);
+            self.fill_where(p.x.min(q.x), p.x.max(q.x), p.y.min(q.y), p.y.max(q.y), half_px, |x, y| {
+                point_segment_distance(x, y, px, py, qx, qy) <= half_px
+            });
+        }
+    }
+
+    /// A polyline through `points` (cells).
+    pub(crate) fn polyline(&mut self, points: &[Point], half_px: Real) {
+        if let [only] = points {
+            self.disc(*only, half_px);
+        }
+        for w in points.windows(2) {
+            self.segment(w[0], w[1], half_px);
+        }
+    }
+
+    /// A filled disc around `c` (cells) of `radius_px` pixels.
+    pub(crate) fn disc(&mut self, c: Point, radius_px: Real) {
+        let (cx, cy) = (c.x * self.scale, c.y * self.scale);
+        self.fill_where(c.x, c.x, c.y, c.y, radius_px, |x, y| {
+            (x - cx).powi(2) + (y - cy).powi(2) <= radius_px * radius_px
+        });
+    }
+
+    /// A ring around `c` (cells): radius `radius_px`, `half_px` either side.
+    pub(crate) fn ring(&mut self, c: Point, radius_px: Real, half_px: Real) {
+        let (cx, cy) = (c.x * self.scale, c.y * self.scale);
+        self.fill_where(c.x, c.x, c.y, c.y, radius_px + half_px, |x, y| {
+            ((x - cx).hypot(y - cy) - radius_px).abs() <= half_px
+        });
+    }
+
+    /// A filled axis-aligned box, world `[x0, x1] × [y0, y1]` (cells).
+    pub(crate) fn rect(&mut self, x0: Real, x1: Real, y0: Real, y1: Real) {
+        let s = self.scale;
+        self.fill_where(x0, x1, y0, y1, 0.0, |x, y| x >= x0 * s && x <= x1 * s && y >= y0 * s && y <= y1 * s);
+    }
+
+    /// Every pixel whose centre lies in a cell of `grid` for which `pick` holds.
+    pub(crate) fn cells(&mut self, grid: &OccupancyGrid, pick: impl Fn(u8) -> bool) {
+        let (gw, gh) = (Occupancy::width(grid), Occupancy::height(grid));
+        for py in 0..self.height {
+            let row = (((py as Real + 0.5) / self.scale) as usize).min(gh.saturating_sub(1));
+            for px in 0..self.width {
+                let col = (((px as Real + 0.5) / self.scale) as usize).min(gw.saturating_sub(1));
+                if pick(grid.cells()[row * gw + col]) {
+                    self.bits[py as usize * self.width as usize + px as usize] = true;
+                }
+            }
+        }
+    }
+
+    /// Paints the covered pixels of `image` with `colour` at opacity `alpha` (0–1).
+    pub(crate) fn paint(&self, image: &mut RgbImage, colour: Rgb<u8>, alpha: Real) {
+        let alpha = alpha.clamp(0.0, 1.0);
+        for (i, _) in self.bits.iter().enumerate().filter(|(_, b)| **b) {
+            let (x, y) = ((i % self.width as usize) as u32, (i / self.width as usize) as u32);
+            let pixel = image.get_pixel_mut(x, y);
+            for k in 0..3 {
+                let mixed = pixel.0[k] as Real * (1.0 - alpha) + colour.0[k] as Real * alpha;
+                pixel.0[k] = mixed.round().clamp(0.0, 255.0) as u8;
+            }
+        }
+    }
+}
+
+/// Distance from `(x, y)` to the segment `(ax, ay)`–`(bx, by)`.
+pub(crate) fn point_segment_distance(x: Real, y: Real, ax: Real, ay: Real, bx: Real, by: Real) -> Real {
+    let (dx, dy) = (bx - ax, by - ay);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 { (((x - ax) * dx + (y - ay) * dy) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    (x - (ax + t * dx)).hypot(y - (ay + t * dy))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn segment_distance_matches_brute_force_sampling() {
+        let (ax, ay, bx, by) = (1.0, 2.0, 7.0, -1.0);
+        for &(x, y) in &[(0.0, 0.0), (4.0, 4.0), (9.0, -3.0), (3.0, 1.0)] {
+            let brute = (0..=10_000)
+                .map(|i| {
+                    let t = i as Real / 10_000.0;
+                    (x - (ax + t * (bx - ax))).hypot(y - (ay + t * (by - ay)))
+                })
+                .fold(Real::INFINITY, Real::min);
+            assert!((point_segment_distance(x, y, ax, ay, bx, by) - brute).abs() < 1e-3);
+        }
+    }
+}

@@ -1,0 +1,214 @@
+//! Unit tests of the mission picture layers.
+
+use super::*;
+use crate::trace::Trace;
+use indoorsim_core::{MoverShape, PathMode};
+use indoorsim_planners::TreeSnapshot;
+
+fn pose(x: Real, y: Real) -> TimedPose {
+    TimedPose { t_s: 0.0, x, y, theta: 0.0 }
+}
+
+fn pixel_of(p: Point, scale: Real) -> (u32, u32) {
+    ((p.x * scale) as u32, (p.y * scale) as u32)
+}
+
+fn scene_parts() -> (OccupancyGrid, LocalMap, Trace) {
+    let global = OccupancyGrid::from_ascii(concat!(
+        "....................\n",
+        "....................\n",
+        "........####........\n",
+        "........####........\n",
+        "....................\n",
+        "....................\n",
+    ))
+    .unwrap();
+    let mut local = LocalMap::new(20, 6, 1.0).unwrap();
+    local.insert_hits([(8, 2), (9, 2)]);
+    let trace = Trace {
+        poses: vec![pose(1.5, 4.5), pose(18.5, 4.5)],
+        routes: vec![
+            TracedRoute { t_s: 0.0, points: vec![[1.5, 4.5], [10.0, 0.5], [18.5, 4.5]], length: 0.0 },
+            TracedRoute { t_s: 1.0, points: vec![[1.5, 4.5], [18.5, 4.5]], length: 0.0 },
+        ],
+        ..Trace::default()
+    };
+    (global, local, trace)
+}
+
+#[test]
+fn layers_have_their_colours_where_expected() {
+    let (global, local, trace) = scene_parts();
+    let scene = MissionScene {
+        global: &global,
+        local_map: &local,
+        poses: &trace.poses,
+        routes: &trace.routes,
+        tree: None,
+        beams: None,
+        movers: &[],
+        start: Point::new(1.5, 4.5),
+        goal: Point::new(18.5, 4.5),
+        robot_radius: 0.4,
+        time_s: 0.0,
+    };
+    let scale = 10.0;
+    let image = render_mission(&scene, scale).unwrap();
+    assert_eq!(image.dimensions(), (200, 60));
+    assert_eq!(*image.get_pixel(5, 5), FREE_COLOUR);
+    assert_eq!(*image.get_pixel(85, 25), LOCAL_COLOUR, "seen obstacle is black");
+    assert_eq!(*image.get_pixel(115, 35), GLOBAL_COLOUR, "unseen obstacle is grey");
+    let (sx, sy) = pixel_of(scene.start, scale);
+    assert_eq!(*image.get_pixel(sx, sy), START_COLOUR);
+    assert_eq!(*image.get_pixel(185, 45), GOAL_COLOUR);
+    assert_eq!(*image.get_pixel(100, 45), TRAJECTORY_COLOUR);
+    assert_eq!(*image.get_pixel(100, 5), CONTROL_POINT_COLOUR, "control point of the old route");
+    // The inflated margin (radius 1 around the hits) tints the grey faintly.
+    let margin = *image.get_pixel(105, 25);
+    assert_ne!(margin, GLOBAL_COLOUR);
+    assert!(margin.0[0] > 200, "faint, not dark: {margin:?}");
+}
+
+#[test]
+fn older_routes_are_fainter_than_newer_ones() {
+    let (global, local, mut trace) = scene_parts();
+    trace.poses.clear();
+    let scene = MissionScene {
+        global: &global,
+        local_map: &local,
+        poses: &trace.poses,
+        routes: &trace.routes,
+        tree: None,
+        beams: None,
+        movers: &[],
+        start: Point::new(1.5, 4.5),
+        goal: Point::new(18.5, 4.5),
+        robot_radius: 0.0,
+        time_s: 0.0,
+    };
+    let image = render_mission(&scene, 10.0).unwrap();
+    assert_eq!(*image.get_pixel(100, 45), ROUTE_COLOUR, "newest route is opaque");
+    // A point on the old route's first leg, away from the dots.
+    let old = *image.get_pixel(55, 28);
+    assert_ne!(old, ROUTE_COLOUR);
+    assert!(old.0[0] > ROUTE_COLOUR.0[0], "old route is lighter: {old:?}");
+}
+
+#[test]
+fn movers_are_drawn_at_the_final_time() {
+    let (global, local, trace) = scene_parts();
+    let mover = MovingObstacle::new(
+        0,
+        MoverShape::Disc { radius: 0.5 },
+        vec![Point::new(2.5, 0.5), Point::new(6.5, 0.5)],
+        1.0,
+        PathMode::PingPong,
+    )
+    .unwrap();
+    let movers = [mover];
+    let scene = MissionScene {
+        global: &global,
+        local_map: &local,
+        poses: &trace.poses,
+        routes: &trace.routes,
+        tree: None,
+        beams: None,
+        movers: &movers,
+        start: Point::new(1.5, 4.5),
+        goal: Point::new(18.5, 4.5),
+        robot_radius: 0.4,
+        time_s: 2.0,
+    };
+    let image = render_mission(&scene, 10.0).unwrap();
+    let at = movers[0].state_at(2.0).center;
+    let body = *image.get_pixel((at.x * 10.0) as u32, (at.y * 10.0) as u32);
+    assert_ne!(body, FREE_COLOUR);
+    assert!(body.0[2] > body.0[1], "violet body: {body:?}");
+}
+
+#[test]
+fn rendering_does_not_change_the_mission() {
+    let plain_scenario = crate::PreparedScenario::load("B").unwrap();
+    let mut recorded_scenario = crate::PreparedScenario::load("B").unwrap();
+    recorded_scenario.config_mut().record_trees = true;
+    for planner in ["rrt-star", "rrt-connect"] {
+        let choice = crate::PlannerChoice::named(planner);
+        for mut observer in [RenderObserver::new(), RenderObserver::animated()] {
+            let mut drawn = recorded_scenario.run(&choice, 0, 5, &mut observer).unwrap();
+            let mut plain = plain_scenario.run(&choice, 0, 5, &mut crate::NoObserver).unwrap();
+            for record in [&mut drawn, &mut plain] {
+                record.wall_time_s = 0.0;
+                record.planning_time_s = 0.0;
+                record.map_update_time_s = 0.0;
+            }
+            assert_eq!(drawn, plain, "{planner}: same record with and without rendering (time fields aside)");
+            assert_eq!(observer.trace().routes.len() as u64, drawn.plans);
+        }
+    }
+}
+
+#[test]
+fn the_tree_layer_tints_free_cells_lightly() {
+    let (global, local, mut trace) = scene_parts();
+    trace.poses.clear();
+    trace.routes.clear();
+    let tree = TreeSnapshot { edges: vec![(Point::new(1.0, 0.5), Point::new(7.0, 0.5))] };
+    let scene = MissionScene {
+        global: &global,
+        local_map: &local,
+        poses: &trace.poses,
+        routes: &trace.routes,
+        tree: Some(&tree),
+        beams: None,
+        movers: &[],
+        start: Point::new(18.5, 4.5),
+        goal: Point::new(18.5, 1.5),
+        robot_radius: 0.4,
+        time_s: 0.0,
+    };
+    let image = render_mission(&scene, 10.0).unwrap();
+    let on_edge = *image.get_pixel(40, 5);
+    assert_ne!(on_edge, FREE_COLOUR, "the edge is drawn");
+    assert!(on_edge.0.iter().all(|c| *c > 100), "light: {on_edge:?}");
+    assert!(on_edge.0[1] > on_edge.0[0], "greenish: {on_edge:?}");
+    assert_eq!(*image.get_pixel(40, 20), FREE_COLOUR, "thin");
+}
+
+#[test]
+fn pictures_have_a_footer_with_caption_and_legend() {
+    let (global, local, trace) = scene_parts();
+    let scene = MissionScene {
+        global: &global,
+        local_map: &local,
+        poses: &trace.poses,
+        routes: &trace.routes,
+        tree: None,
+        beams: None,
+        movers: &[],
+        start: Point::new(1.5, 4.5),
+        goal: Point::new(18.5, 4.5),
+        robot_radius: 0.4,
+        time_s: 0.0,
+    };
+    let map = render_mission(&scene, 20.0).unwrap();
+    let picture = render_picture(&scene, 20.0, "scenario T · rrt · seed 1").unwrap();
+    let footer = caption::footer_height(400, "scenario T · rrt · seed 1", &scene).unwrap();
+    assert_eq!(picture.dimensions(), (400, 120 + footer));
+    assert!(footer >= 30, "caption and legend rows: {footer}");
+    let top = image::imageops::crop_imm(&picture, 0, 0, 400, 120).to_image();
+    assert_eq!(top, map, "the map part is the plain rendering");
+    let labels = caption::legend_for(&scene);
+    assert!(labels.iter().any(|e| e.label == "start") && !labels.iter().any(|e| e.label == "movers"));
+    for entry in labels.iter().filter(|e| e.colour != FREE_COLOUR) {
+        assert!(picture.pixels().skip(400 * 121).any(|p| *p == entry.colour), "swatch of {}", entry.label);
+    }
+}
+
+#[test]
+fn bad_scales_and_sizes_are_errors() {
+    assert!(picture_size(10, 10, Real::NAN).unwrap_err().to_string().contains("NaN"));
+    assert!(matches!(picture_size(10, 10, -1.0), Err(RenderError::BadScale(_))));
+    assert!(matches!(picture_size(10, 10, 0.01), Err(RenderError::BadSize { .. })));
+    assert!(matches!(picture_size(100_000, 100_000, 1.0), Err(RenderError::BadSize { .. })));
+    assert_eq!(picture_size(3, 2, 1.0), Ok((3, 2)));
+}
