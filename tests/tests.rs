@@ -2,4 +2,5 @@
 mod cli;
 mod maps;
 mod missions;
+mod plot;
 mod render;

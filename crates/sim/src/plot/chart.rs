@@ -165,7 +165,12 @@ fn panel<DB: DrawingBackend>(
     let bars: Vec<Vec<Option<Bar>>> =
         planners.iter().map(|p| scenarios.iter().map(|s| groups.bar(p, s, metric)).collect()).collect();
     let highest = bars.iter().flatten().flatten().map(|b| b.value + b.error.unwrap_or(0.0)).fold(0.0, f64::max);
-    let top = if highest > 0.0 && highest.is_finite() { highest * 1.2 } else { 1.0 };
+    let top = match metric {
+        // Room for the legend above a full bar (no ticks above 100 %).
+        PlotMetric::SuccessRate => 135.0,
+        _ if highest > 0.0 && highest.is_finite() => highest * 1.2,
+        _ => 1.0,
+    };
     let n = planners.len() as f64;
     let mut chart = ChartBuilder::on(area)
         .caption(title, style(20.0)?)
@@ -185,10 +190,14 @@ fn panel<DB: DrawingBackend>(
     chart
         .configure_mesh()
         .disable_x_mesh()
+        .light_line_style(RGBColor(255, 255, 255))
         .x_labels(planners.len())
         .x_desc("planner")
         .y_desc(metric.axis_label())
         .x_label_formatter(&label)
+        .y_label_formatter(&|v: &f64| {
+            if metric == PlotMetric::SuccessRate && *v > 100.0 { String::new() } else { tick(*v) }
+        })
         .label_style(style(14.0)?)
         .axis_desc_style(style(15.0)?)
         .draw()
@@ -230,6 +239,12 @@ fn panel<DB: DrawingBackend>(
         .draw()
         .map_err(draw_error)?;
     Ok(())
+}
+
+/// A tick label: at most three decimals, trailing zeros dropped.
+fn tick(v: f64) -> String {
+    let text = format!("{v:.3}");
+    text.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
 #[cfg(test)]
@@ -279,6 +294,11 @@ mod tests {
         assert_eq!(image.dimensions(), (1800, 960));
         let svg = String::from_utf8(plot_summaries(&summaries(), &PlotMetric::ALL, ChartFormat::Svg).unwrap()).unwrap();
         assert!(svg.starts_with("<svg") && svg.contains("rrt-star") && svg.contains("planner calls per mission"));
+    }
+
+    #[test]
+    fn tick_labels_are_short() {
+        assert_eq!([tick(0.0), tick(2.5000000000000004), tick(10.0), tick(0.0125)], ["0", "2.5", "10", "0.013"]);
     }
 
     #[test]
