@@ -91,7 +91,7 @@ fn render_gif_has_a_frame_per_motion_command_or_every_k() {
     let dir = scratch("gif");
     let prepared = PreparedScenario::load("B").unwrap();
     let mut counter = MotionCounter::default();
-    prepared.run(&PlannerChoice::named("rrt-connect"), 0, 3, &mut counter).unwrap();
+    let record = prepared.run(&PlannerChoice::named("rrt-connect"), 0, 3, &mut counter).unwrap();
     let commands = counter.0;
     assert!(commands > 4, "{commands} motion commands");
     for every in [1usize, 3] {
@@ -100,6 +100,9 @@ fn render_gif_has_a_frame_per_motion_command_or_every_k() {
         let result =
             render(&["--scenario", "B", "--planner", "rrt-connect", "--seed", "3", &flag, "-o", out.to_str().unwrap()]);
         assert_eq!(result.status.code(), Some(0), "stderr {}", String::from_utf8_lossy(&result.stderr));
+        let said = String::from_utf8_lossy(&result.stdout).to_string();
+        let same = format!("mission {} after {:.1} cells", record.status.as_str(), record.distance);
+        assert!(said.contains(&same), "the animated mission is the plain one: {said:?} lacks {same:?}");
         let frames = gif_frames(&out);
         assert_eq!(frames.len(), commands.div_ceil(every), "every {every} of {commands} commands");
         let total_ms: u32 = frames.iter().map(|f| f.delay().numer_denom_ms()).map(|(n, d)| n / d).sum();
