@@ -136,7 +136,11 @@ fn draw<DB: DrawingBackend>(
     root.fill(&RGBColor(255, 255, 255)).map_err(draw_error)?;
     let note = "mean ± 95 % CI over successful runs; success rate over all runs";
     if let [metric] = metrics {
-        return panel(root, groups, *metric, &format!("{} ({note})", metric.title()));
+        let what = match metric {
+            PlotMetric::SuccessRate => "share of all runs",
+            _ => "mean ± 95 % CI over successful runs",
+        };
+        return panel(root, groups, *metric, &format!("{} ({what})", metric.title()));
     }
     let title = format!(
         "indoorsim bench: scenario{} {} · {} runs per planner · {note}",
@@ -166,8 +170,8 @@ fn panel<DB: DrawingBackend>(
         planners.iter().map(|p| scenarios.iter().map(|s| groups.bar(p, s, metric)).collect()).collect();
     let highest = bars.iter().flatten().flatten().map(|b| b.value + b.error.unwrap_or(0.0)).fold(0.0, f64::max);
     let top = match metric {
-        // Room for the legend above a full bar (no ticks above 100 %).
-        PlotMetric::SuccessRate => 135.0,
+        // Room for the legend above a full bar, ticks up to 100 % only.
+        PlotMetric::SuccessRate => 119.0,
         _ if highest > 0.0 && highest.is_finite() => highest * 1.2,
         _ => 1.0,
     };
@@ -195,9 +199,7 @@ fn panel<DB: DrawingBackend>(
         .x_desc("planner")
         .y_desc(metric.axis_label())
         .x_label_formatter(&label)
-        .y_label_formatter(&|v: &f64| {
-            if metric == PlotMetric::SuccessRate && *v > 100.0 { String::new() } else { tick(*v) }
-        })
+        .y_label_formatter(&|v: &f64| tick(*v))
         .label_style(style(14.0)?)
         .axis_desc_style(style(15.0)?)
         .draw()
