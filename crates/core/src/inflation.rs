@@ -123,19 +123,22 @@ pub fn inflate_grid(raw: &impl Occupancy, radius: Real) -> OccupancyGrid {
     out
 }
 
+/// Squared distance between the closed squares of cells `a` and `b`, as a
+/// general box–box distance (independent of the stencil's gap formula, for
+/// tests). Squared so the comparison with `r²` is exact for integer gaps
+/// (`hypot` rounds `√2` to exactly `SQRT_2`, although the true `√2` is below it).
+#[cfg(test)]
+pub(crate) fn square_distance_squared(a: (usize, usize), b: (usize, usize)) -> Real {
+    let (ax0, ay0, bx0, by0) = (a.0 as Real, a.1 as Real, b.0 as Real, b.1 as Real);
+    let dx = (bx0 - (ax0 + 1.0)).max(ax0 - (bx0 + 1.0)).max(0.0);
+    let dy = (by0 - (ay0 + 1.0)).max(ay0 - (by0 + 1.0)).max(0.0);
+    dx * dx + dy * dy
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use proptest::prelude::*;
-
-    /// Squared distance between the closed squares of cells `a` and `b`, as a
-    /// general box–box distance (independent of the stencil's gap formula).
-    fn square_distance_squared(a: (usize, usize), b: (usize, usize)) -> Real {
-        let (ax0, ay0, bx0, by0) = (a.0 as Real, a.1 as Real, b.0 as Real, b.1 as Real);
-        let dx = (bx0 - (ax0 + 1.0)).max(ax0 - (bx0 + 1.0)).max(0.0);
-        let dy = (by0 - (ay0 + 1.0)).max(ay0 - (by0 + 1.0)).max(0.0);
-        dx * dx + dy * dy
-    }
 
     fn random_grid() -> impl Strategy<Value = OccupancyGrid> {
         (1usize..14, 1usize..14).prop_flat_map(|(w, h)| {

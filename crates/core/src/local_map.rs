@@ -192,19 +192,9 @@ impl Occupancy for LocalMap {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::inflation::square_distance_squared;
     use proptest::prelude::*;
     use std::collections::BTreeSet;
-
-    /// Squared distance between the closed squares of cells `a` and `b`,
-    /// computed as a general axis-aligned box-box distance. Squared so the
-    /// comparison with `r²` is exact for integer gaps (`hypot` rounds
-    /// `√2` to exactly `SQRT_2`, although the true `√2` is below it).
-    fn square_distance_squared(a: (usize, usize), b: (usize, usize)) -> Real {
-        let (ax0, ay0, bx0, by0) = (a.0 as Real, a.1 as Real, b.0 as Real, b.1 as Real);
-        let dx = (bx0 - (ax0 + 1.0)).max(ax0 - (bx0 + 1.0)).max(0.0);
-        let dy = (by0 - (ay0 + 1.0)).max(ay0 - (by0 + 1.0)).max(0.0);
-        dx * dx + dy * dy
-    }
 
     fn brute_inflation(width: usize, height: usize, hits: &BTreeSet<(usize, usize)>, r: Real) -> Vec<u8> {
         let mut cells = vec![0u8; width * height];

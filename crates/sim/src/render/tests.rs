@@ -36,12 +36,12 @@ fn scene_parts() -> (OccupancyGrid, LocalMap, Trace) {
     (global, local, trace)
 }
 
-#[test]
-fn layers_have_their_colours_where_expected() {
-    let (global, local, trace) = scene_parts();
-    let scene = MissionScene {
-        global: &global,
-        local_map: &local,
+/// The scene of [`scene_parts`]: start left, goal right, radius 0.4, no
+/// tree, beams or movers, at t = 0.
+fn scene<'a>(global: &'a OccupancyGrid, local: &'a LocalMap, trace: &'a Trace) -> MissionScene<'a> {
+    MissionScene {
+        global,
+        local_map: local,
         poses: &trace.poses,
         routes: &trace.routes,
         tree: None,
@@ -51,7 +51,13 @@ fn layers_have_their_colours_where_expected() {
         goal: Point::new(18.5, 4.5),
         robot_radius: 0.4,
         time_s: 0.0,
-    };
+    }
+}
+
+#[test]
+fn layers_have_their_colours_where_expected() {
+    let (global, local, trace) = scene_parts();
+    let scene = scene(&global, &local, &trace);
     let scale = 10.0;
     let image = render_mission(&scene, scale).unwrap();
     assert_eq!(image.dimensions(), (200, 60));
@@ -73,19 +79,7 @@ fn layers_have_their_colours_where_expected() {
 fn older_routes_are_fainter_than_newer_ones() {
     let (global, local, mut trace) = scene_parts();
     trace.poses.clear();
-    let scene = MissionScene {
-        global: &global,
-        local_map: &local,
-        poses: &trace.poses,
-        routes: &trace.routes,
-        tree: None,
-        beams: None,
-        movers: &[],
-        start: Point::new(1.5, 4.5),
-        goal: Point::new(18.5, 4.5),
-        robot_radius: 0.0,
-        time_s: 0.0,
-    };
+    let scene = MissionScene { robot_radius: 0.0, ..scene(&global, &local, &trace) };
     let image = render_mission(&scene, 10.0).unwrap();
     assert_eq!(*image.get_pixel(100, 45), ROUTE_COLOUR, "newest route is opaque");
     // A point on the old route's first leg, away from the dots.
@@ -106,19 +100,7 @@ fn movers_are_drawn_at_the_final_time() {
     )
     .unwrap();
     let movers = [mover];
-    let scene = MissionScene {
-        global: &global,
-        local_map: &local,
-        poses: &trace.poses,
-        routes: &trace.routes,
-        tree: None,
-        beams: None,
-        movers: &movers,
-        start: Point::new(1.5, 4.5),
-        goal: Point::new(18.5, 4.5),
-        robot_radius: 0.4,
-        time_s: 2.0,
-    };
+    let scene = MissionScene { movers: &movers, time_s: 2.0, ..scene(&global, &local, &trace) };
     let image = render_mission(&scene, 10.0).unwrap();
     let at = movers[0].state_at(2.0).center;
     let body = *image.get_pixel((at.x * 10.0) as u32, (at.y * 10.0) as u32);
@@ -154,17 +136,10 @@ fn the_tree_layer_tints_free_cells_lightly() {
     trace.routes.clear();
     let tree = TreeSnapshot { edges: vec![(Point::new(1.0, 0.5), Point::new(7.0, 0.5))] };
     let scene = MissionScene {
-        global: &global,
-        local_map: &local,
-        poses: &trace.poses,
-        routes: &trace.routes,
         tree: Some(&tree),
-        beams: None,
-        movers: &[],
         start: Point::new(18.5, 4.5),
         goal: Point::new(18.5, 1.5),
-        robot_radius: 0.4,
-        time_s: 0.0,
+        ..scene(&global, &local, &trace)
     };
     let image = render_mission(&scene, 10.0).unwrap();
     let on_edge = *image.get_pixel(40, 5);
@@ -177,19 +152,7 @@ fn the_tree_layer_tints_free_cells_lightly() {
 #[test]
 fn pictures_have_a_footer_with_caption_and_legend() {
     let (global, local, trace) = scene_parts();
-    let scene = MissionScene {
-        global: &global,
-        local_map: &local,
-        poses: &trace.poses,
-        routes: &trace.routes,
-        tree: None,
-        beams: None,
-        movers: &[],
-        start: Point::new(1.5, 4.5),
-        goal: Point::new(18.5, 4.5),
-        robot_radius: 0.4,
-        time_s: 0.0,
-    };
+    let scene = scene(&global, &local, &trace);
     let map = render_mission(&scene, 20.0).unwrap();
     let picture = render_picture(&scene, 20.0, "scenario T · rrt · seed 1").unwrap();
     let footer = caption::footer_height(400, "scenario T · rrt · seed 1", &scene).unwrap();
