@@ -63,6 +63,15 @@ fn crossing(boundary: i64, origin: Real, dir: Real) -> Real {
     (boundary as Real - origin) / dir
 }
 
+/// `v.floor() as i64` without the `floor` call (a library routine on CPUs
+/// without SSE4.1): truncate, then step down for negative non-integers.
+/// Saturates like `as i64` for values beyond the `i64` range.
+#[inline(always)]
+pub(crate) fn floor_i64(v: Real) -> i64 {
+    let i = v as i64;
+    if (i as Real) > v { i.saturating_sub(1) } else { i }
+}
+
 /// The walk along one axis.
 #[derive(Debug, Clone, Copy)]
 struct Axis {
@@ -81,49 +90,49 @@ struct Axis {
 }
 
 impl Axis {
-    /// Start parameter of the active interval of index `i`.
-    #[inline(always)]
-    fn start_of(&self, i: i64) -> Real {
-        match self.step {
-            1 => crossing(i, self.origin, self.dir),
-            -1 => crossing(i + 1, self.origin, self.dir),
-            _ => Real::NEG_INFINITY,
-        }
-    }
-
-    /// Axis state at time `t0`, plus the second index active at `t0` when
-    /// `t0` is exactly a crossing (or the axis is a permanent pair).
-    fn at(origin: Real, dir: Real, t0: Real) -> (Self, Option<i64>) {
+    /// Axis state at time `t0`, the start of the active interval of `cur`,
+    /// and the second index active at `t0` with its start, when `t0` is
+    /// exactly a crossing (or the axis is a permanent pair). Each crossing
+    /// time is computed once.
+    #[inline]
+    fn at(origin: Real, dir: Real, t0: Real) -> (Self, Real, Option<(i64, Real)>) {
         if dir == 0.0 {
             let f = origin.floor();
-            let cur = f as i64;
-            let pair = f == origin;
+            let (cur, pair) = (f as i64, f == origin);
             let axis = Axis { origin, dir, step: 0, cur, pair, next_t: Real::INFINITY };
-            return (axis, pair.then_some(cur - 1));
+            return (axis, Real::NEG_INFINITY, pair.then_some((cur - 1, Real::NEG_INFINITY)));
         }
-        let mut g = (origin + t0 * dir).floor() as i64;
+        let mut g = floor_i64(origin + t0 * dir);
         if dir > 0.0 {
             // want crossing(g) <= t0 < crossing(g + 1)
-            while crossing(g + 1, origin, dir) <= t0 {
+            let (mut lo, mut hi) = (crossing(g, origin, dir), crossing(g + 1, origin, dir));
+            while hi <= t0 {
                 g += 1;
+                lo = hi;
+                hi = crossing(g + 1, origin, dir);
             }
-            while crossing(g, origin, dir) > t0 {
+            while lo > t0 {
                 g -= 1;
+                hi = lo;
+                lo = crossing(g, origin, dir);
             }
-            let extra = (crossing(g, origin, dir) == t0).then_some(g - 1);
-            let next_t = crossing(g + 1, origin, dir);
-            (Axis { origin, dir, step: 1, cur: g, pair: false, next_t }, extra)
+            let extra = (lo == t0).then(|| (g - 1, crossing(g - 1, origin, dir)));
+            (Axis { origin, dir, step: 1, cur: g, pair: false, next_t: hi }, lo, extra)
         } else {
             // want crossing(g + 1) <= t0 < crossing(g)
-            while crossing(g, origin, dir) <= t0 {
+            let (mut lo, mut hi) = (crossing(g + 1, origin, dir), crossing(g, origin, dir));
+            while hi <= t0 {
                 g -= 1;
+                lo = hi;
+                hi = crossing(g, origin, dir);
             }
-            while crossing(g + 1, origin, dir) > t0 {
+            while lo > t0 {
                 g += 1;
+                hi = lo;
+                lo = crossing(g + 1, origin, dir);
             }
-            let extra = (crossing(g + 1, origin, dir) == t0).then_some(g + 1);
-            let next_t = crossing(g, origin, dir);
-            (Axis { origin, dir, step: -1, cur: g, pair: false, next_t }, extra)
+            let extra = (lo == t0).then(|| (g + 1, crossing(g + 2, origin, dir)));
+            (Axis { origin, dir, step: -1, cur: g, pair: false, next_t: hi }, lo, extra)
         }
     }
 
@@ -210,6 +219,7 @@ impl CellWalk {
     /// let resumed: Vec<_> = CellWalk::resume(o, d, 0.0, 3.1, 5.0).collect();
     /// assert_eq!(full, resumed);
     /// ```
+    #[inline]
     pub fn resume(origin: Point, dir: Vector, t_floor: Real, t_at: Real, t_max: Real) -> Self {
         let mut walk = CellWalk {
             x: Axis { origin: 0.0, dir: 1.0, step: 1, cur: 0, pair: false, next_t: Real::INFINITY },
@@ -237,22 +247,28 @@ impl CellWalk {
     }
 
     /// Re-initialises the walk at `t_at` (see [`CellWalk::resume`]).
+    #[inline]
     fn jump_to(&mut self, origin: Point, dir: Vector, t_floor: Real, t_at: Real) {
-        let (x, x_extra) = Axis::at(origin.x, dir.x, t_at);
-        let (y, y_extra) = Axis::at(origin.y, dir.y, t_at);
+        let (x, x_start, x_extra) = Axis::at(origin.x, dir.x, t_at);
+        let (y, y_start, y_extra) = Axis::at(origin.y, dir.y, t_at);
         self.x = x;
         self.y = y;
         self.t_now = t_at;
         self.len = 0;
         self.pos = 0;
-        let cols = [Some(x.cur), x_extra];
-        let rows = [Some(y.cur), y_extra];
-        for &r in rows.iter().flatten() {
-            for &c in cols.iter().flatten() {
-                // `+ 0.0` turns a `-0.0` crossing (origin on a line, negative
-                // direction) into `0.0`.
-                let t = t_floor.max(x.start_of(c)).max(y.start_of(r)) + 0.0;
-                self.push(CellTouch { col: c, row: r, t });
+        // `+ 0.0` turns a `-0.0` crossing (origin on a line, negative
+        // direction) into `0.0`.
+        let entry = |c_start: Real, r_start: Real| t_floor.max(c_start).max(r_start) + 0.0;
+        if x_extra.is_none() && y_extra.is_none() {
+            // The usual case: `t_at` is on no grid line, one cell is active.
+            self.push(CellTouch { col: x.cur, row: y.cur, t: entry(x_start, y_start) });
+            return;
+        }
+        let cols = [Some((x.cur, x_start)), x_extra];
+        let rows = [Some((y.cur, y_start)), y_extra];
+        for &(r, r_start) in rows.iter().flatten() {
+            for &(c, c_start) in cols.iter().flatten() {
+                self.push(CellTouch { col: c, row: r, t: entry(c_start, r_start) });
             }
         }
         self.sort_pending();
@@ -260,6 +276,7 @@ impl CellWalk {
 
     /// Jumps forward to `t_at` (same origin and direction; `t_floor` is the
     /// walk's lower bound), skipping the cells touched only in between.
+    #[inline]
     pub(crate) fn skip_to(&mut self, t_floor: Real, t_at: Real) {
         if t_at > self.t_max {
             self.done = true;

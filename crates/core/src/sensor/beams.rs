@@ -20,8 +20,6 @@
 //! part of the beam inside the map; a mover wins when strictly nearer than
 //! the static hit.
 
-use wide::{CmpGe, f32x8, i32x8};
-
 use super::{DistanceField, Hit, HitKind, READINGS, Scan, Sense, SweepStats, check_range, pose_is_finite, rotate};
 use crate::error::CoreError;
 use crate::grid::{Occupancy, OccupancyGrid};
@@ -246,13 +244,6 @@ impl BeamSensor {
     /// [`BeamSensor::sweep_exact`].
     pub fn sweep(&self, pose: Pose, movers: &[MoverState], scan: &mut Scan) {
         let (w, h) = (self.field.width(), self.field.height());
-        // A sensor outside the map (never a robot's, which cannot leave it)
-        // takes the plain walk: the fast path's clipping at the map's edge
-        // differed from it on a beam entering exactly through a corner.
-        if !(pose.x >= 0.0 && pose.y >= 0.0 && pose.x <= w as Real && pose.y <= h as Real) {
-            self.sweep_exact(pose, movers, scan);
-            return;
-        }
         scan.reset(pose, self.max_range);
         if !pose_is_finite(&pose) {
             return;
@@ -260,105 +251,37 @@ impl BeamSensor {
         let (cos_t, sin_t) = (pose.theta.cos(), pose.theta.sin());
         let origin = pose.position();
         let mut stats = SweepStats::default();
+        let mut beams = [Beam::DEAD; READINGS];
+        for (i, beam) in beams.iter_mut().enumerate() {
+            let dir = rotate(cos_t, sin_t, i);
+            beam.dir = dir;
+            if let Some((t_in, t_out)) = clip_to_box(origin, dir, self.max_range, w, h) {
+                *beam = Beam { dir, t_in, t_out, t_land: t_in, open: false, live: true };
+            }
+        }
         // The f32 jumps keep a 0.05-cell margin: only use them where f32
         // positions are accurate to well under that (coordinates < 2^16);
         // elsewhere the exact finish (f64 jumps) does all the work.
         let limit = Real::from(1u32 << 16);
-        let simd =
-            origin.x.abs().max(origin.y.abs()) + self.max_range < limit && (w as Real) < limit && (h as Real) < limit;
-        for base in (0..READINGS).step_by(LANES) {
-            let mut lanes = [Lane::EMPTY; LANES];
-            for (l, lane) in lanes.iter_mut().enumerate() {
-                let dir = rotate(cos_t, sin_t, base + l);
-                lane.dir = dir;
-                if let Some((t_in, t_out)) = clip_to_box(origin, dir, self.max_range, w, h) {
-                    *lane = Lane { dir, t_in, t_out, t_land: t_in, open: false, live: true };
-                }
+        if origin.x.abs().max(origin.y.abs()) + self.max_range < limit && (w as Real) < limit && (h as Real) < limit {
+            stats.field_lookups += jump_beams(&self.field, origin, &mut beams);
+        }
+        for (reading, beam) in scan.readings.iter_mut().zip(&beams) {
+            if !beam.live {
+                continue;
             }
-            if simd {
-                self.jump_simd(origin, &mut lanes, &mut stats);
-            }
-            for (l, lane) in lanes.iter().enumerate() {
-                if !lane.live {
-                    continue;
-                }
-                let hit = if lane.open { None } else { self.finish(origin, lane, &mut stats) };
-                scan.readings[base + l] = combine(hit, nearest_mover(movers, origin, lane.dir, lane.t_in, lane.t_out));
-            }
+            let hit = if beam.open { None } else { self.finish(origin, beam, &mut stats) };
+            *reading = combine(hit, nearest_mover(movers, origin, beam.dir, beam.t_in, beam.t_out));
         }
         scan.stats = stats;
     }
 
-    /// Phase 1: jumps all live lanes along their beams while the distance
-    /// field allows; sets `t_land`, or `open` when a lane passed its end.
-    fn jump_simd(&self, origin: Point, lanes: &mut [Lane; LANES], stats: &mut SweepStats) {
-        let w = self.field.width();
-        let h = self.field.height();
-        let field = self.field.as_slice();
-        let f32s = |f: &dyn Fn(&Lane) -> f32| f32x8::new(std::array::from_fn(|l| f(&lanes[l])));
-        let dx = f32s(&|l| l.dir.x as f32);
-        let dy = f32s(&|l| l.dir.y as f32);
-        let inv_maxc = f32s(&|l| 1.0 / (l.dir.x.abs().max(l.dir.y.abs()) as f32));
-        let t_end = f32s(&|l| round_down(l.t_out));
-        let mut t = f32s(&|l| l.t_in as f32);
-        let ox = f32x8::splat(origin.x as f32);
-        let oy = f32x8::splat(origin.y as f32);
-        let (max_c, max_r) = (i32x8::splat(w as i32 - 1), i32x8::splat(h as i32 - 1));
-        let zero = i32x8::splat(0);
-        let width = i32x8::splat(w as i32);
-        let two = f32x8::splat(2.0);
-        let back = f32x8::splat(1.0 + SIMD_MARGIN);
-        let mut live = lanes.map(|l| l.live);
-        let mut passed = [false; LANES];
-        while live.iter().any(|&x| x) {
-            let col = (ox + t * dx).floor().trunc_int().max(zero).min(max_c);
-            let row = (oy + t * dy).floor().trunc_int().max(zero).min(max_r);
-            let idx = (row * width + col).to_array();
-            let mut k = [0f32; LANES];
-            for l in 0..LANES {
-                if live[l] {
-                    k[l] = f32::from(field[idx[l] as usize]);
-                    stats.field_lookups += 1;
-                }
-            }
-            let k = f32x8::new(k);
-            let jump = k.cmp_ge(two);
-            let t_next = t + jump.blend((k - back) * inv_maxc, f32x8::splat(0.0));
-            let past = t_next.cmp_ge(t_end).to_array();
-            let jumped = jump.to_array();
-            let tn = t_next.to_array();
-            let mut ta = t.to_array();
-            for l in 0..LANES {
-                if !live[l] {
-                    continue;
-                }
-                if jumped[l] == 0.0 {
-                    live[l] = false;
-                } else if past[l] != 0.0 {
-                    live[l] = false;
-                    passed[l] = true;
-                } else {
-                    ta[l] = tn[l];
-                }
-            }
-            t = f32x8::new(ta);
-        }
-        let ta = t.to_array();
-        for l in 0..LANES {
-            if lanes[l].live {
-                lanes[l].open = passed[l];
-                lanes[l].t_land = Real::from(ta[l]).clamp(lanes[l].t_in, lanes[l].t_out);
-            }
-        }
-    }
-
     /// Phase 2: the exact walk from the landing point, jumping again in open
     /// space; returns the same hit as [`cast_exact`].
-    fn finish(&self, origin: Point, lane: &Lane, stats: &mut SweepStats) -> Option<StaticHit> {
+    fn finish(&self, origin: Point, beam: &Beam, stats: &mut SweepStats) -> Option<StaticHit> {
         let (w, h) = (self.field.width() as i64, self.field.height() as i64);
         let field = self.field.as_slice();
-        let inv_maxc = 1.0 / lane.dir.x.abs().max(lane.dir.y.abs());
-        let mut walk = CellWalk::resume(origin, lane.dir, lane.t_in, lane.t_land, lane.t_out);
+        let mut walk = CellWalk::resume(origin, beam.dir, beam.t_in, beam.t_land, beam.t_out);
         loop {
             while let Some(c) = walk.next_pending() {
                 stats.cells_visited += 1;
@@ -371,11 +294,12 @@ impl BeamSensor {
                 let k = field[(cr * w + cc) as usize];
                 stats.field_lookups += 1;
                 if k >= FINISH_JUMP_MIN {
+                    let inv_maxc = 1.0 / beam.dir.x.abs().max(beam.dir.y.abs());
                     let t_next = walk.time() + (Real::from(k) - 1.0 - F64_MARGIN) * inv_maxc;
-                    if t_next > lane.t_out {
+                    if t_next > beam.t_out {
                         return None;
                     }
-                    walk.skip_to(lane.t_in, t_next);
+                    walk.skip_to(beam.t_in, t_next);
                     continue;
                 }
             }
@@ -386,20 +310,15 @@ impl BeamSensor {
     }
 }
 
-/// `v` as the largest `f32` not above it.
-fn round_down(v: Real) -> f32 {
-    let f = v as f32;
-    if Real::from(f) > v { f.next_down() } else { f }
-}
-
-/// One beam of a SIMD group.
+/// One beam of a sweep between the phases.
 #[derive(Debug, Clone, Copy)]
-struct Lane {
+struct Beam {
     dir: Vector,
     /// Part of the beam inside the map and range.
     t_in: Real,
     t_out: Real,
-    /// Where the jumps stopped.
+    /// Where the jumps stopped (`t_in ≤ t_land ≤ t_out`): the beam touches
+    /// nothing blocked before it.
     t_land: Real,
     /// The jumps passed `t_out`: nothing static on this beam.
     open: bool,
@@ -407,9 +326,164 @@ struct Lane {
     live: bool,
 }
 
-impl Lane {
-    const EMPTY: Lane =
-        Lane { dir: Vector::new(1.0, 0.0), t_in: 0.0, t_out: 0.0, t_land: 0.0, open: false, live: false };
+impl Beam {
+    const DEAD: Beam =
+        Beam { dir: Vector::new(1.0, 0.0), t_in: 0.0, t_out: 0.0, t_land: 0.0, open: false, live: false };
+}
+
+/// Phase 1: sphere tracing of every live beam on the distance field, `LANES`
+/// beams at a time; a lane whose beam stops (near a blocked cell, or past
+/// its end) takes the next beam at once, so no lane idles while the slowest
+/// beam of a group finishes. Sets each beam's `t_land` and `open`; returns
+/// the number of field look-ups.
+///
+/// Uses AVX2 when the CPU has it (detected at run time), else the same code
+/// compiled for the baseline target (SSE2 on x86-64); both give the same
+/// bits (no fused multiply-add).
+fn jump_beams(field: &DistanceField, origin: Point, beams: &mut [Beam; READINGS]) -> u64 {
+    #[cfg(target_arch = "x86_64")]
+    if jump_path() == SimdPath::Avx2 {
+        // SAFETY: `jump_path` found AVX2 on this CPU.
+        return unsafe { jump_beams_avx2(field, origin, beams) };
+    }
+    jump_kernel(field, origin, beams)
+}
+
+/// The instruction set the jump phase runs on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SimdPath {
+    /// 256-bit AVX2 (x86-64, detected at run time).
+    Avx2,
+    /// The baseline of the build target (SSE2 on x86-64).
+    Baseline,
+}
+
+/// The instruction set [`BeamSensor::sweep`] uses for its jumps on this CPU.
+///
+/// ```
+/// let path = indoorsim_core::sensor::beams::jump_path();
+/// assert!(matches!(path, indoorsim_core::sensor::beams::SimdPath::Avx2 | indoorsim_core::sensor::beams::SimdPath::Baseline));
+/// ```
+pub fn jump_path() -> SimdPath {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        return SimdPath::Avx2;
+    }
+    SimdPath::Baseline
+}
+
+/// [`jump_kernel`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn jump_beams_avx2(field: &DistanceField, origin: Point, beams: &mut [Beam; READINGS]) -> u64 {
+    jump_kernel(field, origin, beams)
+}
+
+/// The body of [`jump_beams`], written lane by lane over fixed-size arrays
+/// so that the compiler vectorises it for whatever instruction set the
+/// caller enables.
+#[inline(always)]
+fn jump_kernel(field: &DistanceField, origin: Point, beams: &mut [Beam; READINGS]) -> u64 {
+    let (w, h) = (field.width() as i32, field.height() as i32);
+    // Largest column and row as `f32` (exact: the caller checked < 2^16).
+    let (max_c, max_r) = ((w - 1) as f32, (h - 1) as f32);
+    let cells = field.as_slice();
+    let (ox, oy) = (origin.x as f32, origin.y as f32);
+    let back = 1.0 + SIMD_MARGIN;
+    let mut lanes = Lanes::default();
+    let mut next = 0;
+    let mut active = 0u32;
+    for l in 0..LANES {
+        if lanes.load(l, beams, &mut next) {
+            active |= 1 << l;
+        }
+    }
+    let mut lookups = 0u64;
+    while active != 0 {
+        lookups += u64::from(active.count_ones());
+        let Lanes { t, dx, dy, inv_maxc, t_end, .. } = &mut lanes;
+        let mut idx = [0usize; LANES];
+        for l in 0..LANES {
+            // Clamped to the map, then truncated: the floor, as the clamped
+            // value is not negative.
+            let x = (ox + t[l] * dx[l]).max(0.0).min(max_c);
+            let y = (oy + t[l] * dy[l]).max(0.0).min(max_r);
+            // SAFETY: `x` and `y` are finite (`max` drops a NaN) and in
+            // `0..2^16`, so they fit an `i32`.
+            let (col, row): (i32, i32) = unsafe { (x.to_int_unchecked(), y.to_int_unchecked()) };
+            idx[l] = (row * w + col) as usize;
+        }
+        let mut k = [0f32; LANES];
+        for l in 0..LANES {
+            k[l] = f32::from(cells.get(idx[l]).copied().unwrap_or(0));
+        }
+        let (mut done, mut past) = (0u32, 0u32);
+        for l in 0..LANES {
+            let jump = k[l] >= 2.0;
+            let t_next = t[l] + (k[l] - back) * inv_maxc[l];
+            let beyond = t_next >= t_end[l];
+            t[l] = if jump && !beyond { t_next } else { t[l] };
+            done |= u32::from(!jump || beyond) << l;
+            past |= u32::from(jump && beyond) << l;
+        }
+        done &= active;
+        while done != 0 {
+            let l = done.trailing_zeros() as usize;
+            done &= done - 1;
+            let beam = &mut beams[lanes.beam[l]];
+            beam.open = past & (1 << l) != 0;
+            beam.t_land = Real::from(lanes.t[l]).clamp(beam.t_in, beam.t_out);
+            if !lanes.load(l, beams, &mut next) {
+                active &= !(1 << l);
+            }
+        }
+    }
+    lookups
+}
+
+/// The beams in flight in [`jump_kernel`], one per lane, as `f32`
+/// (structure of arrays). A lane with no beam left keeps its last state and
+/// is masked out.
+#[derive(Debug, Default)]
+struct Lanes {
+    /// Distance along the beam reached so far, cells.
+    t: [f32; LANES],
+    dx: [f32; LANES],
+    dy: [f32; LANES],
+    /// `1 / max(|dx|, |dy|)`: the distance that moves one cell along the
+    /// beam's longer axis.
+    inv_maxc: [f32; LANES],
+    /// `t_out` rounded down.
+    t_end: [f32; LANES],
+    /// Index of the lane's beam in the sweep.
+    beam: [usize; LANES],
+}
+
+impl Lanes {
+    /// Loads the first live beam at or after `*next` into lane `l` and moves
+    /// `*next` past it; `false` when none is left.
+    #[inline(always)]
+    fn load(&mut self, l: usize, beams: &[Beam; READINGS], next: &mut usize) -> bool {
+        while *next < READINGS && !beams[*next].live {
+            *next += 1;
+        }
+        let Some(beam) = beams.get(*next) else { return false };
+        // Rounding `t_in` down keeps every skipped stretch after `t_in`.
+        self.t[l] = round_down(beam.t_in);
+        self.dx[l] = beam.dir.x as f32;
+        self.dy[l] = beam.dir.y as f32;
+        self.inv_maxc[l] = 1.0 / (beam.dir.x.abs().max(beam.dir.y.abs()) as f32);
+        self.t_end[l] = round_down(beam.t_out);
+        self.beam[l] = *next;
+        *next += 1;
+        true
+    }
+}
+
+/// `v` as the largest `f32` not above it.
+fn round_down(v: Real) -> f32 {
+    let f = v as f32;
+    if Real::from(f) > v { f.next_down() } else { f }
 }
 
 impl Sense for BeamSensor {
