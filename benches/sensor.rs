@@ -7,8 +7,10 @@
 
 use std::hint::black_box;
 use std::path::Path;
+use std::time::Instant;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use indoorsim_core::sensor::beams::{SimdPath, jump_path};
 use indoorsim_core::sensor::{BeamSensor, BinSensor, Scan};
 use indoorsim_core::{OccupancyGrid, Pose};
 
@@ -81,14 +83,22 @@ fn report_work(input: &Input, label: &str, sweep: impl Fn(Pose, &mut Scan)) {
     }
     let n = input.poses.len() as f64;
     // Thread CPU time per sweep (immune to other processes taking the cores):
-    // median over 15 rounds of one sweep from every pose.
+    // median over 15 rounds. The schedstat clock advances in scheduler ticks
+    // (a few ms), so each round repeats the poses for at least 40 ms.
+    let start = Instant::now();
+    for &pose in &input.poses {
+        sweep(black_box(pose), &mut scan);
+    }
+    let passes = (0.04 / start.elapsed().as_secs_f64()).ceil().max(1.0) as usize;
     let mut rounds: Vec<f64> = (0..15)
         .filter_map(|_| {
             let start = thread_cpu_ns()?;
-            for &pose in &input.poses {
-                sweep(black_box(pose), &mut scan);
+            for _ in 0..passes {
+                for &pose in &input.poses {
+                    sweep(black_box(pose), &mut scan);
+                }
             }
-            Some((thread_cpu_ns()? - start) as f64 / n / 1000.0)
+            Some((thread_cpu_ns()? - start) as f64 / (n * passes as f64) / 1000.0)
         })
         .collect();
     rounds.sort_by(f64::total_cmp);
@@ -112,6 +122,9 @@ fn bench_input(c: &mut Criterion, input: &Input) {
     let beams = BeamSensor::new(&input.grid, RANGE).expect("range");
     let bins = BinSensor::new(&input.grid, RANGE).expect("range");
     report_work(input, "beams", |p, s| beams.sweep(p, &[], s));
+    if jump_path() != SimdPath::Baseline {
+        report_work(input, "beams_baseline", |p, s| beams.sweep_with(SimdPath::Baseline, p, &[], s));
+    }
     report_work(input, "beams_plain", |p, s| beams.sweep_exact(p, &[], s));
     report_work(input, "bins", |p, s| bins.sweep(p, &[], s));
 
@@ -140,6 +153,7 @@ fn bench_input(c: &mut Criterion, input: &Input) {
 }
 
 fn sensor_benches(c: &mut Criterion) {
+    eprintln!("beams jumps run on {:?}", jump_path());
     bench_input(c, &floor_plan_input());
     match warehouse_input() {
         Some(input) => bench_input(c, &input),

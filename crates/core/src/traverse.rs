@@ -59,7 +59,7 @@ pub struct CellTouch {
 /// axis. The one formula every part of the traversal (and every reference
 /// test) uses, so crossing times agree bit for bit.
 #[inline(always)]
-fn crossing(boundary: i64, origin: Real, dir: Real) -> Real {
+pub(crate) fn crossing(boundary: i64, origin: Real, dir: Real) -> Real {
     (boundary as Real - origin) / dir
 }
 
@@ -67,7 +67,7 @@ fn crossing(boundary: i64, origin: Real, dir: Real) -> Real {
 /// without SSE4.1): truncate, then step down for negative non-integers.
 /// Saturates like `as i64` for values beyond the `i64` range.
 #[inline(always)]
-pub(crate) fn floor_i64(v: Real) -> i64 {
+fn floor_i64(v: Real) -> i64 {
     let i = v as i64;
     if (i as Real) > v { i.saturating_sub(1) } else { i }
 }
@@ -143,6 +143,20 @@ impl Axis {
         let boundary = if self.step > 0 { self.cur + 1 } else { self.cur };
         self.next_t = crossing(boundary, self.origin, self.dir);
     }
+}
+
+/// One axis of a ray at time `t0` in the simple case: the ray is not
+/// parallel to the axis' grid lines and `t0` is not a crossing, so exactly
+/// one index is active. Returns `(index, start of its active interval,
+/// next crossing time)` with the values a [`CellWalk`] resumed at `t0`
+/// would use; `None` otherwise (the walk handles those cases).
+#[inline]
+pub(crate) fn simple_axis_at(origin: Real, dir: Real, t0: Real) -> Option<(i64, Real, Real)> {
+    if dir == 0.0 {
+        return None;
+    }
+    let (axis, start, extra) = Axis::at(origin, dir, t0);
+    extra.is_none().then_some((axis.cur, start, axis.next_t))
 }
 
 /// The cells a ray or segment touches, in order (see the [module docs](self)

@@ -25,7 +25,7 @@ use crate::error::CoreError;
 use crate::grid::{Occupancy, OccupancyGrid};
 use crate::math::{Point, Pose, Real, Vector};
 use crate::obstacles::{MoverShape, MoverState};
-use crate::traverse::{CellWalk, clip_to_box};
+use crate::traverse::{CellWalk, clip_to_box, crossing, simple_axis_at};
 
 /// A static hit: `(distance, col, row)`.
 type StaticHit = (Real, usize, usize);
@@ -243,6 +243,13 @@ impl BeamSensor {
     /// exact walk for the last cells. Bit-identical to
     /// [`BeamSensor::sweep_exact`].
     pub fn sweep(&self, pose: Pose, movers: &[MoverState], scan: &mut Scan) {
+        self.sweep_with(jump_path(), pose, movers, scan);
+    }
+
+    /// [`BeamSensor::sweep`] with the jumps on a chosen instruction set
+    /// (for tests and benchmarks of each path; [`SimdPath::Avx2`] on a CPU
+    /// without AVX2 runs the baseline code). Every path gives the same scan.
+    pub fn sweep_with(&self, path: SimdPath, pose: Pose, movers: &[MoverState], scan: &mut Scan) {
         let (w, h) = (self.field.width(), self.field.height());
         scan.reset(pose, self.max_range);
         if !pose_is_finite(&pose) {
@@ -260,11 +267,16 @@ impl BeamSensor {
             }
         }
         // The f32 jumps keep a 0.05-cell margin: only use them where f32
-        // positions are accurate to well under that (coordinates < 2^16);
-        // elsewhere the exact finish (f64 jumps) does all the work.
+        // positions are accurate to well under that (coordinates < 2^16)
+        // and cell indices fit an `i32`; elsewhere the exact finish (f64
+        // jumps) does all the work.
         let limit = Real::from(1u32 << 16);
-        if origin.x.abs().max(origin.y.abs()) + self.max_range < limit && (w as Real) < limit && (h as Real) < limit {
-            stats.field_lookups += jump_beams(&self.field, origin, &mut beams);
+        if origin.x.abs().max(origin.y.abs()) + self.max_range < limit
+            && (w as Real) < limit
+            && (h as Real) < limit
+            && w * h < i32::MAX as usize
+        {
+            stats.field_lookups += jump_beams(path, &self.field, origin, &mut beams);
         }
         for (reading, beam) in scan.readings.iter_mut().zip(&beams) {
             if !beam.live {
@@ -278,10 +290,71 @@ impl BeamSensor {
 
     /// Phase 2: the exact walk from the landing point, jumping again in open
     /// space; returns the same hit as [`cast_exact`].
+    ///
+    /// A lean copy of the [`CellWalk`] for the usual case, one cell at a
+    /// time: same crossing formula, same entries, same order. At a grid
+    /// corner, on a ray parallel to an axis, or when a (re)start lands
+    /// exactly on a grid line, it hands over to the walk itself
+    /// ([`BeamSensor::finish_walk`]) from the current time, which yields the
+    /// same cells from there on.
     fn finish(&self, origin: Point, beam: &Beam, stats: &mut SweepStats) -> Option<StaticHit> {
         let (w, h) = (self.field.width() as i64, self.field.height() as i64);
         let field = self.field.as_slice();
-        let mut walk = CellWalk::resume(origin, beam.dir, beam.t_in, beam.t_land, beam.t_out);
+        let (dir, t_out) = (beam.dir, beam.t_out);
+        let step_x = if dir.x > 0.0 { 1 } else { -1 };
+        let step_y = if dir.y > 0.0 { 1 } else { -1 };
+        let mut t_now = beam.t_land;
+        'restart: loop {
+            let (Some((mut col, x_start, mut tx)), Some((mut row, y_start, mut ty))) =
+                (simple_axis_at(origin.x, dir.x, t_now), simple_axis_at(origin.y, dir.y, t_now))
+            else {
+                return self.finish_walk(origin, beam, t_now, stats);
+            };
+            // `+ 0.0` as in the walk: a `-0.0` entry becomes `0.0`.
+            let mut t_cell = beam.t_in.max(x_start).max(y_start) + 0.0;
+            loop {
+                stats.cells_visited += 1;
+                if col >= 0 && row >= 0 && col < w && row < h {
+                    let k = field[(row * w + col) as usize];
+                    if k == 0 {
+                        return Some((t_cell, col as usize, row as usize));
+                    }
+                    stats.field_lookups += 1;
+                    if k >= FINISH_JUMP_MIN {
+                        let inv_maxc = 1.0 / dir.x.abs().max(dir.y.abs());
+                        let t_next = t_now + (Real::from(k) - 1.0 - F64_MARGIN) * inv_maxc;
+                        if t_next > t_out {
+                            return None;
+                        }
+                        t_now = t_next;
+                        continue 'restart;
+                    }
+                }
+                if tx == ty {
+                    return self.finish_walk(origin, beam, t_now, stats);
+                }
+                let t = tx.min(ty);
+                if t.is_nan() || t > t_out {
+                    return None;
+                }
+                if tx < ty {
+                    col += step_x;
+                    tx = crossing(if step_x > 0 { col + 1 } else { col }, origin.x, dir.x);
+                } else {
+                    row += step_y;
+                    ty = crossing(if step_y > 0 { row + 1 } else { row }, origin.y, dir.y);
+                }
+                (t_now, t_cell) = (t, t);
+            }
+        }
+    }
+
+    /// The exact walk resumed at `t_at` (cells touched before it are known
+    /// to be free), jumping again in open space.
+    fn finish_walk(&self, origin: Point, beam: &Beam, t_at: Real, stats: &mut SweepStats) -> Option<StaticHit> {
+        let (w, h) = (self.field.width() as i64, self.field.height() as i64);
+        let field = self.field.as_slice();
+        let mut walk = CellWalk::resume(origin, beam.dir, beam.t_in, t_at, beam.t_out);
         loop {
             while let Some(c) = walk.next_pending() {
                 stats.cells_visited += 1;
@@ -331,18 +404,19 @@ impl Beam {
         Beam { dir: Vector::new(1.0, 0.0), t_in: 0.0, t_out: 0.0, t_land: 0.0, open: false, live: false };
 }
 
-/// Phase 1: sphere tracing of every live beam on the distance field, `LANES`
+/// Phase 1: sphere tracing of every live beam on the distance field, [`LANES`]
 /// beams at a time; a lane whose beam stops (near a blocked cell, or past
 /// its end) takes the next beam at once, so no lane idles while the slowest
 /// beam of a group finishes. Sets each beam's `t_land` and `open`; returns
 /// the number of field look-ups.
 ///
-/// Uses AVX2 when the CPU has it (detected at run time), else the same code
-/// compiled for the baseline target (SSE2 on x86-64); both give the same
-/// bits (no fused multiply-add).
-fn jump_beams(field: &DistanceField, origin: Point, beams: &mut [Beam; READINGS]) -> u64 {
+/// Runs the AVX2 kernel when asked and the CPU has it (detected at run time),
+/// else portable code compiled for the baseline target (SSE2 on x86-64);
+/// both give the same bits (same operations in the same order, no fused
+/// multiply-add).
+fn jump_beams(path: SimdPath, field: &DistanceField, origin: Point, beams: &mut [Beam; READINGS]) -> u64 {
     #[cfg(target_arch = "x86_64")]
-    if jump_path() == SimdPath::Avx2 {
+    if path == SimdPath::Avx2 && jump_path() == SimdPath::Avx2 {
         // SAFETY: `jump_path` found AVX2 on this CPU.
         return unsafe { jump_beams_avx2(field, origin, beams) };
     }
@@ -358,11 +432,13 @@ pub enum SimdPath {
     Baseline,
 }
 
-/// The instruction set [`BeamSensor::sweep`] uses for its jumps on this CPU.
+/// The instruction set [`BeamSensor::sweep`] uses for its jumps on this CPU
+/// (detected once; the standard library caches the CPU features).
 ///
 /// ```
-/// let path = indoorsim_core::sensor::beams::jump_path();
-/// assert!(matches!(path, indoorsim_core::sensor::beams::SimdPath::Avx2 | indoorsim_core::sensor::beams::SimdPath::Baseline));
+/// use indoorsim_core::sensor::beams::{SimdPath, jump_path};
+/// let path = jump_path();
+/// assert!(path == SimdPath::Baseline || cfg!(target_arch = "x86_64"));
 /// ```
 pub fn jump_path() -> SimdPath {
     #[cfg(target_arch = "x86_64")]
@@ -372,11 +448,72 @@ pub fn jump_path() -> SimdPath {
     SimdPath::Baseline
 }
 
-/// [`jump_kernel`] compiled for AVX2.
+/// [`jump_kernel`] in AVX2 intrinsics: the same arithmetic in the same order
+/// (so the same bits), with the eight look-ups as one gather.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn jump_beams_avx2(field: &DistanceField, origin: Point, beams: &mut [Beam; READINGS]) -> u64 {
-    jump_kernel(field, origin, beams)
+    use std::arch::x86_64::*;
+    let (w, h) = (field.width() as i32, field.height() as i32);
+    let cells = field.padded();
+    let ox = _mm256_set1_ps(origin.x as f32);
+    let oy = _mm256_set1_ps(origin.y as f32);
+    let zero = _mm256_setzero_ps();
+    let max_c = _mm256_set1_ps((w - 1) as f32);
+    let max_r = _mm256_set1_ps((h - 1) as f32);
+    let width = _mm256_set1_epi32(w);
+    let low_byte = _mm256_set1_epi32(0xFF);
+    let two = _mm256_set1_ps(2.0);
+    let back = _mm256_set1_ps(1.0 + SIMD_MARGIN);
+    let mut lanes = Lanes::default();
+    let mut next = 0;
+    let mut active = 0u32;
+    for l in 0..LANES {
+        if lanes.load(l, beams, &mut next) {
+            active |= 1 << l;
+        }
+    }
+    let regs = |lanes: &Lanes| {
+        let v = |a: &[f32; LANES]| _mm256_setr_ps(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7]);
+        (v(&lanes.t), v(&lanes.dx), v(&lanes.dy), v(&lanes.inv_maxc), v(&lanes.t_end))
+    };
+    let (mut t, mut dx, mut dy, mut inv_maxc, mut t_end) = regs(&lanes);
+    let mut lookups = 0u64;
+    while active != 0 {
+        lookups += u64::from(active.count_ones());
+        // `max` with zero second drops a NaN, as `f32::max` does.
+        let x = _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(ox, _mm256_mul_ps(t, dx)), zero), max_c);
+        let y = _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(oy, _mm256_mul_ps(t, dy)), zero), max_r);
+        let idx = _mm256_add_epi32(_mm256_mullo_epi32(_mm256_cvttps_epi32(y), width), _mm256_cvttps_epi32(x));
+        // SAFETY: every index is below `w · h` (clamped above) and `cells`
+        // has `GATHER_PAD` bytes more, so each 4-byte read stays inside it.
+        let words = unsafe { _mm256_i32gather_epi32::<1>(cells.as_ptr().cast(), idx) };
+        let k = _mm256_cvtepi32_ps(_mm256_and_si256(words, low_byte));
+        let jump = _mm256_cmp_ps::<_CMP_GE_OQ>(k, two);
+        let t_next = _mm256_add_ps(t, _mm256_mul_ps(_mm256_sub_ps(k, back), inv_maxc));
+        let beyond = _mm256_cmp_ps::<_CMP_GE_OQ>(t_next, t_end);
+        let step = _mm256_andnot_ps(beyond, jump);
+        t = _mm256_blendv_ps(t, t_next, step);
+        let mut done = !(_mm256_movemask_ps(step) as u32) & active;
+        if done == 0 {
+            continue;
+        }
+        let past = _mm256_movemask_ps(_mm256_and_ps(jump, beyond)) as u32;
+        // SAFETY: `lanes.t` holds exactly eight `f32`.
+        unsafe { _mm256_storeu_ps(lanes.t.as_mut_ptr(), t) };
+        while done != 0 {
+            let l = done.trailing_zeros() as usize;
+            done &= done - 1;
+            let beam = &mut beams[lanes.beam[l]];
+            beam.open = past & (1 << l) != 0;
+            beam.t_land = Real::from(lanes.t[l]).clamp(beam.t_in, beam.t_out);
+            if !lanes.load(l, beams, &mut next) {
+                active &= !(1 << l);
+            }
+        }
+        (t, dx, dy, inv_maxc, t_end) = regs(&lanes);
+    }
+    lookups
 }
 
 /// The body of [`jump_beams`], written lane by lane over fixed-size arrays
@@ -576,18 +713,79 @@ mod tests {
         ]
     }
 
+    /// The fast sweep on every jump path equals the plain walk.
+    fn assert_all_paths_equal_plain(sensor: &BeamSensor, pose: Pose) {
+        let mut plain = Scan::new();
+        sensor.sweep_exact(pose, &[], &mut plain);
+        for path in [SimdPath::Avx2, SimdPath::Baseline] {
+            let mut fast = Scan::new();
+            sensor.sweep_with(path, pose, &[], &mut fast);
+            assert_eq!(fast.readings(), plain.readings(), "{path:?} at {pose:?}");
+        }
+    }
+
     #[test]
     fn fast_path_from_outside_the_map_through_a_corner_equals_plain_dda() {
         // Found by the property test below: beam 226 enters the 5x3 map exactly
-        // through the corner (5, 2) of cell (4, 2).
+        // through the corner (5, 2) of cell (4, 2), touching that cell only at
+        // its entry t_in. The jumps once started from `t_in as f32`, which
+        // rounded above t_in: the walk resumed past the corner and missed the
+        // cells entered there.
         let grid = grid_from(5, 3, 14493012423524802192, 13);
         let sensor = BeamSensor::new(&grid, 30.0).unwrap();
         let pose = Pose::new(11.5, 8.5, 0.0);
-        let (mut fast, mut plain) = (Scan::new(), Scan::new());
-        sensor.sweep(pose, &[], &mut fast);
+        let mut plain = Scan::new();
         sensor.sweep_exact(pose, &[], &mut plain);
         assert_matches_reference(&grid, pose, 30.0, &plain);
-        assert_eq!(fast.readings(), plain.readings());
+        assert_all_paths_equal_plain(&sensor, pose);
+    }
+
+    #[test]
+    fn lean_finish_equals_the_walk_through_exact_corners_and_along_axes() {
+        // Directions with exact binary components cross grid corners exactly
+        // (the lean finish hands over to the walk there); axis-parallel rays
+        // take the walk from the start. Sparse maps make both jump again.
+        for (seed, density) in [(3, 1), (4, 4), (5, 15)] {
+            let grid = grid_from(60, 50, seed, density);
+            let sensor = BeamSensor::new(&grid, 200.0).unwrap();
+            for (ox, oy) in [(0.5, 0.5), (0.25, 0.75), (30.5, 20.25), (59.5, 0.5), (7.0, 3.5), (12.75, 49.5)] {
+                for (dx, dy) in [
+                    (1.0, 1.0),
+                    (-1.0, 1.0),
+                    (1.0, -1.0),
+                    (-1.0, -1.0),
+                    (1.0, 0.5),
+                    (-0.25, 1.0),
+                    (0.0, 1.0),
+                    (-1.0, 0.0),
+                ] {
+                    let (o, d) = (Point::new(ox, oy), Vector::new(dx, dy));
+                    let (t_in, t_out) = clip_to_box(o, d, 200.0, 60, 50).unwrap();
+                    let beam = Beam { dir: d, t_in, t_out, t_land: t_in, open: false, live: true };
+                    let got = sensor.finish(o, &beam, &mut SweepStats::default());
+                    assert_eq!(got, cast_exact(&grid, o, d, 200.0), "{o:?} {d:?} seed {seed}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn fast_path_from_outside_through_corners_of_an_open_map_equals_plain_dda() {
+        // Beams entering exactly through a map corner (diagonal headings from
+        // poses on the corners' diagonals) with a blocked corner cell.
+        let mut grid = OccupancyGrid::new_free(40, 30);
+        for (c, r) in [(0, 0), (39, 0), (0, 29), (39, 29)] {
+            grid.cells_mut()[r * 40 + c] = 1;
+        }
+        let sensor = BeamSensor::new(&grid, 200.0).unwrap();
+        for (x, y) in [(-7.25, -7.25), (47.0 + 1.0 / 3.0, -(7.0 + 1.0 / 3.0)), (-0.1, 30.1), (41.0, 31.0)] {
+            for k in 0..8 {
+                for nudge in [0.0, 1e-12, 0.01] {
+                    let pose = Pose::new(x, y, Real::from(k) * std::f64::consts::FRAC_PI_4 + nudge);
+                    assert_all_paths_equal_plain(&sensor, pose);
+                }
+            }
+        }
     }
 
     proptest! {
@@ -607,6 +805,7 @@ mod tests {
             sensor.sweep_exact(pose, &[], &mut plain);
             assert_matches_reference(&grid, pose, max_range, &plain);
             prop_assert_eq!(fast.readings(), plain.readings());
+            assert_all_paths_equal_plain(&sensor, pose);
             let mut generic = Scan::new();
             sweep_exact(&grid, max_range, pose, &[], &mut generic);
             prop_assert_eq!(generic.readings(), plain.readings());
@@ -618,13 +817,24 @@ mod tests {
         ) {
             let grid = grid_from(120, 90, seed, density);
             let sensor = BeamSensor::new(&grid, 100.0).unwrap();
-            let pose = Pose::new(x, y, theta);
-            let (mut fast, mut plain) = (Scan::new(), Scan::new());
-            sensor.sweep(pose, &[], &mut fast);
-            sensor.sweep_exact(pose, &[], &mut plain);
-            prop_assert_eq!(fast.readings(), plain.readings());
+            assert_all_paths_equal_plain(&sensor, Pose::new(x, y, theta));
+        }
+
+        #[test]
+        fn fast_path_equals_plain_dda_on_floor_plan_from_any_pose(
+            x in prop_oneof![coord(640), Just(0.0), Just(640.0), Just(1e-9), Just(640.0 - 1e-9)],
+            y in prop_oneof![coord(480), Just(0.0), Just(480.0), Just(2.0 - 1e-12)],
+            theta in heading(),
+        ) {
+            assert_all_paths_equal_plain(&FLOOR_PLAN_SENSOR, Pose::new(x, y, theta));
         }
     }
+
+    /// The 640x480 floor plan of the sensor bench, range 300.
+    static FLOOR_PLAN_SENSOR: std::sync::LazyLock<BeamSensor> = std::sync::LazyLock::new(|| {
+        let grid = OccupancyGrid::from_cells(640, 480, floor_plan_cells(640, 480, 7)).unwrap();
+        BeamSensor::new(&grid, 300.0).unwrap()
+    });
 
     #[test]
     fn fast_path_equals_plain_dda_bit_for_bit_on_floor_plan() {

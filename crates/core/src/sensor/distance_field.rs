@@ -4,6 +4,9 @@
 
 use crate::grid::Occupancy;
 
+/// Bytes of zeros after the last cell (see [`DistanceField::padded`]).
+pub(crate) const GATHER_PAD: usize = 3;
+
 /// Per cell, the chessboard (Chebyshev) distance in cells from the cell to the
 /// nearest blocked cell, `max(|Δcol|, |Δrow|)`, capped at 255: `0` for a
 /// blocked cell, `1` for a free cell with a blocked 8-neighbour. Cells outside
@@ -32,7 +35,7 @@ impl DistanceField {
     /// transform (`O(width × height)`).
     pub fn new<O: Occupancy + ?Sized>(grid: &O) -> Self {
         let (w, h) = (grid.width(), grid.height());
-        let mut dist = vec![u8::MAX; w * h];
+        let mut dist = vec![u8::MAX; w * h + GATHER_PAD];
         for r in 0..h {
             for c in 0..w {
                 if grid.is_blocked(c, r) {
@@ -86,6 +89,7 @@ impl DistanceField {
                 dist[r * w + c] = v;
             }
         }
+        dist[w * h..].fill(0);
         Self { width: w, height: h, dist }
     }
 
@@ -108,6 +112,12 @@ impl DistanceField {
 
     /// The field, row-major `[row, col]`.
     pub fn as_slice(&self) -> &[u8] {
+        &self.dist[..self.width * self.height]
+    }
+
+    /// The field followed by [`GATHER_PAD`] zero bytes, so that a 4-byte
+    /// read at any cell's offset stays in bounds (the AVX2 gather).
+    pub(crate) fn padded(&self) -> &[u8] {
         &self.dist
     }
 }
