@@ -5,16 +5,22 @@
 //! at its entry distance, within max range. [`BeamSensor::sweep`] computes the
 //! same bits faster:
 //!
-//! 1. **Sphere tracing on a distance field**, eight beams at a time in
-//!    portable SIMD (`wide::f32x8`): from the cell under the beam, a
-//!    chessboard distance `k ≥ 2` to the nearest blocked cell means the beam
-//!    touches nothing blocked for `(k − 1)/max(|dx|, |dy|)` cells, so it jumps
-//!    (a little less, to absorb `f32` rounding).
+//! 1. **Sphere tracing on a distance field**, eight beams at a time
+//!    in `f32` SIMD: from the cell under the beam, a chessboard
+//!    distance `k ≥ 2` to the nearest blocked cell means the beam touches
+//!    nothing blocked for `(k − 1)/max(|dx|, |dy|)` cells, so it jumps (a
+//!    little less, to absorb `f32` rounding). A lane whose beam stops takes
+//!    the next beam at once. The kernel is AVX2 (with a gather) when the CPU
+//!    has it, detected at run time ([`jump_path`]), else portable code for
+//!    the build's baseline target; both give the same bits.
 //! 2. **Exact finish** in `f64`: the walk is resumed where the jumps stopped
-//!    ([`CellWalk::resume`]) and run cell by cell, jumping again whenever it
-//!    enters open space. The cells skipped are provably free and a resumed
+//!    and run cell by cell, jumping again whenever it enters open space — a
+//!    lean copy of the [`CellWalk`] arithmetic for the usual one-cell steps,
+//!    the walk itself ([`CellWalk::resume`]) at grid corners and for
+//!    axis-parallel beams. The cells skipped are provably free and a resumed
 //!    walk yields exactly the cells and entries of the full one, so the hit
-//!    cell and distance are bit-identical to [`cast_exact`].
+//!    cell and distance are bit-identical to [`cast_exact`], from any pose
+//!    (inside the map or not).
 //!
 //! Movers are intersected analytically (disc: quadratic; box: slab) on the
 //! part of the beam inside the map; a mover wins when strictly nearer than
@@ -35,7 +41,7 @@ const SIMD_MARGIN: f32 = 0.05;
 /// Margin (cells) kept by the `f64` jumps of the exact finish.
 const F64_MARGIN: Real = 1e-3;
 /// Smallest distance-field value at which the exact finish jumps.
-const FINISH_JUMP_MIN: u8 = 3;
+const FINISH_JUMP_MIN: u8 = 4;
 /// Beams per SIMD vector.
 const LANES: usize = 8;
 
