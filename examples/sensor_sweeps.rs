@@ -1,11 +1,13 @@
 //! A fixed workload for profiling the beams sensor under callgrind: one
 //! 360-beam sweep (range 300 cells) from each of the 100 seeded poses of the
 //! sensor bench on the 640×480 floor plan, repeated `ROUNDS` times (first
-//! argument, default 1). Prints the cells visited and a checksum of the
-//! readings, so a faster sweep can be checked against a slower one.
+//! argument, default 1); a second argument `baseline` forces the portable
+//! jump kernel. Prints the cells visited and a checksum of the readings, so
+//! a faster sweep can be checked against a slower one.
 //!
-//! `valgrind --tool=callgrind --toggle-collect='*BeamSensor*sweep*' target/release/examples/sensor_sweeps`
+//! `valgrind --tool=callgrind --toggle-collect='*sweep_with*' target/release/examples/sensor_sweeps`
 
+use indoorsim_core::sensor::beams::{SimdPath, jump_path};
 use indoorsim_core::sensor::{BeamSensor, Scan};
 use indoorsim_core::{OccupancyGrid, Pose};
 
@@ -15,6 +17,7 @@ mod floor_plan;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let rounds: usize = std::env::args().nth(1).map_or(Ok(1), |s| s.parse())?;
+    let path = if std::env::args().nth(2).as_deref() == Some("baseline") { SimdPath::Baseline } else { jump_path() };
     let (w, h) = (640, 480);
     let cells = floor_plan::floor_plan_cells(w, h, 7);
     let poses: Vec<Pose> =
@@ -24,7 +27,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (mut cells_visited, mut checksum) = (0u64, 0u64);
     for _ in 0..rounds {
         for &pose in &poses {
-            sensor.sweep(pose, &[], &mut scan);
+            sensor.sweep_with(path, pose, &[], &mut scan);
             cells_visited += scan.stats().cells_visited;
             for hit in scan.readings().iter().flatten() {
                 checksum = checksum.rotate_left(5) ^ hit.distance.to_bits();
@@ -32,6 +35,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
     }
     let sweeps = (rounds * poses.len()) as f64;
-    println!("{sweeps} sweeps, {:.0} cells visited per sweep, checksum {checksum:016x}", cells_visited as f64 / sweeps);
+    println!(
+        "{path:?}: {sweeps} sweeps, {:.0} cells visited per sweep, checksum {checksum:016x}",
+        cells_visited as f64 / sweeps
+    );
     Ok(())
 }
