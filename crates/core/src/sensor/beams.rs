@@ -274,12 +274,15 @@ impl BeamSensor {
         }
         // The f32 jumps keep a 0.05-cell margin: only use them where f32
         // positions are accurate to well under that (coordinates < 2^16)
-        // and cell indices fit an `i32`; elsewhere the exact finish (f64
-        // jumps) does all the work.
+        // and cell indices fit an `i32` (and the map is not empty, so the
+        // clamped indices are cells); elsewhere the exact finish (f64 jumps)
+        // does all the work.
         let limit = Real::from(1u32 << 16);
         if origin.x.abs().max(origin.y.abs()) + self.max_range < limit
             && (w as Real) < limit
             && (h as Real) < limit
+            && w > 0
+            && h > 0
             && w * h < i32::MAX as usize
         {
             stats.field_lookups += jump_beams(path, &self.field, origin, &mut beams);
