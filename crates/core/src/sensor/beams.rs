@@ -5,29 +5,33 @@
 //! at its entry distance, within max range. [`BeamSensor::sweep`] computes the
 //! same bits faster:
 //!
-//! 1. **Sphere tracing on a distance field**, eight beams at a time in
-//!    portable SIMD (`wide::f32x8`): from the cell under the beam, a
-//!    chessboard distance `k ≥ 2` to the nearest blocked cell means the beam
-//!    touches nothing blocked for `(k − 1)/max(|dx|, |dy|)` cells, so it jumps
-//!    (a little less, to absorb `f32` rounding).
+//! 1. **Sphere tracing on a distance field**, eight beams at a time
+//!    in `f32` SIMD: from the cell under the beam, a chessboard
+//!    distance `k ≥ 2` to the nearest blocked cell means the beam touches
+//!    nothing blocked for `(k − 1)/max(|dx|, |dy|)` cells, so it jumps (a
+//!    little less, to absorb `f32` rounding). A lane whose beam stops takes
+//!    the next beam at once. The kernel is AVX2 (with a gather) when the CPU
+//!    has it, detected at run time ([`jump_path`]), else portable code for
+//!    the build's baseline target; both give the same bits.
 //! 2. **Exact finish** in `f64`: the walk is resumed where the jumps stopped
-//!    ([`CellWalk::resume`]) and run cell by cell, jumping again whenever it
-//!    enters open space. The cells skipped are provably free and a resumed
+//!    and run cell by cell, jumping again whenever it enters open space — a
+//!    lean copy of the [`CellWalk`] arithmetic for the usual one-cell steps,
+//!    the walk itself ([`CellWalk::resume`]) at grid corners and for
+//!    axis-parallel beams. The cells skipped are provably free and a resumed
 //!    walk yields exactly the cells and entries of the full one, so the hit
-//!    cell and distance are bit-identical to [`cast_exact`].
+//!    cell and distance are bit-identical to [`cast_exact`], from any pose
+//!    (inside the map or not).
 //!
 //! Movers are intersected analytically (disc: quadratic; box: slab) on the
 //! part of the beam inside the map; a mover wins when strictly nearer than
 //! the static hit.
-
-use wide::{CmpGe, f32x8, i32x8};
 
 use super::{DistanceField, Hit, HitKind, READINGS, Scan, Sense, SweepStats, check_range, pose_is_finite, rotate};
 use crate::error::CoreError;
 use crate::grid::{Occupancy, OccupancyGrid};
 use crate::math::{Point, Pose, Real, Vector};
 use crate::obstacles::{MoverShape, MoverState};
-use crate::traverse::{CellWalk, clip_to_box};
+use crate::traverse::{CellWalk, clip_to_box, crossing, simple_axis_at};
 
 /// A static hit: `(distance, col, row)`.
 type StaticHit = (Real, usize, usize);
@@ -37,7 +41,7 @@ const SIMD_MARGIN: f32 = 0.05;
 /// Margin (cells) kept by the `f64` jumps of the exact finish.
 const F64_MARGIN: Real = 1e-3;
 /// Smallest distance-field value at which the exact finish jumps.
-const FINISH_JUMP_MIN: u8 = 3;
+const FINISH_JUMP_MIN: u8 = 4;
 /// Beams per SIMD vector.
 const LANES: usize = 8;
 
@@ -245,14 +249,14 @@ impl BeamSensor {
     /// exact walk for the last cells. Bit-identical to
     /// [`BeamSensor::sweep_exact`].
     pub fn sweep(&self, pose: Pose, movers: &[MoverState], scan: &mut Scan) {
+        self.sweep_with(jump_path(), pose, movers, scan);
+    }
+
+    /// [`BeamSensor::sweep`] with the jumps on a chosen instruction set
+    /// (for tests and benchmarks of each path; [`SimdPath::Avx2`] on a CPU
+    /// without AVX2 runs the baseline code). Every path gives the same scan.
+    pub fn sweep_with(&self, path: SimdPath, pose: Pose, movers: &[MoverState], scan: &mut Scan) {
         let (w, h) = (self.field.width(), self.field.height());
-        // A sensor outside the map (never a robot's, which cannot leave it)
-        // takes the plain walk: the fast path's clipping at the map's edge
-        // differed from it on a beam entering exactly through a corner.
-        if !(pose.x >= 0.0 && pose.y >= 0.0 && pose.x <= w as Real && pose.y <= h as Real) {
-            self.sweep_exact(pose, movers, scan);
-            return;
-        }
         scan.reset(pose, self.max_range);
         if !pose_is_finite(&pose) {
             return;
@@ -260,105 +264,106 @@ impl BeamSensor {
         let (cos_t, sin_t) = (pose.theta.cos(), pose.theta.sin());
         let origin = pose.position();
         let mut stats = SweepStats::default();
+        let mut beams = [Beam::DEAD; READINGS];
+        for (i, beam) in beams.iter_mut().enumerate() {
+            let dir = rotate(cos_t, sin_t, i);
+            beam.dir = dir;
+            if let Some((t_in, t_out)) = clip_to_box(origin, dir, self.max_range, w, h) {
+                *beam = Beam { dir, t_in, t_out, t_land: t_in, open: false, live: true };
+            }
+        }
         // The f32 jumps keep a 0.05-cell margin: only use them where f32
-        // positions are accurate to well under that (coordinates < 2^16);
-        // elsewhere the exact finish (f64 jumps) does all the work.
+        // positions are accurate to well under that (coordinates < 2^16)
+        // and cell indices fit an `i32` (and the map is not empty, so the
+        // clamped indices are cells); elsewhere the exact finish (f64 jumps)
+        // does all the work.
         let limit = Real::from(1u32 << 16);
-        let simd =
-            origin.x.abs().max(origin.y.abs()) + self.max_range < limit && (w as Real) < limit && (h as Real) < limit;
-        for base in (0..READINGS).step_by(LANES) {
-            let mut lanes = [Lane::EMPTY; LANES];
-            for (l, lane) in lanes.iter_mut().enumerate() {
-                let dir = rotate(cos_t, sin_t, base + l);
-                lane.dir = dir;
-                if let Some((t_in, t_out)) = clip_to_box(origin, dir, self.max_range, w, h) {
-                    *lane = Lane { dir, t_in, t_out, t_land: t_in, open: false, live: true };
-                }
+        if origin.x.abs().max(origin.y.abs()) + self.max_range < limit
+            && (w as Real) < limit
+            && (h as Real) < limit
+            && w > 0
+            && h > 0
+            && w * h < i32::MAX as usize
+        {
+            stats.field_lookups += jump_beams(path, &self.field, origin, &mut beams);
+        }
+        for (reading, beam) in scan.readings.iter_mut().zip(&beams) {
+            if !beam.live {
+                continue;
             }
-            if simd {
-                self.jump_simd(origin, &mut lanes, &mut stats);
-            }
-            for (l, lane) in lanes.iter().enumerate() {
-                if !lane.live {
-                    continue;
-                }
-                let hit = if lane.open { None } else { self.finish(origin, lane, &mut stats) };
-                scan.readings[base + l] = combine(hit, nearest_mover(movers, origin, lane.dir, lane.t_in, lane.t_out));
-            }
+            let hit = if beam.open { None } else { self.finish(origin, beam, &mut stats) };
+            *reading = combine(hit, nearest_mover(movers, origin, beam.dir, beam.t_in, beam.t_out));
         }
         scan.stats = stats;
     }
 
-    /// Phase 1: jumps all live lanes along their beams while the distance
-    /// field allows; sets `t_land`, or `open` when a lane passed its end.
-    fn jump_simd(&self, origin: Point, lanes: &mut [Lane; LANES], stats: &mut SweepStats) {
-        let w = self.field.width();
-        let h = self.field.height();
+    /// Phase 2: the exact walk from the landing point, jumping again in open
+    /// space; returns the same hit as [`cast_exact`].
+    ///
+    /// A lean copy of the [`CellWalk`] for the usual case, one cell at a
+    /// time: same crossing formula, same entries, same order. At a grid
+    /// corner, on a ray parallel to an axis, or when a (re)start lands
+    /// exactly on a grid line, it hands over to the walk itself
+    /// ([`BeamSensor::finish_walk`]) from the current time, which yields the
+    /// same cells from there on.
+    fn finish(&self, origin: Point, beam: &Beam, stats: &mut SweepStats) -> Option<StaticHit> {
+        let (w, h) = (self.field.width() as i64, self.field.height() as i64);
         let field = self.field.as_slice();
-        let f32s = |f: &dyn Fn(&Lane) -> f32| f32x8::new(std::array::from_fn(|l| f(&lanes[l])));
-        let dx = f32s(&|l| l.dir.x as f32);
-        let dy = f32s(&|l| l.dir.y as f32);
-        let inv_maxc = f32s(&|l| 1.0 / (l.dir.x.abs().max(l.dir.y.abs()) as f32));
-        let t_end = f32s(&|l| round_down(l.t_out));
-        let mut t = f32s(&|l| l.t_in as f32);
-        let ox = f32x8::splat(origin.x as f32);
-        let oy = f32x8::splat(origin.y as f32);
-        let (max_c, max_r) = (i32x8::splat(w as i32 - 1), i32x8::splat(h as i32 - 1));
-        let zero = i32x8::splat(0);
-        let width = i32x8::splat(w as i32);
-        let two = f32x8::splat(2.0);
-        let back = f32x8::splat(1.0 + SIMD_MARGIN);
-        let mut live = lanes.map(|l| l.live);
-        let mut passed = [false; LANES];
-        while live.iter().any(|&x| x) {
-            let col = (ox + t * dx).floor().trunc_int().max(zero).min(max_c);
-            let row = (oy + t * dy).floor().trunc_int().max(zero).min(max_r);
-            let idx = (row * width + col).to_array();
-            let mut k = [0f32; LANES];
-            for l in 0..LANES {
-                if live[l] {
-                    k[l] = f32::from(field[idx[l] as usize]);
+        let (dir, t_out) = (beam.dir, beam.t_out);
+        let step_x = if dir.x > 0.0 { 1 } else { -1 };
+        let step_y = if dir.y > 0.0 { 1 } else { -1 };
+        let mut t_now = beam.t_land;
+        'restart: loop {
+            let (Some((mut col, x_start, mut tx)), Some((mut row, y_start, mut ty))) =
+                (simple_axis_at(origin.x, dir.x, t_now), simple_axis_at(origin.y, dir.y, t_now))
+            else {
+                return self.finish_walk(origin, beam, t_now, stats);
+            };
+            // `+ 0.0` as in the walk: a `-0.0` entry becomes `0.0`.
+            let mut t_cell = beam.t_in.max(x_start).max(y_start) + 0.0;
+            loop {
+                stats.cells_visited += 1;
+                if col >= 0 && row >= 0 && col < w && row < h {
+                    let k = field[(row * w + col) as usize];
+                    if k == 0 {
+                        return Some((t_cell, col as usize, row as usize));
+                    }
                     stats.field_lookups += 1;
+                    if k >= FINISH_JUMP_MIN {
+                        let inv_maxc = 1.0 / dir.x.abs().max(dir.y.abs());
+                        let t_next = t_now + (Real::from(k) - 1.0 - F64_MARGIN) * inv_maxc;
+                        if t_next > t_out {
+                            return None;
+                        }
+                        t_now = t_next;
+                        continue 'restart;
+                    }
                 }
-            }
-            let k = f32x8::new(k);
-            let jump = k.cmp_ge(two);
-            let t_next = t + jump.blend((k - back) * inv_maxc, f32x8::splat(0.0));
-            let past = t_next.cmp_ge(t_end).to_array();
-            let jumped = jump.to_array();
-            let tn = t_next.to_array();
-            let mut ta = t.to_array();
-            for l in 0..LANES {
-                if !live[l] {
-                    continue;
+                if tx == ty {
+                    return self.finish_walk(origin, beam, t_now, stats);
                 }
-                if jumped[l] == 0.0 {
-                    live[l] = false;
-                } else if past[l] != 0.0 {
-                    live[l] = false;
-                    passed[l] = true;
+                let t = tx.min(ty);
+                if t.is_nan() || t > t_out {
+                    return None;
+                }
+                if tx < ty {
+                    col += step_x;
+                    tx = crossing(if step_x > 0 { col + 1 } else { col }, origin.x, dir.x);
                 } else {
-                    ta[l] = tn[l];
+                    row += step_y;
+                    ty = crossing(if step_y > 0 { row + 1 } else { row }, origin.y, dir.y);
                 }
-            }
-            t = f32x8::new(ta);
-        }
-        let ta = t.to_array();
-        for l in 0..LANES {
-            if lanes[l].live {
-                lanes[l].open = passed[l];
-                lanes[l].t_land = Real::from(ta[l]).clamp(lanes[l].t_in, lanes[l].t_out);
+                (t_now, t_cell) = (t, t);
             }
         }
     }
 
-    /// Phase 2: the exact walk from the landing point, jumping again in open
-    /// space; returns the same hit as [`cast_exact`].
-    fn finish(&self, origin: Point, lane: &Lane, stats: &mut SweepStats) -> Option<StaticHit> {
+    /// The exact walk resumed at `t_at` (cells touched before it are known
+    /// to be free), jumping again in open space.
+    fn finish_walk(&self, origin: Point, beam: &Beam, t_at: Real, stats: &mut SweepStats) -> Option<StaticHit> {
         let (w, h) = (self.field.width() as i64, self.field.height() as i64);
         let field = self.field.as_slice();
-        let inv_maxc = 1.0 / lane.dir.x.abs().max(lane.dir.y.abs());
-        let mut walk = CellWalk::resume(origin, lane.dir, lane.t_in, lane.t_land, lane.t_out);
+        let mut walk = CellWalk::resume(origin, beam.dir, beam.t_in, t_at, beam.t_out);
         loop {
             while let Some(c) = walk.next_pending() {
                 stats.cells_visited += 1;
@@ -371,11 +376,12 @@ impl BeamSensor {
                 let k = field[(cr * w + cc) as usize];
                 stats.field_lookups += 1;
                 if k >= FINISH_JUMP_MIN {
+                    let inv_maxc = 1.0 / beam.dir.x.abs().max(beam.dir.y.abs());
                     let t_next = walk.time() + (Real::from(k) - 1.0 - F64_MARGIN) * inv_maxc;
-                    if t_next > lane.t_out {
+                    if t_next > beam.t_out {
                         return None;
                     }
-                    walk.skip_to(lane.t_in, t_next);
+                    walk.skip_to(beam.t_in, t_next);
                     continue;
                 }
             }
@@ -386,20 +392,15 @@ impl BeamSensor {
     }
 }
 
-/// `v` as the largest `f32` not above it.
-fn round_down(v: Real) -> f32 {
-    let f = v as f32;
-    if Real::from(f) > v { f.next_down() } else { f }
-}
-
-/// One beam of a SIMD group.
+/// One beam of a sweep between the phases.
 #[derive(Debug, Clone, Copy)]
-struct Lane {
+struct Beam {
     dir: Vector,
     /// Part of the beam inside the map and range.
     t_in: Real,
     t_out: Real,
-    /// Where the jumps stopped.
+    /// Where the jumps stopped (`t_in ≤ t_land ≤ t_out`): the beam touches
+    /// nothing blocked before it.
     t_land: Real,
     /// The jumps passed `t_out`: nothing static on this beam.
     open: bool,
@@ -407,9 +408,228 @@ struct Lane {
     live: bool,
 }
 
-impl Lane {
-    const EMPTY: Lane =
-        Lane { dir: Vector::new(1.0, 0.0), t_in: 0.0, t_out: 0.0, t_land: 0.0, open: false, live: false };
+impl Beam {
+    const DEAD: Beam =
+        Beam { dir: Vector::new(1.0, 0.0), t_in: 0.0, t_out: 0.0, t_land: 0.0, open: false, live: false };
+}
+
+/// Phase 1: sphere tracing of every live beam on the distance field, [`LANES`]
+/// beams at a time; a lane whose beam stops (near a blocked cell, or past
+/// its end) takes the next beam at once, so no lane idles while the slowest
+/// beam of a group finishes. Sets each beam's `t_land` and `open`; returns
+/// the number of field look-ups.
+///
+/// Runs the AVX2 kernel when asked and the CPU has it (detected at run time),
+/// else portable code compiled for the baseline target (SSE2 on x86-64);
+/// both give the same bits (same operations in the same order, no fused
+/// multiply-add).
+fn jump_beams(path: SimdPath, field: &DistanceField, origin: Point, beams: &mut [Beam; READINGS]) -> u64 {
+    #[cfg(target_arch = "x86_64")]
+    if path == SimdPath::Avx2 && jump_path() == SimdPath::Avx2 {
+        // SAFETY: `jump_path` found AVX2 on this CPU.
+        return unsafe { jump_beams_avx2(field, origin, beams) };
+    }
+    jump_kernel(field, origin, beams)
+}
+
+/// The instruction set the jump phase runs on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SimdPath {
+    /// 256-bit AVX2 (x86-64, detected at run time).
+    Avx2,
+    /// The baseline of the build target (SSE2 on x86-64).
+    Baseline,
+}
+
+/// The instruction set [`BeamSensor::sweep`] uses for its jumps on this CPU
+/// (detected once; the standard library caches the CPU features).
+///
+/// ```
+/// use indoorsim_core::sensor::beams::{SimdPath, jump_path};
+/// let path = jump_path();
+/// assert!(path == SimdPath::Baseline || cfg!(target_arch = "x86_64"));
+/// ```
+pub fn jump_path() -> SimdPath {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        return SimdPath::Avx2;
+    }
+    SimdPath::Baseline
+}
+
+/// [`jump_kernel`] in AVX2 intrinsics: the same arithmetic in the same order
+/// (so the same bits), with the eight look-ups as one gather.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn jump_beams_avx2(field: &DistanceField, origin: Point, beams: &mut [Beam; READINGS]) -> u64 {
+    use std::arch::x86_64::*;
+    let (w, h) = (field.width() as i32, field.height() as i32);
+    let cells = field.padded();
+    let ox = _mm256_set1_ps(origin.x as f32);
+    let oy = _mm256_set1_ps(origin.y as f32);
+    let zero = _mm256_setzero_ps();
+    let max_c = _mm256_set1_ps((w - 1) as f32);
+    let max_r = _mm256_set1_ps((h - 1) as f32);
+    let width = _mm256_set1_epi32(w);
+    let low_byte = _mm256_set1_epi32(0xFF);
+    let two = _mm256_set1_ps(2.0);
+    let back = _mm256_set1_ps(1.0 + SIMD_MARGIN);
+    let mut lanes = Lanes::default();
+    let mut next = 0;
+    let mut active = 0u32;
+    for l in 0..LANES {
+        if lanes.load(l, beams, &mut next) {
+            active |= 1 << l;
+        }
+    }
+    let regs = |lanes: &Lanes| {
+        let v = |a: &[f32; LANES]| _mm256_setr_ps(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7]);
+        (v(&lanes.t), v(&lanes.dx), v(&lanes.dy), v(&lanes.inv_maxc), v(&lanes.t_end))
+    };
+    let (mut t, mut dx, mut dy, mut inv_maxc, mut t_end) = regs(&lanes);
+    let mut lookups = 0u64;
+    while active != 0 {
+        lookups += u64::from(active.count_ones());
+        // `max` with zero second drops a NaN, as `f32::max` does.
+        let x = _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(ox, _mm256_mul_ps(t, dx)), zero), max_c);
+        let y = _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(oy, _mm256_mul_ps(t, dy)), zero), max_r);
+        let idx = _mm256_add_epi32(_mm256_mullo_epi32(_mm256_cvttps_epi32(y), width), _mm256_cvttps_epi32(x));
+        // SAFETY: every index is below `w · h` (clamped above) and `cells`
+        // has `GATHER_PAD` bytes more, so each 4-byte read stays inside it.
+        let words = unsafe { _mm256_i32gather_epi32::<1>(cells.as_ptr().cast(), idx) };
+        let k = _mm256_cvtepi32_ps(_mm256_and_si256(words, low_byte));
+        let jump = _mm256_cmp_ps::<_CMP_GE_OQ>(k, two);
+        let t_next = _mm256_add_ps(t, _mm256_mul_ps(_mm256_sub_ps(k, back), inv_maxc));
+        let beyond = _mm256_cmp_ps::<_CMP_GE_OQ>(t_next, t_end);
+        let step = _mm256_andnot_ps(beyond, jump);
+        t = _mm256_blendv_ps(t, t_next, step);
+        let mut done = !(_mm256_movemask_ps(step) as u32) & active;
+        if done == 0 {
+            continue;
+        }
+        let past = _mm256_movemask_ps(_mm256_and_ps(jump, beyond)) as u32;
+        // SAFETY: `lanes.t` holds exactly eight `f32`.
+        unsafe { _mm256_storeu_ps(lanes.t.as_mut_ptr(), t) };
+        while done != 0 {
+            let l = done.trailing_zeros() as usize;
+            done &= done - 1;
+            let beam = &mut beams[lanes.beam[l]];
+            beam.open = past & (1 << l) != 0;
+            beam.t_land = Real::from(lanes.t[l]).clamp(beam.t_in, beam.t_out);
+            if !lanes.load(l, beams, &mut next) {
+                active &= !(1 << l);
+            }
+        }
+        (t, dx, dy, inv_maxc, t_end) = regs(&lanes);
+    }
+    lookups
+}
+
+/// The body of [`jump_beams`], written lane by lane over fixed-size arrays
+/// so that the compiler vectorises it for whatever instruction set the
+/// caller enables.
+#[inline(always)]
+fn jump_kernel(field: &DistanceField, origin: Point, beams: &mut [Beam; READINGS]) -> u64 {
+    let (w, h) = (field.width() as i32, field.height() as i32);
+    // Largest column and row as `f32` (exact: the caller checked < 2^16).
+    let (max_c, max_r) = ((w - 1) as f32, (h - 1) as f32);
+    let cells = field.as_slice();
+    let (ox, oy) = (origin.x as f32, origin.y as f32);
+    let back = 1.0 + SIMD_MARGIN;
+    let mut lanes = Lanes::default();
+    let mut next = 0;
+    let mut active = 0u32;
+    for l in 0..LANES {
+        if lanes.load(l, beams, &mut next) {
+            active |= 1 << l;
+        }
+    }
+    let mut lookups = 0u64;
+    while active != 0 {
+        lookups += u64::from(active.count_ones());
+        let Lanes { t, dx, dy, inv_maxc, t_end, .. } = &mut lanes;
+        let mut idx = [0usize; LANES];
+        for l in 0..LANES {
+            // Clamped to the map, then truncated: the floor, as the clamped
+            // value is not negative.
+            let x = (ox + t[l] * dx[l]).max(0.0).min(max_c);
+            let y = (oy + t[l] * dy[l]).max(0.0).min(max_r);
+            // SAFETY: `x` and `y` are finite (`max` drops a NaN) and in
+            // `0..2^16`, so they fit an `i32`.
+            let (col, row): (i32, i32) = unsafe { (x.to_int_unchecked(), y.to_int_unchecked()) };
+            idx[l] = (row * w + col) as usize;
+        }
+        let mut k = [0f32; LANES];
+        for l in 0..LANES {
+            k[l] = f32::from(cells.get(idx[l]).copied().unwrap_or(0));
+        }
+        let (mut done, mut past) = (0u32, 0u32);
+        for l in 0..LANES {
+            let jump = k[l] >= 2.0;
+            let t_next = t[l] + (k[l] - back) * inv_maxc[l];
+            let beyond = t_next >= t_end[l];
+            t[l] = if jump && !beyond { t_next } else { t[l] };
+            done |= u32::from(!jump || beyond) << l;
+            past |= u32::from(jump && beyond) << l;
+        }
+        done &= active;
+        while done != 0 {
+            let l = done.trailing_zeros() as usize;
+            done &= done - 1;
+            let beam = &mut beams[lanes.beam[l]];
+            beam.open = past & (1 << l) != 0;
+            beam.t_land = Real::from(lanes.t[l]).clamp(beam.t_in, beam.t_out);
+            if !lanes.load(l, beams, &mut next) {
+                active &= !(1 << l);
+            }
+        }
+    }
+    lookups
+}
+
+/// The beams in flight in [`jump_kernel`], one per lane, as `f32`
+/// (structure of arrays). A lane with no beam left keeps its last state and
+/// is masked out.
+#[derive(Debug, Default)]
+struct Lanes {
+    /// Distance along the beam reached so far, cells.
+    t: [f32; LANES],
+    dx: [f32; LANES],
+    dy: [f32; LANES],
+    /// `1 / max(|dx|, |dy|)`: the distance that moves one cell along the
+    /// beam's longer axis.
+    inv_maxc: [f32; LANES],
+    /// `t_out` rounded down.
+    t_end: [f32; LANES],
+    /// Index of the lane's beam in the sweep.
+    beam: [usize; LANES],
+}
+
+impl Lanes {
+    /// Loads the first live beam at or after `*next` into lane `l` and moves
+    /// `*next` past it; `false` when none is left.
+    #[inline(always)]
+    fn load(&mut self, l: usize, beams: &[Beam; READINGS], next: &mut usize) -> bool {
+        while *next < READINGS && !beams[*next].live {
+            *next += 1;
+        }
+        let Some(beam) = beams.get(*next) else { return false };
+        // Rounding `t_in` down keeps every skipped stretch after `t_in`.
+        self.t[l] = round_down(beam.t_in);
+        self.dx[l] = beam.dir.x as f32;
+        self.dy[l] = beam.dir.y as f32;
+        self.inv_maxc[l] = 1.0 / (beam.dir.x.abs().max(beam.dir.y.abs()) as f32);
+        self.t_end[l] = round_down(beam.t_out);
+        self.beam[l] = *next;
+        *next += 1;
+        true
+    }
+}
+
+/// `v` as the largest `f32` not above it.
+fn round_down(v: Real) -> f32 {
+    let f = v as f32;
+    if Real::from(f) > v { f.next_down() } else { f }
 }
 
 impl Sense for BeamSensor {
@@ -502,18 +722,79 @@ mod tests {
         ]
     }
 
+    /// The fast sweep on every jump path equals the plain walk.
+    fn assert_all_paths_equal_plain(sensor: &BeamSensor, pose: Pose) {
+        let mut plain = Scan::new();
+        sensor.sweep_exact(pose, &[], &mut plain);
+        for path in [SimdPath::Avx2, SimdPath::Baseline] {
+            let mut fast = Scan::new();
+            sensor.sweep_with(path, pose, &[], &mut fast);
+            assert_eq!(fast.readings(), plain.readings(), "{path:?} at {pose:?}");
+        }
+    }
+
     #[test]
     fn fast_path_from_outside_the_map_through_a_corner_equals_plain_dda() {
         // Found by the property test below: beam 226 enters the 5x3 map exactly
-        // through the corner (5, 2) of cell (4, 2).
+        // through the corner (5, 2) of cell (4, 2), touching that cell only at
+        // its entry t_in. The jumps once started from `t_in as f32`, which
+        // rounded above t_in: the walk resumed past the corner and missed the
+        // cells entered there.
         let grid = grid_from(5, 3, 14493012423524802192, 13);
         let sensor = BeamSensor::new(&grid, 30.0).unwrap();
         let pose = Pose::new(11.5, 8.5, 0.0);
-        let (mut fast, mut plain) = (Scan::new(), Scan::new());
-        sensor.sweep(pose, &[], &mut fast);
+        let mut plain = Scan::new();
         sensor.sweep_exact(pose, &[], &mut plain);
         assert_matches_reference(&grid, pose, 30.0, &plain);
-        assert_eq!(fast.readings(), plain.readings());
+        assert_all_paths_equal_plain(&sensor, pose);
+    }
+
+    #[test]
+    fn lean_finish_equals_the_walk_through_exact_corners_and_along_axes() {
+        // Directions with exact binary components cross grid corners exactly
+        // (the lean finish hands over to the walk there); axis-parallel rays
+        // take the walk from the start. Sparse maps make both jump again.
+        for (seed, density) in [(3, 1), (4, 4), (5, 15)] {
+            let grid = grid_from(60, 50, seed, density);
+            let sensor = BeamSensor::new(&grid, 200.0).unwrap();
+            for (ox, oy) in [(0.5, 0.5), (0.25, 0.75), (30.5, 20.25), (59.5, 0.5), (7.0, 3.5), (12.75, 49.5)] {
+                for (dx, dy) in [
+                    (1.0, 1.0),
+                    (-1.0, 1.0),
+                    (1.0, -1.0),
+                    (-1.0, -1.0),
+                    (1.0, 0.5),
+                    (-0.25, 1.0),
+                    (0.0, 1.0),
+                    (-1.0, 0.0),
+                ] {
+                    let (o, d) = (Point::new(ox, oy), Vector::new(dx, dy));
+                    let (t_in, t_out) = clip_to_box(o, d, 200.0, 60, 50).unwrap();
+                    let beam = Beam { dir: d, t_in, t_out, t_land: t_in, open: false, live: true };
+                    let got = sensor.finish(o, &beam, &mut SweepStats::default());
+                    assert_eq!(got, cast_exact(&grid, o, d, 200.0), "{o:?} {d:?} seed {seed}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn fast_path_from_outside_through_corners_of_an_open_map_equals_plain_dda() {
+        // Beams entering exactly through a map corner (diagonal headings from
+        // poses on the corners' diagonals) with a blocked corner cell.
+        let mut grid = OccupancyGrid::new_free(40, 30);
+        for (c, r) in [(0, 0), (39, 0), (0, 29), (39, 29)] {
+            grid.cells_mut()[r * 40 + c] = 1;
+        }
+        let sensor = BeamSensor::new(&grid, 200.0).unwrap();
+        for (x, y) in [(-7.25, -7.25), (47.0 + 1.0 / 3.0, -(7.0 + 1.0 / 3.0)), (-0.1, 30.1), (41.0, 31.0)] {
+            for k in 0..8 {
+                for nudge in [0.0, 1e-12, 0.01] {
+                    let pose = Pose::new(x, y, Real::from(k) * std::f64::consts::FRAC_PI_4 + nudge);
+                    assert_all_paths_equal_plain(&sensor, pose);
+                }
+            }
+        }
     }
 
     proptest! {
@@ -533,6 +814,7 @@ mod tests {
             sensor.sweep_exact(pose, &[], &mut plain);
             assert_matches_reference(&grid, pose, max_range, &plain);
             prop_assert_eq!(fast.readings(), plain.readings());
+            assert_all_paths_equal_plain(&sensor, pose);
             let mut generic = Scan::new();
             sweep_exact(&grid, max_range, pose, &[], &mut generic);
             prop_assert_eq!(generic.readings(), plain.readings());
@@ -544,13 +826,24 @@ mod tests {
         ) {
             let grid = grid_from(120, 90, seed, density);
             let sensor = BeamSensor::new(&grid, 100.0).unwrap();
-            let pose = Pose::new(x, y, theta);
-            let (mut fast, mut plain) = (Scan::new(), Scan::new());
-            sensor.sweep(pose, &[], &mut fast);
-            sensor.sweep_exact(pose, &[], &mut plain);
-            prop_assert_eq!(fast.readings(), plain.readings());
+            assert_all_paths_equal_plain(&sensor, Pose::new(x, y, theta));
+        }
+
+        #[test]
+        fn fast_path_equals_plain_dda_on_floor_plan_from_any_pose(
+            x in prop_oneof![coord(640), Just(0.0), Just(640.0), Just(1e-9), Just(640.0 - 1e-9)],
+            y in prop_oneof![coord(480), Just(0.0), Just(480.0), Just(2.0 - 1e-12)],
+            theta in heading(),
+        ) {
+            assert_all_paths_equal_plain(&FLOOR_PLAN_SENSOR, Pose::new(x, y, theta));
         }
     }
+
+    /// The 640x480 floor plan of the sensor bench, range 300.
+    static FLOOR_PLAN_SENSOR: std::sync::LazyLock<BeamSensor> = std::sync::LazyLock::new(|| {
+        let grid = OccupancyGrid::from_cells(640, 480, floor_plan_cells(640, 480, 7)).unwrap();
+        BeamSensor::new(&grid, 300.0).unwrap()
+    });
 
     #[test]
     fn fast_path_equals_plain_dda_bit_for_bit_on_floor_plan() {
