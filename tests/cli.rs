@@ -95,6 +95,7 @@ fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
             ("start", Arr, false),
             ("goal", Arr, false),
             ("radius", Num, false),
+            ("repeats", UInt, false),
         ],
         "run" => vec![
             ("type", Str, true),
@@ -320,6 +321,43 @@ fn plan_json_follows_the_schema_and_seeds() {
 }
 
 #[test]
+fn plan_repeats_report_the_same_queries_with_the_fastest_time() {
+    let map = repo("maps/scenario_b.png");
+    let plans = |repeats: &str| {
+        let out = run(&[
+            "plan",
+            "--map",
+            &map,
+            "--start",
+            "490.5,40.5",
+            "--goal",
+            "770.5,235.5",
+            "--planner",
+            "rrt-connect",
+            "--runs",
+            "3",
+            "--seed",
+            "2",
+            "--repeats",
+            repeats,
+            "--json",
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+        check_stream(&stdout(&out), "plan")
+    };
+    let (once, thrice) = (plans("1"), plans("3"));
+    assert_eq!(once[0]["repeats"], 1);
+    assert_eq!(thrice[0]["repeats"], 3);
+    for (a, b) in once[1..4].iter().zip(&thrice[1..4]) {
+        assert!(b["time_s"].as_f64().unwrap() > 0.0);
+        let (mut a, mut b) = (a.clone(), b.clone());
+        a.as_object_mut().unwrap().remove("time_s");
+        b.as_object_mut().unwrap().remove("time_s");
+        assert_eq!(a, b, "repeats must not change what is planned");
+    }
+}
+
+#[test]
 fn plan_that_exhausts_its_budget_is_a_result() {
     let dir = scratch("plan_fail");
     let map = dir.join("walled.pgm");
@@ -432,6 +470,7 @@ fn bad_flag_values_are_bad_input() {
     assert_bad_input(&["run", "--scenario", "B", "--seed", "abc"], "abc");
     let map = repo("maps/scenario_b.png");
     assert_bad_input(&["plan", "--map", &map, "--start", "1,1", "--goal", "2,2", "--runs", "0"], "--runs");
+    assert_bad_input(&["plan", "--map", &map, "--start", "1,1", "--goal", "2,2", "--repeats", "0"], "--repeats");
     assert_bad_input(&["plan", "--map", &map, "--start", "nan,40", "--goal", "770.5,235.5"], "--start");
     assert_bad_input(&["plan", "--map", &map, "--start", "490.5,40.5", "--goal", "770.5,inf"], "--goal");
     assert_bad_input(&["plan", "--map", &map, "--start", "490.5", "--goal", "770.5,235.5"], "--start");

@@ -141,6 +141,10 @@ pub(crate) struct PlanArgs {
     /// Planning queries (fresh planner, seed run_seed(seed, i)).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
     pub(crate) runs: u64,
+    /// Solve each query this many times (a fresh planner each time, identical work) and report the
+    /// fastest planner time, as the OMPL harness's `reps` does; filters out preemption on a busy machine.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    pub(crate) repeats: u64,
     /// Robot radius in cells.
     #[arg(long, default_value_t = 0.0)]
     pub(crate) radius: f64,

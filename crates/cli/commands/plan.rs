@@ -53,6 +53,7 @@ pub(crate) fn run(args: PlanArgs) -> anyhow::Result<()> {
             "goal": [goal.x, goal.y],
             "radius": args.radius,
             "base_seed": args.seed,
+            "repeats": args.repeats,
             "threads": 1,
             "cpu": cpu_model(),
         }),
@@ -63,11 +64,26 @@ pub(crate) fn run(args: PlanArgs) -> anyhow::Result<()> {
         let mut outcomes: Vec<PlanOutcome> = Vec::new();
         for i in 0..args.runs {
             let seed = run_seed(args.seed, i);
-            let mut planner = by_name(&choice.name)?;
-            for (key, value) in &choice.params {
-                planner.set_param(key, value)?;
+            let solve = || -> anyhow::Result<PlanOutcome> {
+                let mut planner = by_name(&choice.name)?;
+                for (key, value) in &choice.params {
+                    planner.set_param(key, value)?;
+                }
+                Ok(query.run(planner.as_mut(), seed))
+            };
+            let mut outcome = solve()?;
+            for _ in 1..args.repeats {
+                let again = solve()?;
+                if (&again.route, again.iterations, again.checks)
+                    != (&outcome.route, outcome.iterations, outcome.checks)
+                {
+                    anyhow::bail!(
+                        "{} seed {seed}: a repeat planned differently (non-deterministic planner)",
+                        choice.name
+                    );
+                }
+                outcome.time_s = outcome.time_s.min(again.time_s);
             }
-            let outcome = query.run(planner.as_mut(), seed);
             let mut value = serde_json::json!({"run_index": i, "seed": seed, "planner": choice.name});
             if let (serde_json::Value::Object(head), serde_json::Value::Object(rest)) =
                 (&mut value, serde_json::to_value(&outcome)?)
@@ -120,7 +136,7 @@ pub(crate) fn run(args: PlanArgs) -> anyhow::Result<()> {
     } else {
         writeln!(
             stdout,
-            "map {} ({}x{}), ({}, {}) -> ({}, {}), radius {}, {} runs per planner, seed {}",
+            "map {} ({}x{}), ({}, {}) -> ({}, {}), radius {}, {} runs per planner, seed {}, fastest of {} repeats",
             args.map.display(),
             grid.width(),
             grid.height(),
@@ -130,7 +146,8 @@ pub(crate) fn run(args: PlanArgs) -> anyhow::Result<()> {
             goal.y,
             args.radius,
             args.runs,
-            args.seed
+            args.seed,
+            args.repeats
         )?;
         let header = ["planner", "solved", "median time (ms)", "length (cells)", "tree size", "checks"];
         write!(stdout, "{}", table(&header, &rows))?;

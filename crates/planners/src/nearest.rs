@@ -7,8 +7,58 @@
 //! having distinct coordinates (kiddo's kd-tree has panicked on many points
 //! sharing one coordinate; see its issues #78 and #475). Ties are broken
 //! towards the lowest index, so results are deterministic.
+//!
+//! A tree grows from one point while samples land anywhere on the map, so
+//! most nearest queries start far from every vertex. Two occupancy bit sets
+//! (one bit per bucket, row-major and column-major) let a query skip a whole
+//! empty side of a ring with one masked word test, so an empty ring costs
+//! four tests instead of `8 × ring` bucket visits. Buckets are intrusive
+//! singly linked lists over the points (one `u32` head per bucket), so
+//! resetting and inserting allocate nothing once the arrays have grown.
 
 use indoorsim_core::{Point, Real};
+
+/// Marker for the end of a bucket list.
+const END: u32 = u32::MAX;
+
+/// One bit per bucket, `lines` lines of `len` bits.
+#[derive(Debug, Clone, Default)]
+struct Bits {
+    words_per_line: usize,
+    words: Vec<u64>,
+}
+
+impl Bits {
+    fn reset(&mut self, lines: usize, len: usize) {
+        self.words_per_line = len.div_ceil(64);
+        self.words.clear();
+        self.words.resize(self.words_per_line * lines, 0);
+    }
+
+    #[inline]
+    fn set(&mut self, line: usize, i: usize) {
+        self.words[line * self.words_per_line + (i >> 6)] |= 1u64 << (i & 63);
+    }
+
+    /// Calls `f` with every set bit `i` in `lo..=hi` of `line`, in increasing order.
+    #[inline]
+    fn for_each_set(&self, line: usize, lo: usize, hi: usize, mut f: impl FnMut(usize)) {
+        let base = line * self.words_per_line;
+        for w in lo >> 6..=hi >> 6 {
+            let mut m = self.words[base + w];
+            if w == lo >> 6 {
+                m &= !0u64 << (lo & 63);
+            }
+            if w == hi >> 6 {
+                m &= !0u64 >> (63 - (hi & 63));
+            }
+            while m != 0 {
+                f((w << 6) | m.trailing_zeros() as usize);
+                m &= m - 1;
+            }
+        }
+    }
+}
 
 /// Bucket grid over a rectangle; points outside it go to the border buckets
 /// (queries stay exact, they just get slower).
@@ -19,10 +69,22 @@ pub(crate) struct NearestIndex {
     cell: Real,
     cols: usize,
     rows: usize,
-    /// Per bucket, the indices of its points (capacity kept across resets).
-    buckets: Vec<Vec<u32>>,
+    /// Per bucket, the most recently inserted point in it (or [`END`]).
+    head: Vec<u32>,
+    /// Per point, the next (earlier inserted) point of its bucket.
+    next: Vec<u32>,
     points: Vec<Point>,
+    /// Non-empty buckets: line = row, bit = column.
+    by_row: Bits,
+    /// Non-empty buckets: line = column, bit = row.
+    by_col: Bits,
+    /// Bucket bounding box of the points: columns `c0..=c1`, rows `r0..=r1`
+    /// (`c0 > c1` while empty).
+    bbox: (isize, isize, isize, isize),
 }
+
+/// Points the arrays hold before their first reallocation.
+const INITIAL_CAPACITY: usize = 512;
 
 /// The most buckets an index allocates, whatever the rectangle.
 const MAX_BUCKETS: usize = 1 << 16;
@@ -41,31 +103,47 @@ impl NearestIndex {
         self.inv_cell = 1.0 / cell;
         self.cols = ((w / cell).ceil() as usize).max(1);
         self.rows = ((h / cell).ceil() as usize).max(1);
-        let n = self.cols * self.rows;
-        self.buckets.truncate(n);
-        for b in &mut self.buckets {
-            b.clear();
-        }
-        self.buckets.resize_with(n, Vec::new);
+        self.head.clear();
+        self.head.resize(self.cols * self.rows, END);
+        self.by_row.reset(self.rows, self.cols);
+        self.by_col.reset(self.cols, self.rows);
+        self.next.clear();
         self.points.clear();
+        self.next.reserve(INITIAL_CAPACITY);
+        self.points.reserve(INITIAL_CAPACITY);
+        self.bbox = (isize::MAX, isize::MIN, isize::MAX, isize::MIN);
     }
 
+    /// Bucket coordinate of `t` (cells from the origin, scaled): `floor`,
+    /// clamped to `0..n` (NaN → 0). For `t > 0`, truncation is `floor`.
+    #[inline]
+    fn bucket_of(t: Real, n: usize) -> usize {
+        if t > 0.0 { (t as usize).min(n - 1) } else { 0 }
+    }
+
+    #[inline]
     fn col_of(&self, x: Real) -> usize {
-        let c = ((x - self.origin.x) * self.inv_cell).floor();
-        if c <= 0.0 { 0 } else { (c as usize).min(self.cols - 1) }
+        Self::bucket_of((x - self.origin.x) * self.inv_cell, self.cols)
     }
 
+    #[inline]
     fn row_of(&self, y: Real) -> usize {
-        let r = ((y - self.origin.y) * self.inv_cell).floor();
-        if r <= 0.0 { 0 } else { (r as usize).min(self.rows - 1) }
+        Self::bucket_of((y - self.origin.y) * self.inv_cell, self.rows)
     }
 
     /// Adds `p`; its index is the number of points inserted before it.
     pub(crate) fn insert(&mut self, p: Point) -> usize {
         let index = self.points.len();
-        let b = self.row_of(p.y) * self.cols + self.col_of(p.x);
-        self.buckets[b].push(index as u32);
+        let (c, r) = (self.col_of(p.x), self.row_of(p.y));
+        let b = r * self.cols + c;
+        self.next.push(self.head[b]);
+        self.head[b] = index as u32;
         self.points.push(p);
+        self.by_row.set(r, c);
+        self.by_col.set(c, r);
+        let (c, r) = (c as isize, r as isize);
+        let b = &mut self.bbox;
+        *b = (b.0.min(c), b.1.max(c), b.2.min(r), b.3.max(r));
         index
     }
 
@@ -76,9 +154,13 @@ impl NearestIndex {
             return None;
         }
         let (qc, qr) = (self.col_of(q.x) as isize, self.row_of(q.y) as isize);
-        let max_ring = self.cols.max(self.rows) as isize;
+        // Rings that miss the points' bounding box are empty: start at the
+        // first ring that meets it, stop after the last.
+        let (c0, c1, r0, r1) = self.bbox;
+        let first = (c0 - qc).max(qc - c1).max(r0 - qr).max(qr - r1).max(0);
+        let last = (qc - c0).max(c1 - qc).max(qr - r0).max(r1 - qr);
         let mut best = (Real::INFINITY, u32::MAX);
-        for ring in 0..=max_ring {
+        for ring in first..=last {
             // Points in ring `ring` and beyond are at least `(ring - 1) × cell`
             // away; stop once the best is strictly nearer (ties scan on).
             let bound = (ring as Real - 1.0).max(0.0) * self.cell;
@@ -90,26 +172,47 @@ impl NearestIndex {
         Some(best.1 as usize)
     }
 
-    /// Scans the buckets at Chebyshev distance `ring` from `(qc, qr)`;
-    /// `best` is (squared distance, index).
+    /// Scans the points of bucket `b`; `best` is (squared distance, index).
+    #[inline]
+    fn scan_bucket(&self, b: usize, q: Point, best: &mut (Real, u32)) {
+        let mut i = self.head[b];
+        while i != END {
+            let d2 = (self.points[i as usize] - q).norm_squared();
+            if d2 < best.0 || (d2 == best.0 && i < best.1) {
+                *best = (d2, i);
+            }
+            i = self.next[i as usize];
+        }
+    }
+
+    /// Scans the non-empty buckets at Chebyshev distance `ring` from
+    /// `(qc, qr)`: the top and bottom rows through the row bit set, the left
+    /// and right columns (corners excluded) through the column bit set.
     fn scan_ring(&self, qc: isize, qr: isize, ring: isize, q: Point, best: &mut (Real, u32)) {
-        let (cols, rows) = (self.cols as isize, self.rows as isize);
-        let r0 = (qr - ring).max(0);
-        let r1 = (qr + ring).min(rows - 1);
-        for r in r0..=r1 {
-            let edge_row = r == qr - ring || r == qr + ring;
-            let step = if edge_row || ring == 0 { 1 } else { 2 * ring };
-            let mut c = qc - ring;
-            while c <= qc + ring {
-                if c >= 0 && c < cols {
-                    for &i in &self.buckets[(r * cols + c) as usize] {
-                        let d2 = (self.points[i as usize] - q).norm_squared();
-                        if d2 < best.0 || (d2 == best.0 && i < best.1) {
-                            *best = (d2, i);
-                        }
-                    }
+        if ring == 0 {
+            self.scan_bucket(qr as usize * self.cols + qc as usize, q, best);
+            return;
+        }
+        // Clipped to the bounding box (inside the grid): nothing lies outside it.
+        let (bc0, bc1, br0, br1) = self.bbox;
+        let (c0, c1) = ((qc - ring).max(bc0), (qc + ring).min(bc1));
+        if c0 <= c1 {
+            for r in [qr - ring, qr + ring] {
+                if (br0..=br1).contains(&r) {
+                    let base = r as usize * self.cols;
+                    let scan = |c| self.scan_bucket(base + c, q, best);
+                    self.by_row.for_each_set(r as usize, c0 as usize, c1 as usize, scan);
                 }
-                c += step;
+            }
+        }
+        let (r0, r1) = ((qr - ring + 1).max(br0), (qr + ring - 1).min(br1));
+        if r0 > r1 {
+            return;
+        }
+        for c in [qc - ring, qc + ring] {
+            if (bc0..=bc1).contains(&c) {
+                let c = c as usize;
+                self.by_col.for_each_set(c, r0 as usize, r1 as usize, |r| self.scan_bucket(r * self.cols + c, q, best));
             }
         }
     }
@@ -125,13 +228,15 @@ impl NearestIndex {
         let (c0, c1) = (self.col_of(q.x - radius), self.col_of(q.x + radius));
         let (r0, r1) = (self.row_of(q.y - radius), self.row_of(q.y + radius));
         for r in r0..=r1 {
-            for c in c0..=c1 {
-                for &i in &self.buckets[r * self.cols + c] {
+            self.by_row.for_each_set(r, c0, c1, |c| {
+                let mut i = self.head[r * self.cols + c];
+                while i != END {
                     if (self.points[i as usize] - q).norm_squared() <= r2 {
                         out.push(i);
                     }
+                    i = self.next[i as usize];
                 }
-            }
+            });
         }
         out.sort_unstable();
     }

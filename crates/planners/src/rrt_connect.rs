@@ -68,13 +68,29 @@ fn extend(tree: &mut Tree, checks: &mut Checks<'_>, target: Point, range: f64) -
 /// `connect`: extend `tree` toward `target` in λ steps until trapped or
 /// reached; returns the vertex that reaches `target`. Terminates because
 /// every advance lands λ closer to `target`.
+///
+/// Only the first step searches the tree: a vertex just added is strictly
+/// nearer to `target` than the vertex it grew from, which was the nearest,
+/// so it is the nearest for the next step (the same squared distance the
+/// index compares; if rounding ever made it not strictly nearer, the index
+/// is asked again).
 fn connect(tree: &mut Tree, checks: &mut Checks<'_>, target: Point, range: f64) -> Option<usize> {
+    let mut nearest = tree.nearest(target);
     loop {
-        match extend(tree, checks, target, range) {
-            Extend::Advanced(_) => {}
-            Extend::Reached(v) => return Some(v),
-            Extend::Trapped => return None,
+        let from = tree.point(nearest);
+        let new = steer(from, target, range);
+        if new == from {
+            return Some(nearest);
         }
+        if !checks.segment(from, new) {
+            return None;
+        }
+        if new == target {
+            return Some(nearest);
+        }
+        let added = tree.add(new, nearest, tree.cost(nearest) + (new - from).norm());
+        nearest =
+            if (new - target).norm_squared() < (from - target).norm_squared() { added } else { tree.nearest(target) };
     }
 }
 

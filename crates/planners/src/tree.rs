@@ -11,6 +11,9 @@ use crate::planner::{Bounds, TreeSnapshot};
 /// Marker for "no vertex" in the index arrays (the root's parent, list ends).
 pub(crate) const NONE: u32 = u32::MAX;
 
+/// Vertices the arrays hold before their first reallocation.
+const INITIAL_CAPACITY: usize = 512;
+
 /// Outcome of extending a tree toward a target (RRT-Connect's `GrowState`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Extend {
@@ -45,7 +48,13 @@ impl Tree {
         }
         self.points.clear();
         self.cost.clear();
-        self.index.reset(bounds.min, bounds.max, range * 0.5);
+        // One allocation per array for typical trees instead of a doubling series.
+        for v in [&mut self.parent, &mut self.first_child, &mut self.next_sibling] {
+            v.reserve(INITIAL_CAPACITY);
+        }
+        self.points.reserve(INITIAL_CAPACITY);
+        self.cost.reserve(INITIAL_CAPACITY);
+        self.index.reset(bounds.min, bounds.max, range);
         self.push(root, NONE, 0.0);
     }
 

@@ -62,7 +62,7 @@ impl BitPlane {
     }
 
     /// Whether any bit `lo..=hi` of `line` is set (`lo <= hi < len`).
-    #[inline]
+    #[inline(always)]
     fn any(&self, line: usize, lo: usize, hi: usize) -> bool {
         let words = &self.words[line * self.words_per_line..(line + 1) * self.words_per_line];
         let (w0, w1) = (lo >> 6, hi >> 6);
@@ -274,6 +274,21 @@ impl GridDda {
     }
 }
 
+/// `floor(x)` for a finite `x` of magnitude below 2⁶³, without a libm call
+/// (baseline x86-64 has no rounding instruction; truncation is one).
+#[inline]
+fn floor_i64(x: Real) -> i64 {
+    let t = x as i64;
+    if (t as Real) > x { t - 1 } else { t }
+}
+
+/// `ceil(x)` for a finite `x` of magnitude below 2⁶³ (see [`floor_i64`]).
+#[inline]
+fn ceil_i64(x: Real) -> i64 {
+    let t = x as i64;
+    if (t as Real) < x { t + 1 } else { t }
+}
+
 /// Walks the strips `[k, k+1]` of the minor axis `u` that the segment
 /// `(au, av) → (bu, bv)` crosses and tests the covered interval of the major
 /// axis `v` in `plane` (line = strip index, bit = `v` cell). Returns whether
@@ -282,17 +297,27 @@ impl GridDda {
 fn strips_free(plane: &BitPlane, lines: usize, len: usize, a: (Real, Real), b: (Real, Real)) -> bool {
     let ((pu, pv), (qu, qv)) = if a.0 <= b.0 { (a, b) } else { (b, a) };
     let (du, dv) = (qu - pu, qv - pv);
-    let first = (pu.ceil() as i64 - 1).max(0) as usize;
-    let last = (qu.floor() as usize).min(lines - 1);
+    let first = (ceil_i64(pu) - 1).max(0) as usize;
+    let last = (floor_i64(qu).max(0) as usize).min(lines - 1);
     let max_cell = len as i64 - 1;
+    // The crossing computed at the top of one strip is the bottom of the
+    // next: carry it instead of dividing again (same formula, same bits).
+    let mut carried = (Real::NAN, 0.0);
     for line in first..=last {
         let lo = (line as Real).max(pu);
         let hi = ((line + 1) as Real).min(qu);
-        let v0 = if lo <= pu { pv } else { pv + ((lo - pu) * dv) / du };
+        let v0 = if lo <= pu {
+            pv
+        } else if lo == carried.0 {
+            carried.1
+        } else {
+            pv + ((lo - pu) * dv) / du
+        };
         let v1 = if hi >= qu { qv } else { pv + ((hi - pu) * dv) / du };
+        carried = (if hi >= qu { Real::NAN } else { hi }, v1);
         let (vlo, vhi) = if v0 <= v1 { (v0, v1) } else { (v1, v0) };
-        let c0 = (vlo.ceil() as i64 - 1).max(0);
-        let c1 = (vhi.floor() as i64).min(max_cell);
+        let c0 = (ceil_i64(vlo) - 1).max(0);
+        let c1 = floor_i64(vhi).min(max_cell);
         if c0 <= c1 && plane.any(line, c0 as usize, c1 as usize) {
             return false;
         }
