@@ -2,61 +2,37 @@
 //! behind one type ([`NearestIndex`]).
 //!
 //! The trees here hold hundreds to a few thousand points spread over a
-//! bounded floor plan, so a uniform bucket grid beats a kd-tree: inserting
-//! is O(1), a query visits a few buckets, and nothing depends on points
-//! having distinct coordinates (kiddo's kd-tree has panicked on many points
-//! sharing one coordinate; see its issues #78 and #475). Ties are broken
-//! towards the lowest index, so results are deterministic.
+//! bounded floor plan, so a uniform bucket grid (buckets of side λ) is used:
+//! inserting is O(1), nothing depends on points having distinct coordinates
+//! (kiddo's kd-tree has panicked on many points sharing one coordinate; see
+//! its issues #78 and #475), and ties are broken towards the lowest index, so
+//! results are deterministic. Measured against kiddo 5.3's `KdTree` (bucket
+//! sizes 32 and 8) on an RRT-like workload (uniform queries, steered inserts,
+//! trees of 100–2,500 points; callgrind), both cost about 750 instructions
+//! per query, so the grid stays and kiddo is not a dependency.
 //!
 //! A tree grows from one point while samples land anywhere on the map, so
-//! most nearest queries start far from every vertex. Two occupancy bit sets
-//! (one bit per bucket, row-major and column-major) let a query skip a whole
-//! empty side of a ring with one masked word test, so an empty ring costs
-//! four tests instead of `8 × ring` bucket visits. Buckets are intrusive
-//! singly linked lists over the points (one `u32` head per bucket), so
-//! resetting and inserting allocate nothing once the arrays have grown.
+//! most nearest queries start far from every vertex. A query therefore
+//! skips the rings of buckets that miss the points' bounding box; two
+//! occupancy words per row and per column (one bit per bucket) let it skip
+//! an empty side of a ring with one masked test; a bucket farther than the
+//! best point so far is not opened. Buckets are intrusive singly linked
+//! lists over the points (one `u32` head per bucket), so resetting and
+//! inserting allocate nothing once the arrays have grown.
 
 use indoorsim_core::{Point, Real};
 
 /// Marker for the end of a bucket list.
 const END: u32 = u32::MAX;
 
-/// One bit per bucket, `lines` lines of `len` bits.
-#[derive(Debug, Clone, Default)]
-struct Bits {
-    words_per_line: usize,
-    words: Vec<u64>,
-}
-
-impl Bits {
-    fn reset(&mut self, lines: usize, len: usize) {
-        self.words_per_line = len.div_ceil(64);
-        self.words.clear();
-        self.words.resize(self.words_per_line * lines, 0);
-    }
-
-    #[inline]
-    fn set(&mut self, line: usize, i: usize) {
-        self.words[line * self.words_per_line + (i >> 6)] |= 1u64 << (i & 63);
-    }
-
-    /// Calls `f` with every set bit `i` in `lo..=hi` of `line`, in increasing order.
-    #[inline]
-    fn for_each_set(&self, line: usize, lo: usize, hi: usize, mut f: impl FnMut(usize)) {
-        let base = line * self.words_per_line;
-        for w in lo >> 6..=hi >> 6 {
-            let mut m = self.words[base + w];
-            if w == lo >> 6 {
-                m &= !0u64 << (lo & 63);
-            }
-            if w == hi >> 6 {
-                m &= !0u64 >> (63 - (hi & 63));
-            }
-            while m != 0 {
-                f((w << 6) | m.trailing_zeros() as usize);
-                m &= m - 1;
-            }
-        }
+/// Calls `f` with every set bit `i` in `lo..=hi` of `word` (`lo <= hi < 64`),
+/// in increasing order.
+#[inline(always)]
+fn for_each_set(word: u64, lo: usize, hi: usize, mut f: impl FnMut(usize)) {
+    let mut m = word & (!0u64 << lo) & (!0u64 >> (63 - hi));
+    while m != 0 {
+        f(m.trailing_zeros() as usize);
+        m &= m - 1;
     }
 }
 
@@ -74,10 +50,11 @@ pub(crate) struct NearestIndex {
     /// Per point, the next (earlier inserted) point of its bucket.
     next: Vec<u32>,
     points: Vec<Point>,
-    /// Non-empty buckets: line = row, bit = column.
-    by_row: Bits,
-    /// Non-empty buckets: line = column, bit = row.
-    by_col: Bits,
+    /// Non-empty buckets: one word per row, bit = column (at most
+    /// [`MAX_SIDE`] columns).
+    by_row: Vec<u64>,
+    /// Non-empty buckets: one word per column, bit = row.
+    by_col: Vec<u64>,
     /// Bucket bounding box of the points: columns `c0..=c1`, rows `r0..=r1`
     /// (`c0 > c1` while empty).
     bbox: (isize, isize, isize, isize),
@@ -86,8 +63,9 @@ pub(crate) struct NearestIndex {
 /// Points the arrays hold before their first reallocation.
 const INITIAL_CAPACITY: usize = 512;
 
-/// The most buckets an index allocates, whatever the rectangle.
-const MAX_BUCKETS: usize = 1 << 16;
+/// The most buckets an index lays along either side, whatever the
+/// rectangle (one 64-bit occupancy word per row and per column).
+const MAX_SIDE: Real = 64.0;
 
 impl NearestIndex {
     /// Empties the index and lays a grid of square buckets of side about
@@ -95,7 +73,7 @@ impl NearestIndex {
     pub(crate) fn reset(&mut self, min: Point, max: Point, cell: Real) {
         let (w, h) = ((max.x - min.x).max(1.0), (max.y - min.y).max(1.0));
         let mut cell = if cell.is_finite() && cell > 0.0 { cell } else { w.max(h) };
-        while ((w / cell).ceil() * (h / cell).ceil()) as usize > MAX_BUCKETS {
+        while (w / cell).ceil() > MAX_SIDE || (h / cell).ceil() > MAX_SIDE {
             cell *= 2.0;
         }
         self.origin = min;
@@ -105,8 +83,10 @@ impl NearestIndex {
         self.rows = ((h / cell).ceil() as usize).max(1);
         self.head.clear();
         self.head.resize(self.cols * self.rows, END);
-        self.by_row.reset(self.rows, self.cols);
-        self.by_col.reset(self.cols, self.rows);
+        self.by_row.clear();
+        self.by_row.resize(self.rows, 0);
+        self.by_col.clear();
+        self.by_col.resize(self.cols, 0);
         self.next.clear();
         self.points.clear();
         self.next.reserve(INITIAL_CAPACITY);
@@ -139,8 +119,8 @@ impl NearestIndex {
         self.next.push(self.head[b]);
         self.head[b] = index as u32;
         self.points.push(p);
-        self.by_row.set(r, c);
-        self.by_col.set(c, r);
+        self.by_row[r] |= 1 << c;
+        self.by_col[c] |= 1 << r;
         let (c, r) = (c as isize, r as isize);
         let b = &mut self.bbox;
         *b = (b.0.min(c), b.1.max(c), b.2.min(r), b.3.max(r));
@@ -159,11 +139,16 @@ impl NearestIndex {
         let (c0, c1, r0, r1) = self.bbox;
         let first = (c0 - qc).max(qc - c1).max(r0 - qr).max(qr - r1).max(0);
         let last = (qc - c0).max(c1 - qc).max(qr - r0).max(r1 - qr);
+        // How far `q` is from the sides of its own bucket (0 when outside it).
+        let fx = q.x - (self.origin.x + qc as Real * self.cell);
+        let fy = q.y - (self.origin.y + qr as Real * self.cell);
+        let margin = fx.min(self.cell - fx).min(fy).min(self.cell - fy).max(0.0);
         let mut best = (Real::INFINITY, u32::MAX);
         for ring in first..=last {
-            // Points in ring `ring` and beyond are at least `(ring - 1) × cell`
-            // away; stop once the best is strictly nearer (ties scan on).
-            let bound = (ring as Real - 1.0).max(0.0) * self.cell;
+            // Points in ring `ring ≥ 1` and beyond are at least
+            // `(ring - 1) × cell + margin` away; stop once the best is
+            // strictly nearer (ties scan on).
+            let bound = if ring == 0 { 0.0 } else { (ring - 1) as Real * self.cell + margin };
             if best.0 < bound * bound {
                 break;
             }
@@ -172,10 +157,30 @@ impl NearestIndex {
         Some(best.1 as usize)
     }
 
-    /// Scans the points of bucket `b`; `best` is (squared distance, index).
+    /// Distance from `t` to bucket interval `k` of `n` on one axis
+    /// (`origin` its start); the border buckets extend to infinity, since
+    /// points outside the rectangle are filed there.
     #[inline]
-    fn scan_bucket(&self, b: usize, q: Point, best: &mut (Real, u32)) {
-        let mut i = self.head[b];
+    fn gap(&self, t: Real, k: usize, n: usize, origin: Real) -> Real {
+        let lo = origin + k as Real * self.cell;
+        if t < lo && k > 0 {
+            lo - t
+        } else if t > lo + self.cell && k + 1 < n {
+            t - (lo + self.cell)
+        } else {
+            0.0
+        }
+    }
+
+    /// Scans the points of bucket `(c, r)` unless the bucket is farther
+    /// than the best so far; `best` is (squared distance, index).
+    #[inline]
+    fn scan_bucket(&self, c: usize, r: usize, q: Point, best: &mut (Real, u32)) {
+        let (dx, dy) = (self.gap(q.x, c, self.cols, self.origin.x), self.gap(q.y, r, self.rows, self.origin.y));
+        if dx * dx + dy * dy > best.0 {
+            return;
+        }
+        let mut i = self.head[r * self.cols + c];
         while i != END {
             let d2 = (self.points[i as usize] - q).norm_squared();
             if d2 < best.0 || (d2 == best.0 && i < best.1) {
@@ -190,7 +195,7 @@ impl NearestIndex {
     /// and right columns (corners excluded) through the column bit set.
     fn scan_ring(&self, qc: isize, qr: isize, ring: isize, q: Point, best: &mut (Real, u32)) {
         if ring == 0 {
-            self.scan_bucket(qr as usize * self.cols + qc as usize, q, best);
+            self.scan_bucket(qc as usize, qr as usize, q, best);
             return;
         }
         // Clipped to the bounding box (inside the grid): nothing lies outside it.
@@ -199,9 +204,8 @@ impl NearestIndex {
         if c0 <= c1 {
             for r in [qr - ring, qr + ring] {
                 if (br0..=br1).contains(&r) {
-                    let base = r as usize * self.cols;
-                    let scan = |c| self.scan_bucket(base + c, q, best);
-                    self.by_row.for_each_set(r as usize, c0 as usize, c1 as usize, scan);
+                    let r = r as usize;
+                    for_each_set(self.by_row[r], c0 as usize, c1 as usize, |c| self.scan_bucket(c, r, q, best));
                 }
             }
         }
@@ -212,7 +216,7 @@ impl NearestIndex {
         for c in [qc - ring, qc + ring] {
             if (bc0..=bc1).contains(&c) {
                 let c = c as usize;
-                self.by_col.for_each_set(c, r0 as usize, r1 as usize, |r| self.scan_bucket(r * self.cols + c, q, best));
+                for_each_set(self.by_col[c], r0 as usize, r1 as usize, |r| self.scan_bucket(c, r, q, best));
             }
         }
     }
@@ -228,7 +232,7 @@ impl NearestIndex {
         let (c0, c1) = (self.col_of(q.x - radius), self.col_of(q.x + radius));
         let (r0, r1) = (self.row_of(q.y - radius), self.row_of(q.y + radius));
         for r in r0..=r1 {
-            self.by_row.for_each_set(r, c0, c1, |c| {
+            for_each_set(self.by_row[r], c0, c1, |c| {
                 let mut i = self.head[r * self.cols + c];
                 while i != END {
                     if (self.points[i as usize] - q).norm_squared() <= r2 {

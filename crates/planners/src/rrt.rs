@@ -17,7 +17,7 @@
 
 use crate::params::RrtParams;
 use crate::planner::{Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, TreeSnapshot};
-use crate::steer::{Checks, Stopwatch, sample, steer};
+use crate::steer::{Checks, Stopwatch, push_goal, sample, steer};
 use crate::tree::Tree;
 
 /// The RRT planner (`rrt`). Buffers are kept between calls, so reuse one
@@ -118,7 +118,7 @@ impl Planner for Rrt {
         };
         let mut route = Vec::with_capacity(32);
         tree.path_to(last, &mut route);
-        route.push(goal);
+        push_goal(&mut route, goal);
         let snapshot = self.record_tree.then(|| {
             let mut s = TreeSnapshot::default();
             tree.append_edges(&mut s);

@@ -106,7 +106,9 @@ impl RrtConnect {
         let mut route = Vec::with_capacity(64);
         self.trees[0].path_to(a, &mut route);
         self.trees[1].path_to(b, &mut self.scratch);
-        route.extend(self.scratch.iter().rev());
+        // Trees meeting at one point (the start equal to the goal) share it once.
+        let shared = usize::from(route.last() == self.scratch.last());
+        route.extend(self.scratch.iter().rev().skip(shared));
         route
     }
 }

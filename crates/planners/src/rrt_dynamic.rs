@@ -28,7 +28,7 @@ use indoorsim_core::{Point, Real, wrap_angle};
 use crate::collision::TimedChecker;
 use crate::params::RrtDynamicParams;
 use crate::planner::{Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, TreeSnapshot};
-use crate::steer::{Checks, Stopwatch, sample, steer};
+use crate::steer::{Checks, Stopwatch, push_goal, sample, steer};
 use crate::tree::Tree;
 
 /// The RRT-Dynamic planner (`rrt-dynamic`). Buffers are kept between calls.
@@ -300,7 +300,7 @@ impl Planner for RrtDynamic {
         };
         let mut route = Vec::with_capacity(32);
         self.tree.path_to(last, &mut route);
-        route.push(goal);
+        push_goal(&mut route, goal);
         let snapshot = self.record_tree.then(|| {
             let mut s = TreeSnapshot::default();
             self.tree.append_edges(&mut s);

@@ -27,7 +27,7 @@ use indoorsim_core::{Point, Real};
 
 use crate::params::RrtStarParams;
 use crate::planner::{Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, TreeSnapshot};
-use crate::steer::{Checks, Stopwatch, sample, steer};
+use crate::steer::{Checks, Stopwatch, push_goal, sample, steer};
 use crate::tree::Tree;
 
 /// The RRT* planner (`rrt-star`). Buffers are kept between calls.
@@ -194,7 +194,7 @@ impl Planner for RrtStar {
         };
         let mut route = Vec::with_capacity(32);
         tree.path_to(last as usize, &mut route);
-        route.push(goal);
+        push_goal(&mut route, goal);
         let snapshot = self.record_tree.then(|| {
             let mut s = TreeSnapshot::default();
             tree.append_edges(&mut s);

@@ -30,6 +30,15 @@ pub(crate) fn steer(from: Point, to: Point, range: Real) -> Point {
     if len <= range { to } else { from + d * (range / len) }
 }
 
+/// Ends `route` at the exact goal: appends it unless the route already ends
+/// there, so a start equal to the goal gives the one-point route `[start]`
+/// and no route repeats a point.
+pub(crate) fn push_goal(route: &mut Vec<Point>, goal: Point) {
+    if route.last() != Some(&goal) {
+        route.push(goal);
+    }
+}
+
 /// Collision checks of one planning call: counts every checker call and
 /// applies the exact footprint to edges out of a start that only the
 /// inflated margin covers.

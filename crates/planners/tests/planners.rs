@@ -26,6 +26,7 @@ fn assert_route_valid(plan: &Plan, req: &PlanRequest<'_>, reference: &BruteForce
     assert_eq!(plan.route.first(), Some(&req.start), "route must start at the start");
     assert_eq!(plan.route.last(), Some(&req.goal), "route must end at the exact goal");
     for w in plan.route.windows(2) {
+        assert_ne!(w[0], w[1], "repeated consecutive point in {:?}", plan.route);
         assert!((w[1] - w[0]).norm() <= req.range + 1e-9, "edge {:?} -> {:?} longer than λ", w[0], w[1]);
         assert!(reference.segment_free(w[0], w[1]), "edge {:?} -> {:?} collides", w[0], w[1]);
     }
@@ -69,6 +70,32 @@ proptest! {
         assert_route_valid(&plan, &req, &reference);
         prop_assert!(plan.stats.iterations <= req.budget.max_samples);
         prop_assert!(plan.stats.tree_size >= 1);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// No planner returns a route with two equal consecutive points, also
+    /// when the start is the goal or within one step of it.
+    #[test]
+    fn no_two_consecutive_route_points_are_equal(
+        room in 16usize..30, map_seed in 0u64..1000, seed in 0u64..1000,
+        planner_index in 0usize..4, goal_kind in 0usize..3, dx in -3.0..3.0f64,
+    ) {
+        let grid = rooms(2, 1, room, 4, map_seed);
+        let checker = GridChecker::new(&grid, 0.0);
+        let reference = BruteForceChecker::new(grid.clone(), 0.0);
+        let start = room_centre(0, 0, room);
+        let goal = match goal_kind {
+            0 => start,
+            1 => Point::new(start.x + dx, start.y),
+            _ => room_centre(1, 0, room),
+        };
+        let req = PlanRequest::new(&checker, start, goal, Bounds::of_map(grid.width(), grid.height()));
+        let plan = by_name(planner_names()[planner_index]).unwrap().plan(&req, &mut rng(seed)).unwrap();
+        assert_route_valid(&plan, &req, &reference);
+        prop_assert_eq!(plan.route.len() == 1, start == goal);
     }
 }
 

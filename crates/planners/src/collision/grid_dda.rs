@@ -10,9 +10,12 @@
 //! plane whose bits run along the major axis (row-major for shallow
 //! segments, column-major for steep ones). A 50-cell segment costs at most
 //! ~36 strip steps (|minor extent| + 1), each one or two 64-bit loads.
-//! A coarse level (one bit per 8×8 block) is walked first the same way: a
-//! segment that touches no blocked block is free after ~6 strip steps, and
-//! only the others are walked cell by cell.
+//! A coarse level (one bit per 4×4 block) is walked the same way: a segment
+//! that touches no blocked block is free after ~10 strip steps, and a coarse
+//! strip that meets a blocked block has its 4 fine strips walked cell by
+//! cell before the coarse walk goes on (stopping at the first blocked cell).
+//! (4×4 measured fewer instructions per planner call than 8×8 or 16×16 on
+//! scenario A's map: blocked blocks are rarer false alarms.)
 //!
 //! At radius 0 over the raw grid it is exact: it agrees with
 //! [`crate::collision::BruteForceChecker`] at radius 0, ties included for
@@ -29,8 +32,9 @@ use indoorsim_core::{Occupancy, OccupancyGrid, Point, Real};
 use crate::collision::CollisionChecker;
 use crate::collision::error::{CollisionError, non_negative};
 
-/// Side of the coarse blocks, cells (a power of two, so scaling is exact).
-const BLOCK: usize = 8;
+/// Side of the coarse blocks, cells (a power of two, so scaling is exact;
+/// see the module docs for the choice).
+const BLOCK: usize = 4;
 
 /// A bit per cell, `lines` lines of `len` bits each.
 #[derive(Debug, Clone, PartialEq)]
@@ -290,15 +294,24 @@ fn ceil_i64(x: Real) -> i64 {
 }
 
 /// Walks the strips `[k, k+1]` of the minor axis `u` that the segment
-/// `(au, av) → (bu, bv)` crosses and tests the covered interval of the major
-/// axis `v` in `plane` (line = strip index, bit = `v` cell). Returns whether
-/// no bit is hit. Both ends lie in `[0, lines] × [0, len]`.
-#[inline]
-fn strips_free(plane: &BitPlane, lines: usize, len: usize, a: (Real, Real), b: (Real, Real)) -> bool {
+/// `(au, av) → (bu, bv)` crosses, for `k` in `lines_in` only, and calls
+/// `hit(k, c0, c1)` with the interval `c0..=c1` of major-axis cells the
+/// segment covers in strip `k` (closed squares: touching counts). Stops and
+/// returns `true` at the first call that returns `true`. Both ends lie in
+/// `[0, lines] × [0, len]`.
+#[inline(always)]
+fn walk_strips(
+    lines: usize,
+    len: usize,
+    a: (Real, Real),
+    b: (Real, Real),
+    lines_in: (usize, usize),
+    mut hit: impl FnMut(usize, usize, usize) -> bool,
+) -> bool {
     let ((pu, pv), (qu, qv)) = if a.0 <= b.0 { (a, b) } else { (b, a) };
     let (du, dv) = (qu - pu, qv - pv);
-    let first = (ceil_i64(pu) - 1).max(0) as usize;
-    let last = (floor_i64(qu).max(0) as usize).min(lines - 1);
+    let first = ((ceil_i64(pu) - 1).max(0) as usize).max(lines_in.0);
+    let last = (floor_i64(qu).max(0) as usize).min(lines - 1).min(lines_in.1);
     let max_cell = len as i64 - 1;
     // The crossing computed at the top of one strip is the bottom of the
     // next: carry it instead of dividing again (same formula, same bits).
@@ -318,11 +331,28 @@ fn strips_free(plane: &BitPlane, lines: usize, len: usize, a: (Real, Real), b: (
         let (vlo, vhi) = if v0 <= v1 { (v0, v1) } else { (v1, v0) };
         let c0 = (ceil_i64(vlo) - 1).max(0);
         let c1 = floor_i64(vhi).min(max_cell);
-        if c0 <= c1 && plane.any(line, c0 as usize, c1 as usize) {
-            return false;
+        if c0 <= c1 && hit(line, c0 as usize, c1 as usize) {
+            return true;
         }
     }
-    true
+    false
+}
+
+/// Whether the segment `a → b` (coordinates `(u, v)`, `u` the minor axis)
+/// touches a set bit of `fine` (`lines × len` cells), walking `coarse`
+/// (`BLOCK`-times smaller, same orientation) first and descending into the
+/// fine strips of each coarse strip that meets a blocked block. Exact: the
+/// cells a fine strip touches lie in blocks its coarse strip touches, and
+/// scaling by a power of two keeps every crossing's bits.
+#[inline]
+fn blocked(fine: &BitPlane, coarse: &BitPlane, lines: usize, len: usize, a: (Real, Real), b: (Real, Real)) -> bool {
+    let s = BLOCK as Real;
+    let (ca, cb) = ((a.0 / s, a.1 / s), (b.0 / s, b.1 / s));
+    let (coarse_lines, coarse_len) = (lines.div_ceil(BLOCK), len.div_ceil(BLOCK));
+    walk_strips(coarse_lines, coarse_len, ca, cb, (0, usize::MAX), |j, b0, b1| {
+        coarse.any(j, b0, b1)
+            && walk_strips(lines, len, a, b, (j * BLOCK, j * BLOCK + BLOCK - 1), |k, c0, c1| fine.any(k, c0, c1))
+    })
 }
 
 impl CollisionChecker for GridDda {
@@ -339,22 +369,10 @@ impl CollisionChecker for GridDda {
             return false;
         }
         let shallow = (b.x - a.x).abs() >= (b.y - a.y).abs();
-        // Coarse pass first (exact scaling by a power of two): a segment that
-        // touches no blocked block touches no blocked cell.
-        let (ca, cb) = (a / BLOCK as Real, b / BLOCK as Real);
-        let (cw, ch) = (self.width.div_ceil(BLOCK), self.height.div_ceil(BLOCK));
-        let coarse_free = if shallow {
-            strips_free(&self.coarse_rows, ch, cw, (ca.y, ca.x), (cb.y, cb.x))
-        } else {
-            strips_free(&self.coarse_cols, cw, ch, (ca.x, ca.y), (cb.x, cb.y))
-        };
-        if coarse_free {
-            return true;
-        }
         if shallow {
-            strips_free(&self.rows, self.height, self.width, (a.y, a.x), (b.y, b.x))
+            !blocked(&self.rows, &self.coarse_rows, self.height, self.width, (a.y, a.x), (b.y, b.x))
         } else {
-            strips_free(&self.cols, self.width, self.height, (a.x, a.y), (b.x, b.y))
+            !blocked(&self.cols, &self.coarse_cols, self.width, self.height, (a.x, a.y), (b.x, b.y))
         }
     }
 }
