@@ -144,7 +144,7 @@ impl NearestIndex {
         let fy = q.y - (self.origin.y + qr as Real * self.cell);
         let margin = fx.min(self.cell - fx).min(fy).min(self.cell - fy).max(0.0);
         let mut best = (Real::INFINITY, u32::MAX);
-        for ring in first..=last {
+        for ring in first..last + 1 {
             // Points in ring `ring ≥ 1` and beyond are at least
             // `(ring - 1) × cell + margin` away; stop once the best is
             // strictly nearer (ties scan on).
@@ -203,7 +203,7 @@ impl NearestIndex {
         let (c0, c1) = ((qc - ring).max(bc0), (qc + ring).min(bc1));
         if c0 <= c1 {
             for r in [qr - ring, qr + ring] {
-                if (br0..=br1).contains(&r) {
+                if br0 <= r && r <= br1 {
                     let r = r as usize;
                     for_each_set(self.by_row[r], c0 as usize, c1 as usize, |c| self.scan_bucket(c, r, q, best));
                 }
@@ -214,7 +214,7 @@ impl NearestIndex {
             return;
         }
         for c in [qc - ring, qc + ring] {
-            if (bc0..=bc1).contains(&c) {
+            if bc0 <= c && c <= bc1 {
                 let c = c as usize;
                 for_each_set(self.by_col[c], r0 as usize, r1 as usize, |r| self.scan_bucket(c, r, q, best));
             }
@@ -231,7 +231,7 @@ impl NearestIndex {
         let r2 = radius * radius;
         let (c0, c1) = (self.col_of(q.x - radius), self.col_of(q.x + radius));
         let (r0, r1) = (self.row_of(q.y - radius), self.row_of(q.y + radius));
-        for r in r0..=r1 {
+        for r in r0..r1 + 1 {
             for_each_set(self.by_row[r], c0, c1, |c| {
                 let mut i = self.head[r * self.cols + c];
                 while i != END {
