@@ -50,6 +50,8 @@ pub struct RrtStar {
     record_tree: bool,
     tree: Tree,
     near: Vec<u32>,
+    /// Edge length from the new vertex to each of `near`, cells.
+    lengths: Vec<Real>,
     candidates: Vec<(Real, u32)>,
     goal_parents: Vec<u32>,
 }
@@ -95,12 +97,16 @@ impl RrtStar {
         let radius = self.params.radius(tree.len() + 1, req.bounds.area(), req.range);
         tree.near(new, radius, &mut self.near);
 
+        // Edge lengths to the near vertices, computed once for both loops.
+        self.lengths.clear();
+        self.lengths.extend(self.near.iter().map(|&i| (new - tree.point(i as usize)).norm()));
+
         // choose_parent: cheapest near vertex with a free edge.
         let mut best = (tree.cost(nearest) + (new - from).norm(), nearest);
         self.candidates.clear();
-        for &i in &self.near {
+        for (&i, &length) in self.near.iter().zip(&self.lengths) {
             let i = i as usize;
-            let c = tree.cost(i) + (new - tree.point(i)).norm();
+            let c = tree.cost(i) + length;
             if i != nearest && c < best.0 {
                 self.candidates.push((c, i as u32));
             }
@@ -115,12 +121,12 @@ impl RrtStar {
         let node = tree.add(new, best.1, best.0);
 
         // rewire: near vertices that get cheaper through `node`.
-        for &i in &self.near {
+        for (&i, &length) in self.near.iter().zip(&self.lengths) {
             let i = i as usize;
             if i == best.1 {
                 continue;
             }
-            let c = best.0 + (tree.point(i) - new).norm();
+            let c = best.0 + length;
             if c < tree.cost(i) && checks.segment(new, tree.point(i)) {
                 tree.reparent(i, node, c);
                 tree.propagate_lengths(i);
