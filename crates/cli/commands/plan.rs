@@ -136,7 +136,7 @@ pub(crate) fn run(args: PlanArgs) -> anyhow::Result<()> {
     } else {
         writeln!(
             stdout,
-            "map {} ({}x{}), ({}, {}) -> ({}, {}), radius {}, {} runs per planner, seed {}, fastest of {} repeats",
+            "map {} ({}x{}), ({}, {}) -> ({}, {}), radius {}, {} runs per planner, seed {}, repeats {}",
             args.map.display(),
             grid.width(),
             grid.height(),
