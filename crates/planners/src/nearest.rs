@@ -2,13 +2,39 @@
 //! behind one type ([`NearestIndex`]).
 //!
 //! The trees here hold hundreds to a few thousand points spread over a
-//! bounded floor plan, so a uniform bucket grid beats a kd-tree: inserting
-//! is O(1), a query visits a few buckets, and nothing depends on points
-//! having distinct coordinates (kiddo's kd-tree has panicked on many points
-//! sharing one coordinate; see its issues #78 and #475). Ties are broken
-//! towards the lowest index, so results are deterministic.
+//! bounded floor plan, so a uniform bucket grid (buckets of side λ) is used:
+//! inserting is O(1), nothing depends on points having distinct coordinates
+//! (kiddo's kd-tree has panicked on many points sharing one coordinate; see
+//! its issues #78 and #475), and ties are broken towards the lowest index, so
+//! results are deterministic. Measured against kiddo 5.3's `KdTree` (bucket
+//! sizes 32 and 8) on an RRT-like workload (uniform queries, steered inserts,
+//! trees of 100–2,500 points; callgrind), both cost about 750 instructions
+//! per query, so the grid stays and kiddo is not a dependency.
+//!
+//! A tree grows from one point while samples land anywhere on the map, so
+//! most nearest queries start far from every vertex. A query therefore
+//! skips the rings of buckets that miss the points' bounding box; two
+//! occupancy words per row and per column (one bit per bucket) let it skip
+//! an empty side of a ring with one masked test; a bucket farther than the
+//! best point so far is not opened. Buckets are intrusive singly linked
+//! lists over the points (one `u32` head per bucket), so resetting and
+//! inserting allocate nothing once the arrays have grown.
 
 use indoorsim_core::{Point, Real};
+
+/// Marker for the end of a bucket list.
+const END: u32 = u32::MAX;
+
+/// Calls `f` with every set bit `i` in `lo..=hi` of `word` (`lo <= hi < 64`),
+/// in increasing order.
+#[inline(always)]
+fn for_each_set(word: u64, lo: usize, hi: usize, mut f: impl FnMut(usize)) {
+    let mut m = word & (!0u64 << lo) & (!0u64 >> (63 - hi));
+    while m != 0 {
+        f(m.trailing_zeros() as usize);
+        m &= m - 1;
+    }
+}
 
 /// Bucket grid over a rectangle; points outside it go to the border buckets
 /// (queries stay exact, they just get slower).
@@ -19,13 +45,27 @@ pub(crate) struct NearestIndex {
     cell: Real,
     cols: usize,
     rows: usize,
-    /// Per bucket, the indices of its points (capacity kept across resets).
-    buckets: Vec<Vec<u32>>,
+    /// Per bucket, the most recently inserted point in it (or [`END`]).
+    head: Vec<u32>,
+    /// Per point, the next (earlier inserted) point of its bucket.
+    next: Vec<u32>,
     points: Vec<Point>,
+    /// Non-empty buckets: one word per row, bit = column (at most
+    /// [`MAX_SIDE`] columns).
+    by_row: Vec<u64>,
+    /// Non-empty buckets: one word per column, bit = row.
+    by_col: Vec<u64>,
+    /// Bucket bounding box of the points: columns `c0..=c1`, rows `r0..=r1`
+    /// (`c0 > c1` while empty).
+    bbox: (isize, isize, isize, isize),
 }
 
-/// The most buckets an index allocates, whatever the rectangle.
-const MAX_BUCKETS: usize = 1 << 16;
+/// Points the arrays hold before their first reallocation.
+const INITIAL_CAPACITY: usize = 512;
+
+/// The most buckets an index lays along either side, whatever the
+/// rectangle (one 64-bit occupancy word per row and per column).
+const MAX_SIDE: Real = 64.0;
 
 impl NearestIndex {
     /// Empties the index and lays a grid of square buckets of side about
@@ -33,7 +73,7 @@ impl NearestIndex {
     pub(crate) fn reset(&mut self, min: Point, max: Point, cell: Real) {
         let (w, h) = ((max.x - min.x).max(1.0), (max.y - min.y).max(1.0));
         let mut cell = if cell.is_finite() && cell > 0.0 { cell } else { w.max(h) };
-        while ((w / cell).ceil() * (h / cell).ceil()) as usize > MAX_BUCKETS {
+        while (w / cell).ceil() > MAX_SIDE || (h / cell).ceil() > MAX_SIDE {
             cell *= 2.0;
         }
         self.origin = min;
@@ -41,31 +81,49 @@ impl NearestIndex {
         self.inv_cell = 1.0 / cell;
         self.cols = ((w / cell).ceil() as usize).max(1);
         self.rows = ((h / cell).ceil() as usize).max(1);
-        let n = self.cols * self.rows;
-        self.buckets.truncate(n);
-        for b in &mut self.buckets {
-            b.clear();
-        }
-        self.buckets.resize_with(n, Vec::new);
+        self.head.clear();
+        self.head.resize(self.cols * self.rows, END);
+        self.by_row.clear();
+        self.by_row.resize(self.rows, 0);
+        self.by_col.clear();
+        self.by_col.resize(self.cols, 0);
+        self.next.clear();
         self.points.clear();
+        self.next.reserve(INITIAL_CAPACITY);
+        self.points.reserve(INITIAL_CAPACITY);
+        self.bbox = (isize::MAX, isize::MIN, isize::MAX, isize::MIN);
     }
 
+    /// Bucket coordinate of `t` (cells from the origin, scaled): `floor`,
+    /// clamped to `0..n` (NaN → 0). For `t > 0`, truncation is `floor`.
+    #[inline]
+    fn bucket_of(t: Real, n: usize) -> usize {
+        if t > 0.0 { (t as usize).min(n - 1) } else { 0 }
+    }
+
+    #[inline]
     fn col_of(&self, x: Real) -> usize {
-        let c = ((x - self.origin.x) * self.inv_cell).floor();
-        if c <= 0.0 { 0 } else { (c as usize).min(self.cols - 1) }
+        Self::bucket_of((x - self.origin.x) * self.inv_cell, self.cols)
     }
 
+    #[inline]
     fn row_of(&self, y: Real) -> usize {
-        let r = ((y - self.origin.y) * self.inv_cell).floor();
-        if r <= 0.0 { 0 } else { (r as usize).min(self.rows - 1) }
+        Self::bucket_of((y - self.origin.y) * self.inv_cell, self.rows)
     }
 
     /// Adds `p`; its index is the number of points inserted before it.
     pub(crate) fn insert(&mut self, p: Point) -> usize {
         let index = self.points.len();
-        let b = self.row_of(p.y) * self.cols + self.col_of(p.x);
-        self.buckets[b].push(index as u32);
+        let (c, r) = (self.col_of(p.x), self.row_of(p.y));
+        let b = r * self.cols + c;
+        self.next.push(self.head[b]);
+        self.head[b] = index as u32;
         self.points.push(p);
+        self.by_row[r] |= 1 << c;
+        self.by_col[c] |= 1 << r;
+        let (c, r) = (c as isize, r as isize);
+        let b = &mut self.bbox;
+        *b = (b.0.min(c), b.1.max(c), b.2.min(r), b.3.max(r));
         index
     }
 
@@ -76,12 +134,21 @@ impl NearestIndex {
             return None;
         }
         let (qc, qr) = (self.col_of(q.x) as isize, self.row_of(q.y) as isize);
-        let max_ring = self.cols.max(self.rows) as isize;
+        // Rings that miss the points' bounding box are empty: start at the
+        // first ring that meets it, stop after the last.
+        let (c0, c1, r0, r1) = self.bbox;
+        let first = (c0 - qc).max(qc - c1).max(r0 - qr).max(qr - r1).max(0);
+        let last = (qc - c0).max(c1 - qc).max(qr - r0).max(r1 - qr);
+        // How far `q` is from the sides of its own bucket (0 when outside it).
+        let fx = q.x - (self.origin.x + qc as Real * self.cell);
+        let fy = q.y - (self.origin.y + qr as Real * self.cell);
+        let margin = fx.min(self.cell - fx).min(fy).min(self.cell - fy).max(0.0);
         let mut best = (Real::INFINITY, u32::MAX);
-        for ring in 0..=max_ring {
-            // Points in ring `ring` and beyond are at least `(ring - 1) × cell`
-            // away; stop once the best is strictly nearer (ties scan on).
-            let bound = (ring as Real - 1.0).max(0.0) * self.cell;
+        for ring in first..last + 1 {
+            // Points in ring `ring ≥ 1` and beyond are at least
+            // `(ring - 1) × cell + margin` away; stop once the best is
+            // strictly nearer (ties scan on).
+            let bound = if ring == 0 { 0.0 } else { (ring - 1) as Real * self.cell + margin };
             if best.0 < bound * bound {
                 break;
             }
@@ -90,26 +157,66 @@ impl NearestIndex {
         Some(best.1 as usize)
     }
 
-    /// Scans the buckets at Chebyshev distance `ring` from `(qc, qr)`;
-    /// `best` is (squared distance, index).
+    /// Distance from `t` to bucket interval `k` of `n` on one axis
+    /// (`origin` its start); the border buckets extend to infinity, since
+    /// points outside the rectangle are filed there.
+    #[inline]
+    fn gap(&self, t: Real, k: usize, n: usize, origin: Real) -> Real {
+        let lo = origin + k as Real * self.cell;
+        if t < lo && k > 0 {
+            lo - t
+        } else if t > lo + self.cell && k + 1 < n {
+            t - (lo + self.cell)
+        } else {
+            0.0
+        }
+    }
+
+    /// Scans the points of bucket `(c, r)` unless the bucket is farther
+    /// than the best so far; `best` is (squared distance, index).
+    #[inline]
+    fn scan_bucket(&self, c: usize, r: usize, q: Point, best: &mut (Real, u32)) {
+        let (dx, dy) = (self.gap(q.x, c, self.cols, self.origin.x), self.gap(q.y, r, self.rows, self.origin.y));
+        if dx * dx + dy * dy > best.0 {
+            return;
+        }
+        let mut i = self.head[r * self.cols + c];
+        while i != END {
+            let d2 = (self.points[i as usize] - q).norm_squared();
+            if d2 < best.0 || (d2 == best.0 && i < best.1) {
+                *best = (d2, i);
+            }
+            i = self.next[i as usize];
+        }
+    }
+
+    /// Scans the non-empty buckets at Chebyshev distance `ring` from
+    /// `(qc, qr)`: the top and bottom rows through the row bit set, the left
+    /// and right columns (corners excluded) through the column bit set.
     fn scan_ring(&self, qc: isize, qr: isize, ring: isize, q: Point, best: &mut (Real, u32)) {
-        let (cols, rows) = (self.cols as isize, self.rows as isize);
-        let r0 = (qr - ring).max(0);
-        let r1 = (qr + ring).min(rows - 1);
-        for r in r0..=r1 {
-            let edge_row = r == qr - ring || r == qr + ring;
-            let step = if edge_row || ring == 0 { 1 } else { 2 * ring };
-            let mut c = qc - ring;
-            while c <= qc + ring {
-                if c >= 0 && c < cols {
-                    for &i in &self.buckets[(r * cols + c) as usize] {
-                        let d2 = (self.points[i as usize] - q).norm_squared();
-                        if d2 < best.0 || (d2 == best.0 && i < best.1) {
-                            *best = (d2, i);
-                        }
-                    }
+        if ring == 0 {
+            self.scan_bucket(qc as usize, qr as usize, q, best);
+            return;
+        }
+        // Clipped to the bounding box (inside the grid): nothing lies outside it.
+        let (bc0, bc1, br0, br1) = self.bbox;
+        let (c0, c1) = ((qc - ring).max(bc0), (qc + ring).min(bc1));
+        if c0 <= c1 {
+            for r in [qr - ring, qr + ring] {
+                if br0 <= r && r <= br1 {
+                    let r = r as usize;
+                    for_each_set(self.by_row[r], c0 as usize, c1 as usize, |c| self.scan_bucket(c, r, q, best));
                 }
-                c += step;
+            }
+        }
+        let (r0, r1) = ((qr - ring + 1).max(br0), (qr + ring - 1).min(br1));
+        if r0 > r1 {
+            return;
+        }
+        for c in [qc - ring, qc + ring] {
+            if bc0 <= c && c <= bc1 {
+                let c = c as usize;
+                for_each_set(self.by_col[c], r0 as usize, r1 as usize, |r| self.scan_bucket(c, r, q, best));
             }
         }
     }
@@ -124,14 +231,16 @@ impl NearestIndex {
         let r2 = radius * radius;
         let (c0, c1) = (self.col_of(q.x - radius), self.col_of(q.x + radius));
         let (r0, r1) = (self.row_of(q.y - radius), self.row_of(q.y + radius));
-        for r in r0..=r1 {
-            for c in c0..=c1 {
-                for &i in &self.buckets[r * self.cols + c] {
+        for r in r0..r1 + 1 {
+            for_each_set(self.by_row[r], c0, c1, |c| {
+                let mut i = self.head[r * self.cols + c];
+                while i != END {
                     if (self.points[i as usize] - q).norm_squared() <= r2 {
                         out.push(i);
                     }
+                    i = self.next[i as usize];
                 }
-            }
+            });
         }
         out.sort_unstable();
     }
