@@ -78,7 +78,9 @@ mod movers;
 mod parry;
 
 pub use error::CollisionError;
-pub use grid_dda::{GridDda, inflate_grid};
+pub use grid_dda::GridDda;
+/// The inflation rule of SPEC §12 (re-exported from the core crate).
+pub use indoorsim_core::inflation::inflate_grid;
 pub use map_checker::{CheckerKind, MapChecker, StaticMapChecker};
 pub use movers::{MoverChecker, TrackedMover};
 pub use parry::{ParryChecker, ParryQuery};

@@ -27,7 +27,8 @@
 //! and the cell containing `p` nearest to `S` is strictly closer than `p`, so
 //! it is inflated and the segment touches it.
 
-use indoorsim_core::{Occupancy, OccupancyGrid, Point, Real};
+use indoorsim_core::inflation::{InflationStencil, inflate_grid};
+use indoorsim_core::{Occupancy, Point, Real};
 
 use crate::collision::CollisionChecker;
 use crate::collision::error::{CollisionError, non_negative};
@@ -79,61 +80,6 @@ impl BitPlane {
     }
 }
 
-/// Cell offsets `(dc, dr)` whose squares lie within distance `< radius` of
-/// the square at `(0, 0)`, the origin included (a cell inflates itself).
-///
-/// Two unit squares `dc` columns and `dr` rows apart have gaps
-/// `max(0, |dc| − 1)` and `max(0, |dr| − 1)`; their distance is the hypot.
-pub(crate) fn inflation_stencil(radius: Real) -> Vec<(i64, i64)> {
-    let reach = ((radius + 1.0).ceil() as i64 - 1).max(0);
-    let gap = |d: i64| (d.abs() - 1).max(0) as Real;
-    let mut stencil = Vec::new();
-    for dr in -reach..=reach {
-        for dc in -reach..=reach {
-            let (gx, gy) = (gap(dc), gap(dr));
-            if (dc == 0 && dr == 0) || gx * gx + gy * gy < radius * radius {
-                stencil.push((dc, dr));
-            }
-        }
-    }
-    stencil
-}
-
-/// Inflates the blocked cells of `raw` by `radius` cells: a cell of the
-/// result is occupied when it is blocked in `raw` or its closed square lies
-/// within distance `< radius` of a blocked square (SPEC §12, the rule the
-/// local map's inflated view uses). A negative or NaN radius inflates
-/// nothing.
-///
-/// ```
-/// use indoorsim_core::{Occupancy, OccupancyGrid};
-/// use indoorsim_planners::collision::inflate_grid;
-/// let raw = OccupancyGrid::from_ascii(".....\n.....\n..#..\n.....\n.....").unwrap();
-/// let inflated = inflate_grid(&raw, 1.0);
-/// assert!(inflated.is_blocked(1, 1)); // diagonal neighbour: distance 0 (shared corner)
-/// assert!(!inflated.is_blocked(0, 2)); // two columns away: distance 1, not < 1
-/// ```
-pub fn inflate_grid(raw: &impl Occupancy, radius: Real) -> OccupancyGrid {
-    let (w, h) = (raw.width(), raw.height());
-    let mut out = OccupancyGrid::new_free(w, h);
-    let stencil = inflation_stencil(if radius.is_nan() { 0.0 } else { radius });
-    let cells = out.cells_mut();
-    for row in 0..h {
-        for col in 0..w {
-            if !raw.is_blocked(col, row) {
-                continue;
-            }
-            for &(dc, dr) in &stencil {
-                let (c, r) = (col as i64 + dc, row as i64 + dr);
-                if c >= 0 && r >= 0 && (c as usize) < w && (r as usize) < h {
-                    cells[r as usize * w + c as usize] = 1;
-                }
-            }
-        }
-    }
-    out
-}
-
 /// The grid traversal checker (module docs): a disc robot of `radius` cells
 /// over an inflated occupancy grid.
 ///
@@ -163,7 +109,7 @@ pub struct GridDda {
     coarse_rows: BitPlane,
     coarse_cols: BitPlane,
     /// Raw-cell offsets that [`GridDda::mark_occupied`] inflates.
-    stencil: Vec<(i64, i64)>,
+    stencil: InflationStencil,
 }
 
 impl GridDda {
@@ -199,7 +145,7 @@ impl GridDda {
             cols: BitPlane::new(width, height),
             coarse_rows: BitPlane::new(height.div_ceil(BLOCK), width.div_ceil(BLOCK)),
             coarse_cols: BitPlane::new(width.div_ceil(BLOCK), height.div_ceil(BLOCK)),
-            stencil: inflation_stencil(radius),
+            stencil: InflationStencil::new(radius, width.max(height)),
         })
     }
 
@@ -239,16 +185,15 @@ impl GridDda {
     /// every cell within the inflation radius of each one (the rule of
     /// [`inflate_grid`]). Cells outside the grid are ignored.
     pub fn mark_occupied(&mut self, raw_cells: &[(usize, usize)]) {
+        // A copy (a few spans), so the cells can be set while walking it.
+        let stencil = self.stencil.clone();
         for &(col, row) in raw_cells {
-            if col >= self.width || row >= self.height {
-                continue;
-            }
-            for k in 0..self.stencil.len() {
-                let (dc, dr) = self.stencil[k];
-                let (c, r) = (col as i64 + dc, row as i64 + dr);
-                if c >= 0 && r >= 0 && (c as usize) < self.width && (r as usize) < self.height {
-                    self.set_cell(c as usize, r as usize, true);
-                }
+            if col < self.width && row < self.height {
+                stencil.for_each_span(col, row, self.width, self.height, |r, cols| {
+                    for c in cols {
+                        self.set_cell(c, r, true);
+                    }
+                });
             }
         }
     }
@@ -401,6 +346,7 @@ impl CollisionChecker for GridDda {
 mod tests {
     use super::*;
     use crate::collision::BruteForceChecker;
+    use indoorsim_core::OccupancyGrid;
     use proptest::prelude::*;
 
     fn grid() -> OccupancyGrid {
@@ -446,16 +392,6 @@ mod tests {
     fn negative_or_nan_radius_is_an_error() {
         assert!(matches!(GridDda::new(&grid(), -1.0), Err(CollisionError::InvalidParameter { .. })));
         assert!(GridDda::from_raw(&grid(), Real::NAN).is_err());
-    }
-
-    #[test]
-    fn stencil_matches_square_distance() {
-        let stencil = inflation_stencil(3.0);
-        // (4, 0): gap 3, not < 3; (3, 3): gaps 2, 2 → 2.83 < 3; (4, 1) gap (3, 0) → no.
-        assert!(!stencil.contains(&(4, 0)));
-        assert!(stencil.contains(&(3, 3)));
-        assert!(stencil.contains(&(3, -2)));
-        assert_eq!(inflation_stencil(0.0), vec![(0, 0)]);
     }
 
     #[test]
