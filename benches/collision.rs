@@ -157,16 +157,20 @@ fn bench_update(c: &mut Criterion) {
     let mut group = c.benchmark_group("map_update_360");
     for radius in [0.0, 3.0] {
         let inflated_after = inflate_grid(&after, radius);
+        let inflated_before = inflate_grid(&before, radius);
+        // What the local map reports after the scan: the cells that became
+        // blocked in its inflated view.
+        let newly_inflated: Vec<(usize, usize)> = (0..after.height())
+            .flat_map(|r| (0..after.width()).map(move |c| (c, r)))
+            .filter(|&(c, r)| inflated_after.is_blocked(c, r) && !inflated_before.is_blocked(c, r))
+            .collect();
         let grid = GridDda::from_raw(&before, radius).unwrap();
-        group.bench_function(format!("grid-dda-refresh/r{radius}"), |bench| {
+        group.bench_function(format!("grid-dda-mark/r{radius}"), |bench| {
             bench.iter_batched_ref(
                 || grid.clone(),
-                |g| g.refresh_around(&inflated_after, black_box(&cells)),
+                |g| g.mark_blocked(black_box(&newly_inflated)),
                 BatchSize::SmallInput,
             )
-        });
-        group.bench_function(format!("grid-dda-mark/r{radius}"), |bench| {
-            bench.iter_batched_ref(|| grid.clone(), |g| g.mark_occupied(black_box(&cells)), BatchSize::SmallInput)
         });
         group.bench_function(format!("grid-dda-rebuild/r{radius}"), |bench| {
             bench.iter(|| GridDda::new(black_box(&inflated_after), radius).unwrap())

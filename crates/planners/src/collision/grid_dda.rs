@@ -27,7 +27,7 @@
 //! and the cell containing `p` nearest to `S` is strictly closer than `p`, so
 //! it is inflated and the segment touches it.
 
-use indoorsim_core::inflation::{InflationStencil, inflate_grid};
+use indoorsim_core::inflation::inflate_grid;
 use indoorsim_core::{Occupancy, Point, Real};
 
 use crate::collision::CollisionChecker;
@@ -108,14 +108,12 @@ pub struct GridDda {
     /// cells is; row-major and column-major like the fine planes.
     coarse_rows: BitPlane,
     coarse_cols: BitPlane,
-    /// Raw-cell offsets that [`GridDda::mark_occupied`] inflates.
-    stencil: InflationStencil,
 }
 
 impl GridDda {
     /// A checker over `inflated` (already inflated by `radius`, e.g. the
     /// local map's inflated view) for a disc of `radius` cells. The radius is
-    /// used for the map-extent test and by [`GridDda::mark_occupied`].
+    /// used for the map-extent test.
     ///
     /// Fails when `radius` is negative or not finite.
     pub fn new(inflated: &impl Occupancy, radius: Real) -> Result<Self, CollisionError> {
@@ -145,7 +143,6 @@ impl GridDda {
             cols: BitPlane::new(width, height),
             coarse_rows: BitPlane::new(height.div_ceil(BLOCK), width.div_ceil(BLOCK)),
             coarse_cols: BitPlane::new(width.div_ceil(BLOCK), height.div_ceil(BLOCK)),
-            stencil: InflationStencil::new(radius, width.max(height)),
         })
     }
 
@@ -181,23 +178,6 @@ impl GridDda {
         self.coarse_cols.set(bc, br, block);
     }
 
-    /// Incremental update: raw cells `(col, row)` became occupied; marks
-    /// every cell within the inflation radius of each one (the rule of
-    /// [`inflate_grid`]). Cells outside the grid are ignored.
-    pub fn mark_occupied(&mut self, raw_cells: &[(usize, usize)]) {
-        // A copy (a few spans), so the cells can be set while walking it.
-        let stencil = self.stencil.clone();
-        for &(col, row) in raw_cells {
-            if col < self.width && row < self.height {
-                stencil.for_each_span(col, row, self.width, self.height, |r, cols| {
-                    for c in cols {
-                        self.set_cell(c, r, true);
-                    }
-                });
-            }
-        }
-    }
-
     /// Incremental update from an inflated view maintained elsewhere: the
     /// cells `(col, row)` of `inflated_cells` became blocked there (the
     /// local map lists them after each sensing step). Cells outside the grid
@@ -206,30 +186,6 @@ impl GridDda {
         for &(col, row) in inflated_cells {
             if col < self.width && row < self.height {
                 self.set_cell(col, row, true);
-            }
-        }
-    }
-
-    /// Incremental update from an inflated view maintained elsewhere: raw
-    /// cells `raw_cells` changed (either way), so every cell in the square of
-    /// half-side `ceil(radius) + 1` around each (one more than the inflation
-    /// reach, so a `<= r` rule is covered too) is re-read from `inflated`.
-    /// Cells outside the grid are ignored. Use this when the inflated grid's
-    /// own rule must win.
-    pub fn refresh_around(&mut self, inflated: &impl Occupancy, raw_cells: &[(usize, usize)]) {
-        let (w, h) = (self.width.min(inflated.width()), self.height.min(inflated.height()));
-        let reach = self.radius.ceil() as usize + 1;
-        for &(col, row) in raw_cells {
-            if col >= w || row >= h {
-                continue;
-            }
-            for r in row.saturating_sub(reach)..(row + reach + 1).min(h) {
-                for c in col.saturating_sub(reach)..(col + reach + 1).min(w) {
-                    let blocked = inflated.is_blocked(c, r);
-                    if blocked != self.rows.get(r, c) {
-                        self.set_cell(c, r, blocked);
-                    }
-                }
             }
         }
     }
@@ -397,15 +353,13 @@ mod tests {
     #[test]
     fn incremental_update_matches_full_build() {
         let raw = grid();
-        let mut incremental = GridDda::from_raw(&OccupancyGrid::new_free(6, 4), 1.0).unwrap();
-        incremental.mark_occupied(&[(2, 1), (99, 0)]);
+        let inflated = inflate_grid(&raw, 1.0);
+        let newly_inflated: Vec<(usize, usize)> =
+            (0..6).flat_map(|c| (0..4).map(move |r| (c, r))).filter(|&(c, r)| inflated.is_blocked(c, r)).collect();
+        let mut incremental = GridDda::empty(6, 4, 1.0).unwrap();
+        incremental.mark_blocked(&newly_inflated);
+        incremental.mark_blocked(&[(99, 0)]);
         assert_eq!(incremental, GridDda::from_raw(&raw, 1.0).unwrap());
-
-        let mut refreshed = GridDda::new(&OccupancyGrid::new_free(6, 4), 1.0).unwrap();
-        refreshed.refresh_around(&inflate_grid(&raw, 1.0), &[(2, 1)]);
-        assert_eq!(refreshed, incremental);
-        refreshed.refresh_around(&OccupancyGrid::new_free(6, 4), &[(2, 1)]);
-        assert_eq!(refreshed, GridDda::from_raw(&OccupancyGrid::new_free(6, 4), 1.0).unwrap());
     }
 
     #[test]

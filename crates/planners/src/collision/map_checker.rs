@@ -18,7 +18,8 @@
 //! with a parry kind to the parry checker itself. Keeping a parry BVH beside
 //! the grid only for those queries cost a third of a mission's CPU time.
 
-use indoorsim_core::{CellState, Occupancy, OccupancyGrid, Point, Real};
+use indoorsim_core::inflation::inflate_grid;
+use indoorsim_core::{Occupancy, OccupancyGrid, Point, Real};
 
 use crate::collision::error::CollisionError;
 use crate::collision::{
@@ -115,7 +116,8 @@ impl StaticMapChecker {
         let planning = match kind {
             CheckerKind::GridDda => {
                 let grid = GridDda::new(inflated, robot_radius)?;
-                Planning::Grid { grid, exact: BruteForceChecker::new(copy_cells(raw), robot_radius) }
+                // Radius 0 inflates nothing: a copy of the raw blocked cells.
+                Planning::Grid { grid, exact: BruteForceChecker::new(inflate_grid(raw, 0.0), robot_radius) }
             }
             CheckerKind::Parry => Planning::Parry(ParryChecker::with_query(raw, robot_radius, ParryQuery::BvhWalk)?),
             CheckerKind::ParryGeneric => {
@@ -165,19 +167,6 @@ impl StaticMapChecker {
             Planning::Parry(parry) => parry.mark_occupied(new_raw_cells),
         }
     }
-}
-
-/// The blocked cells of `raw` as a grid of its own.
-fn copy_cells(raw: &impl Occupancy) -> OccupancyGrid {
-    let mut grid = OccupancyGrid::new_free(raw.width(), raw.height());
-    for row in 0..raw.height() {
-        for col in 0..raw.width() {
-            if raw.is_blocked(col, row) {
-                grid.set_state(col, row, CellState::Occupied);
-            }
-        }
-    }
-    grid
 }
 
 impl CollisionChecker for StaticMapChecker {

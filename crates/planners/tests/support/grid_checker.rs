@@ -1,19 +1,17 @@
-//! A small exact test checker on a byte grid: the brute-force distance test
-//! (disc of `radius` against closed blocked squares), made fast by a
-//! summed-area table that skips the blocked-free parts of a segment.
+//! A small exact test checker on a byte grid: [`BruteForceChecker`] (disc of
+//! `radius` against closed blocked squares), made fast by a summed-area table
+//! that skips the blocked-free pieces of a segment.
 //!
 //! Shared by the planner integration tests and the planner benchmark (via
 //! `#[path]`); the crate's own fast checkers live in `collision/`.
 
 use indoorsim_core::{Occupancy, OccupancyGrid, Point, Real};
-use indoorsim_planners::collision::{CollisionChecker, segment_box_distance};
+use indoorsim_planners::collision::{BruteForceChecker, CollisionChecker};
 
 /// Exact disc-footprint checker over a grid, with a summed-area table.
 #[derive(Debug, Clone)]
 pub(crate) struct GridChecker {
-    width: usize,
-    height: usize,
-    blocked: Vec<bool>,
+    exact: BruteForceChecker,
     /// `(width + 1) × (height + 1)` prefix counts of blocked cells.
     sat: Vec<u32>,
     radius: Real,
@@ -23,52 +21,40 @@ impl GridChecker {
     /// A checker for a disc of `radius` cells over the blocked cells of `grid`.
     pub(crate) fn new(grid: &OccupancyGrid, radius: Real) -> Self {
         let (w, h) = (grid.width(), grid.height());
-        let blocked: Vec<bool> = (0..w * h).map(|i| grid.is_blocked(i % w, i / w)).collect();
         let mut sat = vec![0u32; (w + 1) * (h + 1)];
         for r in 0..h {
             for c in 0..w {
                 sat[(r + 1) * (w + 1) + c + 1] =
-                    u32::from(blocked[r * w + c]) + sat[r * (w + 1) + c + 1] + sat[(r + 1) * (w + 1) + c]
+                    u32::from(grid.is_blocked(c, r)) + sat[r * (w + 1) + c + 1] + sat[(r + 1) * (w + 1) + c]
                         - sat[r * (w + 1) + c];
             }
         }
-        Self { width: w, height: h, blocked, sat, radius }
+        Self { exact: BruteForceChecker::new(grid.clone(), radius), sat, radius }
     }
 
     /// Blocked cells in columns `c0..=c1`, rows `r0..=r1`.
     fn count(&self, c0: usize, r0: usize, c1: usize, r1: usize) -> u32 {
-        let w = self.width + 1;
+        let w = self.exact.grid().width() + 1;
         self.sat[(r1 + 1) * w + c1 + 1] + self.sat[r0 * w + c0]
             - self.sat[r0 * w + c1 + 1]
             - self.sat[(r1 + 1) * w + c0]
     }
 
+    /// One piece of a segment: free without looking at cells when its
+    /// bounding box (grown by the radius) holds no blocked cell.
     fn piece_free(&self, a: Point, b: Point) -> bool {
         let r = self.radius;
+        let (w, h) = (self.exact.grid().width(), self.exact.grid().height());
         let col0 = (a.x.min(b.x) - r - 1.0).floor().max(0.0) as usize;
         let row0 = (a.y.min(b.y) - r - 1.0).floor().max(0.0) as usize;
-        let col1 = ((a.x.max(b.x) + r).floor() as usize).min(self.width - 1);
-        let row1 = ((a.y.max(b.y) + r).floor() as usize).min(self.height - 1);
-        if self.count(col0, row0, col1, row1) == 0 {
-            return true;
-        }
-        for row in row0..=row1 {
-            for col in col0..=col1 {
-                if self.blocked[row * self.width + col] {
-                    let min = Point::new(col as Real, row as Real);
-                    let max = Point::new(col as Real + 1.0, row as Real + 1.0);
-                    if segment_box_distance(a, b, min, max) <= r {
-                        return false;
-                    }
-                }
-            }
-        }
-        true
+        let col1 = ((a.x.max(b.x) + r).floor() as usize).min(w - 1);
+        let row1 = ((a.y.max(b.y) + r).floor() as usize).min(h - 1);
+        self.count(col0, row0, col1, row1) == 0 || self.exact.segment_free(a, b)
     }
 
     fn capsule_free(&self, a: Point, b: Point) -> bool {
         let r = self.radius;
-        let (w, h) = (self.width as Real, self.height as Real);
+        let (w, h) = (self.exact.grid().width() as Real, self.exact.grid().height() as Real);
         let finite = a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite();
         if !finite || a.x.min(b.x) - r < 0.0 || a.y.min(b.y) - r < 0.0 || a.x.max(b.x) + r > w || a.y.max(b.y) + r > h {
             return false;
