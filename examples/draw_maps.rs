@@ -158,11 +158,12 @@ fn building() -> Canvas {
     c.block(rect(300, 210, 312, 222));
     c.block(rect(420, 100, 432, 112));
     c.block(rect(210, 90, 220, 130));
-    // R3 hall (scenario B): furniture kept off the B diagonal.
+    // R3 hall (scenario B): furniture along the walls, well off the B diagonal
+    // and more than λ from B's goal (maps/README.md).
     c.block(rect(700, 30, 760, 50)); // sofa
     c.block(rect(520, 200, 540, 220)); // plant box
-    c.block(rect(600, 190, 660, 220)); // table
-    c.block(rect(780, 120, 796, 180)); // shelf on the east wall
+    c.block(rect(470, 130, 530, 160)); // table
+    c.block(rect(780, 60, 796, 120)); // shelf on the east wall
     // Corridor: a bin and a plant.
     c.block(rect(300, 270, 310, 280));
     c.block(rect(560, 314, 572, 326));

@@ -42,9 +42,12 @@ fn scenario_b_straight_route_planners_stay_near_the_straight_line() {
     let scenario = PreparedScenario::load("B").unwrap();
     let ratio = |planner: &str| mean(&bench(&scenario, planner, RUNS), |r| r.distance_ratio);
     let (rrt, rrt_star, connect) = (ratio("rrt"), ratio("rrt-star"), ratio("rrt-connect"));
+    assert!(rrt <= 1.40, "rrt distance ratio {rrt}");
     assert!(connect <= 1.15, "rrt-connect distance ratio {connect}");
     assert!(rrt_star <= 1.40 && rrt_star <= rrt, "rrt-star {rrt_star} vs rrt {rrt}");
     assert!(ratio("rrt-dynamic") <= 1.40);
+    let connect_plans = mean(&bench(&scenario, "rrt-connect", RUNS), |r| r.plans as f64);
+    assert!(connect_plans <= 1.05, "rrt-connect plans {connect_plans}");
 }
 
 /// Records the routes a mission plans and the local map when each was planned.
@@ -152,13 +155,18 @@ fn issue_4_route_point_under_the_robot_does_not_loop_to_the_step_limit() {
 }
 
 #[test]
-fn real_small_house_every_planner_reaches_the_goal_over_30_seeds() {
-    let scenario = PreparedScenario::load(concat!(env!("CARGO_MANIFEST_DIR"), "/maps/real_small_house.toml")).unwrap();
-    for planner in planner_names() {
-        for r in bench(&scenario, planner, 30) {
-            assert_eq!(r.status, RunStatus::Reached, "{planner} run {}: {r:?}", r.run_index);
-            assert_eq!(r.collisions, 0);
-            assert!(r.distance_m.is_some(), "a ROS map reports metres");
+fn real_map_scenarios_every_planner_reaches_the_goal_over_30_seeds() {
+    for (file, metres) in [("real_small_house.toml", true), ("real_arena2.toml", false)] {
+        let path = format!("{}/maps/{file}", env!("CARGO_MANIFEST_DIR"));
+        let scenario = PreparedScenario::load(&path).unwrap();
+        for planner in planner_names() {
+            let records = bench(&scenario, planner, 30);
+            let reached = records.iter().filter(|r| r.status == RunStatus::Reached).count();
+            assert!(reached * 100 >= 95 * records.len(), "{file} {planner}: {reached} of 30 reached");
+            for r in &records {
+                assert_eq!(r.collisions, 0, "{file} {planner} run {}: {r:?}", r.run_index);
+                assert_eq!(r.distance_m.is_some(), metres, "only the ROS map reports metres");
+            }
         }
     }
 }

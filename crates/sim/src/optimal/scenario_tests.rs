@@ -171,6 +171,18 @@ fn scenario_b_long_clear_straight_line() {
     assert!(gap >= s.radius + 1.0, "B clearance {gap} < r + 1");
     let path = optimal_path(&grid, s.radius, s.start, s.goal).unwrap().unwrap();
     assert_eq!(path.waypoints.len(), 2, "B's optimum is the straight line");
+    // No first λ-step from the goal can cross an interior wall (unseen at the
+    // start): within λ = 50 of the goal only the building's outer wall, with
+    // nothing beyond it, is occupied.
+    let outer = |c: usize, r: usize| c < 4 || r < 4 || c >= grid.width() - 4 || r >= grid.height() - 4;
+    for r in 0..grid.height() {
+        for c in 0..grid.width() {
+            if grid.is_blocked(c, r) && !outer(c, r) {
+                let d = segment_square_distance(s.goal, s.goal, c as i64, r as i64).sqrt();
+                assert!(d > 50.0, "interior cell ({c}, {r}) is {d} from B's goal");
+            }
+        }
+    }
 }
 
 #[test]
@@ -194,14 +206,50 @@ fn corridor_people_corridor_is_the_only_way_and_people_stay_in_free_space() {
     assert_eq!(optimal_path(&grid, s.radius, s.start, s.goal).unwrap(), None);
 }
 
+/// The `.scen` rows of `path`: (bucket, start cell, goal cell, optimal length).
+fn scen_rows(path: &Path) -> Vec<(u32, Point, Point, Real)> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    text.lines()
+        .skip(1)
+        .filter(|line| !line.trim().is_empty())
+        .map(|line| {
+            let f: Vec<&str> = line.split('\t').collect();
+            let num = |i: usize| f[i].parse::<Real>().unwrap();
+            (f[0].parse().unwrap(), p(num(4), num(5)), p(num(6), num(7)), num(8))
+        })
+        .collect()
+}
+
 #[test]
-fn real_arena2_pair_is_reachable_and_matches_scen_row() {
+fn real_arena2_pair_is_the_highest_scen_bucket_its_robot_can_solve() {
     let s = load_scenario("real_arena2.toml");
     assert!(s.map.ends_with("tests/data/real/movingai/arena2.map"));
     let grid = load_movingai(&movingai_dir().join("arena2.map"));
-    let graph = VisibilityGraph::new(&grid, s.radius).unwrap();
-    let path = graph.shortest_path(s.start, s.goal).unwrap().expect("arena2 pair reachable");
-    assert!(path.length <= 360.710_678_10 + 1e-6, "{}", path.length);
+    let rows = scen_rows(&movingai_dir().join("arena2.map.scen"));
+    let centre = |c: Point| c + indoorsim_core::Vector::new(0.5, 0.5);
+    let &(bucket, _, _, scen_length) = rows
+        .iter()
+        .find(|(_, a, b, _)| centre(*a) == s.start && centre(*b) == s.goal)
+        .expect("the pair is a .scen row");
+    assert_eq!(bucket, 83);
+
+    // Cross-check at r = 0: the any-angle optimum is never longer than the
+    // 8-connected one.
+    let point = VisibilityGraph::new(&grid, 0.0).unwrap();
+    let any_angle = point.shortest_path(s.start, s.goal).unwrap().expect("reachable");
+    assert!(any_angle.length <= scen_length + 1e-6, "{} > {scen_length}", any_angle.length);
+
+    // At the scenario's radius the pair is reachable, and no row of a higher
+    // bucket is: they all end behind the 1-cell gap at (35-36, 98).
+    assert!(s.radius > 0.0);
+    let robot = VisibilityGraph::new(&grid, s.radius).unwrap();
+    assert!(robot.shortest_path(s.start, s.goal).unwrap().is_some());
+    let higher: Vec<_> = rows.iter().filter(|row| row.0 > bucket).collect();
+    assert_eq!(higher.len(), 70);
+    for (b, start, goal, _) in higher {
+        assert_eq!(robot.shortest_path(centre(*start), centre(*goal)).unwrap(), None, "bucket {b}: {start} -> {goal}");
+        assert!(point.shortest_path(centre(*start), centre(*goal)).unwrap().is_some(), "solvable at r = 0");
+    }
 }
 
 #[test]
