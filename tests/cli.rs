@@ -449,6 +449,24 @@ fn unreachable_goal_in_run_is_planner_failed_with_exit_0() {
     assert_eq!(records[1]["status"], "planner_failed");
 }
 
+#[test]
+fn static_point_robot_scenario_warns_on_stderr_and_still_runs() {
+    let dir = scratch("point-robot");
+    let rows = vec!["........................................"; 30];
+    write_pgm(&dir.join("open.pgm"), &rows);
+    let toml = "map = \"open.pgm\"\nstart = [5.5, 15.5]\ngoal = [35.5, 15.5]\n[robot]\nradius = 0.0\n";
+    std::fs::write(dir.join("open.toml"), toml).unwrap();
+    let scenario = dir.join("open.toml").display().to_string();
+    let out = run(&["run", "--scenario", &scenario, "--planner", "rrt", "--seed", "1", "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(stderr(&out).contains("robot.radius = 0"), "{}", stderr(&out));
+    assert_eq!(check_stream(&stdout(&out), "run")[1]["status"], "reached");
+    let with_radius = toml.replace("radius = 0.0", "radius = 1.0");
+    std::fs::write(dir.join("open.toml"), with_radius).unwrap();
+    let out = run(&["run", "--scenario", &scenario, "--planner", "rrt", "--seed", "1", "--json"]);
+    assert!(!stderr(&out).contains("robot.radius"), "{}", stderr(&out));
+}
+
 // ---------------------------------------------------------------- bad input
 
 #[test]

@@ -7,7 +7,9 @@ use super::Scenario;
 use crate::error::ScenarioError;
 
 /// Cells nearer than this are resolved by 1° beams (`1 / tan 1°` ≈ 57.3,
-/// SPEC §12): a static scenario with `λ + r` at most this is collision-free.
+/// SPEC §12): a static scenario with `λ + r` at most this is collision-free,
+/// provided `r > 0` (a point robot can still graze into a cell hidden behind
+/// a seen corner: [`ScenarioWarning::PointRobot`]).
 pub const BEAM_RESOLVED_RANGE: Real = 57.0;
 
 /// A non-fatal remark about a scenario, for the CLI to print.
@@ -23,6 +25,16 @@ pub enum ScenarioWarning {
         /// `planner.range + robot.radius`, cells.
         reach: Real,
     },
+    /// A static scenario with a point robot (`robot.radius = 0`): a route may
+    /// graze the corner of a seen obstacle into a cell that the obstacle
+    /// hides from every beam (unseen cells are free on the local map), so
+    /// collisions are possible whatever `λ` is. Any radius > 0 puts an
+    /// inflated margin around seen corners, which is how the built-in
+    /// static scenarios stay collision-free.
+    PointRobot {
+        /// The scenario's file name for messages.
+        file: String,
+    },
 }
 
 impl std::fmt::Display for ScenarioWarning {
@@ -32,6 +44,11 @@ impl std::fmt::Display for ScenarioWarning {
                 f,
                 "scenario {file}: planner.range + robot.radius = {reach} cells exceeds {BEAM_RESOLVED_RANGE}; \
                  1° beams may miss thin obstacles that far away, so collisions are possible"
+            ),
+            ScenarioWarning::PointRobot { file } => write!(
+                f,
+                "scenario {file}: robot.radius = 0; a point robot can graze a seen corner into a cell that \
+                 corner hides from the sensor, so collisions are possible (give the robot a radius > 0)"
             ),
         }
     }
@@ -110,20 +127,29 @@ impl Scenario {
         Ok(())
     }
 
-    /// Non-fatal remarks (SPEC §12: a static scenario with `λ + r > 57`
-    /// is not guaranteed collision-free).
+    /// Non-fatal remarks about static scenarios (no movers): `λ + r > 57`
+    /// (SPEC §12: not guaranteed collision-free) or a point robot.
     ///
     /// ```
-    /// use indoorsim_sim::ScenarioFile;
-    /// let text = "map = \"m.png\"\nstart = [1, 1]\ngoal = [9, 9]\n[planner]\nrange = 60.0";
+    /// use indoorsim_sim::{ScenarioFile, ScenarioWarning};
+    /// let text = "map = \"m.png\"\nstart = [1, 1]\ngoal = [9, 9]\n[robot]\nradius = 1.0\n[planner]\nrange = 60.0";
     /// let s = ScenarioFile::parse(text, "m.toml").unwrap().resolve(None).unwrap();
-    /// assert_eq!(s.warnings().len(), 1);
+    /// assert!(matches!(s.warnings()[..], [ScenarioWarning::BeamGap { .. }]));
+    /// let point = text.replace("radius = 1.0", "radius = 0.0").replace("60.0", "50.0");
+    /// let s = ScenarioFile::parse(&point, "m.toml").unwrap().resolve(None).unwrap();
+    /// assert!(matches!(s.warnings()[..], [ScenarioWarning::PointRobot { .. }]));
     /// ```
     pub fn warnings(&self) -> Vec<ScenarioWarning> {
         let mut out = Vec::new();
+        if !self.movers.is_empty() {
+            return out;
+        }
         let reach = self.planner.range + self.robot.radius;
-        if self.movers.is_empty() && reach > BEAM_RESOLVED_RANGE {
+        if reach > BEAM_RESOLVED_RANGE {
             out.push(ScenarioWarning::BeamGap { file: self.file.clone(), reach });
+        }
+        if self.robot.radius == 0.0 {
+            out.push(ScenarioWarning::PointRobot { file: self.file.clone() });
         }
         out
     }
