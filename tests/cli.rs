@@ -265,6 +265,21 @@ fn bench_json_matches_the_golden_file_and_the_schema() {
 }
 
 #[test]
+fn bench_shortcut_variant_follows_the_schema_and_names_itself() {
+    let out = run(&["bench", "--scenario", "B", "--planner", "rrt+shortcut", "--runs", "3", "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let records = check_stream(&stdout(&out), "run");
+    assert_eq!(records.len(), 1 + 3 + 1);
+    for record in &records[1..] {
+        assert_eq!(record["planner"], "rrt+shortcut", "{record}");
+    }
+    assert!(records[1..4].iter().all(|r| r["status"] == "reached"), "{records:?}");
+    let shown = stdout(&run(&["planners", "--show", "rrt+shortcut"]));
+    assert!(shown.starts_with("rrt+shortcut: ") && shown.contains("goal_bias"), "{shown}");
+    assert_bad_input(&["bench", "--scenario", "B", "--runs", "1", "--planner", "rrt-dynamic+shortcut"], "rrt+shortcut");
+}
+
+#[test]
 fn run_with_a_bench_seed_reproduces_the_bench_record() {
     let out = run(&["bench", "--scenario", "B", "--runs", "2", "--planner", "rrt", "--seed", "3", "--json"]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
@@ -553,9 +568,10 @@ fn closed_stdout_pipe_exits_quietly() {
 fn planners_and_scenarios_list_and_show() {
     let out = run(&["planners"]);
     assert_eq!(out.status.code(), Some(0));
-    for name in ["rrt", "rrt-star", "rrt-connect", "rrt-dynamic"] {
+    for name in ["rrt", "rrt-star", "rrt-connect", "rrt-dynamic", "rrt+shortcut", "rrt-connect+shortcut"] {
         assert!(stdout(&out).lines().any(|l| l.starts_with(name)), "{name} missing");
     }
+    assert!(!stdout(&out).contains("rrt-dynamic+shortcut"), "rrt-dynamic has no shortcut variant");
     let out = stdout(&run(&["planners", "--show", "rrt-star"]));
     for needle in ["refine_samples", "1000", "samples", "goal_bias", "0.05", "[0, 1]"] {
         assert!(out.contains(needle), "planners --show lacks {needle}: {out}");

@@ -47,6 +47,20 @@ fn scenario_b_straight_route_planners_stay_near_the_straight_line() {
     assert!(ratio("rrt-dynamic") <= 1.40);
 }
 
+#[test]
+fn scenario_a_rrt_shortcut_travels_within_1_5x_of_rrt_star_and_records_its_name() {
+    let scenario = PreparedScenario::load("A").unwrap();
+    let shortcut = bench(&scenario, "rrt+shortcut", RUNS);
+    for r in &shortcut {
+        assert_eq!(r.status, RunStatus::Reached, "rrt+shortcut run {}: {r:?}", r.run_index);
+        assert_eq!(r.collisions, 0);
+        assert_eq!(r.planner, "rrt+shortcut");
+    }
+    let (shortcut, rrt_star) =
+        (mean(&shortcut, |r| r.distance_ratio), mean(&bench(&scenario, "rrt-star", RUNS), |r| r.distance_ratio));
+    assert!(shortcut <= 1.5 * rrt_star, "rrt+shortcut distance ratio {shortcut} vs rrt-star {rrt_star}");
+}
+
 /// Records the routes a mission plans and the local map when each was planned.
 #[derive(Default)]
 struct RouteLog {

@@ -66,7 +66,7 @@ pub(crate) struct BenchArgs {
     /// Missions per planner and scenario.
     #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..))]
     pub(crate) runs: u64,
-    /// Planners, comma-separated, or `all`.
+    /// Planners, comma-separated, or `all` (the four of the source study; variants such as rrt+shortcut by name).
     #[arg(long, default_value = "all", value_delimiter = ',')]
     pub(crate) planner: Vec<String>,
     /// Base seed; run i uses run_seed(seed, i).

@@ -2,7 +2,7 @@
 
 use std::io::Write;
 
-use indoorsim_planners::{by_name, planner_names};
+use indoorsim_planners::{all_planner_names, by_name};
 
 use crate::args::ShowArgs;
 use crate::output::text_table;
@@ -11,8 +11,7 @@ pub(crate) fn run(args: ShowArgs) -> anyhow::Result<()> {
     let mut stdout = std::io::stdout().lock();
     match &args.show {
         None => {
-            let rows = planner_names()
-                .iter()
+            let rows = all_planner_names()
                 .map(|name| by_name(name).map(|p| vec![name.to_string(), p.info().summary.to_string()]))
                 .collect::<Result<Vec<_>, _>>()?;
             write!(stdout, "{}", text_table(&["planner", "summary"], &rows))?;

@@ -1,7 +1,7 @@
 //! Pieces several commands share: scenario loading, planner lists,
 //! `--param` parsing, the JSON meta line.
 
-use indoorsim_planners::planner_names;
+use indoorsim_planners::{all_planner_names, planner_names};
 use indoorsim_sim::{PlannerChoice, PreparedScenario};
 
 use crate::args::MissionArgs;
@@ -30,16 +30,17 @@ pub(crate) fn load_scenario(name: &str) -> anyhow::Result<PreparedScenario> {
     Ok(prepared)
 }
 
-/// Expands `all` and checks each name against the registry.
+/// Expands `all` (the source study's four planners, not the named variants
+/// such as `rrt+shortcut`) and checks each name against the registry.
 pub(crate) fn planner_list(names: &[String]) -> anyhow::Result<Vec<String>> {
-    let known = planner_names();
     let mut out = Vec::new();
     for name in names.iter().map(|s| s.trim()).filter(|s| !s.is_empty()) {
         if name == "all" {
-            out.extend(known.iter().map(|s| s.to_string()));
-        } else if known.contains(&name) {
+            out.extend(planner_names().iter().map(|s| s.to_string()));
+        } else if all_planner_names().any(|known| known == name) {
             out.push(name.to_string());
         } else {
+            let known: Vec<_> = all_planner_names().collect();
             return Err(bad_input(format!("unknown planner {name:?}; known planners: {}", known.join(", "))));
         }
     }
@@ -61,7 +62,7 @@ pub(crate) fn planner_choice(planner: &str, params: &[String]) -> anyhow::Result
         let (who, key) = target
             .split_once('.')
             .ok_or_else(|| bad_input(format!("--param {param:?}: expected PLANNER.KEY=VALUE")))?;
-        if who != "all" && !planner_names().contains(&who) {
+        if who != "all" && !all_planner_names().any(|known| known == who) {
             return Err(bad_input(format!("--param {param:?}: unknown planner {who:?}")));
         }
         if who == planner {

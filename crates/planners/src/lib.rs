@@ -11,6 +11,7 @@ mod rrt;
 mod rrt_connect;
 mod rrt_dynamic;
 mod rrt_star;
+mod shortcut;
 mod steer;
 mod tree;
 
@@ -19,8 +20,9 @@ pub use planner::{
     Bounds, Budget, MotionLimits, Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, TreeSnapshot,
     route_length,
 };
-pub use registry::{by_name, planner_names};
+pub use registry::{all_planner_names, by_name, planner_names, variant_names};
 pub use rrt::Rrt;
 pub use rrt_connect::RrtConnect;
 pub use rrt_dynamic::RrtDynamic;
 pub use rrt_star::RrtStar;
+pub use shortcut::Shortcut;

@@ -10,7 +10,8 @@ mod support {
 use indoorsim_core::{OccupancyGrid, Point, Real};
 use indoorsim_planners::collision::{BruteForceChecker, CollisionChecker};
 use indoorsim_planners::{
-    Bounds, Plan, PlanError, PlanRequest, Planner, RrtStar, RrtStarParams, by_name, planner_names, route_length,
+    Bounds, Plan, PlanError, PlanRequest, Planner, RrtStar, RrtStarParams, all_planner_names, by_name, planner_names,
+    route_length,
 };
 use proptest::prelude::*;
 use rand::SeedableRng;
@@ -51,7 +52,7 @@ proptest! {
     fn every_route_is_free_on_the_map_it_was_planned_on(
         cols in 2usize..4, rows in 1usize..3, room in 16usize..36, door in 3usize..6,
         map_seed in 0u64..1000, seed in 0u64..1000,
-        radius_index in 0usize..3, planner_index in 0usize..4, range in 8.0..60.0f64,
+        radius_index in 0usize..3, planner_index in 0usize..7, range in 8.0..60.0f64,
     ) {
         let radius = [0.0, 0.5, 1.0][radius_index];
         let grid = rooms(cols, rows, room, door, map_seed);
@@ -65,8 +66,8 @@ proptest! {
         );
         req.range = range.round();
         req.goal_tolerance = req.range;
-        let mut planner = by_name(planner_names()[planner_index]).unwrap();
-        let plan = planner.plan(&req, &mut rng(seed)).unwrap();
+        let name = all_planner_names().nth(planner_index).unwrap();
+        let plan = by_name(name).unwrap().plan(&req, &mut rng(seed)).unwrap();
         assert_route_valid(&plan, &req, &reference);
         prop_assert!(plan.stats.iterations <= req.budget.max_samples);
         prop_assert!(plan.stats.tree_size >= 1);
@@ -81,7 +82,7 @@ proptest! {
     #[test]
     fn no_two_consecutive_route_points_are_equal(
         room in 16usize..30, map_seed in 0u64..1000, seed in 0u64..1000,
-        planner_index in 0usize..4, goal_kind in 0usize..3, dx in -3.0..3.0f64,
+        planner_index in 0usize..7, goal_kind in 0usize..3, dx in -3.0..3.0f64,
     ) {
         let grid = rooms(2, 1, room, 4, map_seed);
         let checker = GridChecker::new(&grid, 0.0);
@@ -93,7 +94,7 @@ proptest! {
             _ => room_centre(1, 0, room),
         };
         let req = PlanRequest::new(&checker, start, goal, Bounds::of_map(grid.width(), grid.height()));
-        let plan = by_name(planner_names()[planner_index]).unwrap().plan(&req, &mut rng(seed)).unwrap();
+        let plan = by_name(all_planner_names().nth(planner_index).unwrap()).unwrap().plan(&req, &mut rng(seed)).unwrap();
         assert_route_valid(&plan, &req, &reference);
         prop_assert_eq!(plan.route.len() == 1, start == goal);
     }
@@ -185,7 +186,7 @@ fn same_seed_gives_the_identical_route_for_every_planner() {
     let grid = far_pair_map();
     let checker = GridChecker::new(&grid, 0.5);
     let req = far_request(&checker, &grid);
-    for &name in planner_names() {
+    for name in all_planner_names() {
         let a = by_name(name).unwrap().plan(&req, &mut rng(42)).unwrap();
         let mut reused = by_name(name).unwrap();
         reused.plan(&req, &mut rng(7)).unwrap(); // buffers reused from another call
@@ -227,7 +228,7 @@ fn start_in_the_inflated_margin_plans_with_an_exact_first_edge() {
     let grid = rooms(2, 1, 30, 8, 3); // doors wide enough for the radius-2 disc
     let checker = MarginChecker { inflated: GridChecker::new(&grid, 2.0), exact: GridChecker::new(&grid, 0.5) };
     let start = Point::new(1.6, 15.0); // 0.6 from the outer wall
-    for &name in planner_names() {
+    for name in all_planner_names() {
         let req = PlanRequest::new(&checker, start, room_centre(1, 0, 30), Bounds::of_map(grid.width(), grid.height()));
         let plan = by_name(name).unwrap().plan(&req, &mut rng(5)).unwrap();
         assert_eq!(plan.route[0], start);

@@ -29,7 +29,7 @@ mod _indoorsim {
     #[pymodule_export]
     use crate::map::{Map, load_map};
     #[pymodule_export]
-    use crate::run::{RunResult, bench, plan, run, sense, summarize};
+    use crate::run::{RunResult, bench, plan, planners, run, sense, summarize};
     #[pymodule_export]
     use crate::scenario::{PyScenario, load_scenario, scenario, scenarios};
 

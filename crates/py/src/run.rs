@@ -12,7 +12,7 @@ use std::time::Duration;
 use indoorsim_core::sensor::{RangeSensor, Scan};
 use indoorsim_core::{Occupancy, Point, Pose, Real};
 use indoorsim_planners::collision::{CheckerKind, MapChecker, inflate_grid};
-use indoorsim_planners::{Bounds, PlanRequest, Planner, by_name, planner_names};
+use indoorsim_planners::{Bounds, PlanRequest, Planner, all_planner_names, by_name, planner_names};
 use indoorsim_sim::{
     BenchOptions, MissionEvent, MissionObserver, PlannerChoice, RunMetrics, SensorKind, SimError, StreamId, make_jobs,
     run_jobs, stream_rng,
@@ -266,6 +266,14 @@ pub(crate) fn run(
     })
 }
 
+/// The planner names ``run``, ``bench`` and ``plan`` accept: the source
+/// study's four (the default ``bench`` set), then named variants such as
+/// ``rrt+shortcut`` (the inner planner's route, shortcut).
+#[pyfunction]
+pub(crate) fn planners() -> Vec<&'static str> {
+    all_planner_names().collect()
+}
+
 /// Runs ``runs`` missions of every planner on every scenario on a pool of
 /// ``threads`` threads (``None`` or 0: one per core, as the CLI's
 /// ``--threads 0``) and returns the run records
@@ -274,8 +282,9 @@ pub(crate) fn run(
 /// turns them into a table.
 ///
 /// ``scenarios`` holds ``Scenario`` objects or built-in names; ``planners``
-/// holds registry names or Python planner objects (``None``: every built-in
-/// planner). Runs without the GIL; Ctrl-C (``KeyboardInterrupt``) stops the
+/// holds registry names or Python planner objects (``None``: the source
+/// study's four built-in planners, not the variants such as
+/// ``rrt+shortcut``). Runs without the GIL; Ctrl-C (``KeyboardInterrupt``) stops the
 /// benchmark after the missions under way, and the first exception of a
 /// Python planner stops it and is raised.
 ///

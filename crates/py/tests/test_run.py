@@ -128,6 +128,20 @@ def test_bench_records_are_ordered_and_summarize() -> None:
         indoorsim.summarize([{"scenario": "B"}])
 
 
+def test_shortcut_variants_are_listed_and_benchmarked_by_name() -> None:
+    names = indoorsim.planners()
+    assert names[:4] == ["rrt", "rrt-star", "rrt-dynamic", "rrt-connect"]
+    assert {"rrt+shortcut", "rrt-connect+shortcut"} <= set(names)
+    assert "rrt-dynamic+shortcut" not in names
+    records = indoorsim.bench("B", ["rrt", "rrt+shortcut"], runs=3, seed=1)
+    assert [r["planner"] for r in records] == ["rrt"] * 3 + ["rrt+shortcut"] * 3
+    assert all(r["status"] == "reached" and r["collisions"] == 0 for r in records)
+    assert [r["seed"] for r in records[:3]] == [r["seed"] for r in records[3:]]
+    assert {r["planner"] for r in indoorsim.bench("B", runs=1)} == set(names[:4])
+    with pytest.raises(ValueError, match="rrt-dynamic\\+shortcut"):
+        indoorsim.bench("B", "rrt-dynamic+shortcut", runs=1)
+
+
 def test_bench_records_load_into_pandas() -> None:
     pd = pytest.importorskip("pandas")
     frame = pd.DataFrame(indoorsim.bench(["B"], ["rrt"], runs=2, seed=1))

@@ -17,6 +17,7 @@ __all__ = [
     "load_map",
     "load_scenario",
     "plan",
+    "planners",
     "run",
     "scenario",
     "scenarios",
@@ -217,6 +218,9 @@ def run(
     params: dict[str, _ParamValue] | None = None,
 ) -> RunResult:
     """Run one mission; ``params`` overrides a built-in planner's parameters."""
+
+def planners() -> list[str]:
+    """Planner names: the source study's four (the default ``bench`` set), then variants (``rrt+shortcut``)."""
 
 def bench(
     scenarios: Scenario | str | Iterable[Scenario | str],

@@ -1,0 +1,393 @@
+//! Route shortcutting: a planner variant that runs an inner planner and then
+//! straightens its route (SPEC §5 *beyond*; SPEC §12 keeps it a separately
+//! named planner, `<inner>+shortcut`, so default results stay vanilla).
+//!
+//! 1. Plan with the inner planner (its RNG draws are the only random ones;
+//!    shortcutting draws none).
+//! 2. Shortcut greedily: from the current route point, jump to the farthest
+//!    later route point whose straight segment is free, and repeat from
+//!    there until the goal. A jump is free when each of its equal pieces of
+//!    at most λ is free on the request's checker; the next point is the
+//!    fallback, its edge having been checked by the inner planner.
+//! 3. The route is the pieces of the jumps, so every edge of it was checked
+//!    free and is at most λ long; it still starts at the start and ends at
+//!    the exact goal, and it is never longer than the inner route (each jump
+//!    replaces a sub-path by its chord).
+//!
+//! When only the exact footprint is free at the start (a newly inflated
+//! margin covers it, SPEC §12), the inner planner's first edge, which it
+//! checked with the exact footprint, is kept as it is and shortcutting starts
+//! at its end, so every other edge is checked against the inflated map.
+//!
+//! Planners that time their edges against predicted movers (RRT-Dynamic)
+//! cannot be wrapped: a shortcut changes arrival times, so the timed checks
+//! would no longer hold without re-timing the route.
+//!
+//! Reference: greedy line-of-sight shortcutting, as surveyed by R. Geraerts
+//! and M. H. Overmars, "Creating high-quality paths for motion planning",
+//! IJRR 2007 (here deterministic: the farthest visible point, not a random
+//! pair).
+
+use std::sync::{Mutex, PoisonError};
+
+use indoorsim_core::{Point, Real};
+
+use crate::collision::CollisionChecker;
+use crate::planner::{Plan, PlanError, PlanRequest, Planner, PlannerInfo};
+use crate::steer::Stopwatch;
+
+/// The shortcutting variant of an inner planner (`rrt+shortcut`, …).
+///
+/// ```
+/// use indoorsim_core::{OccupancyGrid, Point};
+/// use indoorsim_planners::{Bounds, PlanRequest, Planner, Rrt, Shortcut, collision::BruteForceChecker};
+/// use rand::SeedableRng;
+/// let grid = OccupancyGrid::from_ascii("..........\n....##....\n....##....\n..........").unwrap();
+/// let checker = BruteForceChecker::new(grid, 0.0);
+/// let mut req = PlanRequest::new(&checker, Point::new(0.5, 1.5), Point::new(9.5, 2.5), Bounds::of_map(10, 4));
+/// req.range = 2.0;
+/// let mut planner = Shortcut::new(Box::new(Rrt::default())).unwrap();
+/// assert_eq!(planner.name(), "rrt+shortcut");
+/// let plan = planner.plan(&req, &mut rand_chacha::ChaCha8Rng::seed_from_u64(1)).unwrap();
+/// assert_eq!((plan.route.first(), plan.route.last()), (Some(&req.start), Some(&req.goal)));
+/// assert!(plan.route.windows(2).all(|w| (w[1] - w[0]).norm() <= 2.0 + 1e-9));
+/// ```
+#[derive(Debug)]
+pub struct Shortcut {
+    inner: Box<dyn Planner>,
+    name: &'static str,
+}
+
+impl Shortcut {
+    /// Wraps `inner`; its name becomes `<inner>+shortcut`. A planner that
+    /// predicts movers over time is refused with
+    /// [`PlanError::InvalidParameter`] (its timed edges cannot be shortcut
+    /// without re-timing them).
+    pub fn new(inner: Box<dyn Planner>) -> Result<Self, PlanError> {
+        if inner.predicts_movers() {
+            return Err(PlanError::InvalidParameter {
+                name: "inner".into(),
+                value: inner.name().into(),
+                expected: "a planner with untimed edges (timed edges cannot be shortcut without re-timing)".into(),
+            });
+        }
+        let name = variant_name(inner.name());
+        Ok(Self { inner, name })
+    }
+
+    /// The wrapped planner.
+    pub fn inner(&self) -> &dyn Planner {
+        self.inner.as_ref()
+    }
+}
+
+/// `<inner>+shortcut` as a `&'static str`, made once per inner name (the
+/// names are the inner planners' own static names, so the set is small and
+/// fixed; nothing is allocated after the first call per name).
+fn variant_name(inner: &'static str) -> &'static str {
+    static NAMES: Mutex<Vec<(&'static str, &'static str)>> = Mutex::new(Vec::new());
+    let mut names = NAMES.lock().unwrap_or_else(PoisonError::into_inner);
+    if let Some(&(_, name)) = names.iter().find(|(known, _)| *known == inner) {
+        return name;
+    }
+    let name: &'static str = Box::leak(format!("{inner}+shortcut").into_boxed_str());
+    names.push((inner, name));
+    name
+}
+
+impl Planner for Shortcut {
+    fn name(&self) -> &'static str {
+        self.name
+    }
+
+    fn info(&self) -> PlannerInfo {
+        PlannerInfo {
+            name: self.name,
+            summary: "the inner planner's route, shortcut greedily to the farthest free route point and split into \
+                      pieces <= λ",
+            reference: "R. Geraerts, M. H. Overmars, Creating high-quality paths for motion planning, 2007",
+            params: self.inner.info().params,
+        }
+    }
+
+    fn set_param(&mut self, name: &str, value: &str) -> Result<(), PlanError> {
+        self.inner.set_param(name, value).map_err(|err| match err {
+            PlanError::UnknownParameter { name, .. } => PlanError::UnknownParameter { planner: self.name.into(), name },
+            other => other,
+        })
+    }
+
+    fn set_record_tree(&mut self, on: bool) {
+        self.inner.set_record_tree(on);
+    }
+
+    fn plan(&mut self, req: &PlanRequest<'_>, rng: &mut dyn rand::Rng) -> Result<Plan, PlanError> {
+        let watch = Stopwatch::start();
+        let mut plan = self.inner.plan(req, rng)?;
+        // The inner planner validated the request and the endpoints; this one
+        // check tells whether its first edge used the exact footprint.
+        let keep_first = !req.checker.is_free(req.start);
+        let mut checks = 1;
+        plan.route = shortcut(&plan.route, keep_first, req.range, req.checker, &mut checks);
+        plan.stats.collision_checks += checks;
+        plan.stats.time_s = watch.elapsed_s();
+        Ok(plan)
+    }
+}
+
+/// The greedy shortcut of `route` (steps 2–3 of the module doc), pieces at
+/// most `range` apart; `keep_first` keeps the first edge unchanged. Adds the
+/// segment checks made to `checks`.
+fn shortcut(
+    route: &[Point],
+    keep_first: bool,
+    range: Real,
+    checker: &dyn CollisionChecker,
+    checks: &mut u64,
+) -> Vec<Point> {
+    let Some(&start) = route.first() else {
+        return Vec::new();
+    };
+    let last = route.len() - 1;
+    let mut out = vec![start];
+    let mut i = 0;
+    if keep_first && last >= 1 {
+        out.push(route[1]);
+        i = 1;
+    }
+    while i < last {
+        let jump = (i + 2..=last)
+            .rev()
+            .find(|&j| {
+                pieces(route[i], route[j], range).all(|(a, b)| {
+                    *checks += 1;
+                    checker.segment_free(a, b)
+                })
+            })
+            .unwrap_or(i + 1);
+        out.extend(pieces(route[i], route[jump], range).map(|(_, b)| b));
+        i = jump;
+    }
+    out
+}
+
+/// The equal pieces `(from, to)` of the segment `a → b`, as few as keep each
+/// at most `range` long; the last one ends exactly at `b`.
+fn pieces(a: Point, b: Point, range: Real) -> impl Iterator<Item = (Point, Point)> {
+    let n = ((b - a).norm() / range).ceil().max(1.0) as usize;
+    let at = move |k: usize| if k == n { b } else { a + (b - a) * (k as Real / n as Real) };
+    (1..=n).map(move |k| (at(k - 1), at(k)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::collision::{BruteForceChecker, CheckerKind, MapChecker, inflate_grid};
+    use crate::planner::{Bounds, route_length};
+    use crate::rrt::test_support::assert_valid;
+    use crate::{Rrt, RrtConnect, RrtDynamic, RrtStar, by_name};
+    use indoorsim_core::{Occupancy, OccupancyGrid};
+    use proptest::prelude::*;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    /// A floor plan of `cols × rows` rooms of `room` cells, walls one cell
+    /// thick, one door of `door` cells in every inner wall; `offsets`
+    /// (cycled) place the doors along their walls.
+    fn rooms(cols: usize, rows: usize, room: usize, door: usize, offsets: &[usize]) -> OccupancyGrid {
+        let (w, h) = (cols * room + 1, rows * room + 1);
+        let mut grid = OccupancyGrid::new_free(w, h);
+        let cells = grid.cells_mut();
+        for y in 0..h {
+            for x in 0..w {
+                if x % room == 0 || y % room == 0 {
+                    cells[y * w + x] = 1;
+                }
+            }
+        }
+        let span = room - 1 - door;
+        let mut offset = offsets.iter().cycle().map(|o| 1 + o % span);
+        for j in 0..rows {
+            for i in 0..cols {
+                let (x0, y0) = (i * room, j * room);
+                if i > 0 {
+                    let off = offset.next().unwrap_or(1);
+                    (y0 + off..y0 + off + door).for_each(|y| cells[y * w + x0] = 0);
+                }
+                if j > 0 {
+                    let off = offset.next().unwrap_or(1);
+                    (x0 + off..x0 + off + door).for_each(|x| cells[y0 * w + x] = 0);
+                }
+            }
+        }
+        grid
+    }
+
+    fn centre(i: usize, j: usize, room: usize) -> Point {
+        Point::new((i * room + room / 2) as Real + 0.5, (j * room + room / 2) as Real + 0.5)
+    }
+
+    fn planner(index: usize) -> Box<dyn Planner> {
+        match index {
+            0 => Box::new(Rrt::default()),
+            1 => Box::new(RrtStar::default()),
+            _ => Box::new(RrtConnect::default()),
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+
+        #[test]
+        fn shortcut_route_is_valid_no_longer_and_reproducible(
+            cols in 2usize..4, rows in 1usize..3, room in 14usize..30, door in 3usize..6,
+            offsets in proptest::collection::vec(0usize..100, 1..8),
+            seed in 0u64..1000, radius_index in 0usize..3, planner_index in 0usize..3, range in 4.0..40.0f64,
+        ) {
+            let radius = [0.0, 0.5, 1.0][radius_index];
+            let grid = rooms(cols, rows, room, door, &offsets);
+            let checker =
+                MapChecker::from_local_map(&grid, &inflate_grid(&grid, radius), radius, CheckerKind::GridDda, vec![], 0.0)
+                    .unwrap();
+            let reference = BruteForceChecker::new(grid.clone(), radius);
+            let mut req = PlanRequest::new(
+                &checker,
+                centre(0, 0, room),
+                centre(cols - 1, rows - 1, room),
+                Bounds::of_map(grid.width(), grid.height()),
+            );
+            req.range = range.round();
+            req.goal_tolerance = req.range;
+            let inner = planner(planner_index).plan(&req, &mut ChaCha8Rng::seed_from_u64(seed)).unwrap();
+            let mut variant = Shortcut::new(planner(planner_index)).unwrap();
+            let plan = variant.plan(&req, &mut ChaCha8Rng::seed_from_u64(seed)).unwrap();
+            assert_valid(&plan, &req, &reference);
+            for w in plan.route.windows(2) {
+                prop_assert_ne!(w[0], w[1]);
+            }
+            prop_assert!(route_length(&plan.route) <= route_length(&inner.route) + 1e-9);
+            prop_assert!(plan.stats.collision_checks > inner.stats.collision_checks);
+            prop_assert_eq!(plan.stats.iterations, inner.stats.iterations);
+            let again = variant.plan(&req, &mut ChaCha8Rng::seed_from_u64(seed)).unwrap();
+            prop_assert_eq!(&again.route, &plan.route);
+            prop_assert_eq!(again.stats.collision_checks, plan.stats.collision_checks);
+        }
+    }
+
+    #[test]
+    fn shortcut_straightens_a_detour_in_one_room() {
+        let grid = OccupancyGrid::new_free(40, 40);
+        let checker = BruteForceChecker::new(grid, 0.5);
+        let route = [Point::new(2.0, 2.0), Point::new(30.0, 5.0), Point::new(5.0, 30.0), Point::new(35.0, 35.0)];
+        let mut checks = 0;
+        let out = shortcut(&route, false, 10.0, &checker, &mut checks);
+        assert_eq!(out.len(), 6, "{out:?}");
+        assert_eq!((out[0], out[5]), (route[0], route[3]));
+        let d = (route[3] - route[0]) / 5.0;
+        for (k, p) in out.iter().enumerate() {
+            assert!((route[0] + d * k as Real - p).norm() < 1e-9, "point {k} off the chord: {p:?}");
+        }
+        assert_eq!(checks, 5, "the first jump tried is the whole chord, in five pieces");
+    }
+
+    #[test]
+    fn shortcut_keeps_the_first_edge_out_of_an_inflated_margin() {
+        let grid = OccupancyGrid::new_free(40, 40);
+        let checker = BruteForceChecker::new(grid, 0.5);
+        let route = [Point::new(2.0, 2.0), Point::new(2.0, 9.0), Point::new(9.0, 9.0), Point::new(16.0, 16.0)];
+        let mut checks = 0;
+        let out = shortcut(&route, true, 50.0, &checker, &mut checks);
+        assert_eq!(out, [route[0], route[1], route[3]]);
+        assert_eq!(checks, 1);
+    }
+
+    #[test]
+    fn shortcut_one_point_route_stays_one_point() {
+        let checker = BruteForceChecker::new(OccupancyGrid::new_free(10, 10), 0.0);
+        let p = Point::new(3.0, 3.0);
+        let mut checks = 0;
+        assert_eq!(shortcut(&[p], false, 5.0, &checker, &mut checks), [p]);
+        assert_eq!(shortcut(&[p], true, 5.0, &checker, &mut checks), [p]);
+        assert_eq!(checks, 0);
+    }
+
+    /// Inflated map: radius 2; exact footprint: radius 0.5 (SPEC §12 start).
+    #[derive(Debug)]
+    struct MarginChecker {
+        inflated: BruteForceChecker,
+        exact: BruteForceChecker,
+    }
+
+    impl CollisionChecker for MarginChecker {
+        fn is_free(&self, p: Point) -> bool {
+            self.inflated.is_free(p)
+        }
+        fn resolution(&self) -> Real {
+            1.0
+        }
+        fn segment_free(&self, a: Point, b: Point) -> bool {
+            self.inflated.segment_free(a, b)
+        }
+        fn is_free_exact(&self, p: Point) -> bool {
+            self.exact.is_free(p)
+        }
+        fn segment_free_exact(&self, a: Point, b: Point) -> bool {
+            self.exact.segment_free(a, b)
+        }
+    }
+
+    #[test]
+    fn start_in_the_inflated_margin_keeps_the_inner_first_edge() {
+        let grid = rooms(2, 1, 30, 8, &[10]);
+        let checker = MarginChecker {
+            inflated: BruteForceChecker::new(grid.clone(), 2.0),
+            exact: BruteForceChecker::new(grid, 0.5),
+        };
+        let start = Point::new(1.6, 15.0); // 0.6 from the outer wall
+        let req = PlanRequest::new(&checker, start, centre(1, 0, 30), Bounds::of_map(61, 31));
+        for index in 0..3 {
+            let inner = planner(index).plan(&req, &mut ChaCha8Rng::seed_from_u64(5)).unwrap();
+            let plan = Shortcut::new(planner(index)).unwrap().plan(&req, &mut ChaCha8Rng::seed_from_u64(5)).unwrap();
+            assert_eq!(plan.route[..2], inner.route[..2]);
+            for w in plan.route[1..].windows(2) {
+                assert!(checker.inflated.segment_free(w[0], w[1]), "later edges use the inflated map");
+            }
+        }
+    }
+
+    #[test]
+    fn variants_name_themselves_and_forward_parameters() {
+        let mut variant = Shortcut::new(Box::new(RrtStar::default())).unwrap();
+        assert_eq!(variant.name(), "rrt-star+shortcut");
+        assert_eq!(variant.info().name, "rrt-star+shortcut");
+        variant.set_param("refine_samples", "0").unwrap();
+        let value = |v: &Shortcut| v.info().params.iter().find(|p| p.name == "refine_samples").unwrap().value.clone();
+        assert_eq!(value(&variant), "0");
+        assert_eq!(
+            variant.set_param("nope", "1"),
+            Err(PlanError::UnknownParameter { planner: "rrt-star+shortcut".into(), name: "nope".into() })
+        );
+        assert!(matches!(variant.set_param("goal_bias", "2"), Err(PlanError::InvalidParameter { .. })));
+        assert!(std::ptr::eq(variant.name(), Shortcut::new(by_name("rrt-star").unwrap()).unwrap().name()));
+    }
+
+    #[test]
+    fn planners_with_timed_edges_are_refused() {
+        let err = Shortcut::new(Box::new(RrtDynamic::default())).unwrap_err();
+        assert!(matches!(err, PlanError::InvalidParameter { ref value, .. } if value == "rrt-dynamic"), "{err:?}");
+    }
+
+    #[test]
+    fn inner_failures_pass_through() {
+        let checker = BruteForceChecker::new(OccupancyGrid::new_free(10, 10), 0.0);
+        let mut req = PlanRequest::new(&checker, Point::new(1.0, 1.0), Point::new(11.0, 5.0), Bounds::of_map(10, 10));
+        let mut variant = Shortcut::new(Box::new(Rrt::default())).unwrap();
+        assert_eq!(variant.plan(&req, &mut ChaCha8Rng::seed_from_u64(0)), Err(PlanError::GoalBlocked));
+        req.goal = Point::new(5.0, 5.0);
+        req.range = 0.0;
+        assert!(matches!(
+            variant.plan(&req, &mut ChaCha8Rng::seed_from_u64(0)),
+            Err(PlanError::InvalidParameter { .. })
+        ));
+    }
+}
