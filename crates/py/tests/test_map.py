@@ -205,6 +205,7 @@ def test_package_exports() -> None:
         "load_map",
         "load_scenario",
         "plan",
+        "planners",
         "run",
         "scenario",
         "scenarios",
