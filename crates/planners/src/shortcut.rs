@@ -103,8 +103,7 @@ impl Planner for Shortcut {
     fn info(&self) -> PlannerInfo {
         PlannerInfo {
             name: self.name,
-            summary: "the inner planner's route, shortcut greedily to the farthest free route point and split into \
-                      pieces <= λ",
+            summary: "the route of the planner named before `+`, shortcut greedily to the farthest free route point",
             reference: "R. Geraerts, M. H. Overmars, Creating high-quality paths for motion planning, 2007",
             params: self.inner.info().params,
         }
