@@ -11,8 +11,17 @@
 //! trees of 100–2,500 points; callgrind), both cost about 750 instructions
 //! per query, so the grid stays and kiddo is not a dependency.
 //!
+//! Up to [`LINEAR_MAX`] points (RRT-Connect's trees on a far pair of
+//! scenario A hold about 130 each, RRT's first solutions about 270 in all),
+//! `nearest` does not use the buckets: it scans every point in blocks of
+//! [`LANES`], which the compiler vectorises with no data-dependent branch
+//! per point. The bucket search below costs about 750 instructions per
+//! query and mispredicts often; the scan costs about 20 instructions per
+//! block, and RRT-Connect planned about 25 % faster in wall time with it
+//! (see the README's OMPL table).
+//!
 //! A tree grows from one point while samples land anywhere on the map, so
-//! most nearest queries start far from every vertex. A query therefore
+//! most nearest queries start far from every vertex. A bucket query therefore
 //! skips the rings of buckets that miss the points' bounding box; two
 //! occupancy words per row and per column (one bit per bucket) let it skip
 //! an empty side of a ring with one masked test; a bucket farther than the
@@ -58,10 +67,22 @@ pub(crate) struct NearestIndex {
     /// Bucket bounding box of the points: columns `c0..=c1`, rows `r0..=r1`
     /// (`c0 > c1` while empty).
     bbox: (isize, isize, isize, isize),
+    /// The points' x and y coordinates for the linear scan, padded with
+    /// `+∞` to a multiple of [`LANES`] (only while at most [`LINEAR_MAX`]).
+    xs: Vec<Real>,
+    ys: Vec<Real>,
 }
 
 /// Points the arrays hold before their first reallocation.
 const INITIAL_CAPACITY: usize = 512;
+
+/// Points per block of the linear scan (a multiple of the SIMD width).
+const LANES: usize = 8;
+
+/// Up to this many points `nearest` scans them all in blocks of [`LANES`]
+/// (vectorised, a few instructions per point) instead of searching the
+/// buckets, whose set-up and ring walk cost more on small trees.
+const LINEAR_MAX: usize = 256;
 
 /// The most buckets an index lays along either side, whatever the
 /// rectangle (one 64-bit occupancy word per row and per column).
@@ -92,6 +113,10 @@ impl NearestIndex {
         self.next.reserve(INITIAL_CAPACITY);
         self.points.reserve(INITIAL_CAPACITY);
         self.bbox = (isize::MAX, isize::MIN, isize::MAX, isize::MIN);
+        self.xs.clear();
+        self.ys.clear();
+        self.xs.reserve(LINEAR_MAX);
+        self.ys.reserve(LINEAR_MAX);
     }
 
     /// Bucket coordinate of `t` (cells from the origin, scaled): `floor`,
@@ -124,7 +149,74 @@ impl NearestIndex {
         let (c, r) = (c as isize, r as isize);
         let b = &mut self.bbox;
         *b = (b.0.min(c), b.1.max(c), b.2.min(r), b.3.max(r));
+        if index < LINEAR_MAX {
+            if index.is_multiple_of(LANES) {
+                self.xs.resize(index + LANES, Real::INFINITY);
+                self.ys.resize(index + LANES, Real::INFINITY);
+            }
+            self.xs[index] = p.x;
+            self.ys[index] = p.y;
+        }
         index
+    }
+
+    /// [`NearestIndex::nearest`] by a linear scan (at most [`LINEAR_MAX`]
+    /// points): the minimum squared distance of each block of [`LANES`]
+    /// points, the first block holding the overall minimum, then the first
+    /// point of that block at it. The same squared distances as the bucket
+    /// search, so the same answer (the lowest index among equals) for a
+    /// finite query; 0 when no distance is below `+∞` (a NaN query).
+    ///
+    /// Runs the scan compiled for AVX2 when the CPU has it (detected at run
+    /// time; four lanes instead of SSE2's two), else for the baseline
+    /// target; the same operations in the same order, so the same bits.
+    fn nearest_linear(&self, q: Point) -> usize {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (detected just above).
+            return unsafe { self.nearest_linear_avx2(q) };
+        }
+        self.nearest_linear_kernel(q)
+    }
+
+    /// [`NearestIndex::nearest_linear_kernel`] compiled with AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn nearest_linear_avx2(&self, q: Point) -> usize {
+        self.nearest_linear_kernel(q)
+    }
+
+    /// The scan of [`NearestIndex::nearest_linear`], for any target.
+    #[inline(always)]
+    fn nearest_linear_kernel(&self, q: Point) -> usize {
+        let (mut best, mut best_block) = (Real::INFINITY, 0);
+        for (k, (xs, ys)) in self.xs.chunks_exact(LANES).zip(self.ys.chunks_exact(LANES)).enumerate() {
+            let mut d = [0.0; LANES];
+            for j in 0..LANES {
+                let (dx, dy) = (xs[j] - q.x, ys[j] - q.y);
+                d[j] = dx * dx + dy * dy;
+            }
+            // Pairwise minimum (no NaN for a finite query: padding gives +∞).
+            let mut width = LANES / 2;
+            while width > 0 {
+                for j in 0..width {
+                    d[j] = if d[j + width] < d[j] { d[j + width] } else { d[j] };
+                }
+                width /= 2;
+            }
+            // Selects, not a branch: which block improves is data-dependent.
+            let better = d[0] < best;
+            best_block = if better { k } else { best_block };
+            best = if better { d[0] } else { best };
+        }
+        // The first point of the block at the minimum, from a lane mask.
+        let base = best_block * LANES;
+        let mut at_best = 0u32;
+        for j in 0..LANES {
+            let (dx, dy) = (self.xs[base + j] - q.x, self.ys[base + j] - q.y);
+            at_best |= u32::from(dx * dx + dy * dy == best) << j;
+        }
+        if at_best == 0 { 0 } else { base + at_best.trailing_zeros() as usize }
     }
 
     /// Index of the point nearest to `q` (lowest index among equals), or
@@ -133,6 +225,11 @@ impl NearestIndex {
         if self.points.is_empty() {
             return None;
         }
+        Some(if self.points.len() <= LINEAR_MAX { self.nearest_linear(q) } else { self.nearest_buckets(q) })
+    }
+
+    /// [`NearestIndex::nearest`] through the buckets (a non-empty index).
+    fn nearest_buckets(&self, q: Point) -> usize {
         let (qc, qr) = (self.col_of(q.x) as isize, self.row_of(q.y) as isize);
         // Rings that miss the points' bounding box are empty: start at the
         // first ring that meets it, stop after the last.
@@ -154,7 +251,7 @@ impl NearestIndex {
             }
             self.scan_ring(qc, qr, ring, q, &mut best);
         }
-        Some(best.1 as usize)
+        best.1 as usize
     }
 
     /// Distance from `t` to bucket interval `k` of `n` on one axis
@@ -287,12 +384,14 @@ mod tests {
             points.push(Point::new((i % 100) as Real, 40.0));
         }
         let index = build(&points, 5.0);
+        let small = build(&points[..LINEAR_MAX], 5.0);
         let mut out = Vec::new();
         for q in [Point::new(25.0, 30.0), Point::new(26.0, 31.5), Point::new(-5.0, 40.0), Point::new(99.0, 0.0)] {
             let got = index.nearest(q).unwrap();
             let want = brute_nearest(&points, q);
             assert_eq!((points[got] - q).norm(), (points[want] - q).norm());
             assert_eq!(got, want, "lowest index among ties");
+            assert_eq!(small.nearest(q), Some(brute_nearest(&points[..LINEAR_MAX], q)), "linear scan");
             index.within(q, 3.0, &mut out);
             let expected: Vec<u32> =
                 (0..points.len() as u32).filter(|&i| (points[i as usize] - q).norm() <= 3.0).collect();
@@ -303,14 +402,22 @@ mod tests {
     proptest! {
         #[test]
         fn queries_match_brute_force(
-            raw in proptest::collection::vec((-10.0..110.0f64, -10.0..70.0f64), 1..200),
+            raw in proptest::collection::vec((-10.0..110.0f64, -10.0..70.0f64), 1..2 * LINEAR_MAX),
             qx in -20.0..120.0f64, qy in -20.0..80.0f64,
             radius in 0.0..40.0f64, cell in 1.0..50.0f64,
         ) {
-            let points: Vec<Point> = raw.iter().map(|&(x, y)| Point::new(x.round(), y)).collect();
+            // Rounded x: many ties on one coordinate and repeated points.
+            let points: Vec<Point> = raw.iter().map(|&(x, y)| Point::new(x.round(), (y * 0.5).round())).collect();
             let index = build(&points, cell);
-            let q = Point::new(qx, qy);
-            prop_assert_eq!(index.nearest(q), Some(brute_nearest(&points, q)));
+            let q = Point::new(qx.round(), qy);
+            let want = brute_nearest(&points, q);
+            prop_assert_eq!(index.nearest(q), Some(want));
+            // Both strategies, whichever `nearest` picked for this size.
+            prop_assert_eq!(index.nearest_buckets(q), want);
+            if points.len() <= LINEAR_MAX {
+                prop_assert_eq!(index.nearest_linear(q), want);
+                prop_assert_eq!(index.nearest_linear_kernel(q), want, "baseline build of the scan");
+            }
             let mut out = Vec::new();
             index.within(q, radius, &mut out);
             let expected: Vec<u32> =

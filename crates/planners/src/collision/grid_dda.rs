@@ -229,7 +229,12 @@ fn walk_strips(
     lines_in: (usize, usize),
     mut hit: impl FnMut(usize, usize, usize) -> bool,
 ) -> bool {
-    let ((pu, pv), (qu, qv)) = if a.0 <= b.0 { (a, b) } else { (b, a) };
+    // Selects rather than branches throughout: the direction of a segment
+    // and which strip is its last are data-dependent, and mispredicted
+    // branches cost more here than the arithmetic of both sides.
+    let swap = b.0 < a.0;
+    let (pu, pv) = (if swap { b.0 } else { a.0 }, if swap { b.1 } else { a.1 });
+    let (qu, qv) = (if swap { a.0 } else { b.0 }, if swap { a.1 } else { b.1 });
     let (du, dv) = (qu - pu, qv - pv);
     let first = ((ceil_i64(pu) - 1).max(0) as usize).max(lines_in.0);
     let last = (floor_i64(qu).max(0) as usize).min(lines - 1).min(lines_in.1);
@@ -247,9 +252,13 @@ fn walk_strips(
         } else {
             pv + ((lo - pu) * dv) / du
         };
-        let v1 = if hi >= qu { qv } else { pv + ((hi - pu) * dv) / du };
-        carried = (if hi >= qu { Real::NAN } else { hi }, v1);
-        let (vlo, vhi) = if v0 <= v1 { (v0, v1) } else { (v1, v0) };
+        let at_end = hi >= qu;
+        let crossing = pv + ((hi - pu) * dv) / du;
+        let v1 = if at_end { qv } else { crossing };
+        carried = (if at_end { Real::NAN } else { hi }, v1);
+        // `minsd`/`maxsd` (operands never NaN: the ends are checked finite).
+        let vlo = if v1 < v0 { v1 } else { v0 };
+        let vhi = if v0 < v1 { v1 } else { v0 };
         let c0 = (ceil_i64(vlo) - 1).max(0);
         let c1 = floor_i64(vhi).min(max_cell);
         if c0 <= c1 && hit(line, c0 as usize, c1 as usize) {
