@@ -179,11 +179,38 @@ impl NearestIndex {
         self.nearest_linear_kernel(q)
     }
 
-    /// [`NearestIndex::nearest_linear_kernel`] compiled with AVX2.
+    /// [`NearestIndex::nearest_linear_kernel`] in AVX2 intrinsics: the same
+    /// squared distances (same operations in the same order, no fused
+    /// multiply-add), each block's minimum over two vectors of four (the
+    /// minimum of non-negative numbers does not depend on the order), the
+    /// same last step.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn nearest_linear_avx2(&self, q: Point) -> usize {
-        self.nearest_linear_kernel(q)
+        use std::arch::x86_64::*;
+        let (qx, qy) = (_mm256_set1_pd(q.x), _mm256_set1_pd(q.y));
+        let (mut best, mut best_block) = (Real::INFINITY, 0);
+        // Squared distances of the four points of the block from `start`.
+        let distances = |start: usize| {
+            let (xs, ys) = (&self.xs[start..start + 4], &self.ys[start..start + 4]);
+            // SAFETY: both slices hold four values; unaligned loads.
+            let (x, y) = unsafe { (_mm256_loadu_pd(xs.as_ptr()), _mm256_loadu_pd(ys.as_ptr())) };
+            let (dx, dy) = (_mm256_sub_pd(x, qx), _mm256_sub_pd(y, qy));
+            _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy))
+        };
+        for k in 0..self.xs.len() / LANES {
+            let m4 = _mm256_min_pd(distances(k * LANES), distances(k * LANES + 4));
+            let m2 = _mm_min_pd(_mm256_castpd256_pd128(m4), _mm256_extractf128_pd::<1>(m4));
+            let m = _mm_cvtsd_f64(_mm_min_sd(m2, _mm_unpackhi_pd(m2, m2)));
+            let better = m < best;
+            best_block = if better { k } else { best_block };
+            best = if better { m } else { best };
+        }
+        let base = best_block * LANES;
+        let target = _mm256_set1_pd(best);
+        let lanes = |start: usize| _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(distances(start), target)) as u32;
+        let at_best = lanes(base) | lanes(base + 4) << 4;
+        if at_best == 0 { 0 } else { base + at_best.trailing_zeros() as usize }
     }
 
     /// The scan of [`NearestIndex::nearest_linear`], for any target.
@@ -209,8 +236,14 @@ impl NearestIndex {
             best_block = if better { k } else { best_block };
             best = if better { d[0] } else { best };
         }
-        // The first point of the block at the minimum, from a lane mask.
-        let base = best_block * LANES;
+        self.first_at(q, best_block, best)
+    }
+
+    /// The first point of block `block` at squared distance `best` from `q`
+    /// (from a lane mask, no data-dependent branch), or 0 if none is.
+    #[inline(always)]
+    fn first_at(&self, q: Point, block: usize, best: Real) -> usize {
+        let base = block * LANES;
         let mut at_best = 0u32;
         for j in 0..LANES {
             let (dx, dy) = (self.xs[base + j] - q.x, self.ys[base + j] - q.y);
