@@ -3,11 +3,18 @@
 //! plan, λ = 50, default budget, robot radius 1. Each iteration plans with
 //! the next seed, so the figures average over seeds.
 //!
+//! A second group plans the work `benches/compare_ompl.sh` times against
+//! OMPL: scenario A's map with full knowledge, the far pair
+//! `60.5,200.5 → 400.5,480.5`, a point robot, RRT\* in first-solution mode,
+//! a fresh planner and the next seed's planner stream per iteration (as
+//! `indoorsim plan`), the checker built once outside the timing.
+//!
 //! Run with `cargo bench --bench planners`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use indoorsim_core::{OccupancyGrid, Point};
 use indoorsim_planners::{Bounds, PlanRequest, Planner, RrtStar, RrtStarParams, by_name};
+use indoorsim_sim::{PlanQuery, run_seed};
 use rand::SeedableRng;
 
 #[path = "../crates/planners/tests/support/grid_checker.rs"]
@@ -70,5 +77,30 @@ fn bench_planners(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_planners);
+fn bench_scenario_a(c: &mut Criterion) {
+    let map = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/scenario_a.png");
+    let grid = indoorsim_core::load(&map).expect("scenario A's map loads");
+    let query =
+        PlanQuery::new(&grid, Point::new(60.5, 200.5), Point::new(400.5, 480.5), 0.0).expect("free start and goal");
+    let mut group = c.benchmark_group("scenario-a-far");
+    group.sample_size(30);
+    for name in ["rrt", "rrt-connect", "rrt-star"] {
+        let mut i = 0u64;
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                i += 1;
+                let mut planner = by_name(name).expect("known planner");
+                if name == "rrt-star" {
+                    planner.set_param("refine_samples", "0").expect("a valid parameter");
+                }
+                let outcome = query.run(planner.as_mut(), run_seed(0, i % 100));
+                assert_eq!(outcome.status, "solved");
+                outcome
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_planners, bench_scenario_a);
 criterion_main!(benches);

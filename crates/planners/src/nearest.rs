@@ -11,14 +11,16 @@
 //! trees of 100–2,500 points; callgrind), both cost about 750 instructions
 //! per query, so the grid stays and kiddo is not a dependency.
 //!
-//! Up to [`LINEAR_MAX`] points (RRT-Connect's trees on a far pair of
-//! scenario A hold about 130 each, RRT's first solutions about 270 in all),
+//! Up to [`LINEAR_MAX`] points (on scenario A's far pair RRT-Connect's two
+//! trees hold about 265 vertices together, RRT's first solutions about 270),
 //! `nearest` does not use the buckets: it scans every point in blocks of
-//! [`LANES`], which the compiler vectorises with no data-dependent branch
-//! per point. The bucket search below costs about 750 instructions per
-//! query and mispredicts often; the scan costs about 20 instructions per
-//! block, and RRT-Connect planned about 25 % faster in wall time with it
-//! (see the README's OMPL table).
+//! [`LANES`], vectorised (AVX2 when the CPU has it), with no data-dependent
+//! branch per point. On that pair the bucket search cost about 750
+//! instructions per query and mispredicted often; the scan costs about 14
+//! instructions per block of 8 with AVX2 (about 35 with SSE2), and
+//! RRT-Connect's median plan went from 186 to about 130 µs with it (the
+//! README's OMPL table). Larger trees use the buckets (switching at 512
+//! points instead gave the same medians for RRT, RRT-Connect and RRT\*).
 //!
 //! A tree grows from one point while samples land anywhere on the map, so
 //! most nearest queries start far from every vertex. A bucket query therefore
