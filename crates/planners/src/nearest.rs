@@ -18,7 +18,7 @@
 //! branch per point. On that pair the bucket search cost about 750
 //! instructions per query and mispredicted often; the scan costs about 14
 //! instructions per block of 8 with AVX2 (about 35 with SSE2), and
-//! RRT-Connect's median plan went from 186 to about 130 µs with it (the
+//! RRT-Connect's median plan went from about 188 to 131 µs with it (the
 //! README's OMPL table). Larger trees use the buckets (switching at 512
 //! points instead gave the same medians for RRT, RRT-Connect and RRT\*).
 //!
