@@ -11,8 +11,19 @@
 //! trees of 100–2,500 points; callgrind), both cost about 750 instructions
 //! per query, so the grid stays and kiddo is not a dependency.
 //!
+//! Up to [`LINEAR_MAX`] points (on scenario A's far pair RRT-Connect's two
+//! trees hold about 265 vertices together, RRT's first solutions about 270),
+//! `nearest` does not use the buckets: it scans every point in blocks of
+//! [`LANES`], vectorised (AVX2 when the CPU has it), with no data-dependent
+//! branch per point. On that pair the bucket search cost about 750
+//! instructions per query and mispredicted often; the scan costs about 14
+//! instructions per block of 8 with AVX2 (about 35 with SSE2), and
+//! RRT-Connect's median plan went from about 188 to 131 µs with it (the
+//! README's OMPL table). Larger trees use the buckets (switching at 512
+//! points instead gave the same medians for RRT, RRT-Connect and RRT\*).
+//!
 //! A tree grows from one point while samples land anywhere on the map, so
-//! most nearest queries start far from every vertex. A query therefore
+//! most nearest queries start far from every vertex. A bucket query therefore
 //! skips the rings of buckets that miss the points' bounding box; two
 //! occupancy words per row and per column (one bit per bucket) let it skip
 //! an empty side of a ring with one masked test; a bucket farther than the
@@ -58,10 +69,22 @@ pub(crate) struct NearestIndex {
     /// Bucket bounding box of the points: columns `c0..=c1`, rows `r0..=r1`
     /// (`c0 > c1` while empty).
     bbox: (isize, isize, isize, isize),
+    /// The points' x and y coordinates for the linear scan, padded with
+    /// `+∞` to a multiple of [`LANES`] (only while at most [`LINEAR_MAX`]).
+    xs: Vec<Real>,
+    ys: Vec<Real>,
 }
 
 /// Points the arrays hold before their first reallocation.
 const INITIAL_CAPACITY: usize = 512;
+
+/// Points per block of the linear scan (a multiple of the SIMD width).
+const LANES: usize = 8;
+
+/// Up to this many points `nearest` scans them all in blocks of [`LANES`]
+/// (vectorised, a few instructions per point) instead of searching the
+/// buckets, whose set-up and ring walk cost more on small trees.
+const LINEAR_MAX: usize = 256;
 
 /// The most buckets an index lays along either side, whatever the
 /// rectangle (one 64-bit occupancy word per row and per column).
@@ -92,6 +115,10 @@ impl NearestIndex {
         self.next.reserve(INITIAL_CAPACITY);
         self.points.reserve(INITIAL_CAPACITY);
         self.bbox = (isize::MAX, isize::MIN, isize::MAX, isize::MIN);
+        self.xs.clear();
+        self.ys.clear();
+        self.xs.reserve(LINEAR_MAX);
+        self.ys.reserve(LINEAR_MAX);
     }
 
     /// Bucket coordinate of `t` (cells from the origin, scaled): `floor`,
@@ -124,7 +151,107 @@ impl NearestIndex {
         let (c, r) = (c as isize, r as isize);
         let b = &mut self.bbox;
         *b = (b.0.min(c), b.1.max(c), b.2.min(r), b.3.max(r));
+        if index < LINEAR_MAX {
+            if index.is_multiple_of(LANES) {
+                self.xs.resize(index + LANES, Real::INFINITY);
+                self.ys.resize(index + LANES, Real::INFINITY);
+            }
+            self.xs[index] = p.x;
+            self.ys[index] = p.y;
+        }
         index
+    }
+
+    /// [`NearestIndex::nearest`] by a linear scan (at most [`LINEAR_MAX`]
+    /// points): the minimum squared distance of each block of [`LANES`]
+    /// points, the first block holding the overall minimum, then the first
+    /// point of that block at it. The same squared distances as the bucket
+    /// search, so the same answer (the lowest index among equals) for a
+    /// finite query; 0 when no distance is below `+∞` (a NaN query).
+    ///
+    /// Runs the scan compiled for AVX2 when the CPU has it (detected at run
+    /// time; four lanes instead of SSE2's two), else for the baseline
+    /// target; the same operations in the same order, so the same bits.
+    fn nearest_linear(&self, q: Point) -> usize {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (detected just above).
+            return unsafe { self.nearest_linear_avx2(q) };
+        }
+        self.nearest_linear_kernel(q)
+    }
+
+    /// [`NearestIndex::nearest_linear_kernel`] in AVX2 intrinsics: the same
+    /// squared distances (same operations in the same order, no fused
+    /// multiply-add), each block's minimum over two vectors of four (the
+    /// minimum of non-negative numbers does not depend on the order), the
+    /// same last step.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn nearest_linear_avx2(&self, q: Point) -> usize {
+        use std::arch::x86_64::*;
+        let (qx, qy) = (_mm256_set1_pd(q.x), _mm256_set1_pd(q.y));
+        let (mut best, mut best_block) = (Real::INFINITY, 0);
+        // Squared distances of the four points of the block from `start`.
+        let distances = |start: usize| {
+            let (xs, ys) = (&self.xs[start..start + 4], &self.ys[start..start + 4]);
+            // SAFETY: both slices hold four values; unaligned loads.
+            let (x, y) = unsafe { (_mm256_loadu_pd(xs.as_ptr()), _mm256_loadu_pd(ys.as_ptr())) };
+            let (dx, dy) = (_mm256_sub_pd(x, qx), _mm256_sub_pd(y, qy));
+            _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy))
+        };
+        for k in 0..self.xs.len() / LANES {
+            let m4 = _mm256_min_pd(distances(k * LANES), distances(k * LANES + 4));
+            let m2 = _mm_min_pd(_mm256_castpd256_pd128(m4), _mm256_extractf128_pd::<1>(m4));
+            let m = _mm_cvtsd_f64(_mm_min_sd(m2, _mm_unpackhi_pd(m2, m2)));
+            let better = m < best;
+            best_block = if better { k } else { best_block };
+            best = if better { m } else { best };
+        }
+        let base = best_block * LANES;
+        let target = _mm256_set1_pd(best);
+        let lanes = |start: usize| _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(distances(start), target)) as u32;
+        let at_best = lanes(base) | lanes(base + 4) << 4;
+        if at_best == 0 { 0 } else { base + at_best.trailing_zeros() as usize }
+    }
+
+    /// The scan of [`NearestIndex::nearest_linear`], for any target.
+    #[inline(always)]
+    fn nearest_linear_kernel(&self, q: Point) -> usize {
+        let (mut best, mut best_block) = (Real::INFINITY, 0);
+        for (k, (xs, ys)) in self.xs.chunks_exact(LANES).zip(self.ys.chunks_exact(LANES)).enumerate() {
+            let mut d = [0.0; LANES];
+            for j in 0..LANES {
+                let (dx, dy) = (xs[j] - q.x, ys[j] - q.y);
+                d[j] = dx * dx + dy * dy;
+            }
+            // Pairwise minimum (no NaN for a finite query: padding gives +∞).
+            let mut width = LANES / 2;
+            while width > 0 {
+                for j in 0..width {
+                    d[j] = if d[j + width] < d[j] { d[j + width] } else { d[j] };
+                }
+                width /= 2;
+            }
+            // Selects, not a branch: which block improves is data-dependent.
+            let better = d[0] < best;
+            best_block = if better { k } else { best_block };
+            best = if better { d[0] } else { best };
+        }
+        self.first_at(q, best_block, best)
+    }
+
+    /// The first point of block `block` at squared distance `best` from `q`
+    /// (from a lane mask, no data-dependent branch), or 0 if none is.
+    #[inline(always)]
+    fn first_at(&self, q: Point, block: usize, best: Real) -> usize {
+        let base = block * LANES;
+        let mut at_best = 0u32;
+        for j in 0..LANES {
+            let (dx, dy) = (self.xs[base + j] - q.x, self.ys[base + j] - q.y);
+            at_best |= u32::from(dx * dx + dy * dy == best) << j;
+        }
+        if at_best == 0 { 0 } else { base + at_best.trailing_zeros() as usize }
     }
 
     /// Index of the point nearest to `q` (lowest index among equals), or
@@ -133,6 +260,11 @@ impl NearestIndex {
         if self.points.is_empty() {
             return None;
         }
+        Some(if self.points.len() <= LINEAR_MAX { self.nearest_linear(q) } else { self.nearest_buckets(q) })
+    }
+
+    /// [`NearestIndex::nearest`] through the buckets (a non-empty index).
+    fn nearest_buckets(&self, q: Point) -> usize {
         let (qc, qr) = (self.col_of(q.x) as isize, self.row_of(q.y) as isize);
         // Rings that miss the points' bounding box are empty: start at the
         // first ring that meets it, stop after the last.
@@ -154,7 +286,7 @@ impl NearestIndex {
             }
             self.scan_ring(qc, qr, ring, q, &mut best);
         }
-        Some(best.1 as usize)
+        best.1 as usize
     }
 
     /// Distance from `t` to bucket interval `k` of `n` on one axis
@@ -287,12 +419,14 @@ mod tests {
             points.push(Point::new((i % 100) as Real, 40.0));
         }
         let index = build(&points, 5.0);
+        let small = build(&points[..LINEAR_MAX], 5.0);
         let mut out = Vec::new();
         for q in [Point::new(25.0, 30.0), Point::new(26.0, 31.5), Point::new(-5.0, 40.0), Point::new(99.0, 0.0)] {
             let got = index.nearest(q).unwrap();
             let want = brute_nearest(&points, q);
             assert_eq!((points[got] - q).norm(), (points[want] - q).norm());
             assert_eq!(got, want, "lowest index among ties");
+            assert_eq!(small.nearest(q), Some(brute_nearest(&points[..LINEAR_MAX], q)), "linear scan");
             index.within(q, 3.0, &mut out);
             let expected: Vec<u32> =
                 (0..points.len() as u32).filter(|&i| (points[i as usize] - q).norm() <= 3.0).collect();
@@ -303,14 +437,22 @@ mod tests {
     proptest! {
         #[test]
         fn queries_match_brute_force(
-            raw in proptest::collection::vec((-10.0..110.0f64, -10.0..70.0f64), 1..200),
+            raw in proptest::collection::vec((-10.0..110.0f64, -10.0..70.0f64), 1..2 * LINEAR_MAX),
             qx in -20.0..120.0f64, qy in -20.0..80.0f64,
             radius in 0.0..40.0f64, cell in 1.0..50.0f64,
         ) {
-            let points: Vec<Point> = raw.iter().map(|&(x, y)| Point::new(x.round(), y)).collect();
+            // Rounded x: many ties on one coordinate and repeated points.
+            let points: Vec<Point> = raw.iter().map(|&(x, y)| Point::new(x.round(), (y * 0.5).round())).collect();
             let index = build(&points, cell);
-            let q = Point::new(qx, qy);
-            prop_assert_eq!(index.nearest(q), Some(brute_nearest(&points, q)));
+            let q = Point::new(qx.round(), qy);
+            let want = brute_nearest(&points, q);
+            prop_assert_eq!(index.nearest(q), Some(want));
+            // Both strategies, whichever `nearest` picked for this size.
+            prop_assert_eq!(index.nearest_buckets(q), want);
+            if points.len() <= LINEAR_MAX {
+                prop_assert_eq!(index.nearest_linear(q), want);
+                prop_assert_eq!(index.nearest_linear_kernel(q), want, "baseline build of the scan");
+            }
             let mut out = Vec::new();
             index.within(q, radius, &mut out);
             let expected: Vec<u32> =
