@@ -181,97 +181,12 @@ fn pieces(a: Point, b: Point, range: Real) -> impl Iterator<Item = (Point, Point
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::collision::{BruteForceChecker, CheckerKind, MapChecker, inflate_grid};
-    use crate::planner::{Bounds, route_length};
-    use crate::rrt::test_support::assert_valid;
-    use crate::{Rrt, RrtConnect, RrtDynamic, RrtStar, by_name};
-    use indoorsim_core::{Occupancy, OccupancyGrid};
-    use proptest::prelude::*;
+    use crate::collision::BruteForceChecker;
+    use crate::planner::Bounds;
+    use crate::{Rrt, RrtDynamic, RrtStar, by_name};
+    use indoorsim_core::OccupancyGrid;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
-
-    /// A floor plan of `cols × rows` rooms of `room` cells, walls one cell
-    /// thick, one door of `door` cells in every inner wall; `offsets`
-    /// (cycled) place the doors along their walls.
-    fn rooms(cols: usize, rows: usize, room: usize, door: usize, offsets: &[usize]) -> OccupancyGrid {
-        let (w, h) = (cols * room + 1, rows * room + 1);
-        let mut grid = OccupancyGrid::new_free(w, h);
-        let cells = grid.cells_mut();
-        for y in 0..h {
-            for x in 0..w {
-                if x % room == 0 || y % room == 0 {
-                    cells[y * w + x] = 1;
-                }
-            }
-        }
-        let span = room - 1 - door;
-        let mut offset = offsets.iter().cycle().map(|o| 1 + o % span);
-        for j in 0..rows {
-            for i in 0..cols {
-                let (x0, y0) = (i * room, j * room);
-                if i > 0 {
-                    let off = offset.next().unwrap_or(1);
-                    (y0 + off..y0 + off + door).for_each(|y| cells[y * w + x0] = 0);
-                }
-                if j > 0 {
-                    let off = offset.next().unwrap_or(1);
-                    (x0 + off..x0 + off + door).for_each(|x| cells[y0 * w + x] = 0);
-                }
-            }
-        }
-        grid
-    }
-
-    fn centre(i: usize, j: usize, room: usize) -> Point {
-        Point::new((i * room + room / 2) as Real + 0.5, (j * room + room / 2) as Real + 0.5)
-    }
-
-    fn planner(index: usize) -> Box<dyn Planner> {
-        match index {
-            0 => Box::new(Rrt::default()),
-            1 => Box::new(RrtStar::default()),
-            _ => Box::new(RrtConnect::default()),
-        }
-    }
-
-    proptest! {
-        #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
-
-        #[test]
-        fn shortcut_route_is_valid_no_longer_and_reproducible(
-            cols in 2usize..4, rows in 1usize..3, room in 14usize..30, door in 3usize..6,
-            offsets in proptest::collection::vec(0usize..100, 1..8),
-            seed in 0u64..1000, radius_index in 0usize..3, planner_index in 0usize..3, range in 4.0..40.0f64,
-        ) {
-            let radius = [0.0, 0.5, 1.0][radius_index];
-            let grid = rooms(cols, rows, room, door, &offsets);
-            let checker =
-                MapChecker::from_local_map(&grid, &inflate_grid(&grid, radius), radius, CheckerKind::GridDda, vec![], 0.0)
-                    .unwrap();
-            let reference = BruteForceChecker::new(grid.clone(), radius);
-            let mut req = PlanRequest::new(
-                &checker,
-                centre(0, 0, room),
-                centre(cols - 1, rows - 1, room),
-                Bounds::of_map(grid.width(), grid.height()),
-            );
-            req.range = range.round();
-            req.goal_tolerance = req.range;
-            let inner = planner(planner_index).plan(&req, &mut ChaCha8Rng::seed_from_u64(seed)).unwrap();
-            let mut variant = Shortcut::new(planner(planner_index)).unwrap();
-            let plan = variant.plan(&req, &mut ChaCha8Rng::seed_from_u64(seed)).unwrap();
-            assert_valid(&plan, &req, &reference);
-            for w in plan.route.windows(2) {
-                prop_assert_ne!(w[0], w[1]);
-            }
-            prop_assert!(route_length(&plan.route) <= route_length(&inner.route) + 1e-9);
-            prop_assert!(plan.stats.collision_checks > inner.stats.collision_checks);
-            prop_assert_eq!(plan.stats.iterations, inner.stats.iterations);
-            let again = variant.plan(&req, &mut ChaCha8Rng::seed_from_u64(seed)).unwrap();
-            prop_assert_eq!(&again.route, &plan.route);
-            prop_assert_eq!(again.stats.collision_checks, plan.stats.collision_checks);
-        }
-    }
 
     #[test]
     fn shortcut_straightens_a_detour_in_one_room() {
@@ -308,50 +223,6 @@ mod tests {
         assert_eq!(shortcut(&[p], false, 5.0, &checker, &mut checks), [p]);
         assert_eq!(shortcut(&[p], true, 5.0, &checker, &mut checks), [p]);
         assert_eq!(checks, 0);
-    }
-
-    /// Inflated map: radius 2; exact footprint: radius 0.5 (SPEC §12 start).
-    #[derive(Debug)]
-    struct MarginChecker {
-        inflated: BruteForceChecker,
-        exact: BruteForceChecker,
-    }
-
-    impl CollisionChecker for MarginChecker {
-        fn is_free(&self, p: Point) -> bool {
-            self.inflated.is_free(p)
-        }
-        fn resolution(&self) -> Real {
-            1.0
-        }
-        fn segment_free(&self, a: Point, b: Point) -> bool {
-            self.inflated.segment_free(a, b)
-        }
-        fn is_free_exact(&self, p: Point) -> bool {
-            self.exact.is_free(p)
-        }
-        fn segment_free_exact(&self, a: Point, b: Point) -> bool {
-            self.exact.segment_free(a, b)
-        }
-    }
-
-    #[test]
-    fn start_in_the_inflated_margin_keeps_the_inner_first_edge() {
-        let grid = rooms(2, 1, 30, 8, &[10]);
-        let checker = MarginChecker {
-            inflated: BruteForceChecker::new(grid.clone(), 2.0),
-            exact: BruteForceChecker::new(grid, 0.5),
-        };
-        let start = Point::new(1.6, 15.0); // 0.6 from the outer wall
-        let req = PlanRequest::new(&checker, start, centre(1, 0, 30), Bounds::of_map(61, 31));
-        for index in 0..3 {
-            let inner = planner(index).plan(&req, &mut ChaCha8Rng::seed_from_u64(5)).unwrap();
-            let plan = Shortcut::new(planner(index)).unwrap().plan(&req, &mut ChaCha8Rng::seed_from_u64(5)).unwrap();
-            assert_eq!(plan.route[..2], inner.route[..2]);
-            for w in plan.route[1..].windows(2) {
-                assert!(checker.inflated.segment_free(w[0], w[1]), "later edges use the inflated map");
-            }
-        }
     }
 
     #[test]

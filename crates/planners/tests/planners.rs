@@ -8,10 +8,10 @@ mod support {
 }
 
 use indoorsim_core::{OccupancyGrid, Point, Real};
-use indoorsim_planners::collision::{BruteForceChecker, CollisionChecker};
+use indoorsim_planners::collision::{BruteForceChecker, CheckerKind, CollisionChecker, MapChecker, inflate_grid};
 use indoorsim_planners::{
     Bounds, Plan, PlanError, PlanRequest, Planner, RrtStar, RrtStarParams, all_planner_names, by_name, planner_names,
-    route_length,
+    route_length, variant_names,
 };
 use proptest::prelude::*;
 use rand::SeedableRng;
@@ -97,6 +97,51 @@ proptest! {
         let plan = by_name(all_planner_names().nth(planner_index).unwrap()).unwrap().plan(&req, &mut rng(seed)).unwrap();
         assert_route_valid(&plan, &req, &reference);
         prop_assert_eq!(plan.route.len() == 1, start == goal);
+    }
+}
+
+/// The planner a `<inner>+shortcut` variant wraps.
+fn inner_of(variant: &str) -> &str {
+    variant.strip_suffix("+shortcut").expect("a shortcut variant")
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+
+    /// A shortcut variant draws exactly its inner planner's samples and
+    /// returns a route no longer than the inner one, planned on the
+    /// missions' checker (grid walk over the inflated map).
+    #[test]
+    fn shortcut_routes_are_valid_no_longer_than_the_inner_route_and_reproducible(
+        cols in 2usize..4, rows in 1usize..3, room in 14usize..30, door in 3usize..6,
+        map_seed in 0u64..1000, seed in 0u64..1000,
+        radius_index in 0usize..3, variant_index in 0usize..3, range in 4.0..40.0f64,
+    ) {
+        let radius = [0.0, 0.5, 1.0][radius_index];
+        let grid = rooms(cols, rows, room, door, map_seed);
+        let checker =
+            MapChecker::from_local_map(&grid, &inflate_grid(&grid, radius), radius, CheckerKind::GridDda, vec![], 0.0)
+                .unwrap();
+        let reference = BruteForceChecker::new(grid.clone(), radius);
+        let mut req = PlanRequest::new(
+            &checker,
+            room_centre(0, 0, room),
+            room_centre(cols - 1, rows - 1, room),
+            Bounds::of_map(grid.width(), grid.height()),
+        );
+        req.range = range.round();
+        req.goal_tolerance = req.range;
+        let name = variant_names()[variant_index];
+        let inner = by_name(inner_of(name)).unwrap().plan(&req, &mut rng(seed)).unwrap();
+        let mut variant = by_name(name).unwrap();
+        let plan = variant.plan(&req, &mut rng(seed)).unwrap();
+        assert_route_valid(&plan, &req, &reference);
+        prop_assert!(route_length(&plan.route) <= route_length(&inner.route) + 1e-9);
+        prop_assert!(plan.stats.collision_checks > inner.stats.collision_checks);
+        prop_assert_eq!(plan.stats.iterations, inner.stats.iterations);
+        let again = variant.plan(&req, &mut rng(seed)).unwrap();
+        prop_assert_eq!(&again.route, &plan.route);
+        prop_assert_eq!(again.stats.collision_checks, plan.stats.collision_checks);
     }
 }
 
@@ -233,6 +278,10 @@ fn start_in_the_inflated_margin_plans_with_an_exact_first_edge() {
         let plan = by_name(name).unwrap().plan(&req, &mut rng(5)).unwrap();
         assert_eq!(plan.route[0], start);
         assert!(checker.exact.segment_free(plan.route[0], plan.route[1]), "{name}");
+        if variant_names().contains(&name) {
+            let inner = by_name(inner_of(name)).unwrap().plan(&req, &mut rng(5)).unwrap();
+            assert_eq!(plan.route[..2], inner.route[..2], "{name} keeps its inner planner's exact first edge");
+        }
         for w in plan.route[1..].windows(2) {
             assert!(checker.inflated.segment_free(w[0], w[1]), "{name}: later edges use the inflated map");
         }
