@@ -45,6 +45,24 @@ fn far_request<'a>(checker: &'a dyn CollisionChecker, grid: &OccupancyGrid) -> P
 
 use indoorsim_core::Occupancy;
 
+/// From the first room's centre to the last one's on a [`rooms`] plan of
+/// `cols × rows` rooms of `room` cells, with λ (and the goal tolerance)
+/// `range` rounded to whole cells.
+fn corner_to_corner<'a>(
+    checker: &'a dyn CollisionChecker,
+    grid: &OccupancyGrid,
+    cols: usize,
+    rows: usize,
+    room: usize,
+    range: Real,
+) -> PlanRequest<'a> {
+    let (start, goal) = (room_centre(0, 0, room), room_centre(cols - 1, rows - 1, room));
+    let mut req = PlanRequest::new(checker, start, goal, Bounds::of_map(grid.width(), grid.height()));
+    req.range = range.round();
+    req.goal_tolerance = req.range;
+    req
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
 
@@ -58,14 +76,7 @@ proptest! {
         let grid = rooms(cols, rows, room, door, map_seed);
         let checker = GridChecker::new(&grid, radius);
         let reference = BruteForceChecker::new(grid.clone(), radius);
-        let mut req = PlanRequest::new(
-            &checker,
-            room_centre(0, 0, room),
-            room_centre(cols - 1, rows - 1, room),
-            Bounds::of_map(grid.width(), grid.height()),
-        );
-        req.range = range.round();
-        req.goal_tolerance = req.range;
+        let req = corner_to_corner(&checker, &grid, cols, rows, room, range);
         let name = all_planner_names().nth(planner_index).unwrap();
         let plan = by_name(name).unwrap().plan(&req, &mut rng(seed)).unwrap();
         assert_route_valid(&plan, &req, &reference);
@@ -123,14 +134,7 @@ proptest! {
             MapChecker::from_local_map(&grid, &inflate_grid(&grid, radius), radius, CheckerKind::GridDda, vec![], 0.0)
                 .unwrap();
         let reference = BruteForceChecker::new(grid.clone(), radius);
-        let mut req = PlanRequest::new(
-            &checker,
-            room_centre(0, 0, room),
-            room_centre(cols - 1, rows - 1, room),
-            Bounds::of_map(grid.width(), grid.height()),
-        );
-        req.range = range.round();
-        req.goal_tolerance = req.range;
+        let req = corner_to_corner(&checker, &grid, cols, rows, room, range);
         let name = variant_names()[variant_index];
         let inner = by_name(inner_of(name)).unwrap().plan(&req, &mut rng(seed)).unwrap();
         let mut variant = by_name(name).unwrap();
