@@ -219,14 +219,17 @@ impl VisibilityGraph {
     /// runs along no face between two blocked squares and crosses no diagonal
     /// pair. The endpoints themselves are not checked (touching there is how
     /// paths bend around corners); check them with
-    /// [`VisibilityGraph::is_point_free`].
+    /// [`VisibilityGraph::is_point_free`]. A zero-length segment is visible
+    /// unless its point lies strictly inside a blocked square.
     pub fn is_visible(&self, a: Point, b: Point) -> bool {
         let (dx, dy) = (b.x - a.x, b.y - a.y);
         if !(dx.is_finite() && dy.is_finite()) {
             return false;
         }
         if dx == 0.0 && dy == 0.0 {
-            return true;
+            // A point "enters" a square only strictly inside it.
+            let (col, row) = (a.x.floor(), a.y.floor());
+            return !(a.x > col && a.y > row && self.is_cell_blocked(col as i64, row as i64));
         }
         if dy == 0.0 {
             return self.axis_visible(a.x, b.x, a.y, false);

@@ -344,6 +344,16 @@ fn map_and_points() -> impl Strategy<Value = (OccupancyGrid, Point, Point)> {
     })
 }
 
+#[test]
+fn zero_length_segment_is_visible_unless_strictly_inside_a_blocked_square() {
+    let g = OccupancyGrid::from_ascii("...\n.#.\n...").unwrap();
+    let graph = VisibilityGraph::new(&g, 0.0).unwrap();
+    assert!(!graph.is_visible(p(1.5, 1.25), p(1.5, 1.25)));
+    assert!(graph.is_visible(p(1.0, 1.5), p(1.0, 1.5)), "on the square's face: touching only");
+    assert!(graph.is_visible(p(0.5, 0.5), p(0.5, 0.5)));
+    assert!(!graph.is_visible(p(-0.5, 0.5), p(-0.5, 0.5)), "outside the map");
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
 
