@@ -448,17 +448,27 @@ fn run_trace_is_consistent_with_the_map() {
     assert_eq!(trace["sensing"].as_array().unwrap().len() as u64, record["sensor_updates"].as_u64().unwrap());
 }
 
+/// Writes `map.pgm` from `rows` and `scenario.toml` (start (5.5, 15.5), goal
+/// (35.5, 15.5), then `extra`) into a scratch directory named `name`;
+/// returns the scenario's path.
+fn scenario_file(name: &str, rows: &[&str], extra: &str) -> String {
+    let dir = scratch(name);
+    write_pgm(&dir.join("map.pgm"), rows);
+    let toml = format!("map = \"map.pgm\"\nstart = [5.5, 15.5]\ngoal = [35.5, 15.5]\n{extra}");
+    std::fs::write(dir.join("scenario.toml"), toml).unwrap();
+    dir.join("scenario.toml").display().to_string()
+}
+
+/// `indoorsim run` of `scenario` with RRT, seed 1, JSON output.
+fn run_rrt(scenario: &str) -> Output {
+    run(&["run", "--scenario", scenario, "--planner", "rrt", "--seed", "1", "--json"])
+}
+
 #[test]
 fn unreachable_goal_in_run_is_planner_failed_with_exit_0() {
-    let dir = scratch("unreachable");
-    let mut rows = vec!["..............................#.........".to_string(); 30];
-    rows[0] = "..............................#.........".into();
-    let refs: Vec<&str> = rows.iter().map(String::as_str).collect();
-    write_pgm(&dir.join("wall.pgm"), &refs);
-    let toml = "map = \"wall.pgm\"\nstart = [5.5, 15.5]\ngoal = [35.5, 15.5]\n[robot]\nradius = 0.5\n[planner]\nmax_samples = 2000\n";
-    std::fs::write(dir.join("wall.toml"), toml).unwrap();
-    let scenario = dir.join("wall.toml").display().to_string();
-    let out = run(&["run", "--scenario", &scenario, "--planner", "rrt", "--seed", "1", "--json"]);
+    let rows = ["..............................#........."; 30];
+    let scenario = scenario_file("unreachable", &rows, "[robot]\nradius = 0.5\n[planner]\nmax_samples = 2000\n");
+    let out = run_rrt(&scenario);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let records = check_stream(&stdout(&out), "run");
     assert_eq!(records[1]["status"], "planner_failed");
@@ -466,19 +476,12 @@ fn unreachable_goal_in_run_is_planner_failed_with_exit_0() {
 
 #[test]
 fn static_point_robot_scenario_warns_on_stderr_and_still_runs() {
-    let dir = scratch("point-robot");
-    let rows = vec!["........................................"; 30];
-    write_pgm(&dir.join("open.pgm"), &rows);
-    let toml = "map = \"open.pgm\"\nstart = [5.5, 15.5]\ngoal = [35.5, 15.5]\n[robot]\nradius = 0.0\n";
-    std::fs::write(dir.join("open.toml"), toml).unwrap();
-    let scenario = dir.join("open.toml").display().to_string();
-    let out = run(&["run", "--scenario", &scenario, "--planner", "rrt", "--seed", "1", "--json"]);
+    let rows = ["........................................"; 30];
+    let out = run_rrt(&scenario_file("point-robot", &rows, "[robot]\nradius = 0.0\n"));
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert!(stderr(&out).contains("robot.radius = 0"), "{}", stderr(&out));
     assert_eq!(check_stream(&stdout(&out), "run")[1]["status"], "reached");
-    let with_radius = toml.replace("radius = 0.0", "radius = 1.0");
-    std::fs::write(dir.join("open.toml"), with_radius).unwrap();
-    let out = run(&["run", "--scenario", &scenario, "--planner", "rrt", "--seed", "1", "--json"]);
+    let out = run_rrt(&scenario_file("disc-robot", &rows, "[robot]\nradius = 1.0\n"));
     assert!(!stderr(&out).contains("robot.radius"), "{}", stderr(&out));
 }
 

@@ -40,13 +40,15 @@ fn scenarios_a_and_b_every_planner_always_reaches_the_goal_without_collision() {
 #[test]
 fn scenario_b_straight_route_planners_stay_near_the_straight_line() {
     let scenario = PreparedScenario::load("B").unwrap();
-    let ratio = |planner: &str| mean(&bench(&scenario, planner, RUNS), |r| r.distance_ratio);
-    let (rrt, rrt_star, connect) = (ratio("rrt"), ratio("rrt-star"), ratio("rrt-connect"));
+    let ratio = |records: &[RunMetrics]| mean(records, |r| r.distance_ratio);
+    let connect_records = bench(&scenario, "rrt-connect", RUNS);
+    let rrt = ratio(&bench(&scenario, "rrt", RUNS));
+    let (rrt_star, connect) = (ratio(&bench(&scenario, "rrt-star", RUNS)), ratio(&connect_records));
     assert!(rrt <= 1.40, "rrt distance ratio {rrt}");
     assert!(connect <= 1.15, "rrt-connect distance ratio {connect}");
     assert!(rrt_star <= 1.40 && rrt_star <= rrt, "rrt-star {rrt_star} vs rrt {rrt}");
-    assert!(ratio("rrt-dynamic") <= 1.40);
-    let connect_plans = mean(&bench(&scenario, "rrt-connect", RUNS), |r| r.plans as f64);
+    assert!(ratio(&bench(&scenario, "rrt-dynamic", RUNS)) <= 1.40);
+    let connect_plans = mean(&connect_records, |r| r.plans as f64);
     assert!(connect_plans <= 1.05, "rrt-connect plans {connect_plans}");
 }
 

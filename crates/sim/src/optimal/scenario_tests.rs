@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use indoorsim_core::{Occupancy, OccupancyGrid, Point, Real};
 
-use super::tests::{load_movingai, meets_open_square, movingai_dir, segment_square_distance};
+use super::tests::{load_movingai, load_scen, meets_open_square, movingai_dir, segment_square_distance};
 use super::*;
 
 fn maps_dir() -> PathBuf {
@@ -206,31 +206,14 @@ fn corridor_people_corridor_is_the_only_way_and_people_stay_in_free_space() {
     assert_eq!(optimal_path(&grid, s.radius, s.start, s.goal).unwrap(), None);
 }
 
-/// The `.scen` rows of `path`: (bucket, start cell, goal cell, optimal length).
-fn scen_rows(path: &Path) -> Vec<(u32, Point, Point, Real)> {
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    text.lines()
-        .skip(1)
-        .filter(|line| !line.trim().is_empty())
-        .map(|line| {
-            let f: Vec<&str> = line.split('\t').collect();
-            let num = |i: usize| f[i].parse::<Real>().unwrap();
-            (f[0].parse().unwrap(), p(num(4), num(5)), p(num(6), num(7)), num(8))
-        })
-        .collect()
-}
-
 #[test]
 fn real_arena2_pair_is_the_highest_scen_bucket_its_robot_can_solve() {
     let s = load_scenario("real_arena2.toml");
     assert!(s.map.ends_with("tests/data/real/movingai/arena2.map"));
     let grid = load_movingai(&movingai_dir().join("arena2.map"));
-    let rows = scen_rows(&movingai_dir().join("arena2.map.scen"));
-    let centre = |c: Point| c + indoorsim_core::Vector::new(0.5, 0.5);
-    let &(bucket, _, _, scen_length) = rows
-        .iter()
-        .find(|(_, a, b, _)| centre(*a) == s.start && centre(*b) == s.goal)
-        .expect("the pair is a .scen row");
+    let rows = load_scen(&movingai_dir().join("arena2.map.scen"));
+    let &(bucket, _, _, scen_length) =
+        rows.iter().find(|(_, a, b, _)| *a == s.start && *b == s.goal).expect("the pair is a .scen row");
     assert_eq!(bucket, 83);
 
     // Cross-check at r = 0: the any-angle optimum is never longer than the
@@ -247,8 +230,8 @@ fn real_arena2_pair_is_the_highest_scen_bucket_its_robot_can_solve() {
     let higher: Vec<_> = rows.iter().filter(|row| row.0 > bucket).collect();
     assert_eq!(higher.len(), 70);
     for (b, start, goal, _) in higher {
-        assert_eq!(robot.shortest_path(centre(*start), centre(*goal)).unwrap(), None, "bucket {b}: {start} -> {goal}");
-        assert!(point.shortest_path(centre(*start), centre(*goal)).unwrap().is_some(), "solvable at r = 0");
+        assert_eq!(robot.shortest_path(*start, *goal).unwrap(), None, "bucket {b}: {start} -> {goal}");
+        assert!(point.shortest_path(*start, *goal).unwrap().is_some(), "solvable at r = 0");
     }
 }
 

@@ -471,8 +471,9 @@ pub(super) fn load_movingai(path: &std::path::Path) -> OccupancyGrid {
     OccupancyGrid::from_cells(width, height, cells).unwrap()
 }
 
-/// `(bucket, start, goal, optimal)` rows of a `.scen` file.
-fn load_scen(path: &std::path::Path) -> Vec<(u32, Point, Point, Real)> {
+/// `(bucket, start, goal, optimal)` rows of a `.scen` file, start and goal
+/// at cell centres (SPEC §12: index + 0.5).
+pub(super) fn load_scen(path: &std::path::Path) -> Vec<(u32, Point, Point, Real)> {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     text.lines()
         .skip(1)
