@@ -2,7 +2,9 @@
 
 use std::path::PathBuf;
 
+use clap::builder::PossibleValuesParser;
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use indoorsim_sim::plot::PlotMetric;
 
 /// Simulate indoor missions of a differential-drive robot in an unknown building
 /// and benchmark sampling-based planners on them.
@@ -140,29 +142,10 @@ pub(crate) struct PlotArgs {
     /// Output chart: a .png or .svg file (written whole or not at all).
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     pub(crate) output: PathBuf,
-    /// Metric to chart, or `all` for a 2×3 grid of the six.
-    #[arg(long, value_enum, default_value_t = MetricArg::All)]
-    pub(crate) metric: MetricArg,
-}
-
-/// Metrics `plot` charts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-#[value(rename_all = "snake_case")]
-pub(crate) enum MetricArg {
-    /// Planner calls per mission.
-    Plans,
-    /// Control points reached per mission.
-    ControlPoints,
-    /// Distance / straight-line distance.
-    DistanceRatio,
-    /// Planning time per mission (charted in ms).
-    PlanningTimeS,
-    /// Distance / exact optimum.
-    OptimalityRatio,
-    /// Share of missions reaching the goal (%).
-    SuccessRate,
-    /// All six in a 2×3 grid.
-    All,
+    /// Metric to chart: a record key (plans, control_points, distance_ratio, planning_time_s in ms,
+    /// optimality_ratio, success_rate in %), or `all` for a 2×3 grid of the six.
+    #[arg(long, default_value = "all", value_parser = PossibleValuesParser::new(PlotMetric::CHOICES))]
+    pub(crate) metric: String,
 }
 
 #[derive(Debug, Args)]

@@ -3,7 +3,7 @@
 use std::io::Write;
 use std::path::Path;
 
-use indoorsim_sim::{BenchSummary, MetricStats, RunMetrics};
+use indoorsim_sim::{MetricStats, QueryError, SimError};
 
 /// Marks an error as bad input (exit code 2).
 #[derive(Debug)]
@@ -26,12 +26,12 @@ pub(crate) fn bad_input(message: impl Into<String>) -> anyhow::Error {
 pub(crate) fn exit_code(err: &anyhow::Error) -> u8 {
     let bad = err.chain().any(|cause| {
         cause.is::<BadInput>()
-            || cause.is::<indoorsim_sim::SimError>()
+            || cause.downcast_ref::<SimError>().is_some_and(SimError::is_bad_input)
             || cause.is::<indoorsim_sim::ScenarioError>()
-            || cause.is::<indoorsim_core::MapError>()
-            || cause.is::<indoorsim_core::CoreError>()
-            || cause.is::<indoorsim_planners::PlanError>()
-            || cause.is::<indoorsim_sim::QueryError>()
+            || cause.is::<indoorsim_sim::MapError>()
+            || cause.is::<indoorsim_sim::CoreError>()
+            || cause.is::<indoorsim_sim::PlanError>()
+            || cause.downcast_ref::<QueryError>().is_some_and(|e| !matches!(e, QueryError::Sim(s) if !s.is_bad_input()))
     });
     if bad { 2 } else { 1 }
 }
@@ -52,26 +52,6 @@ pub(crate) fn one_line(err: &anyhow::Error) -> String {
         }
     }
     parts.join(": ").replace('\n', " ")
-}
-
-/// One JSON Lines `run` record: `{"type":"run", …record keys…}`.
-pub(crate) fn run_line(record: &RunMetrics) -> anyhow::Result<String> {
-    tagged_line("run", serde_json::to_value(record)?)
-}
-
-/// One JSON Lines `summary` record.
-pub(crate) fn summary_line(summary: &BenchSummary) -> anyhow::Result<String> {
-    tagged_line("summary", serde_json::to_value(summary)?)
-}
-
-/// `value` (an object) with `"type": kind` first.
-pub(crate) fn tagged_line(kind: &str, value: serde_json::Value) -> anyhow::Result<String> {
-    let mut object = serde_json::Map::new();
-    object.insert("type".into(), kind.into());
-    if let serde_json::Value::Object(fields) = value {
-        object.extend(fields);
-    }
-    Ok(serde_json::to_string(&serde_json::Value::Object(object))?)
 }
 
 /// Writes `text` to `path` whole or not at all (temp file + rename).

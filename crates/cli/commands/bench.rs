@@ -3,11 +3,11 @@
 use std::io::Write;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use indoorsim_sim::{BenchOptions, NoObserver, PreparedScenario, RunMetrics, make_jobs, run_jobs};
+use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, PreparedScenario, mission_count, run_bench};
 
-use super::shared::{load_scenario, meta_line, planner_choice, planner_list};
+use super::shared::{load_scenario, planner_choices};
 use crate::args::BenchArgs;
-use crate::output::{mean_ci, mean_ci_scaled, run_line, summary_line, table, write_atomically};
+use crate::output::{mean_ci, mean_ci_scaled, table, write_atomically};
 
 /// Set by the first Ctrl-C: the bench stops starting missions.
 static CANCEL: AtomicBool = AtomicBool::new(false);
@@ -27,48 +27,33 @@ fn install_ctrl_c() {
 
 pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     install_ctrl_c();
-    let planners = planner_list(&args.planner)?;
+    let planners = planner_choices(&args.planner, &args.params.params)?;
     // Check the chart's file name before any mission runs.
     let chart = args.plot.as_deref().map(|path| super::plot::chart_format(path).map(|f| (path, f))).transpose()?;
     let prepared: Vec<PreparedScenario> = args.scenarios.iter().map(|s| load_scenario(s)).collect::<Result<_, _>>()?;
-    let choices = planners.iter().map(|p| planner_choice(p, &args.params.params)).collect::<Result<Vec<_>, _>>()?;
-    // Fail on bad overrides before any mission runs.
-    for (scenario, choice) in prepared.iter().flat_map(|s| choices.iter().map(move |c| (s, c))) {
-        scenario.planner(choice)?;
-    }
-    let names: Vec<&str> = prepared.iter().map(|p| p.scenario().name.as_str()).collect();
-    let jobs = make_jobs(&names, &planners, args.runs, args.seed);
-    let threads = args.threads.map_or(0, |t| t as usize);
-
-    let progress = indicatif::ProgressBar::new(jobs.len() as u64);
+    let spec = BenchSpec {
+        scenarios: prepared.iter().collect(),
+        planners: planners.into_iter().map(BenchPlanner::Registry).collect(),
+        runs: args.runs,
+        base_seed: args.seed,
+    };
+    let total = mission_count(&spec);
+    let progress = indicatif::ProgressBar::new(total);
     progress.set_style(
         indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} missions {elapsed_precise} (eta {eta})")
             .expect("static template"),
     );
     let tick = |_: indoorsim_sim::Progress| progress.inc(1);
+    let threads = args.threads.map_or(0, |t| t as usize);
     let options = BenchOptions::new(threads).with_progress(&tick).with_cancel(&CANCEL);
-    let output = run_jobs(&jobs, &options, |job| -> RunMetrics {
-        let scenario = &prepared[job.scenario_index];
-        scenario
-            .run(&choices[job.planner_index], job.run_index, job.seed, &mut NoObserver)
-            .expect("planner and scenario were validated before the benchmark")
-    })?;
+    let report = run_bench(&spec, &options)?;
     progress.finish_and_clear();
+    let output = &report.output;
     if output.cancelled {
-        anyhow::bail!("interrupted: {} of {} missions done, nothing written", output.runs.len(), jobs.len());
+        anyhow::bail!("interrupted: {} of {total} missions done, nothing written", output.runs.len());
     }
 
-    let used_threads = if threads == 0 { rayon_threads() } else { threads };
-    let mut jsonl = meta_line(&prepared.iter().collect::<Vec<_>>(), args.seed, used_threads)?;
-    jsonl.push('\n');
-    for record in &output.runs {
-        jsonl.push_str(&run_line(record)?);
-        jsonl.push('\n');
-    }
-    for summary in &output.summaries {
-        jsonl.push_str(&summary_line(summary)?);
-        jsonl.push('\n');
-    }
+    let jsonl = report.to_jsonl();
     if let Some(path) = &args.out {
         write_atomically(path, &jsonl)?;
     }
@@ -120,10 +105,6 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     }
     stdout.flush()?;
     Ok(())
-}
-
-fn rayon_threads() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
 }
 
 /// Mean travelled distance in cells, with metres beside it when the map has

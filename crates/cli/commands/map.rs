@@ -3,10 +3,10 @@
 use std::io::Write;
 use std::path::Path;
 
-use indoorsim_core::{CellState, Occupancy, OccupancyGrid};
+use indoorsim_sim::{CellState, Line, MapInfo, Occupancy, OccupancyGrid, load_map};
 
 use crate::args::{ImageFormat, MapCommand};
-use crate::output::{bad_input, tagged_line, write_bytes_atomically};
+use crate::output::{bad_input, write_bytes_atomically};
 
 pub(crate) fn run(command: MapCommand) -> anyhow::Result<()> {
     match command {
@@ -16,22 +16,13 @@ pub(crate) fn run(command: MapCommand) -> anyhow::Result<()> {
 }
 
 fn info(file: &Path, json: bool) -> anyhow::Result<()> {
-    let grid = indoorsim_core::load(file)?;
-    let (free, occupied, unknown) = grid.counts();
+    let grid = load_map(file)?;
+    let info = MapInfo::of(file.display().to_string(), &grid);
+    let (free, occupied, unknown) = (info.free, info.occupied, info.unknown);
     let georef = grid.georef();
     let mut stdout = std::io::stdout().lock();
     if json {
-        let value = serde_json::json!({
-            "file": file.display().to_string(),
-            "width": grid.width(),
-            "height": grid.height(),
-            "resolution": georef.map(|g| g.resolution),
-            "origin": georef.map(|g| [g.origin_x, g.origin_y, g.origin_yaw]),
-            "occupied": occupied,
-            "free": free,
-            "unknown": unknown,
-        });
-        writeln!(stdout, "{}", tagged_line("map", value)?)?;
+        writeln!(stdout, "{}", Line::Map(&info).to_json())?;
     } else {
         let total = (grid.width() * grid.height()).max(1) as f64;
         let pct = |n: usize| 100.0 * n as f64 / total;
@@ -99,7 +90,7 @@ pub(crate) fn encode(grid: &OccupancyGrid, format: ImageFormat) -> anyhow::Resul
 
 fn convert(input: &Path, output: &Path, format: Option<ImageFormat>) -> anyhow::Result<()> {
     let format = output_format(output, format)?;
-    let grid = indoorsim_core::load(input)?;
+    let grid = load_map(input)?;
     let bytes = encode(&grid, format)?;
     write_bytes_atomically(output, &bytes)?;
     let (free, occupied, unknown) = grid.counts();

@@ -2,13 +2,11 @@
 
 use std::io::Write;
 
-use indoorsim_core::{Occupancy, Point};
-use indoorsim_planners::by_name;
-use indoorsim_sim::{MetricStats, PlanOutcome, PlanQuery, run_seed};
+use indoorsim_sim::{Occupancy, PlanReport, PlanSpec, Point, plan_report};
 
-use super::shared::{cpu_model, planner_choice, planner_list};
+use super::shared::planner_choices;
 use crate::args::PlanArgs;
-use crate::output::{bad_input, mean_ci, table, tagged_line};
+use crate::output::{bad_input, mean_ci, table};
 
 /// Parses `X,Y` (cells) for the flag `flag`.
 pub(crate) fn parse_point(flag: &str, text: &str) -> anyhow::Result<Point> {
@@ -28,111 +26,26 @@ pub(crate) fn run(args: PlanArgs) -> anyhow::Result<()> {
     if !(args.radius.is_finite() && args.radius >= 0.0) {
         return Err(bad_input(format!("--radius {}: expected a finite number >= 0 (cells)", args.radius)));
     }
-    let planners = planner_list(&args.planner.split(',').map(str::to_string).collect::<Vec<_>>())?;
-    // Build every planner once up front so a bad --param fails before any work.
-    let mut choices = Vec::new();
-    for name in &planners {
-        let choice = planner_choice(name, &args.params.params)?;
-        let mut planner = by_name(name)?;
-        for (key, value) in &choice.params {
-            planner.set_param(key, value)?;
-        }
-        choices.push(choice);
-    }
-    let grid = indoorsim_core::load(&args.map)?;
-    let query = PlanQuery::new(&grid, start, goal, args.radius)
-        .map_err(|e| anyhow::Error::new(e).context(format!("map {}", args.map.display())))?;
-
-    let mut lines = vec![tagged_line(
-        "meta",
-        serde_json::json!({
-            "version": env!("CARGO_PKG_VERSION"),
-            "git_commit": option_env!("INDOORSIM_GIT_COMMIT"),
-            "map": {"file": args.map.display().to_string(), "width": grid.width(), "height": grid.height()},
-            "start": [start.x, start.y],
-            "goal": [goal.x, goal.y],
-            "radius": args.radius,
-            "base_seed": args.seed,
-            "repeats": args.repeats,
-            "threads": 1,
-            "cpu": cpu_model(),
-        }),
-    )?];
-    let mut rows = Vec::new();
-    let mut summaries = Vec::new();
-    for choice in &choices {
-        let mut outcomes: Vec<PlanOutcome> = Vec::new();
-        for i in 0..args.runs {
-            let seed = run_seed(args.seed, i);
-            let solve = || -> anyhow::Result<PlanOutcome> {
-                let mut planner = by_name(&choice.name)?;
-                for (key, value) in &choice.params {
-                    planner.set_param(key, value)?;
-                }
-                Ok(query.run(planner.as_mut(), seed))
-            };
-            let mut outcome = solve()?;
-            for _ in 1..args.repeats {
-                let again = solve()?;
-                if (&again.route, again.iterations, again.checks)
-                    != (&outcome.route, outcome.iterations, outcome.checks)
-                {
-                    anyhow::bail!(
-                        "{} seed {seed}: a repeat planned differently (non-deterministic planner)",
-                        choice.name
-                    );
-                }
-                outcome.time_s = outcome.time_s.min(again.time_s);
-            }
-            let mut value = serde_json::json!({"run_index": i, "seed": seed, "planner": choice.name});
-            if let (serde_json::Value::Object(head), serde_json::Value::Object(rest)) =
-                (&mut value, serde_json::to_value(&outcome)?)
-            {
-                head.extend(rest);
-            }
-            lines.push(tagged_line("plan", value)?);
-            outcomes.push(outcome);
-        }
-        let solved: Vec<&PlanOutcome> = outcomes.iter().filter(|o| o.status == "solved").collect();
-        let stats = |f: &dyn Fn(&PlanOutcome) -> Option<f64>| {
-            MetricStats::from_samples(&solved.iter().filter_map(|o| f(o)).collect::<Vec<_>>())
-        };
-        let length = stats(&|o| o.length);
-        let time_s = stats(&|o| Some(o.time_s));
-        let iterations = stats(&|o| Some(o.iterations as f64));
-        let tree_size = stats(&|o| o.tree_size.map(|n| n as f64));
-        let checks = stats(&|o| o.checks.map(|n| n as f64));
-        let success_rate = solved.len() as f64 / outcomes.len().max(1) as f64;
-        summaries.push(tagged_line(
-            "summary",
-            serde_json::json!({
-                "planner": choice.name,
-                "runs": args.runs,
-                "success_rate": success_rate,
-                "length": length,
-                "time_s": time_s,
-                "iterations": iterations,
-                "tree_size": tree_size,
-                "checks": checks,
-            }),
-        )?);
-        let median_ms = time_s.map_or("–".into(), |s| format!("{:.3}", s.median * 1e3));
-        rows.push(vec![
-            choice.name.clone(),
-            format!("{:.0} %", success_rate * 100.0),
-            median_ms,
-            mean_ci(length.as_ref(), 1),
-            mean_ci(tree_size.as_ref(), 0),
-            mean_ci(checks.as_ref(), 0),
-        ]);
-    }
-    lines.extend(summaries);
+    let names: Vec<String> = args.planner.split(',').map(str::to_string).collect();
+    let planners = planner_choices(&names, &args.params.params)?;
+    let grid = indoorsim_sim::load_map(&args.map)?;
+    let spec = PlanSpec {
+        map_file: args.map.display().to_string(),
+        grid: &grid,
+        start,
+        goal,
+        radius: args.radius,
+        planners,
+        runs: args.runs,
+        base_seed: args.seed,
+        repeats: args.repeats,
+    };
+    let report =
+        plan_report(&spec).map_err(|e| anyhow::Error::new(e).context(format!("map {}", args.map.display())))?;
 
     let mut stdout = std::io::stdout().lock();
     if args.json {
-        for line in &lines {
-            writeln!(stdout, "{line}")?;
-        }
+        stdout.write_all(report.to_jsonl().as_bytes())?;
     } else {
         writeln!(
             stdout,
@@ -149,9 +62,28 @@ pub(crate) fn run(args: PlanArgs) -> anyhow::Result<()> {
             args.seed,
             args.repeats
         )?;
-        let header = ["planner", "solved", "median time (ms)", "length (cells)", "tree size", "checks"];
-        write!(stdout, "{}", table(&header, &rows))?;
+        write!(stdout, "{}", summary_table(&report))?;
     }
     stdout.flush()?;
     Ok(())
+}
+
+/// One row per planner: success, median time, mean ± CI of length, tree size and checks.
+fn summary_table(report: &PlanReport) -> String {
+    let rows: Vec<Vec<String>> = report
+        .summaries
+        .iter()
+        .map(|s| {
+            vec![
+                s.planner.clone(),
+                format!("{:.0} %", s.success_rate * 100.0),
+                s.time_s.map_or("–".into(), |t| format!("{:.3}", t.median * 1e3)),
+                mean_ci(s.length.as_ref(), 1),
+                mean_ci(s.tree_size.as_ref(), 0),
+                mean_ci(s.checks.as_ref(), 0),
+            ]
+        })
+        .collect();
+    let header = ["planner", "solved", "median time (ms)", "length (cells)", "tree size", "checks"];
+    table(&header, &rows)
 }

@@ -7,14 +7,15 @@ use std::path::Path;
 use indoorsim_sim::BenchSummary;
 use indoorsim_sim::plot::{ChartFormat, PlotError, PlotMetric, load_runs, plot_summaries};
 
-use crate::args::{MetricArg, PlotArgs};
+use crate::args::PlotArgs;
 use crate::output::{bad_input, write_bytes_atomically};
 
 pub(crate) fn run(args: PlotArgs) -> anyhow::Result<()> {
     let format = chart_format(&args.output)?;
     let runs = load_runs(&args.results).map_err(input_error)?;
     let summaries = indoorsim_sim::summarize(&runs);
-    let metrics = metrics(args.metric);
+    let metrics = PlotMetric::select(&args.metric)
+        .ok_or_else(|| bad_input(format!("--metric {:?}: unknown metric", args.metric)))?;
     write_chart(&args.output, &summaries, &metrics, format)?;
     let mut stdout = std::io::stdout().lock();
     writeln!(
@@ -51,18 +52,5 @@ fn input_error(err: PlotError) -> anyhow::Error {
     match err {
         PlotError::Draw(_) => anyhow::Error::new(err),
         other => bad_input(other.to_string()),
-    }
-}
-
-/// The metrics `--metric` selects.
-fn metrics(arg: MetricArg) -> Vec<PlotMetric> {
-    match arg {
-        MetricArg::Plans => vec![PlotMetric::Plans],
-        MetricArg::ControlPoints => vec![PlotMetric::ControlPoints],
-        MetricArg::DistanceRatio => vec![PlotMetric::DistanceRatio],
-        MetricArg::PlanningTimeS => vec![PlotMetric::PlanningTimeS],
-        MetricArg::OptimalityRatio => vec![PlotMetric::OptimalityRatio],
-        MetricArg::SuccessRate => vec![PlotMetric::SuccessRate],
-        MetricArg::All => PlotMetric::ALL.to_vec(),
     }
 }

@@ -31,8 +31,8 @@ pub(crate) fn run(args: RenderArgs) -> anyhow::Result<()> {
     let grid = prepared.world().grid();
     // Check the scale before simulating, so a bad one fails fast.
     indoorsim_sim::render::picture_size(
-        indoorsim_core::Occupancy::width(grid),
-        indoorsim_core::Occupancy::height(grid),
+        indoorsim_sim::Occupancy::width(grid),
+        indoorsim_sim::Occupancy::height(grid),
         args.scale,
     )
     .map_err(|err| bad_input(format!("--scale: {err}")))?;

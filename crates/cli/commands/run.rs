@@ -2,50 +2,27 @@
 
 use std::io::Write;
 
-use indoorsim_sim::{RunMetrics, TraceObserver};
+use indoorsim_sim::{Line, Meta, RunMetrics, trace_mission};
 
-use super::shared::{meta_line, one_mission};
+use super::shared::one_mission;
 use crate::args::RunArgs;
-use crate::output::{run_line, write_atomically};
+use crate::output::write_atomically;
 
 pub(crate) fn run(args: RunArgs) -> anyhow::Result<()> {
     let (prepared, choice) = one_mission(&args.mission, "run")?;
-    let mut observer = TraceObserver::new();
-    let record = prepared.run(&choice, 0, args.mission.seed, &mut observer)?;
-
+    let document = trace_mission(&prepared, &choice, args.mission.seed)?;
     if let Some(path) = &args.trace {
-        let scenario = prepared.scenario();
-        let grid = prepared.world().grid();
-        let trace = observer.into_trace();
-        let value = serde_json::json!({
-            "type": "trace",
-            "scenario": scenario.name,
-            "planner": record.planner,
-            "seed": record.seed,
-            "map": {
-                "file": scenario.map,
-                "width": indoorsim_core::Occupancy::width(grid),
-                "height": indoorsim_core::Occupancy::height(grid),
-            },
-            "robot_radius": scenario.robot.radius,
-            "start": [scenario.start.x, scenario.start.y],
-            "goal": [scenario.goal.x, scenario.goal.y],
-            "goal_tolerance": scenario.goal_tolerance,
-            "record": record,
-            "poses": trace.poses,
-            "routes": trace.routes,
-            "sensing": trace.sensing,
-            "outcome": trace.outcome,
-        });
-        write_atomically(path, &(serde_json::to_string(&value)? + "\n"))?;
+        write_atomically(path, &(document.to_json() + "\n"))?;
     }
 
+    let record = &document.record;
     let mut stdout = std::io::stdout().lock();
     if args.json {
-        writeln!(stdout, "{}", meta_line(&[&prepared], args.mission.seed, 1)?)?;
-        writeln!(stdout, "{}", run_line(&record)?)?;
+        let meta = Meta::for_scenarios([&prepared], args.mission.seed, 1);
+        writeln!(stdout, "{}", Line::Meta(&meta).to_json())?;
+        writeln!(stdout, "{}", Line::Run(record).to_json())?;
     } else {
-        write_text(&mut stdout, &record)?;
+        write_text(&mut stdout, record)?;
     }
     stdout.flush()?;
     Ok(())

@@ -50,6 +50,32 @@ pub enum CollisionWith {
     },
 }
 
+/// The kind of obstacle a collision was with, as run records name it
+/// (`"static"`, `"mover"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CollisionKind {
+    /// A static obstacle of the global map (or the map's outside).
+    Static,
+    /// A moving obstacle.
+    Mover,
+}
+
+impl CollisionWith {
+    /// The kind of obstacle, without its identity.
+    ///
+    /// ```
+    /// use indoorsim_core::{CollisionKind, CollisionWith};
+    /// assert_eq!(CollisionWith::Mover { id: 3 }.kind(), CollisionKind::Mover);
+    /// ```
+    pub fn kind(self) -> CollisionKind {
+        match self {
+            CollisionWith::Static => CollisionKind::Static,
+            CollisionWith::Mover { .. } => CollisionKind::Mover,
+        }
+    }
+}
+
 /// The first contact along a motion.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Collision {

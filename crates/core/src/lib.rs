@@ -12,7 +12,9 @@ pub mod sensor;
 pub mod traverse;
 pub mod world;
 
-pub use collision_judge::{Collision, CollisionJudge, CollisionWith, first_mover_contact, first_static_contact};
+pub use collision_judge::{
+    Collision, CollisionJudge, CollisionKind, CollisionWith, first_mover_contact, first_static_contact,
+};
 pub use error::{CoreError, MapError};
 pub use grid::load::{LoadOptions, MapFormat, load, load_with};
 pub use grid::movingai::ScenProblem;

@@ -88,6 +88,20 @@ pub enum PathMode {
     Loop,
 }
 
+impl PathMode {
+    /// The name scenario files use (`ping-pong`, `loop`).
+    ///
+    /// ```
+    /// assert_eq!(indoorsim_core::PathMode::PingPong.as_str(), "ping-pong");
+    /// ```
+    pub fn as_str(self) -> &'static str {
+        match self {
+            PathMode::PingPong => "ping-pong",
+            PathMode::Loop => "loop",
+        }
+    }
+}
+
 /// A moving obstacle of the ground truth: a shape that moves at constant
 /// speed along a polyline of waypoints, ping-pong or loop.
 ///

@@ -70,6 +70,33 @@ pub enum SensorModel {
     Bins,
 }
 
+impl SensorModel {
+    /// Every model, in the order of [`SensorModel::NAMES`].
+    pub const ALL: [SensorModel; 2] = [SensorModel::Beams, SensorModel::Bins];
+    /// The names scenario files, the CLI and Python use.
+    pub const NAMES: [&'static str; 2] = ["beams", "bins"];
+
+    /// The model's name (`beams`, `bins`).
+    ///
+    /// ```
+    /// use indoorsim_core::sensor::SensorModel;
+    /// assert_eq!(SensorModel::Bins.as_str(), "bins");
+    /// assert_eq!(SensorModel::from_name("beams"), Some(SensorModel::Beams));
+    /// assert_eq!(SensorModel::from_name("rays"), None);
+    /// ```
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SensorModel::Beams => "beams",
+            SensorModel::Bins => "bins",
+        }
+    }
+
+    /// The model named `name`, if there is one.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.as_str() == name)
+    }
+}
+
 /// What a reading hit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum HitKind {

@@ -5,9 +5,7 @@
 //! [`PlanningError`], a `RuntimeError` subclass, so callers can tell "my input
 //! was wrong" from "the planner gave up".
 
-use indoorsim_core::MapError;
-use indoorsim_planners::PlanError;
-use indoorsim_sim::SimError;
+use indoorsim_sim::{MapError, QueryError, SimError};
 use pyo3::PyErr;
 use pyo3::exceptions::{PyFileNotFoundError, PyRuntimeError, PyValueError};
 
@@ -34,7 +32,17 @@ pub(crate) fn map_error_to_py(err: MapError) -> PyErr {
 pub(crate) fn sim_error_to_py(err: SimError) -> PyErr {
     match err {
         SimError::Map(MapError::NotFound { .. }) => PyFileNotFoundError::new_err(err.to_string()),
-        SimError::ThreadPool { .. } => PyRuntimeError::new_err(err.to_string()),
+        other if !other.is_bad_input() => PyRuntimeError::new_err(other.to_string()),
+        other => PyValueError::new_err(other.to_string()),
+    }
+}
+
+/// Converts a planning-query error: a bad radius, a start or goal outside
+/// the map or blocked, and a bad planner are the caller's input
+/// (`ValueError`, as the CLI's exit code 2).
+pub(crate) fn query_error_to_py(err: QueryError) -> PyErr {
+    match err {
+        QueryError::Sim(sim) => sim_error_to_py(sim),
         other => PyValueError::new_err(other.to_string()),
     }
 }
@@ -45,16 +53,5 @@ pub(crate) fn load_error_to_py(err: MapError) -> PyErr {
     match err {
         MapError::NotFound { .. } => PyFileNotFoundError::new_err(err.to_string()),
         other => PyValueError::new_err(other.to_string()),
-    }
-}
-
-/// Converts a planner error: bad names or parameters are the caller's input
-/// (`ValueError`); everything else is a failed search ([`PlanningError`]).
-pub(crate) fn plan_error_to_py(err: PlanError) -> PyErr {
-    match err {
-        PlanError::UnknownPlanner { .. } | PlanError::UnknownParameter { .. } | PlanError::InvalidParameter { .. } => {
-            PyValueError::new_err(err.to_string())
-        }
-        other => PlanningError::new_err(other.to_string()),
     }
 }

@@ -7,7 +7,7 @@
 //! validation at the boundary, the work itself in `indoorsim-core` and
 //! `indoorsim-sim`. Grids cross the boundary as numpy arrays indexed
 //! `[row, col]` (row-major, `H × W`), the canonical storage of
-//! [`indoorsim_core::OccupancyGrid`], so reading them costs no copy.
+//! [`indoorsim_sim::OccupancyGrid`], so reading them costs no copy.
 //!
 //! This crate is a `cdylib` with `test = false`: `cargo test --workspace`
 //! never links libpython. Its behaviour is tested from Python

@@ -6,7 +6,7 @@
 //! canonical `u8` storage whose `base` is the `Map` itself: no copy, and the
 //! grid lives as long as any view of it.
 
-use indoorsim_core::{CellState, GeoReference, Occupancy, OccupancyGrid, Real};
+use indoorsim_sim::{CellState, GeoReference, Occupancy, OccupancyGrid, Real};
 use numpy::ndarray::{Array2, ArrayView2};
 use numpy::{PyArray2, PyArrayDescrMethods, PyArrayMethods, PyReadonlyArray2, PyUntypedArray, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
@@ -242,6 +242,6 @@ fn cells_from_array(cells: &Bound<'_, PyAny>) -> PyResult<(usize, usize, Vec<u8>
 /// anything else wrong with it (same messages as the CLI). Runs without the GIL.
 #[pyfunction]
 pub(crate) fn load_map(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Map> {
-    let grid = py.detach(|| indoorsim_core::load(&path)).map_err(crate::errors::load_error_to_py)?;
+    let grid = py.detach(|| indoorsim_sim::load_map(&path)).map_err(crate::errors::load_error_to_py)?;
     Ok(Map::from_grid(grid))
 }

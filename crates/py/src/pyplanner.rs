@@ -14,13 +14,13 @@
 //! crosses the map) and reported to the mission as a [`PlanError`]; the
 //! binding re-raises the stored exception afterwards.
 
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
-use indoorsim_core::{Point, Real};
-use indoorsim_planners::collision::CollisionChecker;
-use indoorsim_planners::{Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo};
-use indoorsim_sim::{StreamId, derive_seed};
+use indoorsim_sim::{
+    CollisionChecker, Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, Point, Real, StreamId, derive_seed,
+};
 use numpy::ndarray::Array2;
 use numpy::{PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArray, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
@@ -30,8 +30,37 @@ use pyo3::types::PyDict;
 use crate::errors::PlanningError;
 
 /// Where a Python planner leaves the exception of a failed call (the first
-/// one wins); shared with the binding that runs the mission.
-pub(crate) type ErrorSlot = Arc<Mutex<Option<PyErr>>>;
+/// one wins), and the flag that then stops a benchmark (Ctrl-C sets it
+/// too); shared with the binding that runs the missions.
+#[derive(Debug, Default)]
+pub(crate) struct Failure {
+    error: Mutex<Option<PyErr>>,
+    stop: AtomicBool,
+}
+
+impl Failure {
+    /// Keeps `err` unless an earlier one is there, and raises the stop flag.
+    fn store(&self, err: PyErr) {
+        let mut slot = self.error.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+        if slot.is_none() {
+            *slot = Some(err);
+        }
+        self.stop.store(true, Ordering::Relaxed);
+    }
+
+    /// The stored exception, if any (taken out).
+    pub(crate) fn take(&self) -> Option<PyErr> {
+        self.error.lock().unwrap_or_else(|poisoned| poisoned.into_inner()).take()
+    }
+
+    /// The flag a benchmark checks before each mission.
+    pub(crate) fn stop_flag(&self) -> &AtomicBool {
+        &self.stop
+    }
+}
+
+/// A [`Failure`] shared between the binding and its Python planners.
+pub(crate) type ErrorSlot = Arc<Failure>;
 
 /// How far (cells) the first / last route point may be from the start / goal.
 const ENDPOINT_TOLERANCE: Real = 1e-6;
@@ -58,10 +87,7 @@ impl PyPlanner {
     }
 
     fn fail(&self, err: PyErr, what: &str) -> PlanError {
-        let mut slot = self.error.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
-        if slot.is_none() {
-            *slot = Some(err);
-        }
+        self.error.store(err);
         PlanError::InvalidParameter {
             name: "python planner".into(),
             value: what.into(),

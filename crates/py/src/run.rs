@@ -5,17 +5,14 @@
 //! JSON (serde_json, parsed by Python's `json`), so their keys and key order
 //! are exactly those of `indoorsim bench --json` ([`RunMetrics::KEYS`]).
 
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
+use std::sync::atomic::Ordering;
 use std::time::Duration;
 
-use indoorsim_core::sensor::{RangeSensor, Scan};
-use indoorsim_core::{Occupancy, Point, Pose, Real};
-use indoorsim_planners::collision::{CheckerKind, MapChecker, inflate_grid};
-use indoorsim_planners::{Bounds, PlanRequest, Planner, all_planner_names, by_name, planner_names};
+use indoorsim_sim::sensor::{RangeSensor, Scan, SensorModel};
 use indoorsim_sim::{
-    BenchOptions, MissionEvent, MissionObserver, PlannerChoice, RunMetrics, SensorKind, SimError, StreamId, make_jobs,
-    run_jobs, stream_rng,
+    BenchOptions, BenchPlanner, BenchSpec, BuildPlanner, MissionEvent, MissionObserver, Occupancy, PlanQuery,
+    PlannerChoice, Point, Pose, Real, RunMetrics, SimError, run_bench,
 };
 use numpy::ndarray::{Array1, Array2};
 use numpy::{PyArray1, PyArray2};
@@ -23,24 +20,32 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyList};
 
-use crate::errors::{plan_error_to_py, sim_error_to_py};
+use crate::errors::{PlanningError, query_error_to_py, sim_error_to_py};
 use crate::map::Map;
 use crate::pyplanner::{ErrorSlot, PyPlanner, check_planner_object, planner_object_name};
-use crate::scenario::{Prepared, PyScenario, sensor_model};
+use crate::scenario::{Prepared, PyScenario};
 
 /// A planner argument: a registry name or a Python object.
 enum PlannerArg {
     Named(PlannerChoice),
-    Python { object: Py<PyAny>, name: String },
+    Python { name: String, build: Box<BuildPlanner<'static>> },
 }
 
 impl PlannerArg {
-    fn extract(value: &Bound<'_, PyAny>) -> PyResult<Self> {
+    /// A registry name, or a Python planner object whose missions report
+    /// their exceptions to `errors`.
+    fn extract(value: &Bound<'_, PyAny>, errors: &ErrorSlot) -> PyResult<Self> {
         if let Ok(name) = value.extract::<String>() {
             return Ok(Self::Named(PlannerChoice::named(name)));
         }
         check_planner_object(value)?;
-        Ok(Self::Python { object: value.clone().unbind(), name: planner_object_name(value) })
+        let object = value.clone().unbind();
+        let errors = errors.clone();
+        let build = move |seed: u64| -> Result<Box<dyn indoorsim_sim::Planner>, SimError> {
+            let object = Python::attach(|py| object.clone_ref(py));
+            Ok(Box::new(PyPlanner::new(object, seed, errors.clone())))
+        };
+        Ok(Self::Python { name: planner_object_name(value), build: Box::new(build) })
     }
 
     fn name(&self) -> &str {
@@ -50,15 +55,22 @@ impl PlannerArg {
         }
     }
 
-    /// The planner for one mission seeded by `seed`. Needs no GIL for a
-    /// named planner; reacquires it to clone a Python object's reference.
-    fn build(&self, prepared: &Prepared, seed: u64, errors: &ErrorSlot) -> Result<Box<dyn Planner>, SimError> {
+    /// The planner as a benchmark runs it.
+    fn bench_planner(&self) -> BenchPlanner<'_> {
         match self {
-            Self::Named(choice) => prepared.prepared.planner(choice),
-            Self::Python { object, .. } => {
-                let object = Python::attach(|py| object.clone_ref(py));
-                Ok(Box::new(PyPlanner::new(object, seed, errors.clone())))
-            }
+            Self::Named(choice) => BenchPlanner::Registry(choice.clone()),
+            Self::Python { name, build } => BenchPlanner::Custom { name: name.clone(), build: build.as_ref() },
+        }
+    }
+
+    /// The planner for one mission of `prepared` (or, without a scenario,
+    /// one query) seeded by `seed`. Needs no GIL for a named planner;
+    /// reacquires it to clone a Python object's reference.
+    fn build(&self, prepared: Option<&Prepared>, seed: u64) -> Result<Box<dyn indoorsim_sim::Planner>, SimError> {
+        match (self, prepared) {
+            (Self::Named(choice), Some(prepared)) => prepared.prepared.planner(choice),
+            (Self::Named(choice), None) => choice.build(),
+            (Self::Python { build, .. }, _) => build(seed),
         }
     }
 }
@@ -118,11 +130,6 @@ impl MissionObserver for Recorder {
             _ => {}
         }
     }
-}
-
-/// Takes the exception a Python planner left, if any.
-fn take_error(errors: &ErrorSlot) -> Option<PyErr> {
-    errors.lock().unwrap_or_else(|poisoned| poisoned.into_inner()).take()
 }
 
 /// Serialises `value` with serde_json and parses it with Python's `json`,
@@ -227,20 +234,20 @@ pub(crate) fn run(
     params: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<RunResult> {
     let prepared = scenario_arg(py, scenario)?;
+    let errors: ErrorSlot = Arc::default();
     let mut planner = match planner {
-        Some(p) => PlannerArg::extract(p)?,
+        Some(p) => PlannerArg::extract(p, &errors)?,
         None => PlannerArg::Named(PlannerChoice::named("rrt-connect")),
     };
     if let Some(params) = params {
         with_params("params", &mut planner, params)?;
     }
-    let errors: ErrorSlot = Arc::default();
     let mut recorder = Recorder { trace, ..Recorder::default() };
     let outcome = py.detach(|| {
-        let built = planner.build(&prepared, seed, &errors)?;
+        let built = planner.build(Some(&prepared), seed)?;
         prepared.prepared.run_planner(built, planner.name(), 0, seed, &mut recorder)
     });
-    if let Some(err) = take_error(&errors) {
+    if let Some(err) = errors.take() {
         return Err(err);
     }
     let (record, local) = outcome.map_err(sim_error_to_py)?;
@@ -271,7 +278,7 @@ pub(crate) fn run(
 /// ``rrt+shortcut`` (the inner planner's route, shortcut).
 #[pyfunction]
 pub(crate) fn planners() -> Vec<&'static str> {
-    all_planner_names().collect()
+    indoorsim_sim::all_planner_names().collect()
 }
 
 /// Runs ``runs`` missions of every planner on every scenario on a pool of
@@ -310,10 +317,11 @@ pub(crate) fn bench(
         scenarios.try_iter()?.collect::<PyResult<_>>()?
     };
     let prepared: Vec<Arc<Prepared>> = scenario_values.iter().map(|s| scenario_arg(py, s)).collect::<PyResult<_>>()?;
+    let errors: ErrorSlot = Arc::default();
     let mut planners: Vec<PlannerArg> = match planners {
-        None => planner_names().iter().map(|n| PlannerArg::Named(PlannerChoice::named(*n))).collect(),
-        Some(p) if p.extract::<String>().is_ok() => vec![PlannerArg::extract(p)?],
-        Some(p) => p.try_iter()?.map(|item| PlannerArg::extract(&item?)).collect::<PyResult<_>>()?,
+        None => indoorsim_sim::planner_names().iter().map(|n| PlannerArg::Named(PlannerChoice::named(*n))).collect(),
+        Some(p) if p.extract::<String>().is_ok() => vec![PlannerArg::extract(p, &errors)?],
+        Some(p) => p.try_iter()?.map(|item| PlannerArg::extract(&item?, &errors)).collect::<PyResult<_>>()?,
     };
     if let Some(params) = params {
         let by_planner = params.cast::<PyDict>().map_err(|_| {
@@ -337,55 +345,22 @@ pub(crate) fn bench(
             }
         }
     }
-    // Bad planner names or parameters fail before any mission starts.
-    for planner in &planners {
-        if let (PlannerArg::Named(choice), Some(first)) = (planner, prepared.first()) {
-            first.prepared.planner(choice).map_err(sim_error_to_py)?;
-        }
-    }
-    let names: Vec<String> = prepared.iter().map(|p| p.prepared.scenario().name.clone()).collect();
-    let planner_labels: Vec<&str> = planners.iter().map(PlannerArg::name).collect();
-    let jobs = make_jobs(&names, &planner_labels, runs, seed);
-    let errors: ErrorSlot = Arc::default();
-    let failure: Mutex<Option<SimError>> = Mutex::new(None);
-    let cancel = AtomicBool::new(false);
-    let options = BenchOptions::new(threads.unwrap_or(0)).with_cancel(&cancel);
+    let spec = BenchSpec {
+        scenarios: prepared.iter().map(|p| &p.prepared).collect(),
+        planners: planners.iter().map(PlannerArg::bench_planner).collect(),
+        runs,
+        base_seed: seed,
+    };
+    let options = BenchOptions::new(threads.unwrap_or(0)).with_cancel(errors.stop_flag());
     let mut interrupt = None;
-    let output = std::thread::scope(|scope| {
-        let worker = scope.spawn(|| {
-            run_jobs(&jobs, &options, |job| {
-                let scenario = &prepared[job.scenario_index];
-                let planner = &planners[job.planner_index];
-                let result = planner.build(scenario, job.seed, &errors).and_then(|built| {
-                    scenario.prepared.run_planner(
-                        built,
-                        &job.planner,
-                        job.run_index,
-                        job.seed,
-                        &mut Recorder::default(),
-                    )
-                });
-                let stop = errors.lock().map(|e| e.is_some()).unwrap_or(true);
-                match result {
-                    Ok((record, _)) if !stop => record,
-                    Ok((record, _)) => {
-                        cancel.store(true, Ordering::Relaxed);
-                        record
-                    }
-                    Err(err) => {
-                        cancel.store(true, Ordering::Relaxed);
-                        failure.lock().unwrap_or_else(|p| p.into_inner()).get_or_insert(err);
-                        RunMetrics::new(&job.scenario, &job.planner, job.run_index, job.seed)
-                    }
-                }
-            })
-        });
+    let result = std::thread::scope(|scope| {
+        let worker = scope.spawn(|| run_bench(&spec, &options));
         while !worker.is_finished() {
             py.detach(|| std::thread::sleep(Duration::from_millis(20)));
             if interrupt.is_none()
                 && let Err(err) = py.check_signals()
             {
-                cancel.store(true, Ordering::Relaxed);
+                errors.stop_flag().store(true, Ordering::Relaxed);
                 interrupt = Some(err);
             }
         }
@@ -394,16 +369,14 @@ pub(crate) fn bench(
     if let Some(err) = interrupt {
         return Err(err);
     }
-    if let Some(err) = take_error(&errors) {
+    if let Some(err) = errors.take() {
         return Err(err);
     }
-    if let Some(err) = failure.into_inner().unwrap_or_else(|p| p.into_inner()) {
-        return Err(sim_error_to_py(err));
-    }
-    let output = match output {
+    let report = match result {
         Ok(result) => result.map_err(sim_error_to_py)?,
         Err(panic) => std::panic::resume_unwind(panic),
     };
+    let output = report.output;
     let list = PyList::empty(py);
     for record in &output.runs {
         list.append(to_py_json(py, record)?)?;
@@ -437,13 +410,16 @@ pub(crate) fn summarize(py: Python<'_>, records: &Bound<'_, PyAny>) -> PyResult<
 
 /// Plans one route on the full ``map`` (unknown cells blocked) from
 /// ``start`` to ``goal`` (cells) for a disc robot of ``radius`` cells, with
-/// the SPEC defaults (λ = 50, 100 000 samples). ``planner`` is a registry
-/// name or a Python planner object; ``seed`` seeds its random stream.
+/// the SPEC defaults (λ = 50, 100 000 samples), as ``indoorsim plan`` does.
+/// ``planner`` is a registry name or a Python planner object; ``seed``
+/// seeds its random stream.
 ///
 /// Returns ``(route, stats)``: ``float64[N, 2]`` points from start to goal
 /// and ``{"iterations", "tree_size", "collision_checks", "time_s"}``.
 /// Raises ``PlanningError`` when no route is found, ``ValueError`` for bad
-/// input. Runs without the GIL.
+/// input: a radius that is negative or not finite, a start or goal outside
+/// the map or whose footprint is blocked (the CLI's exit code 2). Runs
+/// without the GIL.
 #[pyfunction]
 #[pyo3(signature = (map, start, goal, planner = None, seed = 0, radius = 0.0))]
 pub(crate) fn plan<'py>(
@@ -455,45 +431,32 @@ pub(crate) fn plan<'py>(
     seed: u64,
     radius: Real,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyDict>)> {
-    if !(radius.is_finite() && radius >= 0.0) {
-        return Err(PyValueError::new_err(format!("radius must be >= 0 and finite, got {radius}")));
-    }
+    let errors: ErrorSlot = Arc::default();
     let planner = match planner {
-        Some(p) => PlannerArg::extract(p)?,
+        Some(p) => PlannerArg::extract(p, &errors)?,
         None => PlannerArg::Named(PlannerChoice::named("rrt-connect")),
     };
     let grid = map.grid();
-    let errors: ErrorSlot = Arc::default();
-    let result = py.detach(|| {
-        let checker =
-            MapChecker::from_local_map(grid, &inflate_grid(grid, radius), radius, CheckerKind::GridDda, vec![], 0.0)
-                .map_err(|err| PyValueError::new_err(err.to_string()))?;
-        let mut built: Box<dyn Planner> = match &planner {
-            PlannerArg::Named(choice) => by_name(&choice.name).map_err(plan_error_to_py)?,
-            PlannerArg::Python { object, .. } => {
-                let object = Python::attach(|py| object.clone_ref(py));
-                Box::new(PyPlanner::new(object, seed, errors.clone()))
-            }
-        };
-        let req = PlanRequest::new(
-            &checker,
-            Point::new(start.0, start.1),
-            Point::new(goal.0, goal.1),
-            Bounds::of_map(grid.width(), grid.height()),
-        );
-        let mut rng = stream_rng(seed, StreamId::Planner);
-        built.plan(&req, &mut rng).map_err(plan_error_to_py)
+    let (start, goal) = (Point::new(start.0, start.1), Point::new(goal.0, goal.1));
+    let outcome = py.detach(|| {
+        let query = PlanQuery::new(grid, start, goal, radius).map_err(query_error_to_py)?;
+        let mut built = planner.build(None, seed).map_err(sim_error_to_py)?;
+        Ok::<_, PyErr>(query.run(built.as_mut(), seed))
     });
-    if let Some(err) = take_error(&errors) {
+    if let Some(err) = errors.take() {
         return Err(err);
     }
-    let plan = result?;
+    let outcome = outcome?;
+    if let Some(message) = outcome.error {
+        return Err(PlanningError::new_err(message));
+    }
+    let route: Vec<Point> = outcome.route.iter().map(|p| Point::new(p[0], p[1])).collect();
     let stats = PyDict::new(py);
-    stats.set_item("iterations", plan.stats.iterations)?;
-    stats.set_item("tree_size", plan.stats.tree_size)?;
-    stats.set_item("collision_checks", plan.stats.collision_checks)?;
-    stats.set_item("time_s", plan.stats.time_s)?;
-    Ok((points_array(py, &plan.route), stats))
+    stats.set_item("iterations", outcome.iterations)?;
+    stats.set_item("tree_size", outcome.tree_size)?;
+    stats.set_item("collision_checks", outcome.checks)?;
+    stats.set_item("time_s", outcome.time_s)?;
+    Ok((points_array(py, &route), stats))
 }
 
 /// One 360-reading sweep of the range sensor on ``map`` (unknown cells
@@ -510,21 +473,18 @@ pub(crate) fn sense<'py>(
     max_range: Real,
     model: &str,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let kind = match model {
-        "beams" => SensorKind::Beams,
-        "bins" => SensorKind::Bins,
-        other => return Err(PyValueError::new_err(format!("model must be \"beams\" or \"bins\", got {other:?}"))),
-    };
+    let model = SensorModel::from_name(model)
+        .ok_or_else(|| PyValueError::new_err(format!("model must be \"beams\" or \"bins\", got {model:?}")))?;
     let (x, y, theta) = pose;
     if !(x.is_finite() && y.is_finite() && theta.is_finite()) {
         return Err(PyValueError::new_err(format!("pose must be finite, got ({x}, {y}, {theta})")));
     }
     let grid = map.grid();
     let distances = py.detach(|| {
-        let sensor = RangeSensor::new(grid, max_range, sensor_model(kind))?;
+        let sensor = RangeSensor::new(grid, max_range, model)?;
         let mut scan = Scan::new();
         sensor.sweep(Pose::new(x, y, theta), &[], &mut scan);
-        Ok::<_, indoorsim_core::CoreError>(
+        Ok::<_, indoorsim_sim::CoreError>(
             scan.readings().iter().map(|r| r.map_or(max_range, |hit| hit.distance)).collect::<Vec<f64>>(),
         )
     });

@@ -11,11 +11,7 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use indoorsim_core::grid::image::decode_image_bytes;
-use indoorsim_core::grid::load::LoadOptions;
-use indoorsim_core::sensor::SensorModel;
-use indoorsim_core::{OccupancyGrid, Point, Real};
-use indoorsim_sim::{PreparedScenario, ScenarioFile, SensorKind, SimError, builtin_scenarios};
+use indoorsim_sim::{OccupancyGrid, Point, PreparedScenario, Real, SensorModel, SimError, builtin_scenarios};
 use pyo3::exceptions::{PyFileNotFoundError, PyValueError};
 use pyo3::prelude::*;
 
@@ -34,14 +30,6 @@ impl Prepared {
     /// Prepares `scenario` on `grid` (placement checks, sensor, optimum).
     fn new(scenario: indoorsim_sim::Scenario, grid: OccupancyGrid) -> Result<Self, SimError> {
         Ok(Self { prepared: PreparedScenario::new(scenario, grid)? })
-    }
-}
-
-/// The core sensor model of a scenario's sensor kind.
-pub(crate) fn sensor_model(kind: SensorKind) -> SensorModel {
-    match kind {
-        SensorKind::Beams => SensorModel::Beams,
-        SensorKind::Bins => SensorModel::Bins,
     }
 }
 
@@ -214,16 +202,10 @@ impl PyScenario {
     /// Replaces the sensor model (``"beams"`` or ``"bins"``).
     #[setter]
     fn set_sensor_model(&mut self, model: &str) -> PyResult<()> {
-        let kind = match model {
-            "beams" => SensorKind::Beams,
-            "bins" => SensorKind::Bins,
-            other => {
-                return Err(PyValueError::new_err(format!(
-                    "sensor_model must be \"beams\" or \"bins\", got {other:?}"
-                )));
-            }
-        };
-        self.rebuild(|s| s.sensor.model = kind)
+        let model = SensorModel::from_name(model).ok_or_else(|| {
+            PyValueError::new_err(format!("sensor_model must be \"beams\" or \"bins\", got {model:?}"))
+        })?;
+        self.rebuild(|s| s.sensor.model = model)
     }
 
     /// Planner edge length λ, cells.
@@ -316,20 +298,12 @@ impl PyScenario {
 
 /// Prepares a built-in scenario by name (``"A"``, ``"B"``, …).
 fn builtin(name: &str) -> Result<Prepared, SimError> {
-    let builtin = builtin_scenarios().get(name)?;
-    let file = builtin.parse()?;
-    let label = format!("builtin:{}/{}", builtin.name(), builtin.map_file());
-    let grid = decode_image_bytes(builtin.map_bytes(), label, &LoadOptions::default())?;
-    let scenario = file.resolve(grid.georef().map(|g| g.resolution))?;
-    Prepared::new(scenario, grid)
+    Ok(Prepared { prepared: PreparedScenario::load_builtin(name)? })
 }
 
 /// Prepares the scenario file at `path` (its map path is relative to it).
 fn from_file(path: &Path) -> Result<Prepared, SimError> {
-    let file = ScenarioFile::load(path)?;
-    let grid = indoorsim_core::load(file.map_path())?;
-    let scenario = file.resolve(grid.georef().map(|g| g.resolution))?;
-    Prepared::new(scenario, grid)
+    Ok(Prepared { prepared: PreparedScenario::load_file(path)? })
 }
 
 /// The built-in scenario ``name`` (see ``scenarios()``), prepared on its map.

@@ -244,8 +244,15 @@ def test_plan_on_a_full_map() -> None:
     assert set(stats) == {"iterations", "tree_size", "collision_checks", "time_s"}
     again, _ = indoorsim.plan(m, (5.5, 5.5), (35.5, 5.5), planner="rrt-connect", seed=1, radius=1.0)
     assert np.array_equal(route, again)
-    with pytest.raises(indoorsim.PlanningError):
+    # A blocked or outside start or goal is bad input, as in the CLI (exit 2).
+    with pytest.raises(ValueError, match=r"start \(20.5, 5.5\) is blocked"):
         indoorsim.plan(m, (20.5, 5.5), (35.5, 5.5))
+    with pytest.raises(ValueError, match=r"goal .* is outside"):
+        indoorsim.plan(m, (5.5, 5.5), (45.5, 5.5))
+    sealed = wall.copy()
+    sealed[:, 20] = 1
+    with pytest.raises(indoorsim.PlanningError, match="budget"):
+        indoorsim.plan(indoorsim.Map.from_numpy(sealed), (5.5, 5.5), (35.5, 5.5), planner="rrt")
     with pytest.raises(ValueError, match="radius"):
         indoorsim.plan(m, (5.5, 5.5), (35.5, 5.5), radius=-1.0)
 

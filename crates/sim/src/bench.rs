@@ -13,7 +13,7 @@
 //!     let mut m = RunMetrics::new(&job.scenario, &job.planner, job.run_index, job.seed);
 //!     m.status = RunStatus::Reached;
 //!     m.plans = 1 + job.seed % 3;
-//!     m
+//!     Ok(m)
 //! })
 //! .unwrap();
 //! assert!(!out.cancelled);
@@ -148,37 +148,46 @@ pub struct BenchOutput {
     pub cancelled: bool,
     /// One summary per (scenario, planner) over the finished runs, in job order.
     pub summaries: Vec<BenchSummary>,
+    /// Worker threads the pool ran (after `RAYON_NUM_THREADS` and the core
+    /// count when `threads` was 0).
+    pub threads: usize,
 }
 
 /// Runs every job with `run` on a pool of `options.threads` threads and
 /// returns the records in job order, so the output is identical for any
 /// thread count as long as `run` is a deterministic function of its job.
 ///
-/// Fails only if the thread pool cannot be built. A panic inside `run`
-/// propagates to the caller.
+/// The first job that fails stops the benchmark: jobs not yet started are
+/// skipped and the error of the earliest failed job is returned. Fails too
+/// if the thread pool cannot be built. A panic inside `run` propagates to
+/// the caller.
 pub fn run_jobs<F>(jobs: &[Job], options: &BenchOptions<'_>, run: F) -> Result<BenchOutput, SimError>
 where
-    F: Fn(&Job) -> RunMetrics + Sync,
+    F: Fn(&Job) -> Result<RunMetrics, SimError> + Sync,
 {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(options.threads)
         .build()
         .map_err(|e| SimError::ThreadPool { threads: options.threads, message: e.to_string() })?;
     let done = AtomicUsize::new(0);
+    let failed = AtomicBool::new(false);
     let total = jobs.len();
-    let results: Vec<Option<RunMetrics>> = pool.install(|| {
+    let results: Vec<Option<Result<RunMetrics, SimError>>> = pool.install(|| {
         jobs.par_iter()
             .with_max_len(1)
             .map(|job| {
-                if options.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                if failed.load(Ordering::Relaxed) || options.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
                     return None;
                 }
-                let record = run(job);
+                let result = run(job);
+                if result.is_err() {
+                    failed.store(true, Ordering::Relaxed);
+                }
                 let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
                 if let Some(progress) = options.progress {
                     progress(Progress { done: finished, total, job_index: job.index });
                 }
-                Some(record)
+                Some(result)
             })
             .collect()
     });
@@ -186,12 +195,12 @@ where
     let mut skipped = Vec::new();
     for (i, result) in results.into_iter().enumerate() {
         match result {
-            Some(record) => runs.push(record),
+            Some(record) => runs.push(record?),
             None => skipped.push(i),
         }
     }
     let summaries = summarize(&runs);
-    Ok(BenchOutput { cancelled: !skipped.is_empty(), runs, skipped, summaries })
+    Ok(BenchOutput { cancelled: !skipped.is_empty(), runs, skipped, summaries, threads: pool.current_num_threads() })
 }
 
 #[cfg(test)]
@@ -230,6 +239,30 @@ mod tests {
         m
     }
 
+    fn ok_mission(job: &Job) -> Result<RunMetrics, SimError> {
+        Ok(fake_mission(job))
+    }
+
+    #[test]
+    fn run_jobs_stops_at_the_first_failure_and_returns_its_error() {
+        let jobs = make_jobs(&["A"], &["rrt"], 40, 3);
+        let run = |job: &Job| {
+            if job.index >= 5 {
+                return Err(SimError::NoPlanner);
+            }
+            ok_mission(job)
+        };
+        for threads in [1, 2] {
+            assert_eq!(run_jobs(&jobs, &BenchOptions::new(threads), run).unwrap_err(), SimError::NoPlanner);
+        }
+    }
+
+    #[test]
+    fn run_jobs_reports_the_threads_it_ran() {
+        let jobs = make_jobs(&["A"], &["rrt"], 2, 3);
+        assert_eq!(run_jobs(&jobs, &BenchOptions::new(3), ok_mission).unwrap().threads, 3);
+    }
+
     fn to_jsonl(out: &BenchOutput) -> String {
         let mut text = String::new();
         for r in &out.runs {
@@ -246,11 +279,11 @@ mod tests {
     #[test]
     fn run_jobs_one_and_two_threads_give_identical_output() {
         let jobs = make_jobs(&["A", "B"], &["rrt", "rrt-star", "rrt-connect"], 12, 2024);
-        let one = run_jobs(&jobs, &BenchOptions::new(1), fake_mission).unwrap();
-        let two = run_jobs(&jobs, &BenchOptions::new(2), fake_mission).unwrap();
-        let four = run_jobs(&jobs, &BenchOptions::new(4), fake_mission).unwrap();
-        assert_eq!(one, two);
-        assert_eq!(one, four);
+        let one = run_jobs(&jobs, &BenchOptions::new(1), ok_mission).unwrap();
+        let two = run_jobs(&jobs, &BenchOptions::new(2), ok_mission).unwrap();
+        let four = run_jobs(&jobs, &BenchOptions::new(4), ok_mission).unwrap();
+        assert_eq!((&one.runs, &one.summaries), (&two.runs, &two.summaries));
+        assert_eq!((&one.runs, &one.summaries), (&four.runs, &four.summaries));
         assert_eq!(to_jsonl(&one), to_jsonl(&two));
         assert_eq!(one.runs.len(), jobs.len());
         assert_eq!(one.summaries.len(), 6);
@@ -279,7 +312,7 @@ mod tests {
         let jobs = make_jobs(&["A"], &["rrt", "rrt-star"], 10, 1);
         let seen = Mutex::new(Vec::new());
         let progress = |p: Progress| seen.lock().unwrap().push(p);
-        let out = run_jobs(&jobs, &BenchOptions::new(2).with_progress(&progress), fake_mission).unwrap();
+        let out = run_jobs(&jobs, &BenchOptions::new(2).with_progress(&progress), ok_mission).unwrap();
         assert_eq!(out.runs.len(), 20);
         let mut seen = seen.into_inner().unwrap();
         assert_eq!(seen.len(), 20);
@@ -295,7 +328,7 @@ mod tests {
     fn run_jobs_cancel_before_start_skips_everything() {
         let jobs = make_jobs(&["A"], &["rrt"], 5, 1);
         let cancel = AtomicBool::new(true);
-        let out = run_jobs(&jobs, &BenchOptions::new(2).with_cancel(&cancel), fake_mission).unwrap();
+        let out = run_jobs(&jobs, &BenchOptions::new(2).with_cancel(&cancel), ok_mission).unwrap();
         assert!(out.cancelled);
         assert!(out.runs.is_empty() && out.summaries.is_empty());
         assert_eq!(out.skipped, vec![0, 1, 2, 3, 4]);
@@ -309,7 +342,7 @@ mod tests {
             if job.index == 9 {
                 cancel.store(true, Ordering::Relaxed);
             }
-            fake_mission(job)
+            ok_mission(job)
         };
         let out = run_jobs(&jobs, &BenchOptions::new(1).with_cancel(&cancel), run).unwrap();
         // One thread runs jobs in order: 0..=9 finish, the flag stops the rest.

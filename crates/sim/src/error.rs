@@ -157,6 +157,31 @@ pub enum SimError {
         /// Comma-separated list of the known names.
         known: String,
     },
+    /// A planner parameter override is malformed or names an unknown planner.
+    #[error("--param {text:?}: {reason}")]
+    BadOverride {
+        /// The override as given.
+        text: String,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// A planner list named no planner.
+    #[error("--planner names no planner")]
+    NoPlanner,
+    /// A repeat of a planning query planned differently from the first call.
+    #[error("{planner} seed {seed}: a repeat planned differently (non-deterministic planner)")]
+    NonDeterministic {
+        /// Planner name.
+        planner: String,
+        /// The query's seed.
+        seed: u64,
+    },
+    /// Two scenarios of one benchmark share a name, so their records could not be told apart.
+    #[error("two scenarios are named {name:?}; records and summaries are keyed by name, so give each scenario its own")]
+    DuplicateScenario {
+        /// The shared name.
+        name: String,
+    },
     /// The benchmark's thread pool could not be started.
     #[error("cannot start a pool of {threads} threads: {message}")]
     ThreadPool {
@@ -165,6 +190,15 @@ pub enum SimError {
         /// Rayon's reason.
         message: String,
     },
+}
+
+impl SimError {
+    /// Whether the error is the caller's input (a bad scenario, map, planner
+    /// name or parameter: exit code 2 in the CLI, `ValueError` in Python)
+    /// rather than a failure of the run itself.
+    pub fn is_bad_input(&self) -> bool {
+        !matches!(self, Self::ThreadPool { .. } | Self::NonDeterministic { .. })
+    }
 }
 
 #[cfg(test)]

@@ -1,35 +1,56 @@
 //! The mission loop, scenarios, metrics and the benchmark runner of indoorsim.
 
 pub mod bench;
+pub mod benchmark;
 pub mod error;
 mod font;
+pub mod jsonl;
+pub mod map_info;
+pub mod meta;
 pub mod metrics;
 pub mod mission;
 pub mod observer;
 pub mod optimal;
+pub mod plan_report;
 pub mod plot;
 pub mod query;
 pub mod render;
 pub mod runner;
 pub mod scenario;
 pub mod seed;
+pub mod selection;
 pub mod summary;
 pub mod trace;
 
 pub use bench::{BenchOptions, BenchOutput, Job, Progress, ProgressFn, make_jobs, run_jobs};
+pub use benchmark::{BenchPlanner, BenchReport, BenchSpec, BuildPlanner, mission_count, run_bench};
 pub use error::{ScenarioError, SimError};
+/// World-model types the faces (CLI, Python) use, so that they depend on sim alone.
+pub use indoorsim_core::{
+    CellState, CoreError, GeoReference, MapError, Occupancy, OccupancyGrid, PathMode, Point, Pose, Real,
+    load as load_map, sensor, sensor::SensorModel,
+};
+/// The planner interface, for planners written outside the workspace (Python planners).
+pub use indoorsim_planners::{
+    Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, all_planner_names, collision::CollisionChecker,
+    planner_names,
+};
+pub use jsonl::{Line, push_line};
+pub use map_info::MapInfo;
+pub use meta::{MapMeta, Meta, MetaSubject, ScenarioMeta};
 pub use metrics::{CollisionKind, RunMetrics, RunStatus};
 pub use mission::{Mission, MissionConfig, MissionState, MissionTally, Outcome};
 pub use observer::{MissionEvent, MissionObserver, NoObserver};
 pub use optimal::{OptimalError, OptimalPath, VisibilityGraph, optimal_path, optimal_path_length};
+pub use plan_report::{PlanRecord, PlanReport, PlanSpec, PlanSummary, plan_report};
 pub use query::{PlanOutcome, PlanQuery, QueryError};
 pub use render::{Beams, Caption, MissionScene, RenderError, RenderObserver, render_mission, render_picture};
 pub use runner::{PlannerChoice, PreparedScenario};
 pub use scenario::{
-    BEAM_RESOLVED_RANGE, BuiltinScenario, DEFAULTS, LimitsSpec, MoverMode, MoverShapeKind, MoverSpec, PlannerSpec,
-    RobotSpec, Scenario, ScenarioDefaults, ScenarioFile, ScenarioRegistry, ScenarioWarning, SensorKind, SensorSpec,
-    builtin_scenarios, fnv1a64,
+    BEAM_RESOLVED_RANGE, BuiltinScenario, DEFAULTS, LimitsSpec, MoverShapeKind, MoverSpec, PlannerSpec, RobotSpec,
+    Scenario, ScenarioDefaults, ScenarioFile, ScenarioRegistry, ScenarioWarning, SensorSpec, builtin_scenarios,
+    fnv1a64,
 };
 pub use seed::{StreamId, derive_seed, run_seed, stream_rng};
 pub use summary::{BenchSummary, MetricStats, summarize};
-pub use trace::{TimedPose, Trace, TraceObserver, TracedOutcome, TracedRoute};
+pub use trace::{TimedPose, Trace, TraceDocument, TraceObserver, TracedOutcome, TracedRoute, trace_mission};

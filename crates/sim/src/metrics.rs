@@ -5,6 +5,7 @@
 //! are in the names where they are not cells (`_s` seconds, `_rad` radians,
 //! `_m` metres). Statistics over many records live in [`crate::summary`].
 
+pub use indoorsim_core::CollisionKind;
 use serde::{Deserialize, Serialize};
 
 /// How a mission ended.
@@ -47,16 +48,6 @@ impl std::fmt::Display for RunStatus {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.as_str())
     }
-}
-
-/// What the robot collided with.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum CollisionKind {
-    /// A static obstacle of the global map.
-    Static,
-    /// A moving obstacle.
-    Mover,
 }
 
 /// The metrics of one mission: one flat record, serialised with exactly

@@ -26,6 +26,7 @@ use indoorsim_planners::{Bounds, Budget, MotionLimits, PlanError, PlanRequest, P
 use rand_chacha::ChaCha8Rng;
 
 use crate::error::SimError;
+use crate::metrics::{CollisionKind, RunStatus};
 use crate::observer::{MissionEvent, MissionObserver};
 
 /// How close (cells) the robot must be to the goal to count as there. Routes
@@ -72,6 +73,26 @@ pub enum Outcome {
     Collision(CollisionWith),
     /// Too many motion commands or too much simulated time.
     StepLimit,
+}
+
+impl Outcome {
+    /// The status a run record gives this outcome.
+    pub fn status(&self) -> RunStatus {
+        match self {
+            Outcome::Reached => RunStatus::Reached,
+            Outcome::PlannerFailed(_) => RunStatus::PlannerFailed,
+            Outcome::Collision(_) => RunStatus::Collision,
+            Outcome::StepLimit => RunStatus::StepLimit,
+        }
+    }
+
+    /// What the robot collided with, for a collision.
+    pub fn collision_kind(&self) -> Option<CollisionKind> {
+        match self {
+            Outcome::Collision(with) => Some(with.kind()),
+            _ => None,
+        }
+    }
 }
 
 /// The state of the mission loop.

@@ -117,6 +117,23 @@ impl PlotMetric {
         Self::ALL.into_iter().find(|m| m.key() == key)
     }
 
+    /// The metrics `name` selects: the metric of that record key, or every
+    /// one for `all` (the `plot --metric` values, see [`PlotMetric::CHOICES`]).
+    ///
+    /// ```
+    /// use indoorsim_sim::plot::PlotMetric;
+    /// assert_eq!(PlotMetric::select("plans"), Some(vec![PlotMetric::Plans]));
+    /// assert_eq!(PlotMetric::select("all").unwrap().len(), 6);
+    /// assert_eq!(PlotMetric::select("seed"), None);
+    /// ```
+    pub fn select(name: &str) -> Option<Vec<Self>> {
+        if name == "all" { Some(Self::ALL.to_vec()) } else { Self::from_key(name).map(|m| vec![m]) }
+    }
+
+    /// The names [`PlotMetric::select`] accepts: every record key, then `all`.
+    pub const CHOICES: [&'static str; 7] =
+        ["plans", "control_points", "distance_ratio", "planning_time_s", "optimality_ratio", "success_rate", "all"];
+
     /// Panel title.
     pub fn title(self) -> &'static str {
         match self {
@@ -192,6 +209,21 @@ impl ChartFormat {
             Some("png") => Ok(Self::Png),
             Some("svg") => Ok(Self::Svg),
             _ => Err(PlotError::BadExtension { file: path.display().to_string() }),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_choice_selects_and_every_key_is_a_choice() {
+        for choice in PlotMetric::CHOICES {
+            assert!(PlotMetric::select(choice).is_some(), "{choice}");
+        }
+        for metric in PlotMetric::ALL {
+            assert!(PlotMetric::CHOICES.contains(&metric.key()));
         }
     }
 }

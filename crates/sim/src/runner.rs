@@ -7,17 +7,17 @@ use std::time::Instant;
 use indoorsim_core::grid::image::decode_image_bytes;
 use indoorsim_core::grid::load::LoadOptions;
 use indoorsim_core::kinematics::DiffDrive;
-use indoorsim_core::sensor::{RangeSensor, SensorModel};
-use indoorsim_core::{CollisionWith, LocalMap, MovingObstacle, OccupancyGrid, PathMode, Real, World};
+use indoorsim_core::sensor::RangeSensor;
+use indoorsim_core::{LocalMap, MovingObstacle, OccupancyGrid, Real, World};
 use indoorsim_planners::collision::CheckerKind;
 use indoorsim_planners::{Budget, PlanError, Planner, by_name};
 
 use crate::error::SimError;
-use crate::metrics::{CollisionKind, RunMetrics, RunStatus};
-use crate::mission::{Mission, MissionConfig, Outcome};
+use crate::metrics::RunMetrics;
+use crate::mission::{Mission, MissionConfig};
 use crate::observer::MissionObserver;
 use crate::optimal::optimal_path_length;
-use crate::scenario::{MoverMode, Scenario, ScenarioFile, SensorKind, builtin_scenarios};
+use crate::scenario::{Scenario, ScenarioFile, builtin_scenarios};
 use crate::seed::{StreamId, stream_rng};
 
 /// A planner by name plus `KEY=VALUE` parameter overrides (applied after
@@ -34,6 +34,17 @@ impl PlannerChoice {
     /// The planner `name` with no overrides.
     pub fn named(name: impl Into<String>) -> Self {
         Self { name: name.into(), params: Vec::new() }
+    }
+
+    /// The planner with its default parameters and then the overrides, for
+    /// queries outside a scenario (`plan`); an unknown name or parameter
+    /// and a bad value are errors.
+    pub fn build(&self) -> Result<Box<dyn Planner>, SimError> {
+        let mut planner = by_name(&self.name)?;
+        for (key, value) in &self.params {
+            planner.set_param(key, value)?;
+        }
+        Ok(planner)
     }
 }
 
@@ -54,12 +65,20 @@ impl PreparedScenario {
     /// `.toml` or names an existing file, a scenario file.
     pub fn load(name: &str) -> Result<Self, SimError> {
         let path = Path::new(name);
-        if name.ends_with(".toml") || path.is_file() {
-            let file = ScenarioFile::load(path)?;
-            let grid = indoorsim_core::load(file.map_path())?;
-            let scenario = file.resolve(grid.georef().map(|g| g.resolution))?;
-            return Self::new(scenario, grid);
-        }
+        if name.ends_with(".toml") || path.is_file() { Self::load_file(path) } else { Self::load_builtin(name) }
+    }
+
+    /// Prepares the scenario file at `path` on its map (the map path is
+    /// relative to the file).
+    pub fn load_file(path: &Path) -> Result<Self, SimError> {
+        let file = ScenarioFile::load(path)?;
+        let grid = indoorsim_core::load(file.map_path())?;
+        let scenario = file.resolve(grid.georef().map(|g| g.resolution))?;
+        Self::new(scenario, grid)
+    }
+
+    /// Prepares the built-in scenario `name` (see [`builtin_scenarios`]) on its map.
+    pub fn load_builtin(name: &str) -> Result<Self, SimError> {
         let builtin = builtin_scenarios().get(name)?;
         let file = builtin.parse()?;
         let label = format!("builtin:{}/{}", builtin.name(), builtin.map_file());
@@ -73,21 +92,13 @@ impl PreparedScenario {
     /// optimal-path yardstick.
     pub fn new(scenario: Scenario, grid: OccupancyGrid) -> Result<Self, SimError> {
         scenario.check_placement(&grid)?;
-        let model = match scenario.sensor.model {
-            SensorKind::Beams => SensorModel::Beams,
-            SensorKind::Bins => SensorModel::Bins,
-        };
-        let sensor = RangeSensor::new(&grid, scenario.sensor.max_range, model)?;
+        let sensor = RangeSensor::new(&grid, scenario.sensor.max_range, scenario.sensor.model)?;
         let movers = scenario
             .movers
             .iter()
             .enumerate()
             .map(|(id, spec)| {
-                let mode = match spec.mode {
-                    MoverMode::PingPong => PathMode::PingPong,
-                    MoverMode::Loop => PathMode::Loop,
-                };
-                MovingObstacle::new(id, spec.shape, spec.path.clone(), spec.speed, mode)?.with_phase(spec.phase)
+                MovingObstacle::new(id, spec.shape, spec.path.clone(), spec.speed, spec.mode)?.with_phase(spec.phase)
             })
             .collect::<Result<Vec<_>, _>>()?;
         let optimal_length =
@@ -192,19 +203,9 @@ impl PreparedScenario {
         let outcome = mission.run(observer);
         let tally = mission.tally();
         let mut record = RunMetrics::new(&self.scenario.name, planner_name, run_index, seed);
-        record.status = match outcome {
-            Outcome::Reached => RunStatus::Reached,
-            Outcome::PlannerFailed(_) => RunStatus::PlannerFailed,
-            Outcome::Collision(_) => RunStatus::Collision,
-            Outcome::StepLimit => RunStatus::StepLimit,
-        };
-        if let Outcome::Collision(with) = outcome {
-            record.collisions = 1;
-            record.collision_with = Some(match with {
-                CollisionWith::Static => CollisionKind::Static,
-                CollisionWith::Mover { .. } => CollisionKind::Mover,
-            });
-        }
+        record.status = outcome.status();
+        record.collision_with = outcome.collision_kind();
+        record.collisions = u64::from(record.collision_with.is_some());
         record.plans = tally.plans;
         record.control_points = tally.control_points;
         record.distance = tally.distance;

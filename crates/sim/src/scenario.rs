@@ -80,7 +80,8 @@ mod resolve;
 
 use std::path::{Path, PathBuf};
 
-use indoorsim_core::{MoverShape, Point, Real};
+use indoorsim_core::sensor::SensorModel;
+use indoorsim_core::{MoverShape, PathMode, Point, Real};
 use serde::{Deserialize, Serialize};
 
 pub use builtin::{BuiltinScenario, ScenarioRegistry, builtin_scenarios};
@@ -90,26 +91,6 @@ pub use render::fnv1a64;
 
 use crate::error::ScenarioError;
 
-/// Which range-sensor model a scenario uses (SPEC §4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum SensorKind {
-    /// One exact DDA ray per degree (default).
-    Beams,
-    /// Every occupied cell in range binned by bearing (the source study's method).
-    Bins,
-}
-
-impl SensorKind {
-    /// The name used in scenario files (`beams`, `bins`).
-    pub fn as_str(self) -> &'static str {
-        match self {
-            SensorKind::Beams => "beams",
-            SensorKind::Bins => "bins",
-        }
-    }
-}
-
 /// The footprint kind of a mover as written in a scenario file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -118,26 +99,6 @@ pub enum MoverShapeKind {
     Disc,
     /// An axis-aligned box (`half_width`, `half_height`).
     Box,
-}
-
-/// How a mover follows its polyline of waypoints.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum MoverMode {
-    /// Back and forth: first → last → first → …
-    PingPong,
-    /// Around: first → last → first (closing segment) → …
-    Loop,
-}
-
-impl MoverMode {
-    /// The name used in scenario files (`ping-pong`, `loop`).
-    pub fn as_str(self) -> &'static str {
-        match self {
-            MoverMode::PingPong => "ping-pong",
-            MoverMode::Loop => "loop",
-        }
-    }
 }
 
 /// The robot: a differential drive with a disc footprint.
@@ -157,7 +118,7 @@ pub struct RobotSpec {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SensorSpec {
     /// Sensor model.
-    pub model: SensorKind,
+    pub model: SensorModel,
     /// Maximum range, cells.
     pub max_range: Real,
     /// Cells of travel between extra scans; 0 = off.
@@ -196,7 +157,7 @@ pub struct MoverSpec {
     /// Waypoints, cells (at least one).
     pub path: Vec<Point>,
     /// Ping-pong or loop.
-    pub mode: MoverMode,
+    pub mode: PathMode,
     /// Head start along the path, seconds.
     pub phase: Real,
 }
@@ -226,7 +187,7 @@ pub struct ScenarioDefaults {
     /// `movers[i].speed`, cells/s.
     pub mover_speed: Real,
     /// `movers[i].mode`.
-    pub mover_mode: MoverMode,
+    pub mover_mode: PathMode,
     /// `movers[i].phase`, seconds.
     pub mover_phase: Real,
 }
@@ -235,7 +196,7 @@ pub struct ScenarioDefaults {
 pub const DEFAULTS: ScenarioDefaults = ScenarioDefaults {
     goal_tolerance: 1.0,
     robot: RobotSpec { radius: 0.0, speed: 20.0, angular_speed: std::f64::consts::FRAC_PI_2, track_width: 10.0 },
-    sensor: SensorSpec { model: SensorKind::Beams, max_range: 150.0, sense_every: 0.0 },
+    sensor: SensorSpec { model: SensorModel::Beams, max_range: 150.0, sense_every: 0.0 },
     sense_every_with_movers: 10.0,
     planner: PlannerSpec { range: 50.0, goal_bias: 0.05, max_samples: 100_000, refine_samples: 1000 },
     limits: LimitsSpec { max_steps: 10_000, max_time_s: 3600.0 },
@@ -243,7 +204,7 @@ pub const DEFAULTS: ScenarioDefaults = ScenarioDefaults {
     mover_radius: 5.0,
     mover_half_extent: 5.0,
     mover_speed: 12.0,
-    mover_mode: MoverMode::PingPong,
+    mover_mode: PathMode::PingPong,
     mover_phase: 0.0,
 };
 

@@ -9,12 +9,15 @@
 //! times simulated seconds.
 
 use indoorsim_core::kinematics::MotionSegment;
-use indoorsim_core::{CollisionWith, Point, Real};
+use indoorsim_core::{Point, Real};
 use serde::Serialize;
 
-use crate::metrics::{CollisionKind, RunStatus};
+use crate::error::SimError;
+use crate::meta::MapMeta;
+use crate::metrics::{CollisionKind, RunMetrics, RunStatus};
 use crate::mission::Outcome;
 use crate::observer::{MissionEvent, MissionObserver};
+use crate::runner::{PlannerChoice, PreparedScenario};
 
 /// A robot pose at a simulated time.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -54,21 +57,11 @@ pub struct TracedOutcome {
 impl TracedOutcome {
     /// The traced form of a mission outcome.
     pub fn from_outcome(outcome: &Outcome) -> Self {
-        match outcome {
-            Outcome::Reached => Self { status: RunStatus::Reached, collision_with: None, error: None },
-            Outcome::PlannerFailed(err) => {
-                Self { status: RunStatus::PlannerFailed, collision_with: None, error: Some(err.to_string()) }
-            }
-            Outcome::Collision(with) => Self {
-                status: RunStatus::Collision,
-                collision_with: Some(match with {
-                    CollisionWith::Static => CollisionKind::Static,
-                    CollisionWith::Mover { .. } => CollisionKind::Mover,
-                }),
-                error: None,
-            },
-            Outcome::StepLimit => Self { status: RunStatus::StepLimit, collision_with: None, error: None },
-        }
+        let error = match outcome {
+            Outcome::PlannerFailed(err) => Some(err.to_string()),
+            _ => None,
+        };
+        Self { status: outcome.status(), collision_with: outcome.collision_kind(), error }
     }
 }
 
@@ -93,6 +86,75 @@ impl Trace {
     pub fn distance(&self) -> Real {
         self.poses.windows(2).map(|w| ((w[1].x - w[0].x).powi(2) + (w[1].y - w[0].y).powi(2)).sqrt()).sum()
     }
+}
+
+/// The document `indoorsim run --trace` writes: the mission's inputs (scenario,
+/// planner, seed, map size, robot radius, start, goal, tolerance), its
+/// record and its [`Trace`], so the trajectory can be checked against the map
+/// without the simulator.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TraceDocument {
+    /// Always `"trace"`.
+    #[serde(rename = "type")]
+    pub kind: &'static str,
+    /// Scenario name.
+    pub scenario: String,
+    /// Planner name.
+    pub planner: String,
+    /// The mission's seed.
+    pub seed: u64,
+    /// The map file and its size.
+    pub map: MapMeta,
+    /// Robot radius, cells.
+    pub robot_radius: Real,
+    /// Start `[x, y]`, cells.
+    pub start: [Real; 2],
+    /// Goal `[x, y]`, cells.
+    pub goal: [Real; 2],
+    /// Goal tolerance, cells.
+    pub goal_tolerance: Real,
+    /// The mission's record.
+    pub record: RunMetrics,
+    /// The trace's fields, flattened into the document.
+    #[serde(flatten)]
+    pub trace: Trace,
+}
+
+impl TraceDocument {
+    /// The document of one mission of `prepared` that produced `record` and `trace`.
+    pub fn new(prepared: &PreparedScenario, record: RunMetrics, trace: Trace) -> Self {
+        let scenario = prepared.scenario();
+        Self {
+            kind: "trace",
+            scenario: scenario.name.clone(),
+            planner: record.planner.clone(),
+            seed: record.seed,
+            map: MapMeta::of(scenario.map.clone(), prepared.world().grid()),
+            robot_radius: scenario.robot.radius,
+            start: [scenario.start.x, scenario.start.y],
+            goal: [scenario.goal.x, scenario.goal.y],
+            goal_tolerance: scenario.goal_tolerance,
+            record,
+            trace,
+        }
+    }
+
+    /// The document as one line of compact JSON, without the newline.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).expect("traces serialise: string keys, no fallible serialisers")
+    }
+}
+
+/// Runs one mission of `prepared` with `choice` and `seed` (as run 0) and
+/// returns its trace document (whose `record` is the mission's record).
+pub fn trace_mission(
+    prepared: &PreparedScenario,
+    choice: &PlannerChoice,
+    seed: u64,
+) -> Result<TraceDocument, SimError> {
+    let mut observer = TraceObserver::new();
+    let record = prepared.run(choice, 0, seed, &mut observer)?;
+    Ok(TraceDocument::new(prepared, record, observer.into_trace()))
 }
 
 /// A [`MissionObserver`] that records a [`Trace`].
@@ -208,7 +270,7 @@ mod tests {
         let failed = TracedOutcome::from_outcome(&Outcome::PlannerFailed(indoorsim_planners::PlanError::GoalBlocked));
         assert_eq!(failed.status, RunStatus::PlannerFailed);
         assert_eq!(failed.error.as_deref(), Some("goal is blocked"));
-        let hit = TracedOutcome::from_outcome(&Outcome::Collision(CollisionWith::Static));
+        let hit = TracedOutcome::from_outcome(&Outcome::Collision(indoorsim_core::CollisionWith::Static));
         assert_eq!(hit.collision_with, Some(CollisionKind::Static));
     }
 }

@@ -246,7 +246,10 @@ def plan(
     seed: int = 0,
     radius: float = 0.0,
 ) -> tuple[npt.NDArray[np.float64], dict[str, Any]]:
-    """Plan one route on the full map."""
+    """Plan one route on the full map.
+
+    ``ValueError`` for a start or goal outside the map or blocked; ``PlanningError`` when no route is found.
+    """
 
 def sense(
     map: Map, pose: tuple[float, float, float], max_range: float, model: str = "beams"

@@ -6,7 +6,7 @@
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::{MoverMode, MoverShapeKind, SensorKind};
+use super::{MoverShapeKind, PathMode, SensorModel};
 
 /// A spanned number (cells, cells/s, rad/s, seconds or metres).
 type Num = Option<Spanned<f64>>;
@@ -75,7 +75,7 @@ pub struct RobotConfig {
 #[serde(deny_unknown_fields)]
 pub struct SensorConfig {
     /// `model`: `"beams"` or `"bins"`.
-    pub model: Option<Spanned<SensorKind>>,
+    pub model: Option<Spanned<SensorModel>>,
     /// `max_range`, cells.
     pub max_range: Num,
     /// `max_range_m`, metres.
@@ -137,7 +137,7 @@ pub struct MoverConfig {
     /// `path`: waypoints `[[x, y], …]`, cells (required).
     pub path: Spanned<Vec<[f64; 2]>>,
     /// `mode`: `"ping-pong"` or `"loop"`.
-    pub mode: Option<Spanned<MoverMode>>,
+    pub mode: Option<Spanned<PathMode>>,
     /// `phase`, seconds of head start.
     pub phase: Num,
 }

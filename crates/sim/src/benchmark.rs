@@ -1,0 +1,212 @@
+//! The benchmark use case shared by `indoorsim bench` and Python's
+//! `bench()`: scenarios × planners × runs as missions, their records, the
+//! summaries and the meta line.
+//!
+//! Planners are registry planners with parameter overrides or planners the
+//! caller builds per mission (Python objects). Every registry planner is
+//! built once per scenario before the first mission, so a bad override fails
+//! before any work; scenario names must be unique, since records and
+//! summaries are keyed by them.
+
+use std::collections::HashSet;
+
+use indoorsim_planners::Planner;
+
+use crate::bench::{BenchOptions, BenchOutput, make_jobs, run_jobs};
+use crate::error::SimError;
+use crate::jsonl::{Line, push_line};
+use crate::meta::Meta;
+use crate::observer::NoObserver;
+use crate::runner::{PlannerChoice, PreparedScenario};
+
+/// Builds a caller's planner for the mission with the given seed.
+pub type BuildPlanner<'a> = dyn Fn(u64) -> Result<Box<dyn Planner>, SimError> + Sync + 'a;
+
+/// One planner of a benchmark.
+pub enum BenchPlanner<'a> {
+    /// A registry planner with its overrides (applied after the scenario's
+    /// own planner parameters).
+    Registry(PlannerChoice),
+    /// A planner the caller builds for each mission, recorded as `name`.
+    Custom {
+        /// The name the records carry.
+        name: String,
+        /// Called once per mission with the mission's seed.
+        build: &'a BuildPlanner<'a>,
+    },
+}
+
+impl BenchPlanner<'_> {
+    /// The name the records carry.
+    pub fn name(&self) -> &str {
+        match self {
+            Self::Registry(choice) => &choice.name,
+            Self::Custom { name, .. } => name,
+        }
+    }
+
+    fn build(&self, scenario: &PreparedScenario, seed: u64) -> Result<Box<dyn Planner>, SimError> {
+        match self {
+            Self::Registry(choice) => scenario.planner(choice),
+            Self::Custom { build, .. } => build(seed),
+        }
+    }
+}
+
+impl std::fmt::Debug for BenchPlanner<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Registry(choice) => f.debug_tuple("Registry").field(choice).finish(),
+            Self::Custom { name, .. } => f.debug_struct("Custom").field("name", name).finish_non_exhaustive(),
+        }
+    }
+}
+
+/// What to benchmark.
+#[derive(Debug)]
+pub struct BenchSpec<'a> {
+    /// The scenarios, each with a distinct name.
+    pub scenarios: Vec<&'a PreparedScenario>,
+    /// The planners, in record order.
+    pub planners: Vec<BenchPlanner<'a>>,
+    /// Runs per (scenario, planner).
+    pub runs: u64,
+    /// Run `i` uses `run_seed(base_seed, i)` for every planner.
+    pub base_seed: u64,
+}
+
+/// A finished benchmark: the meta line and the runner's output.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BenchReport {
+    /// The meta line (scenarios, base seed, threads used).
+    pub meta: Meta,
+    /// Records, summaries and whether a cancellation cut it short.
+    pub output: BenchOutput,
+}
+
+impl BenchReport {
+    /// The report as JSON Lines: meta, run records, summaries.
+    pub fn to_jsonl(&self) -> String {
+        let mut out = String::new();
+        push_line(&mut out, Line::Meta(&self.meta));
+        for record in &self.output.runs {
+            push_line(&mut out, Line::Run(record));
+        }
+        for summary in &self.output.summaries {
+            push_line(&mut out, Line::Summary(summary));
+        }
+        out
+    }
+}
+
+/// The number of missions `spec` asks for.
+pub fn mission_count(spec: &BenchSpec<'_>) -> u64 {
+    spec.scenarios.len() as u64 * spec.planners.len() as u64 * spec.runs
+}
+
+/// Runs the benchmark of `spec` with `options` (threads, progress,
+/// cancellation). The records are in scenario, planner, run order and
+/// identical for any thread count. The first failing mission (a caller's
+/// planner that cannot be built, say) stops the benchmark with its error.
+///
+/// ```
+/// use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, PlannerChoice, PreparedScenario, run_bench};
+/// let b = PreparedScenario::load("B").unwrap();
+/// let spec = BenchSpec {
+///     scenarios: vec![&b],
+///     planners: vec![BenchPlanner::Registry(PlannerChoice::named("rrt-connect"))],
+///     runs: 2,
+///     base_seed: 0,
+/// };
+/// let report = run_bench(&spec, &BenchOptions::new(1)).unwrap();
+/// assert_eq!(report.output.runs.len(), 2);
+/// assert_eq!(report.meta.threads, 1);
+/// ```
+pub fn run_bench(spec: &BenchSpec<'_>, options: &BenchOptions<'_>) -> Result<BenchReport, SimError> {
+    let mut names = HashSet::new();
+    for scenario in &spec.scenarios {
+        let name = &scenario.scenario().name;
+        if !names.insert(name) {
+            return Err(SimError::DuplicateScenario { name: name.clone() });
+        }
+    }
+    for (scenario, planner) in spec.scenarios.iter().flat_map(|s| spec.planners.iter().map(move |p| (s, p))) {
+        if let BenchPlanner::Registry(choice) = planner {
+            scenario.planner(choice)?;
+        }
+    }
+    let scenario_names: Vec<&str> = spec.scenarios.iter().map(|s| s.scenario().name.as_str()).collect();
+    let planner_names: Vec<&str> = spec.planners.iter().map(BenchPlanner::name).collect();
+    let jobs = make_jobs(&scenario_names, &planner_names, spec.runs, spec.base_seed);
+    let output = run_jobs(&jobs, options, |job| {
+        let scenario = spec.scenarios[job.scenario_index];
+        let planner = &spec.planners[job.planner_index];
+        let built = planner.build(scenario, job.seed)?;
+        Ok(scenario.run_planner(built, &job.planner, job.run_index, job.seed, &mut NoObserver)?.0)
+    })?;
+    let meta = Meta::for_scenarios(spec.scenarios.iter().copied(), spec.base_seed, output.threads);
+    Ok(BenchReport { meta, output })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn registry(names: &[&str]) -> Vec<BenchPlanner<'static>> {
+        names.iter().map(|n| BenchPlanner::Registry(PlannerChoice::named(*n))).collect()
+    }
+
+    #[test]
+    fn one_and_two_threads_give_the_same_records() {
+        let b = PreparedScenario::load("B").unwrap();
+        let spec =
+            BenchSpec { scenarios: vec![&b], planners: registry(&["rrt", "rrt-connect"]), runs: 3, base_seed: 4 };
+        let one = run_bench(&spec, &BenchOptions::new(1)).unwrap();
+        let two = run_bench(&spec, &BenchOptions::new(2)).unwrap();
+        let masked = |r: &BenchReport| {
+            r.output.runs.iter().map(|m| (m.planner.clone(), m.seed, m.status, m.plans, m.distance)).collect::<Vec<_>>()
+        };
+        assert_eq!(masked(&one), masked(&two));
+        assert_eq!(two.meta.threads, 2);
+        assert_eq!(one.output.summaries.len(), 2);
+    }
+
+    #[test]
+    fn scenarios_with_the_same_name_are_refused() {
+        let b = PreparedScenario::load("B").unwrap();
+        let spec = BenchSpec { scenarios: vec![&b, &b], planners: registry(&["rrt"]), runs: 1, base_seed: 0 };
+        assert_eq!(
+            run_bench(&spec, &BenchOptions::new(1)).unwrap_err(),
+            SimError::DuplicateScenario { name: "B".into() }
+        );
+    }
+
+    #[test]
+    fn a_bad_override_fails_before_any_mission() {
+        let b = PreparedScenario::load("B").unwrap();
+        let mut choice = PlannerChoice::named("rrt");
+        choice.params.push(("goal_bias".into(), "7".into()));
+        let spec =
+            BenchSpec { scenarios: vec![&b], planners: vec![BenchPlanner::Registry(choice)], runs: 1, base_seed: 0 };
+        let calls = std::sync::atomic::AtomicUsize::new(0);
+        let progress = |_| {
+            calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        };
+        assert!(matches!(run_bench(&spec, &BenchOptions::new(1).with_progress(&progress)), Err(SimError::Planner(_))));
+        assert_eq!(calls.into_inner(), 0);
+    }
+
+    #[test]
+    fn a_custom_planner_that_cannot_be_built_stops_the_bench() {
+        let b = PreparedScenario::load("B").unwrap();
+        let build = |_seed: u64| -> Result<Box<dyn Planner>, SimError> { Err(SimError::NoPlanner) };
+        let spec = BenchSpec {
+            scenarios: vec![&b],
+            planners: vec![BenchPlanner::Custom { name: "mine".into(), build: &build }],
+            runs: 5,
+            base_seed: 0,
+        };
+        assert_eq!(run_bench(&spec, &BenchOptions::new(2)).unwrap_err(), SimError::NoPlanner);
+        assert_eq!(mission_count(&spec), 5);
+    }
+}
