@@ -697,3 +697,28 @@ fn meta_line_names_the_git_commit_when_built_from_a_checkout() {
     let commit = meta["git_commit"].as_str().expect("git_commit is a string in a checkout");
     assert!(commit.len() == 40 && commit.chars().all(|c| c.is_ascii_hexdigit()), "{commit}");
 }
+
+#[test]
+fn bench_refuses_two_scenarios_with_the_same_name() {
+    assert_bad_input(&["bench", "--scenario", "B", "--scenario", "B", "--runs", "1"], "two scenarios are named \"B\"");
+}
+
+#[test]
+fn bench_meta_threads_is_the_pool_that_ran() {
+    let out = bin()
+        .env("RAYON_NUM_THREADS", "1")
+        .args(["bench", "--scenario", "B", "--runs", "1", "--planner", "rrt", "--json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let meta: Value = serde_json::from_str(stdout(&out).lines().next().unwrap()).unwrap();
+    assert_eq!(meta["threads"], 1);
+    let out = run(&["bench", "--scenario", "B", "--runs", "1", "--planner", "rrt", "--threads", "3", "--json"]);
+    let meta: Value = serde_json::from_str(stdout(&out).lines().next().unwrap()).unwrap();
+    assert_eq!(meta["threads"], 3);
+}
+
+#[test]
+fn plot_metric_names_are_record_keys() {
+    assert_bad_input(&["plot", "x.jsonl", "-o", "x.png", "--metric", "seed"], "seed");
+}

@@ -2,7 +2,7 @@
 
 use std::io::Write;
 
-use indoorsim_planners::{all_planner_names, by_name};
+use indoorsim_sim::{all_planner_names, by_name};
 
 use crate::args::ShowArgs;
 use crate::output::text_table;

@@ -32,8 +32,8 @@ pub use indoorsim_core::{
 };
 /// The planner interface, for planners written outside the workspace (Python planners).
 pub use indoorsim_planners::{
-    Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, all_planner_names, collision::CollisionChecker,
-    planner_names,
+    Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, all_planner_names, by_name,
+    collision::CollisionChecker, planner_names,
 };
 pub use jsonl::{Line, push_line};
 pub use map_info::MapInfo;
