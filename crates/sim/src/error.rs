@@ -182,6 +182,9 @@ pub enum SimError {
         /// The shared name.
         name: String,
     },
+    /// A picture could not be drawn or encoded (a bad scale is bad input).
+    #[error(transparent)]
+    Render(#[from] crate::render::RenderError),
     /// The benchmark's thread pool could not be started.
     #[error("cannot start a pool of {threads} threads: {message}")]
     ThreadPool {
@@ -197,7 +200,12 @@ impl SimError {
     /// name or parameter: exit code 2 in the CLI, `ValueError` in Python)
     /// rather than a failure of the run itself.
     pub fn is_bad_input(&self) -> bool {
-        !matches!(self, Self::ThreadPool { .. } | Self::NonDeterministic { .. })
+        use crate::render::RenderError;
+        match self {
+            Self::ThreadPool { .. } | Self::NonDeterministic { .. } => false,
+            Self::Render(err) => matches!(err, RenderError::BadScale(_) | RenderError::BadSize { .. }),
+            _ => true,
+        }
     }
 }
 

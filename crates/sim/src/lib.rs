@@ -44,7 +44,10 @@ pub use observer::{MissionEvent, MissionObserver, NoObserver};
 pub use optimal::{OptimalError, OptimalPath, VisibilityGraph, optimal_path, optimal_path_length};
 pub use plan_report::{PlanRecord, PlanReport, PlanSpec, PlanSummary, plan_report};
 pub use query::{PlanOutcome, PlanQuery, QueryError};
-pub use render::{Beams, Caption, MissionScene, RenderError, RenderObserver, render_mission, render_picture};
+pub use render::{
+    Beams, Caption, MissionPicture, MissionScene, PictureFormat, RenderError, RenderObserver, render_mission,
+    render_mission_picture, render_picture,
+};
 pub use runner::{PlannerChoice, PreparedScenario};
 pub use scenario::{
     BEAM_RESOLVED_RANGE, BuiltinScenario, DEFAULTS, LimitsSpec, MoverShapeKind, MoverSpec, PlannerSpec, RobotSpec,

@@ -26,6 +26,7 @@ pub mod caption;
 mod gif;
 mod layers;
 mod mask;
+mod mission_picture;
 mod recorder;
 
 use image::{Rgb, RgbImage};
@@ -33,6 +34,7 @@ use indoorsim_core::{LocalMap, MovingObstacle, Occupancy, OccupancyGrid, Point, 
 use indoorsim_planners::TreeSnapshot;
 
 pub use caption::Caption;
+pub use mission_picture::{MissionPicture, PictureFormat, render_mission_picture};
 pub use recorder::{Beams, RenderObserver};
 
 use crate::trace::{TimedPose, TracedRoute};
@@ -97,6 +99,9 @@ pub enum RenderError {
     /// The GIF encoder failed (e.g. a side longer than 65535 pixels).
     #[error("cannot encode the GIF: {0}")]
     Gif(String),
+    /// The PNG encoder failed.
+    #[error("cannot encode the PNG: {0}")]
+    Png(String),
 }
 
 /// Everything one mission picture shows, at one moment of the mission.
