@@ -722,3 +722,15 @@ fn bench_meta_threads_is_the_pool_that_ran() {
 fn plot_metric_names_are_record_keys() {
     assert_bad_input(&["plot", "x.jsonl", "-o", "x.png", "--metric", "seed"], "seed");
 }
+
+#[test]
+fn bench_with_a_hundred_million_runs_is_bad_input_at_once() {
+    assert_bad_input(
+        &["bench", "--scenario", "B", "--runs", "100000000"],
+        "runs 100000000: must be between 1 and 100000",
+    );
+    assert_bad_input(
+        &["plan", "--map", &repo("maps/scenario_b.png"), "--start", "1,1", "--goal", "2,2", "--runs", "100001"],
+        "runs 100001",
+    );
+}

@@ -65,7 +65,7 @@ pub(crate) struct BenchArgs {
     /// Scenario: a built-in name (A, B, …) or a path to a .toml file; repeatable.
     #[arg(long = "scenario", required = true, value_name = "NAME|FILE")]
     pub(crate) scenarios: Vec<String>,
-    /// Missions per planner and scenario.
+    /// Missions per planner and scenario (1 to 100000).
     #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..))]
     pub(crate) runs: u64,
     /// Planners, comma-separated, or `all` (the four of the source study; variants such as rrt+shortcut by name).
@@ -165,7 +165,7 @@ pub(crate) struct PlanArgs {
     /// Base seed.
     #[arg(long, default_value_t = 0)]
     pub(crate) seed: u64,
-    /// Planning queries (fresh planner, seed run_seed(seed, i)).
+    /// Planning queries (fresh planner, seed run_seed(seed, i)), 1 to 100000.
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
     pub(crate) runs: u64,
     /// Solve each query this many times (a fresh planner each time, identical work) and report the

@@ -19,6 +19,16 @@ use crate::meta::Meta;
 use crate::observer::NoObserver;
 use crate::runner::{PlannerChoice, PreparedScenario};
 
+/// The most runs per (scenario, planner) one benchmark or `plan` call takes:
+/// every record is kept in memory for the summaries (about 0.5 KB each), so
+/// larger studies run as several calls with other base seeds.
+pub const MAX_RUNS: u64 = 100_000;
+
+/// Checks a runs count against [`MAX_RUNS`].
+pub(crate) fn check_runs(runs: u64) -> Result<(), SimError> {
+    if (1..=MAX_RUNS).contains(&runs) { Ok(()) } else { Err(SimError::TooManyRuns { runs, max: MAX_RUNS }) }
+}
+
 /// Builds a caller's planner for the mission with the given seed.
 pub type BuildPlanner<'a> = dyn Fn(u64) -> Result<Box<dyn Planner>, SimError> + Sync + 'a;
 
@@ -123,6 +133,7 @@ pub fn mission_count(spec: &BenchSpec<'_>) -> u64 {
 /// assert_eq!(report.meta.threads, 1);
 /// ```
 pub fn run_bench(spec: &BenchSpec<'_>, options: &BenchOptions<'_>) -> Result<BenchReport, SimError> {
+    check_runs(spec.runs)?;
     let mut names = HashSet::new();
     for scenario in &spec.scenarios {
         let name = &scenario.scenario().name;
@@ -169,6 +180,18 @@ mod tests {
         assert_eq!(masked(&one), masked(&two));
         assert_eq!(two.meta.threads, 2);
         assert_eq!(one.output.summaries.len(), 2);
+    }
+
+    #[test]
+    fn runs_beyond_the_cap_are_refused_before_any_work() {
+        let b = PreparedScenario::load("B").unwrap();
+        for runs in [0, MAX_RUNS + 1, u64::MAX] {
+            let spec = BenchSpec { scenarios: vec![&b], planners: registry(&["rrt"]), runs, base_seed: 0 };
+            assert_eq!(
+                run_bench(&spec, &BenchOptions::new(1)).unwrap_err(),
+                SimError::TooManyRuns { runs, max: MAX_RUNS }
+            );
+        }
     }
 
     #[test]

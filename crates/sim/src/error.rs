@@ -182,6 +182,14 @@ pub enum SimError {
         /// The shared name.
         name: String,
     },
+    /// A runs count outside `1..=max`.
+    #[error("runs {runs}: must be between 1 and {max} per planner and scenario (split larger studies by base seed)")]
+    TooManyRuns {
+        /// The count asked for.
+        runs: u64,
+        /// The cap, [`crate::benchmark::MAX_RUNS`].
+        max: u64,
+    },
     /// A picture could not be drawn or encoded (a bad scale is bad input).
     #[error(transparent)]
     Render(#[from] crate::render::RenderError),

@@ -23,7 +23,7 @@ pub mod summary;
 pub mod trace;
 
 pub use bench::{BenchOptions, BenchOutput, Job, Progress, ProgressFn, make_jobs, run_jobs};
-pub use benchmark::{BenchPlanner, BenchReport, BenchSpec, BuildPlanner, mission_count, run_bench};
+pub use benchmark::{BenchPlanner, BenchReport, BenchSpec, BuildPlanner, MAX_RUNS, mission_count, run_bench};
 pub use error::{ScenarioError, SimError};
 /// World-model types the faces (CLI, Python) use, so that they depend on sim alone.
 pub use indoorsim_core::{

@@ -10,6 +10,7 @@
 use indoorsim_core::{OccupancyGrid, Point, Real};
 use serde::Serialize;
 
+use crate::benchmark::check_runs;
 use crate::error::SimError;
 use crate::jsonl::{Line, push_line};
 use crate::meta::{MapMeta, Meta};
@@ -33,7 +34,8 @@ pub struct PlanSpec<'a> {
     pub radius: Real,
     /// The planners, each with its parameter overrides.
     pub planners: Vec<PlannerChoice>,
-    /// Runs per planner (run `i` seeded `run_seed(base_seed, i)`).
+    /// Runs per planner (run `i` seeded `run_seed(base_seed, i)`), 1 to
+    /// [`crate::benchmark::MAX_RUNS`].
     pub runs: u64,
     /// Base seed.
     pub base_seed: u64,
@@ -127,6 +129,7 @@ impl PlanReport {
 /// assert_eq!(report.summaries[0].success_rate, 1.0);
 /// ```
 pub fn plan_report(spec: &PlanSpec<'_>) -> Result<PlanReport, QueryError> {
+    check_runs(spec.runs)?;
     for choice in &spec.planners {
         choice.build()?;
     }
