@@ -384,3 +384,10 @@ def test_bench_runs_missions_on_the_requested_number_of_threads(threads: int, ex
     assert [r["status"] for r in records] == ["reached"] * 8
     assert len(planner.threads) == expected
     assert threading.get_ident() not in planner.threads
+
+
+def test_bench_refuses_runs_beyond_the_cap_and_duplicate_scenarios() -> None:
+    with pytest.raises(ValueError, match="runs 100001: must be between 1 and 100000"):
+        indoorsim.bench(["B"], ["rrt"], runs=100_001)
+    with pytest.raises(ValueError, match='two scenarios are named "B"'):
+        indoorsim.bench(["B", "B"], ["rrt"], runs=1)
