@@ -1,5 +1,5 @@
 //! Collision checker benchmarks: 50-cell segment checks on a 640×480
-//! multi-room floor plan at robot radius 0 and 3 for the grid traversal
+//! multi-room floor plan (`indoorsim_testkit::FloorPlan::offices`) at robot radius 0 and 3 for the grid traversal
 //! checker, parry's BVH walk and parry's generic compound query, plus the
 //! incremental map update after ~360 new occupied cells (one scan's worth).
 //!
@@ -11,6 +11,7 @@ use indoorsim_core::{CellState, Occupancy, OccupancyGrid, Point, Real};
 use indoorsim_planners::collision::{
     BruteForceChecker, CollisionChecker, GridDda, ParryChecker, ParryQuery, inflate_grid,
 };
+use indoorsim_testkit::FloorPlan;
 use rand::RngExt;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -19,52 +20,11 @@ use std::hint::black_box;
 const WIDTH: usize = 640;
 const HEIGHT: usize = 480;
 
-/// A deterministic multi-room plan: outer walls, a 4×3 grid of rooms with
-/// 3-cell walls and 24-cell doors, and furniture blocks in every room.
+/// The sensor bench's 640 × 480 offices plan (jittered rooms, 2-cell walls,
+/// doors, furniture).
 fn floor_plan() -> OccupancyGrid {
-    let mut grid = OccupancyGrid::new_free(WIDTH, HEIGHT);
-    let fill = |grid: &mut OccupancyGrid, c0: usize, r0: usize, c1: usize, r1: usize| {
-        for r in r0..r1.min(HEIGHT) {
-            for c in c0..c1.min(WIDTH) {
-                grid.set_state(c, r, CellState::Occupied);
-            }
-        }
-    };
-    fill(&mut grid, 0, 0, WIDTH, 3);
-    fill(&mut grid, 0, HEIGHT - 3, WIDTH, HEIGHT);
-    fill(&mut grid, 0, 0, 3, HEIGHT);
-    fill(&mut grid, WIDTH - 3, 0, WIDTH, HEIGHT);
-    let (room_w, room_h) = (WIDTH / 4, HEIGHT / 3);
-    for i in 1..4 {
-        let x = i * room_w;
-        for j in 0..3 {
-            let (y0, y1) = (j * room_h, (j + 1) * room_h);
-            let door = y0 + room_h / 2 - 12;
-            fill(&mut grid, x - 1, y0, x + 2, door);
-            fill(&mut grid, x - 1, door + 24, x + 2, y1);
-        }
-    }
-    for j in 1..3 {
-        let y = j * room_h;
-        for i in 0..4 {
-            let (x0, x1) = (i * room_w, (i + 1) * room_w);
-            let door = x0 + room_w / 3;
-            fill(&mut grid, x0, y - 1, door, y + 2);
-            fill(&mut grid, door + 24, y - 1, x1, y + 2);
-        }
-    }
-    let mut rng = ChaCha8Rng::seed_from_u64(7);
-    for i in 0..4 {
-        for j in 0..3 {
-            for _ in 0..4 {
-                let (w, h) = (rng.random_range(4..20), rng.random_range(4..14));
-                let c = i * room_w + rng.random_range(12..room_w - 12 - w);
-                let r = j * room_h + rng.random_range(12..room_h - 12 - h);
-                fill(&mut grid, c, r, c + w, r + h);
-            }
-        }
-    }
-    grid
+    let plan = FloorPlan::offices(WIDTH, HEIGHT, 7);
+    OccupancyGrid::from_cells(plan.width, plan.height, plan.cells).expect("a generated plan")
 }
 
 /// `n` segments of length 50 with both ends inside the map (margin 4),

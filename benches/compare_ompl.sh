@@ -5,7 +5,7 @@
 #
 # Usage: benches/compare_ompl.sh MAP X0,Y0 X1,Y1 [SEEDS] [REPEATS]
 #
-# Both sides do the same work (see ../shared/ompl-bench/README.md): the map as a
+# Both sides do the same work (see benches/ompl/README.md): the map as a
 # 0/255 ground-truth grid (unknown = blocked), a point robot, range 50 cells,
 # goal bias 0.05, stop at the first exact solution, a fresh planner per seed,
 # one thread; RRT* runs in first-solution mode (refine_samples=0). Each seed is
@@ -28,7 +28,7 @@ if [[ $# -lt 3 ]]; then
 fi
 map=$1 start=$2 goal=$3 seeds=${4:-100} repeats=${5:-5}
 root=$(cd "$(dirname "$0")/.." && pwd)
-harness=${OMPL_BENCH_DIR:-$root/../shared/ompl-bench}
+harness=${OMPL_BENCH_DIR:-$root/benches/ompl}
 [[ -f $harness/grid_bench.cpp ]] || { echo "error: no grid_bench.cpp in $harness (set OMPL_BENCH_DIR)" >&2; exit 2; }
 ompl_include=$(ls -d /usr/include/ompl-* 2>/dev/null | tail -n1)
 [[ -n $ompl_include ]] || { echo "error: OMPL headers not found; apt-get install -y libompl-dev" >&2; exit 2; }

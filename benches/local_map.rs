@@ -10,6 +10,7 @@ use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use indoorsim_core::{
     CollisionJudge, LocalMap, MotionSegment, MoverShape, MovingObstacle, OccupancyGrid, PathMode, Point, Vector, World,
 };
+use indoorsim_testkit::FloorPlan;
 
 const SIZE: usize = 400;
 
@@ -50,15 +51,7 @@ fn local_map(c: &mut Criterion) {
 /// A 200×200 world with a 10 % scatter of blocked cells (a fixed pattern)
 /// and four people walking across it.
 fn world() -> World {
-    let mut cells = vec![0u8; 200 * 200];
-    let mut state = 0x2545_f491_u64;
-    for cell in &mut cells {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        *cell = u8::from(state.is_multiple_of(10));
-    }
-    let grid = OccupancyGrid::from_cells(200, 200, cells).unwrap();
+    let grid = OccupancyGrid::from_cells(200, 200, FloorPlan::scatter(200, 200, 10, 1).cells).unwrap();
     let movers = (0..4)
         .map(|i| {
             let y = 40.0 + 30.0 * i as f64;

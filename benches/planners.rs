@@ -1,7 +1,8 @@
-//! Planner benchmarks on a deterministic 640 × 480 floor plan (8 × 6 rooms
-//! of 80 cells, 12-cell doors): a same-room pair and a far pair across the
-//! plan, λ = 50, default budget, robot radius 1. Each iteration plans with
-//! the next seed, so the figures average over seeds.
+//! Planner benchmarks on a deterministic 641 × 481 floor plan
+//! (`indoorsim_testkit::rooms`: 8 × 6 rooms of 80 cells, 12-cell doors, plus
+//! a few pillars): a same-room pair and a far pair across the plan, λ = 50,
+//! default budget, robot radius 1. Each iteration plans with the next seed,
+//! so the figures average over seeds.
 //!
 //! A second group plans the work `benches/compare_ompl.sh` times against
 //! OMPL: scenario A's map with full knowledge, the far pair
@@ -12,46 +13,32 @@
 //! Run with `cargo bench --bench planners`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use indoorsim_core::{OccupancyGrid, Point};
+use indoorsim_core::{CellState, Occupancy, OccupancyGrid, Point};
 use indoorsim_planners::{Bounds, PlanRequest, Planner, RrtStar, RrtStarParams, by_name};
 use indoorsim_sim::{PlanQuery, run_seed};
+use indoorsim_testkit::{GridChecker, room_centre, rooms};
 use rand::SeedableRng;
 
-#[path = "../crates/planners/tests/support/grid_checker.rs"]
-#[allow(dead_code)]
-mod grid_checker;
-
-use grid_checker::{GridChecker, room_centre, rooms};
-
-/// The 640 × 480 plan: [`rooms`] cropped to the size, outer walls kept.
+/// The plan: [`rooms`] with a few pillars, so rooms are not empty boxes.
 fn floor_plan() -> OccupancyGrid {
-    let big = rooms(8, 6, 80, 12, 2020);
-    let (w, h) = (640, 480);
-    let mut cells = vec![0u8; w * h];
-    for y in 0..h {
-        for x in 0..w {
-            let border = x == w - 1 || y == h - 1;
-            cells[y * w + x] = if border { 1 } else { big.cells()[y * 641 + x] };
-        }
-    }
-    // A few pillars, so rooms are not empty boxes.
-    for (cx, cy) in [(60, 20), (200, 120), (360, 280), (520, 360), (600, 440), (120, 300)] {
+    let mut grid = rooms(8, 6, 80, 12, 2020);
+    for (cx, cy) in [(60, 20), (200, 120), (360, 280), (520, 360), (620, 420), (120, 300)] {
         for y in cy - 6..cy + 6 {
             for x in cx - 6..cx + 6 {
-                cells[y * w + x] = 1;
+                grid.set_state(x, y, CellState::Occupied);
             }
         }
     }
-    OccupancyGrid::from_cells(w, h, cells).expect("valid plan")
+    grid
 }
 
 fn bench_planners(c: &mut Criterion) {
     let grid = floor_plan();
     let checker = GridChecker::new(&grid, 1.0);
-    let bounds = Bounds::of_map(640, 480);
+    let bounds = Bounds::of_map(grid.width(), grid.height());
     let pairs = [
         ("same-room", Point::new(15.5, 15.5), Point::new(65.5, 65.5)),
-        ("far", room_centre(0, 0, 80), Point::new(600.5, 400.5)),
+        ("far", room_centre(0, 0, 80), room_centre(7, 5, 80)),
     ];
     let mut group = c.benchmark_group("planners");
     group.sample_size(20);

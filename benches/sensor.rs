@@ -1,26 +1,27 @@
 //! Criterion benchmarks of the range sensor (SPEC §9): one 360-beam sweep at
 //! range 300 cells from 100 seeded free poses, on a deterministic 640×480
-//! multi-room floor plan and on the real `nav2_warehouse` map.
+//! multi-room floor plan (`indoorsim_testkit::FloorPlan::offices`) and on the
+//! real `nav2_warehouse` map from `tests/data/real/`.
 //!
 //! `cargo bench --bench sensor`. Besides criterion's timings it prints the
 //! mean work per sweep (cells walked exactly, distance-field look-ups).
+//! `INDOORSIM_FORCE_PORTABLE=1` runs the default sweep on the portable jump
+//! kernel.
 
 use std::hint::black_box;
 use std::path::Path;
 use std::time::Instant;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use indoorsim_core::sensor::beams::{SimdPath, jump_path};
+use indoorsim_core::sensor::jump_simd::{SimdPath, jump_path};
 use indoorsim_core::sensor::{BeamSensor, BinSensor, Scan};
-use indoorsim_core::{OccupancyGrid, Pose};
-
-#[allow(dead_code, unreachable_pub)]
-#[path = "../crates/core/src/sensor/floor_plan.rs"]
-mod floor_plan;
+use indoorsim_core::{Occupancy, OccupancyGrid, Pose};
+use indoorsim_testkit::FloorPlan;
 
 const RANGE: f64 = 300.0;
 const POSES: usize = 100;
-const WAREHOUSE: &str = "/work/shared/maps-real/nav2_warehouse/warehouse.pgm";
+/// The warehouse map, relative to the repository root (`tests/data/real/LICENSES.md`).
+const WAREHOUSE: &str = "tests/data/real/nav2_warehouse/warehouse.yaml";
 
 /// A bench input: grid plus 100 seeded free poses.
 struct Input {
@@ -29,46 +30,29 @@ struct Input {
     poses: Vec<Pose>,
 }
 
-fn floor_plan_input() -> Input {
-    let (w, h) = (640, 480);
-    let cells = floor_plan::floor_plan_cells(w, h, 7);
-    let poses =
-        floor_plan::free_poses(&cells, w, h, POSES, 2024).into_iter().map(|(x, y, t)| Pose::new(x, y, t)).collect();
-    Input { name: "floor640", grid: OccupancyGrid::from_cells(w, h, cells).expect("floor plan"), poses }
+/// `POSES` seeded free poses of a plan.
+fn poses(plan: &FloorPlan) -> Vec<Pose> {
+    plan.free_poses(POSES, 2024).into_iter().map(|(x, y, t)| Pose::new(x, y, t)).collect()
 }
 
-/// Reads a binary 8-bit PGM by hand (bench input only): value < 250 is
-/// occupied.
+fn floor_plan_input() -> Input {
+    let plan = FloorPlan::offices(640, 480, 7);
+    let poses = poses(&plan);
+    Input {
+        name: "floor640",
+        grid: OccupancyGrid::from_cells(plan.width, plan.height, plan.cells).expect("plan"),
+        poses,
+    }
+}
+
+/// The warehouse through the map loader; its poses are drawn on the cells
+/// it loads as free (unknown cells block, as on any ground truth).
 fn warehouse_input() -> Option<Input> {
-    let bytes = std::fs::read(Path::new(WAREHOUSE)).ok()?;
-    let mut fields = Vec::new();
-    let mut pos = 0;
-    while fields.len() < 4 {
-        while pos < bytes.len() && bytes[pos].is_ascii_whitespace() {
-            pos += 1;
-        }
-        if bytes.get(pos) == Some(&b'#') {
-            while pos < bytes.len() && bytes[pos] != b'\n' {
-                pos += 1;
-            }
-            continue;
-        }
-        let start = pos;
-        while pos < bytes.len() && !bytes[pos].is_ascii_whitespace() {
-            pos += 1;
-        }
-        fields.push(String::from_utf8_lossy(&bytes[start..pos]).into_owned());
-    }
-    pos += 1;
-    if fields[0] != "P5" || fields[3] != "255" {
-        return None;
-    }
-    let (w, h): (usize, usize) = (fields[1].parse().ok()?, fields[2].parse().ok()?);
-    let pixels = bytes.get(pos..pos + w * h)?;
-    let cells: Vec<u8> = pixels.iter().map(|&v| u8::from(v < 250)).collect();
-    let poses =
-        floor_plan::free_poses(&cells, w, h, POSES, 2024).into_iter().map(|(x, y, t)| Pose::new(x, y, t)).collect();
-    Some(Input { name: "warehouse", grid: OccupancyGrid::from_cells(w, h, cells).ok()?, poses })
+    let grid = indoorsim_core::load(Path::new(env!("CARGO_MANIFEST_DIR")).join(WAREHOUSE)).ok()?;
+    let (width, height) = (grid.width(), grid.height());
+    let cells = (0..height).flat_map(|r| (0..width).map(move |c| (c, r))).map(|(c, r)| u8::from(grid.is_blocked(c, r)));
+    let poses = poses(&FloorPlan { width, height, cells: cells.collect() });
+    Some(Input { name: "warehouse", grid, poses })
 }
 
 /// Mean work per sweep over the input's poses.
@@ -122,8 +106,8 @@ fn bench_input(c: &mut Criterion, input: &Input) {
     let beams = BeamSensor::new(&input.grid, RANGE).expect("range");
     let bins = BinSensor::new(&input.grid, RANGE).expect("range");
     report_work(input, "beams", |p, s| beams.sweep(p, &[], s));
-    if jump_path() != SimdPath::Baseline {
-        report_work(input, "beams_baseline", |p, s| beams.sweep_with(SimdPath::Baseline, p, &[], s));
+    if jump_path() != SimdPath::Portable {
+        report_work(input, "beams_portable", |p, s| beams.sweep_with(SimdPath::Portable, p, &[], s));
     }
     report_work(input, "beams_plain", |p, s| beams.sweep_exact(p, &[], s));
     report_work(input, "bins", |p, s| bins.sweep(p, &[], s));

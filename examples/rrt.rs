@@ -2,8 +2,7 @@
 //!
 //! Run with `cargo run --example rrt`.
 
-#[path = "support/three_rooms.rs"]
-mod three_rooms;
+use indoorsim_testkit::three_rooms;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     three_rooms::plan_and_print(&mut indoorsim_planners::Rrt::default())

@@ -2,48 +2,12 @@
 //! against the documented schema (docs/json-schema.md), the golden bench
 //! output, `run` reproducing a bench record, traces checked against the map.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output, Stdio};
 
 use serde_json::Value;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_indoorsim"))
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output().expect("the binary runs")
-}
-
-fn stdout(out: &Output) -> String {
-    String::from_utf8(out.stdout.clone()).expect("utf-8 stdout")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8(out.stderr.clone()).expect("utf-8 stderr")
-}
-
-/// Exit 2, nothing on stdout, one line on stderr that contains `needle`.
-#[track_caller]
-fn assert_bad_input(args: &[&str], needle: &str) {
-    let out = run(args);
-    let err = stderr(&out);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: stderr {err}");
-    assert!(out.stdout.is_empty(), "{args:?}: stdout {:?}", stdout(&out));
-    assert!(err.contains(needle), "{args:?}: stderr {err:?} lacks {needle:?}");
-    assert!(!err.contains("panicked") && !err.contains("backtrace"), "{args:?}: {err}");
-    if !err.starts_with("error: invalid value") && !err.contains("Usage") {
-        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: one line expected, got {err:?}");
-    }
-}
-
-/// A fresh scratch directory under the target dir.
-fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli").join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use crate::util::{assert_bad_input, bin, run, scratch, stderr, stdout};
 
 fn repo(path: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(path).display().to_string()
@@ -374,7 +338,7 @@ fn plan_repeats_report_the_same_queries_with_the_fastest_time() {
 
 #[test]
 fn plan_that_exhausts_its_budget_is_a_result() {
-    let dir = scratch("plan_fail");
+    let dir = scratch("cli/plan_fail");
     let map = dir.join("walled.pgm");
     write_pgm(&map, &["..........#.........", "..........#.........", "..........#........."]);
     let map = map.display().to_string();
@@ -391,7 +355,7 @@ fn plan_that_exhausts_its_budget_is_a_result() {
 
 #[test]
 fn run_trace_is_consistent_with_the_map() {
-    let dir = scratch("trace");
+    let dir = scratch("cli/trace");
     let trace_path = dir.join("trace.json");
     let out = run(&[
         "run",
@@ -452,7 +416,7 @@ fn run_trace_is_consistent_with_the_map() {
 /// (35.5, 15.5), then `extra`) into a scratch directory named `name`;
 /// returns the scenario's path.
 fn scenario_file(name: &str, rows: &[&str], extra: &str) -> String {
-    let dir = scratch(name);
+    let dir = scratch(&format!("cli/{name}"));
     write_pgm(&dir.join("map.pgm"), rows);
     let toml = format!("map = \"map.pgm\"\nstart = [5.5, 15.5]\ngoal = [35.5, 15.5]\n{extra}");
     std::fs::write(dir.join("scenario.toml"), toml).unwrap();
@@ -518,7 +482,7 @@ fn bad_flag_values_are_bad_input() {
 
 #[test]
 fn bad_maps_are_bad_input() {
-    let dir = scratch("bad_maps");
+    let dir = scratch("cli/bad_maps");
     let plan = |map: &Path| {
         let map = map.display().to_string();
         assert_bad_input(&["plan", "--map", &map, "--start", "1,1", "--goal", "2,2"], &map);
@@ -548,7 +512,7 @@ fn bad_placements_are_bad_input() {
 
 #[test]
 fn bad_scenarios_are_bad_input() {
-    let dir = scratch("bad_scenarios");
+    let dir = scratch("cli/bad_scenarios");
     let map = repo("maps/scenario_b.png");
     let write = |name: &str, body: &str| {
         let path = dir.join(name);
@@ -623,7 +587,7 @@ fn map_info_and_convert() {
     assert!(info["resolution"].as_f64().unwrap() > 0.0);
     assert!(info["unknown"].as_u64().unwrap() > 0, "a ROS map has unknown cells");
 
-    let dir = scratch("convert");
+    let dir = scratch("cli/convert");
     let pgm = dir.join("arena.pgm");
     let out = run(&["map", "convert", &yaml, pgm.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
@@ -655,7 +619,7 @@ fn map_info_and_convert() {
 
 #[test]
 fn ctrl_c_stops_a_bench() {
-    let dir = scratch("ctrl_c");
+    let dir = scratch("cli/ctrl_c");
     let out_file = dir.join("bench.jsonl");
     let child = bin()
         .args(["bench", "--scenario", "B", "--runs", "100000", "--json", "--out", out_file.to_str().unwrap()])

@@ -1,8 +1,8 @@
 //! Map loaders against the real maps in `tests/data/real/` and against bad input.
 //!
 //! Expected cell counts are computed here by an independent per-pixel rule
-//! (PGM bytes decoded by hand, MovingAI characters counted directly) and are
-//! also pinned to the figures published in `SOURCES.md`.
+//! (PGM pixels decoded by the `image` crate, MovingAI characters counted
+//! directly) and are also pinned to the figures in `tests/data/real/SOURCES.md`.
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -35,33 +35,13 @@ fn write(dir: &Path, name: &str, bytes: &[u8]) -> PathBuf {
 // ---------------------------------------------------------------------------
 // Independent references.
 
-/// A binary PGM (P5, 8-bit) decoded by hand: `(width, height, pixels)`.
-fn decode_pgm_by_hand(bytes: &[u8]) -> (usize, usize, Vec<u8>) {
-    assert_eq!(&bytes[..2], b"P5");
-    let mut pos = 2;
-    let mut fields = Vec::new();
-    while fields.len() < 3 {
-        match bytes[pos] {
-            b'#' => {
-                while bytes[pos] != b'\n' {
-                    pos += 1;
-                }
-            }
-            c if c.is_ascii_whitespace() => pos += 1,
-            _ => {
-                let start = pos;
-                while bytes[pos].is_ascii_digit() {
-                    pos += 1;
-                }
-                fields.push(std::str::from_utf8(&bytes[start..pos]).unwrap().parse::<usize>().unwrap());
-            }
-        }
-    }
-    pos += 1; // the single whitespace byte after maxval
-    let (width, height, maxval) = (fields[0], fields[1], fields[2]);
-    assert_eq!(maxval, 255, "the real maps are 8-bit");
-    let pixels = bytes[pos..pos + width * height].to_vec();
-    (width, height, pixels)
+/// The grey pixels of an 8-bit PGM, `(width, height, pixels)`, decoded by
+/// the `image` crate (not through core's loaders, which these tests check).
+fn grey_pixels(pgm: &Path) -> (usize, usize, Vec<u8>) {
+    let image = image::open(pgm).unwrap_or_else(|e| panic!("{}: {e}", pgm.display()));
+    assert!(matches!(image, image::DynamicImage::ImageLuma8(_)), "the real maps are 8-bit grey");
+    let grey = image.into_luma8();
+    (grey.width() as usize, grey.height() as usize, grey.into_raw())
 }
 
 /// `map_server`'s trinary rule for one grey value, negate 0, ROS 1 form.
@@ -76,9 +56,9 @@ fn ros_trinary(v: u8, occupied_thresh: f64, free_thresh: f64) -> CellState {
     }
 }
 
-/// `(free, occupied, unknown)` of a ROS map computed by hand from its PGM.
+/// `(free, occupied, unknown)` of a ROS map computed pixel by pixel from its PGM.
 fn reference_ros_counts(pgm: &Path, occupied_thresh: f64, free_thresh: f64) -> (usize, usize, usize, usize, usize) {
-    let (w, h, pixels) = decode_pgm_by_hand(&std::fs::read(pgm).unwrap());
+    let (w, h, pixels) = grey_pixels(pgm);
     let mut counts = [0usize; 3];
     for &v in &pixels {
         counts[ros_trinary(v, occupied_thresh, free_thresh) as usize] += 1;
@@ -129,7 +109,7 @@ const ROS_MAPS: [RosCase; 6] = [
 ];
 
 #[test]
-fn ros_maps_real_counts_match_hand_decoded_pgm_and_sources() {
+fn ros_maps_real_counts_match_independently_decoded_pgm_and_sources() {
     for RosCase { yaml, size: (width, height), thresholds: (occ_th, free_th), sources: (occupied, free, unknown) } in
         ROS_MAPS
     {
@@ -142,7 +122,7 @@ fn ros_maps_real_counts_match_hand_decoded_pgm_and_sources() {
         assert_eq!((meta.occupied_thresh, meta.free_thresh), (occ_th, free_th), "{yaml}");
         let (w, h, rf, ro, ru) = reference_ros_counts(&meta.image, occ_th, free_th);
         assert_eq!((w, h), (width, height), "{yaml}");
-        assert_eq!(grid.counts(), (rf, ro, ru), "{yaml}: hand-decoded counts");
+        assert_eq!(grid.counts(), (rf, ro, ru), "{yaml}: independently decoded counts");
         assert!(grid.georef().is_some(), "{yaml}");
     }
 }
@@ -154,7 +134,7 @@ fn ros_maps_real_cells_match_reference_pixel_by_pixel() {
         let path = real(yaml);
         let grid = load(&path).unwrap();
         let meta = RosMapYaml::from_file(&path).unwrap();
-        let (_, _, pixels) = decode_pgm_by_hand(&std::fs::read(&meta.image).unwrap());
+        let (_, _, pixels) = grey_pixels(&meta.image);
         let expected: Vec<u8> =
             pixels.iter().map(|&v| ros_trinary(v, meta.occupied_thresh, meta.free_thresh) as u8).collect();
         assert_eq!(grid.cells(), expected.as_slice(), "{yaml}");
@@ -164,11 +144,11 @@ fn ros_maps_real_cells_match_reference_pixel_by_pixel() {
 #[test]
 fn ros_depot_pixel_205_is_free_with_free_thresh_025() {
     let grid = load(real("nav2_depot/depot.yaml")).unwrap();
-    let (_, _, pixels) = decode_pgm_by_hand(&std::fs::read(real("nav2_depot/depot.pgm")).unwrap());
+    let (_, _, pixels) = grey_pixels(&real("nav2_depot/depot.pgm"));
     let idx = pixels.iter().position(|&v| v == 205).expect("depot has 205 pixels");
     assert_eq!(CellState::from_u8(grid.cells()[idx]), CellState::Free);
     let sandbox = load(real("nav2_tb3_sandbox/tb3_sandbox.yaml")).unwrap();
-    let (_, _, pixels) = decode_pgm_by_hand(&std::fs::read(real("nav2_tb3_sandbox/tb3_sandbox.pgm")).unwrap());
+    let (_, _, pixels) = grey_pixels(&real("nav2_tb3_sandbox/tb3_sandbox.pgm"));
     let idx = pixels.iter().position(|&v| v == 205).unwrap();
     assert_eq!(CellState::from_u8(sandbox.cells()[idx]), CellState::Unknown);
 }

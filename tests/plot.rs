@@ -3,19 +3,9 @@
 //! input is one clear line, exit 2, nothing written.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 use std::sync::OnceLock;
 
-fn indoorsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_indoorsim")).args(args).output().expect("the binary runs")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("plot").join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use crate::util::{assert_bad_input_writes_nothing, run, scratch};
 
 fn path(p: &Path) -> &str {
     p.to_str().unwrap()
@@ -25,7 +15,7 @@ fn path(p: &Path) -> &str {
 fn results() -> &'static Path {
     static RESULTS: OnceLock<PathBuf> = OnceLock::new();
     RESULTS.get_or_init(|| {
-        let dir = scratch("results");
+        let dir = scratch("plot/results");
         let out = dir.join("bench.jsonl");
         let args = [
             "bench",
@@ -38,7 +28,7 @@ fn results() -> &'static Path {
             "--planner",
             "rrt,rrt-connect",
         ];
-        let result = indoorsim(&[&args[..], &["--seed", "1", "--json", "--out", path(&out)]].concat());
+        let result = run(&[&args[..], &["--seed", "1", "--json", "--out", path(&out)]].concat());
         assert_eq!(result.status.code(), Some(0), "stderr {}", String::from_utf8_lossy(&result.stderr));
         out
     })
@@ -46,9 +36,9 @@ fn results() -> &'static Path {
 
 #[test]
 fn plot_all_metrics_is_a_png_grid() {
-    let dir = scratch("all");
+    let dir = scratch("plot/all");
     let out = dir.join("all.png");
-    let result = indoorsim(&["plot", path(results()), "-o", path(&out), "--metric", "all"]);
+    let result = run(&["plot", path(results()), "-o", path(&out), "--metric", "all"]);
     assert_eq!(result.status.code(), Some(0), "stderr {}", String::from_utf8_lossy(&result.stderr));
     let image = image::open(&out).expect("a decodable PNG").to_rgb8();
     assert_eq!(image.dimensions(), (1800, 960));
@@ -61,9 +51,9 @@ fn plot_all_metrics_is_a_png_grid() {
 
 #[test]
 fn plot_one_metric_as_svg_parses_as_xml() {
-    let dir = scratch("svg");
+    let dir = scratch("plot/svg");
     let out = dir.join("plans.svg");
-    let result = indoorsim(&["plot", path(results()), "-o", path(&out), "--metric", "planning_time_s"]);
+    let result = run(&["plot", path(results()), "-o", path(&out), "--metric", "planning_time_s"]);
     assert_eq!(result.status.code(), Some(0), "stderr {}", String::from_utf8_lossy(&result.stderr));
     let text = std::fs::read_to_string(&out).unwrap();
     let document = roxmltree::Document::parse(&text).expect("well-formed XML");
@@ -80,44 +70,35 @@ fn plot_one_metric_as_svg_parses_as_xml() {
 
 #[test]
 fn bench_plot_writes_the_chart_of_its_results() {
-    let dir = scratch("bench");
+    let dir = scratch("plot/bench");
     let out = dir.join("chart.png");
-    let result = indoorsim(&["bench", "--scenario", "B", "--runs", "2", "--planner", "rrt", "--plot", path(&out)]);
+    let result = run(&["bench", "--scenario", "B", "--runs", "2", "--planner", "rrt", "--plot", path(&out)]);
     assert_eq!(result.status.code(), Some(0), "stderr {}", String::from_utf8_lossy(&result.stderr));
     assert!(String::from_utf8_lossy(&result.stdout).contains("scenario B"), "the table is still printed");
     let image = image::open(&out).expect("a decodable PNG").to_rgb8();
     assert_eq!(image.dimensions(), (1800, 960));
     let jpg = dir.join("chart.jpg");
-    let result = indoorsim(&["bench", "--scenario", "B", "--runs", "2", "--plot", path(&jpg)]);
+    let result = run(&["bench", "--scenario", "B", "--runs", "2", "--plot", path(&jpg)]);
     assert_eq!(result.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&result.stderr).contains(".png or .svg"));
     assert!(!jpg.exists());
 }
 
-#[track_caller]
-fn assert_bad_input(args: &[&str], needle: &str, output: &Path) {
-    let result = indoorsim(args);
-    let err = String::from_utf8_lossy(&result.stderr).to_string();
-    assert_eq!(result.status.code(), Some(2), "{args:?}: stderr {err}");
-    assert!(err.contains(needle), "{args:?}: stderr {err:?} lacks {needle:?}");
-    assert!(!output.exists(), "{args:?}: nothing is written");
-}
-
 #[test]
 fn plot_bad_input_names_the_problem_and_writes_nothing() {
-    let dir = scratch("bad");
+    let dir = scratch("plot/bad");
     let out = dir.join("c.png");
     let missing = dir.join("missing.jsonl");
-    assert_bad_input(&["plot", path(&missing), "-o", path(&out)], "missing.jsonl", &out);
+    assert_bad_input_writes_nothing(&["plot", path(&missing), "-o", path(&out)], "missing.jsonl", &out);
     let broken = dir.join("broken.jsonl");
     let good = std::fs::read_to_string(results()).unwrap();
     let first = good.lines().next().unwrap();
     std::fs::write(&broken, format!("{first}\n{{\"type\": \"run\", \n")).unwrap();
-    assert_bad_input(&["plot", path(&broken), "-o", path(&out)], "broken.jsonl:2:", &out);
+    assert_bad_input_writes_nothing(&["plot", path(&broken), "-o", path(&out)], "broken.jsonl:2:", &out);
     let meta_only = dir.join("meta.jsonl");
     std::fs::write(&meta_only, format!("{first}\n")).unwrap();
-    assert_bad_input(&["plot", path(&meta_only), "-o", path(&out)], "no run records", &out);
-    assert_bad_input(&["plot", path(results()), "-o", path(&out), "--metric", "speed"], "speed", &out);
+    assert_bad_input_writes_nothing(&["plot", path(&meta_only), "-o", path(&out)], "no run records", &out);
+    assert_bad_input_writes_nothing(&["plot", path(results()), "-o", path(&out), "--metric", "speed"], "speed", &out);
     let jpg = dir.join("c.jpg");
-    assert_bad_input(&["plot", path(results()), "-o", path(&jpg)], ".png or .svg", &jpg);
+    assert_bad_input_writes_nothing(&["plot", path(results()), "-o", path(&jpg)], ".png or .svg", &jpg);
 }

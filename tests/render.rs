@@ -4,28 +4,24 @@
 //! on free cells of the global map; a GIF has one frame per motion command
 //! (or every K) and lasts 5–15 s.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Output;
 
 use image::{AnimationDecoder, RgbImage};
 use indoorsim_core::Occupancy;
 use indoorsim_sim::render::{GOAL_COLOUR, START_COLOUR, TRAJECTORY_COLOUR, TREE_COLOUR};
 use indoorsim_sim::{MissionEvent, MissionObserver, PlannerChoice, PreparedScenario};
 
-fn render(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_indoorsim")).arg("render").args(args).output().expect("the binary runs")
-}
+use crate::util::{assert_bad_input_writes_nothing, run, scratch};
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("render").join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+/// Runs `indoorsim render` with `args`.
+fn render(args: &[&str]) -> Output {
+    run(&[&["render"][..], args].concat())
 }
 
 #[test]
 fn render_writes_the_final_state_of_a_mission() {
-    let dir = scratch("final_state");
+    let dir = scratch("render/final_state");
     let out = dir.join("b.png");
     let result = render(
         &["--scenario", "B", "--planner", "rrt-star", "--seed", "3", "--scale", "2", "-o"]
@@ -88,7 +84,7 @@ fn gif_frames(path: &Path) -> Vec<image::Frame> {
 
 #[test]
 fn render_gif_has_a_frame_per_motion_command_or_every_k() {
-    let dir = scratch("gif");
+    let dir = scratch("render/gif");
     let prepared = PreparedScenario::load("B").unwrap();
     let mut counter = MotionCounter::default();
     let record = prepared.run(&PlannerChoice::named("rrt-connect"), 0, 3, &mut counter).unwrap();
@@ -118,33 +114,29 @@ fn render_gif_has_a_frame_per_motion_command_or_every_k() {
     assert!(!dir.read_dir().unwrap().any(|e| e.unwrap().file_name().to_string_lossy().contains(".tmp-")));
 }
 
+/// Bad input to `render` (see [`assert_bad_input_writes_nothing`]).
 #[track_caller]
-fn assert_bad_input(args: &[&str], needle: &str, output: &Path) {
-    let result = render(args);
-    let err = String::from_utf8_lossy(&result.stderr).to_string();
-    assert_eq!(result.status.code(), Some(2), "{args:?}: stderr {err}");
-    assert!(err.contains(needle), "{args:?}: stderr {err:?} lacks {needle:?}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err:?}");
-    assert!(!output.exists(), "{args:?}: nothing is written");
+fn assert_bad_render(args: &[&str], needle: &str, output: &Path) {
+    assert_bad_input_writes_nothing(&[&["render"][..], args].concat(), needle, output);
 }
 
 #[test]
 fn render_rejects_other_formats_bad_scales_and_bad_frame_steps() {
-    let dir = scratch("bad");
+    let dir = scratch("render/bad");
     let txt = dir.join("m.txt");
-    assert_bad_input(&["--scenario", "B", "-o", txt.to_str().unwrap()], "must be a .png or .gif", &txt);
+    assert_bad_render(&["--scenario", "B", "-o", txt.to_str().unwrap()], "must be a .png or .gif", &txt);
     let png = dir.join("m.png");
     for scale in ["0", "-1", "NaN", "1000"] {
         let flag = format!("--scale={scale}");
-        assert_bad_input(&["--scenario", "B", &flag, "-o", png.to_str().unwrap()], "--scale", &png);
+        assert_bad_render(&["--scenario", "B", &flag, "-o", png.to_str().unwrap()], "--scale", &png);
     }
-    assert_bad_input(&["--scenario", "nope", "-o", png.to_str().unwrap()], "nope", &png);
-    assert_bad_input(&["--scenario", "B", "--every", "2", "-o", png.to_str().unwrap()], "--every", &png);
+    assert_bad_render(&["--scenario", "nope", "-o", png.to_str().unwrap()], "nope", &png);
+    assert_bad_render(&["--scenario", "B", "--every", "2", "-o", png.to_str().unwrap()], "--every", &png);
     let gif = dir.join("m.gif");
     // clap's own usage error (several lines) for a zero step.
     let result = render(&["--scenario", "B", "--every", "0", "-o", gif.to_str().unwrap()]);
     assert_eq!(result.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&result.stderr).contains("--every"));
     assert!(!gif.exists());
-    assert_bad_input(&["--scenario", "B", "--scale", "0", "-o", gif.to_str().unwrap()], "--scale", &gif);
+    assert_bad_render(&["--scenario", "B", "--scale", "0", "-o", gif.to_str().unwrap()], "--scale", &gif);
 }

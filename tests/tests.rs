@@ -4,3 +4,4 @@ mod maps;
 mod missions;
 mod plot;
 mod render;
+mod util;

@@ -44,6 +44,7 @@
 pub mod beams;
 pub mod bins;
 mod distance_field;
+pub mod jump_simd;
 
 use std::sync::LazyLock;
 
@@ -352,9 +353,6 @@ impl Sense for RangeSensor {
 pub(crate) fn pose_is_finite(pose: &Pose) -> bool {
     pose.x.is_finite() && pose.y.is_finite() && pose.theta.is_finite()
 }
-
-#[cfg(test)]
-pub(crate) mod floor_plan;
 
 #[cfg(test)]
 mod tests {

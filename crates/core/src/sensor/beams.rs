@@ -10,9 +10,10 @@
 //!    distance `k ≥ 2` to the nearest blocked cell means the beam touches
 //!    nothing blocked for `(k − 1)/max(|dx|, |dy|)` cells, so it jumps (a
 //!    little less, to absorb `f32` rounding). A lane whose beam stops takes
-//!    the next beam at once. The kernel is AVX2 (with a gather) when the CPU
-//!    has it, detected at run time ([`jump_path`]), else portable code for
-//!    the build's baseline target; both give the same bits.
+//!    the next beam at once. The kernels live in [`super::jump_simd`]: AVX2
+//!    (with a gather) when the CPU has it, detected at run time
+//!    ([`jump_path`]), else portable code for the build's baseline target;
+//!    both give the same bits.
 //! 2. **Exact finish** in `f64`: the walk is resumed where the jumps stopped
 //!    and run cell by cell, jumping again whenever it enters open space — a
 //!    lean copy of the [`CellWalk`] arithmetic for the usual one-cell steps,
@@ -33,17 +34,15 @@ use crate::math::{Point, Pose, Real, Vector};
 use crate::obstacles::{MoverShape, MoverState};
 use crate::traverse::{CellWalk, clip_to_box, crossing, simple_axis_at};
 
+use super::jump_simd::{SimdPath, jump_beams, jump_path};
+
 /// A static hit: `(distance, col, row)`.
 type StaticHit = (Real, usize, usize);
 
-/// Margin (cells) kept by the `f32` SIMD jumps against rounding.
-const SIMD_MARGIN: f32 = 0.05;
 /// Margin (cells) kept by the `f64` jumps of the exact finish.
 const F64_MARGIN: Real = 1e-3;
 /// Smallest distance-field value at which the exact finish jumps.
 const FINISH_JUMP_MIN: u8 = 4;
-/// Beams per SIMD vector.
-const LANES: usize = 8;
 
 /// The first blocked cell (inside `grid`) that the ray `origin + t · dir`
 /// touches for `t ∈ [0, max_range]`, as `(entry distance, col, row)` — the
@@ -254,7 +253,8 @@ impl BeamSensor {
 
     /// [`BeamSensor::sweep`] with the jumps on a chosen instruction set
     /// (for tests and benchmarks of each path; [`SimdPath::Avx2`] on a CPU
-    /// without AVX2 runs the baseline code). Every path gives the same scan.
+    /// without AVX2 runs the portable code, see [`SimdPath::supported`]).
+    /// Every path gives the same scan.
     pub fn sweep_with(&self, path: SimdPath, pose: Pose, movers: &[MoverState], scan: &mut Scan) {
         let (w, h) = (self.field.width(), self.field.height());
         scan.reset(pose, self.max_range);
@@ -394,242 +394,24 @@ impl BeamSensor {
 
 /// One beam of a sweep between the phases.
 #[derive(Debug, Clone, Copy)]
-struct Beam {
-    dir: Vector,
+pub(super) struct Beam {
+    /// Unit direction.
+    pub(super) dir: Vector,
     /// Part of the beam inside the map and range.
-    t_in: Real,
-    t_out: Real,
+    pub(super) t_in: Real,
+    pub(super) t_out: Real,
     /// Where the jumps stopped (`t_in ≤ t_land ≤ t_out`): the beam touches
     /// nothing blocked before it.
-    t_land: Real,
+    pub(super) t_land: Real,
     /// The jumps passed `t_out`: nothing static on this beam.
-    open: bool,
+    pub(super) open: bool,
     /// The beam meets the map at all.
-    live: bool,
+    pub(super) live: bool,
 }
 
 impl Beam {
     const DEAD: Beam =
         Beam { dir: Vector::new(1.0, 0.0), t_in: 0.0, t_out: 0.0, t_land: 0.0, open: false, live: false };
-}
-
-/// Phase 1: sphere tracing of every live beam on the distance field, [`LANES`]
-/// beams at a time; a lane whose beam stops (near a blocked cell, or past
-/// its end) takes the next beam at once, so no lane idles while the slowest
-/// beam of a group finishes. Sets each beam's `t_land` and `open`; returns
-/// the number of field look-ups.
-///
-/// Runs the AVX2 kernel when asked and the CPU has it (detected at run time),
-/// else portable code compiled for the baseline target (SSE2 on x86-64);
-/// both give the same bits (same operations in the same order, no fused
-/// multiply-add).
-fn jump_beams(path: SimdPath, field: &DistanceField, origin: Point, beams: &mut [Beam; READINGS]) -> u64 {
-    #[cfg(target_arch = "x86_64")]
-    if path == SimdPath::Avx2 && jump_path() == SimdPath::Avx2 {
-        // SAFETY: `jump_path` found AVX2 on this CPU.
-        return unsafe { jump_beams_avx2(field, origin, beams) };
-    }
-    jump_kernel(field, origin, beams)
-}
-
-/// The instruction set the jump phase runs on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SimdPath {
-    /// 256-bit AVX2 (x86-64, detected at run time).
-    Avx2,
-    /// The baseline of the build target (SSE2 on x86-64).
-    Baseline,
-}
-
-/// The instruction set [`BeamSensor::sweep`] uses for its jumps on this CPU
-/// (detected once; the standard library caches the CPU features).
-///
-/// ```
-/// use indoorsim_core::sensor::beams::{SimdPath, jump_path};
-/// let path = jump_path();
-/// assert!(path == SimdPath::Baseline || cfg!(target_arch = "x86_64"));
-/// ```
-pub fn jump_path() -> SimdPath {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        return SimdPath::Avx2;
-    }
-    SimdPath::Baseline
-}
-
-/// [`jump_kernel`] in AVX2 intrinsics: the same arithmetic in the same order
-/// (so the same bits), with the eight look-ups as one gather.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn jump_beams_avx2(field: &DistanceField, origin: Point, beams: &mut [Beam; READINGS]) -> u64 {
-    use std::arch::x86_64::*;
-    let (w, h) = (field.width() as i32, field.height() as i32);
-    let cells = field.padded();
-    let ox = _mm256_set1_ps(origin.x as f32);
-    let oy = _mm256_set1_ps(origin.y as f32);
-    let zero = _mm256_setzero_ps();
-    let max_c = _mm256_set1_ps((w - 1) as f32);
-    let max_r = _mm256_set1_ps((h - 1) as f32);
-    let width = _mm256_set1_epi32(w);
-    let low_byte = _mm256_set1_epi32(0xFF);
-    let two = _mm256_set1_ps(2.0);
-    let back = _mm256_set1_ps(1.0 + SIMD_MARGIN);
-    let mut lanes = Lanes::default();
-    let mut next = 0;
-    let mut active = 0u32;
-    for l in 0..LANES {
-        if lanes.load(l, beams, &mut next) {
-            active |= 1 << l;
-        }
-    }
-    let regs = |lanes: &Lanes| {
-        let v = |a: &[f32; LANES]| _mm256_setr_ps(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7]);
-        (v(&lanes.t), v(&lanes.dx), v(&lanes.dy), v(&lanes.inv_maxc), v(&lanes.t_end))
-    };
-    let (mut t, mut dx, mut dy, mut inv_maxc, mut t_end) = regs(&lanes);
-    let mut lookups = 0u64;
-    while active != 0 {
-        lookups += u64::from(active.count_ones());
-        // `max` with zero second drops a NaN, as `f32::max` does.
-        let x = _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(ox, _mm256_mul_ps(t, dx)), zero), max_c);
-        let y = _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(oy, _mm256_mul_ps(t, dy)), zero), max_r);
-        let idx = _mm256_add_epi32(_mm256_mullo_epi32(_mm256_cvttps_epi32(y), width), _mm256_cvttps_epi32(x));
-        // SAFETY: every index is below `w · h` (clamped above) and `cells`
-        // has `GATHER_PAD` bytes more, so each 4-byte read stays inside it.
-        let words = unsafe { _mm256_i32gather_epi32::<1>(cells.as_ptr().cast(), idx) };
-        let k = _mm256_cvtepi32_ps(_mm256_and_si256(words, low_byte));
-        let jump = _mm256_cmp_ps::<_CMP_GE_OQ>(k, two);
-        let t_next = _mm256_add_ps(t, _mm256_mul_ps(_mm256_sub_ps(k, back), inv_maxc));
-        let beyond = _mm256_cmp_ps::<_CMP_GE_OQ>(t_next, t_end);
-        let step = _mm256_andnot_ps(beyond, jump);
-        t = _mm256_blendv_ps(t, t_next, step);
-        let mut done = !(_mm256_movemask_ps(step) as u32) & active;
-        if done == 0 {
-            continue;
-        }
-        let past = _mm256_movemask_ps(_mm256_and_ps(jump, beyond)) as u32;
-        // SAFETY: `lanes.t` holds exactly eight `f32`.
-        unsafe { _mm256_storeu_ps(lanes.t.as_mut_ptr(), t) };
-        while done != 0 {
-            let l = done.trailing_zeros() as usize;
-            done &= done - 1;
-            let beam = &mut beams[lanes.beam[l]];
-            beam.open = past & (1 << l) != 0;
-            beam.t_land = Real::from(lanes.t[l]).clamp(beam.t_in, beam.t_out);
-            if !lanes.load(l, beams, &mut next) {
-                active &= !(1 << l);
-            }
-        }
-        (t, dx, dy, inv_maxc, t_end) = regs(&lanes);
-    }
-    lookups
-}
-
-/// The body of [`jump_beams`], written lane by lane over fixed-size arrays
-/// so that the compiler vectorises it for whatever instruction set the
-/// caller enables.
-#[inline(always)]
-fn jump_kernel(field: &DistanceField, origin: Point, beams: &mut [Beam; READINGS]) -> u64 {
-    let (w, h) = (field.width() as i32, field.height() as i32);
-    // Largest column and row as `f32` (exact: the caller checked < 2^16).
-    let (max_c, max_r) = ((w - 1) as f32, (h - 1) as f32);
-    let cells = field.as_slice();
-    let (ox, oy) = (origin.x as f32, origin.y as f32);
-    let back = 1.0 + SIMD_MARGIN;
-    let mut lanes = Lanes::default();
-    let mut next = 0;
-    let mut active = 0u32;
-    for l in 0..LANES {
-        if lanes.load(l, beams, &mut next) {
-            active |= 1 << l;
-        }
-    }
-    let mut lookups = 0u64;
-    while active != 0 {
-        lookups += u64::from(active.count_ones());
-        let Lanes { t, dx, dy, inv_maxc, t_end, .. } = &mut lanes;
-        let mut idx = [0usize; LANES];
-        for l in 0..LANES {
-            // Clamped to the map, then truncated: the floor, as the clamped
-            // value is not negative.
-            let x = (ox + t[l] * dx[l]).max(0.0).min(max_c);
-            let y = (oy + t[l] * dy[l]).max(0.0).min(max_r);
-            // SAFETY: `x` and `y` are finite (`max` drops a NaN) and in
-            // `0..2^16`, so they fit an `i32`.
-            let (col, row): (i32, i32) = unsafe { (x.to_int_unchecked(), y.to_int_unchecked()) };
-            idx[l] = (row * w + col) as usize;
-        }
-        let mut k = [0f32; LANES];
-        for l in 0..LANES {
-            k[l] = f32::from(cells.get(idx[l]).copied().unwrap_or(0));
-        }
-        let (mut done, mut past) = (0u32, 0u32);
-        for l in 0..LANES {
-            let jump = k[l] >= 2.0;
-            let t_next = t[l] + (k[l] - back) * inv_maxc[l];
-            let beyond = t_next >= t_end[l];
-            t[l] = if jump && !beyond { t_next } else { t[l] };
-            done |= u32::from(!jump || beyond) << l;
-            past |= u32::from(jump && beyond) << l;
-        }
-        done &= active;
-        while done != 0 {
-            let l = done.trailing_zeros() as usize;
-            done &= done - 1;
-            let beam = &mut beams[lanes.beam[l]];
-            beam.open = past & (1 << l) != 0;
-            beam.t_land = Real::from(lanes.t[l]).clamp(beam.t_in, beam.t_out);
-            if !lanes.load(l, beams, &mut next) {
-                active &= !(1 << l);
-            }
-        }
-    }
-    lookups
-}
-
-/// The beams in flight in [`jump_kernel`], one per lane, as `f32`
-/// (structure of arrays). A lane with no beam left keeps its last state and
-/// is masked out.
-#[derive(Debug, Default)]
-struct Lanes {
-    /// Distance along the beam reached so far, cells.
-    t: [f32; LANES],
-    dx: [f32; LANES],
-    dy: [f32; LANES],
-    /// `1 / max(|dx|, |dy|)`: the distance that moves one cell along the
-    /// beam's longer axis.
-    inv_maxc: [f32; LANES],
-    /// `t_out` rounded down.
-    t_end: [f32; LANES],
-    /// Index of the lane's beam in the sweep.
-    beam: [usize; LANES],
-}
-
-impl Lanes {
-    /// Loads the first live beam at or after `*next` into lane `l` and moves
-    /// `*next` past it; `false` when none is left.
-    #[inline(always)]
-    fn load(&mut self, l: usize, beams: &[Beam; READINGS], next: &mut usize) -> bool {
-        while *next < READINGS && !beams[*next].live {
-            *next += 1;
-        }
-        let Some(beam) = beams.get(*next) else { return false };
-        // Rounding `t_in` down keeps every skipped stretch after `t_in`.
-        self.t[l] = round_down(beam.t_in);
-        self.dx[l] = beam.dir.x as f32;
-        self.dy[l] = beam.dir.y as f32;
-        self.inv_maxc[l] = 1.0 / (beam.dir.x.abs().max(beam.dir.y.abs()) as f32);
-        self.t_end[l] = round_down(beam.t_out);
-        self.beam[l] = *next;
-        *next += 1;
-        true
-    }
-}
-
-/// `v` as the largest `f32` not above it.
-fn round_down(v: Real) -> f32 {
-    let f = v as f32;
-    if Real::from(f) > v { f.next_down() } else { f }
 }
 
 impl Sense for BeamSensor {
@@ -646,7 +428,7 @@ mod tests {
     use super::*;
     use crate::math::Vector;
     use crate::sensor::beam_direction;
-    use crate::sensor::floor_plan::{SplitMix, floor_plan_cells, free_poses};
+    use indoorsim_testkit::FloorPlan;
     use proptest::prelude::*;
 
     /// Independent reference for one beam: the analytic slab test of the ray
@@ -684,9 +466,7 @@ mod tests {
     }
 
     fn grid_from(w: usize, h: usize, seed: u64, density: u64) -> OccupancyGrid {
-        let mut rng = SplitMix(seed);
-        let cells = (0..w * h).map(|_| u8::from(rng.range(0, 100) < density as usize)).collect();
-        OccupancyGrid::from_cells(w, h, cells).unwrap()
+        grid_of(FloorPlan::scatter(w, h, density as usize, seed))
     }
 
     fn assert_matches_reference(grid: &OccupancyGrid, pose: Pose, max_range: Real, scan: &Scan) {
@@ -722,11 +502,11 @@ mod tests {
         ]
     }
 
-    /// The fast sweep on every jump path equals the plain walk.
+    /// The fast sweep on every jump path this CPU runs equals the plain walk.
     fn assert_all_paths_equal_plain(sensor: &BeamSensor, pose: Pose) {
         let mut plain = Scan::new();
         sensor.sweep_exact(pose, &[], &mut plain);
-        for path in [SimdPath::Avx2, SimdPath::Baseline] {
+        for &path in SimdPath::supported() {
             let mut fast = Scan::new();
             sensor.sweep_with(path, pose, &[], &mut fast);
             assert_eq!(fast.readings(), plain.readings(), "{path:?} at {pose:?}");
@@ -840,32 +620,42 @@ mod tests {
     }
 
     /// The 640x480 floor plan of the sensor bench, range 300.
-    static FLOOR_PLAN_SENSOR: std::sync::LazyLock<BeamSensor> = std::sync::LazyLock::new(|| {
-        let grid = OccupancyGrid::from_cells(640, 480, floor_plan_cells(640, 480, 7)).unwrap();
-        BeamSensor::new(&grid, 300.0).unwrap()
-    });
+    static FLOOR_PLAN_SENSOR: std::sync::LazyLock<BeamSensor> =
+        std::sync::LazyLock::new(|| BeamSensor::new(&grid_of(FloorPlan::offices(640, 480, 7)), 300.0).unwrap());
 
+    fn grid_of(plan: FloorPlan) -> OccupancyGrid {
+        OccupancyGrid::from_cells(plan.width, plan.height, plan.cells).unwrap()
+    }
+
+    /// Every jump path this CPU runs (said on stderr, so a CPU without AVX2
+    /// does not pass for a test of both kernels), and the default path, give
+    /// the plain walk's bits on the bench's floor plan.
     #[test]
     fn fast_path_equals_plain_dda_bit_for_bit_on_floor_plan() {
-        let (w, h) = (640, 480);
-        let cells = floor_plan_cells(w, h, 7);
-        let grid = OccupancyGrid::from_cells(w, h, cells.clone()).unwrap();
-        let sensor = BeamSensor::new(&grid, 300.0).unwrap();
+        let plan = FloorPlan::offices(640, 480, 7);
+        let sensor = &*FLOOR_PLAN_SENSOR;
         let (mut fast, mut plain) = (Scan::new(), Scan::new());
-        let mut poses: Vec<Pose> =
-            free_poses(&cells, w, h, 300, 11).into_iter().map(|(x, y, t)| Pose::new(x, y, t)).collect();
+        let mut poses: Vec<Pose> = plan.free_poses(300, 11).into_iter().map(|(x, y, t)| Pose::new(x, y, t)).collect();
         // Integer and half-integer positions with axis-aligned headings too.
-        poses.extend(free_poses(&cells, w, h, 100, 12).into_iter().map(|(x, y, t)| {
+        poses.extend(plan.free_poses(100, 12).into_iter().map(|(x, y, t)| {
             Pose::new(
                 x.floor(),
                 (y * 2.0).floor() / 2.0,
                 (t * 4.0 / std::f64::consts::PI).floor() * std::f64::consts::FRAC_PI_4,
             )
         }));
+        eprintln!("jump paths tested: {:?} (default {:?})", SimdPath::supported(), jump_path());
+        if !SimdPath::supported().contains(&SimdPath::Avx2) {
+            eprintln!("this CPU has no AVX2: its kernel is not tested here");
+        }
         for pose in poses {
-            sensor.sweep(pose, &[], &mut fast);
             sensor.sweep_exact(pose, &[], &mut plain);
-            assert_eq!(fast.readings(), plain.readings(), "pose {pose:?}");
+            sensor.sweep(pose, &[], &mut fast);
+            assert_eq!(fast.readings(), plain.readings(), "default path at {pose:?}");
+            for &path in SimdPath::supported() {
+                sensor.sweep_with(path, pose, &[], &mut fast);
+                assert_eq!(fast.readings(), plain.readings(), "{path:?} at {pose:?}");
+            }
         }
     }
 
@@ -890,8 +680,7 @@ mod tests {
 
     #[test]
     fn fast_path_equals_plain_dda_from_far_outside_the_map() {
-        let cells = floor_plan_cells(200, 150, 3);
-        let grid = OccupancyGrid::from_cells(200, 150, cells).unwrap();
+        let grid = grid_of(FloorPlan::offices(200, 150, 3));
         let sensor = BeamSensor::new(&grid, 2e5).unwrap();
         let (mut fast, mut plain) = (Scan::new(), Scan::new());
         for pose in

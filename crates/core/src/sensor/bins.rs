@@ -259,7 +259,7 @@ impl Sense for BinSensor {
 mod tests {
     use super::*;
     use crate::math::Vector;
-    use crate::sensor::floor_plan::SplitMix;
+    use indoorsim_testkit::FloorPlan;
     use proptest::prelude::*;
 
     /// Independent reference for one bin: whether the closed wedge of bin
@@ -329,9 +329,8 @@ mod tests {
     }
 
     fn grid_from(w: usize, h: usize, seed: u64, density: u64) -> OccupancyGrid {
-        let mut rng = SplitMix(seed);
-        let cells = (0..w * h).map(|_| u8::from(rng.range(0, 100) < density as usize)).collect();
-        OccupancyGrid::from_cells(w, h, cells).unwrap()
+        let plan = FloorPlan::scatter(w, h, density as usize, seed);
+        OccupancyGrid::from_cells(w, h, plan.cells).unwrap()
     }
 
     fn coord(max: u32) -> impl Strategy<Value = Real> {

@@ -1,13 +1,12 @@
 //! Checks that the shipped scenario maps meet their SPEC §12 constraints
-//! ("scenario maps must not be drawn to make acceptance easy"). The PNG/PGM
-//! pictures are read with the `image` crate directly so these tests do not
-//! depend on the map loaders.
+//! ("scenario maps must not be drawn to make acceptance easy"), on the maps
+//! as core's loaders read them.
 
 use std::path::{Path, PathBuf};
 
 use indoorsim_core::{Occupancy, OccupancyGrid, Point, Real};
 
-use super::tests::{load_movingai, load_scen, meets_open_square, movingai_dir, segment_square_distance};
+use super::tests::{load_map, load_scen, meets_open_square, movingai_dir, segment_square_distance};
 use super::*;
 
 fn maps_dir() -> PathBuf {
@@ -16,33 +15,6 @@ fn maps_dir() -> PathBuf {
 
 fn p(x: Real, y: Real) -> Point {
     Point::new(x, y)
-}
-
-/// An image map: dark (luma < 50 %) is occupied (SPEC §2).
-fn load_png(path: &Path) -> OccupancyGrid {
-    let img = image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())).to_luma8();
-    let cells = img.pixels().map(|px| u8::from(px.0[0] < 128)).collect();
-    OccupancyGrid::from_cells(img.width() as usize, img.height() as usize, cells).unwrap()
-}
-
-/// A ROS map_server PGM with the stock trinary rule (negate 0); unknown is
-/// stored as 2 and counts as blocked.
-fn load_ros_pgm(path: &Path, occupied_thresh: Real, free_thresh: Real) -> OccupancyGrid {
-    let img = image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())).to_luma8();
-    let cells = img
-        .pixels()
-        .map(|px| {
-            let occ = (255.0 - Real::from(px.0[0])) / 255.0;
-            if occ > occupied_thresh {
-                1
-            } else if occ < free_thresh {
-                0
-            } else {
-                2
-            }
-        })
-        .collect();
-    OccupancyGrid::from_cells(img.width() as usize, img.height() as usize, cells).unwrap()
 }
 
 /// The fields of a scenario file these checks need.
@@ -143,7 +115,7 @@ fn doors_crossed(path: &OptimalPath, doors: &[(String, Point, Point)]) -> Vec<St
 #[test]
 fn scenario_a_goal_hidden_detour_and_doors() {
     let s = load_scenario("scenario_a.toml");
-    let grid = load_png(&s.map);
+    let grid = load_map(&s.map);
     assert_eq!((grid.width(), grid.height()), (800, 600));
     assert_eq!(s.radius, 3.0);
     // Line of sight blocked on the raw global map (brute force over cells).
@@ -163,8 +135,8 @@ fn scenario_a_goal_hidden_detour_and_doors() {
 #[test]
 fn scenario_b_long_clear_straight_line() {
     let s = load_scenario("scenario_b.toml");
-    let grid = load_png(&s.map);
-    assert_eq!(grid, load_png(&maps_dir().join("scenario_a.png")), "B shares A's building");
+    let grid = load_map(&s.map);
+    assert_eq!(grid, load_map(&maps_dir().join("scenario_a.png")), "B shares A's building");
     let straight = (s.goal - s.start).norm();
     assert!(straight >= 6.0 * 50.0, "B straight line {straight} < 6λ");
     let gap = clearance(&grid, s.start, s.goal, 10);
@@ -188,7 +160,7 @@ fn scenario_b_long_clear_straight_line() {
 #[test]
 fn corridor_people_corridor_is_the_only_way_and_people_stay_in_free_space() {
     let s = load_scenario("corridor_people.toml");
-    let mut grid = load_png(&s.map);
+    let mut grid = load_map(&s.map);
     let path = optimal_path(&grid, s.radius, s.start, s.goal).unwrap().expect("solvable");
     assert!(path.length >= (s.goal - s.start).norm() - 1e-9);
     assert_eq!(s.movers.len(), 5);
@@ -210,7 +182,7 @@ fn corridor_people_corridor_is_the_only_way_and_people_stay_in_free_space() {
 fn real_arena2_pair_is_the_highest_scen_bucket_its_robot_can_solve() {
     let s = load_scenario("real_arena2.toml");
     assert!(s.map.ends_with("tests/data/real/movingai/arena2.map"));
-    let grid = load_movingai(&movingai_dir().join("arena2.map"));
+    let grid = load_map(&movingai_dir().join("arena2.map"));
     let rows = load_scen(&movingai_dir().join("arena2.map.scen"));
     let &(bucket, _, _, scen_length) =
         rows.iter().find(|(_, a, b, _)| *a == s.start && *b == s.goal).expect("the pair is a .scen row");
@@ -239,9 +211,7 @@ fn real_arena2_pair_is_the_highest_scen_bucket_its_robot_can_solve() {
 fn real_small_house_pair_is_reachable_across_rooms() {
     let s = load_scenario("real_small_house.toml");
     assert!(s.map.ends_with("tests/data/real/aws_small_house/map.yaml"));
-    let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/real/aws_small_house/map.pgm");
-    let pgm = if repo.exists() { repo } else { PathBuf::from("/work/shared/maps-real/aws_small_house/map.pgm") };
-    let grid = load_ros_pgm(&pgm, 0.65, 0.196);
+    let grid = load_map(&s.map);
     let graph = VisibilityGraph::new(&grid, s.radius).unwrap();
     let path = graph.shortest_path(s.start, s.goal).unwrap().expect("house pair reachable");
     // Not a straight shot: it bends around furniture and wall ends of three rooms.

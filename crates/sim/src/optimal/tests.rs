@@ -443,53 +443,27 @@ proptest! {
 // ---------------------------------------------------------------------------
 // MovingAI cross-check.
 
-/// The MovingAI directory: the repository copy when present, else the shared one.
+/// The repository's copies of the MovingAI files (`tests/data/real/movingai/`).
 pub(super) fn movingai_dir() -> std::path::PathBuf {
-    let repo = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/real/movingai");
-    if repo.join("8room_000.map").exists() { repo } else { std::path::PathBuf::from("/work/shared/maps-real/movingai") }
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/real/movingai")
 }
 
-/// A tiny `.map` parser: `.`, `G`, `S` free, everything else blocked.
-pub(super) fn load_movingai(path: &std::path::Path) -> OccupancyGrid {
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let mut lines = text.lines();
-    let mut width = 0;
-    let mut height = 0;
-    for line in lines.by_ref() {
-        let mut parts = line.split_whitespace();
-        match (parts.next(), parts.next()) {
-            (Some("height"), Some(v)) => height = v.parse().unwrap(),
-            (Some("width"), Some(v)) => width = v.parse().unwrap(),
-            (Some("map"), None) => break,
-            _ => {}
-        }
-    }
-    let cells: Vec<u8> = lines
-        .take(height)
-        .flat_map(|l| l.bytes().take(width).map(|ch| u8::from(!matches!(ch, b'.' | b'G' | b'S'))))
-        .collect();
-    OccupancyGrid::from_cells(width, height, cells).unwrap()
+/// A map file through core's loader (any format it knows).
+pub(super) fn load_map(path: &std::path::Path) -> OccupancyGrid {
+    indoorsim_core::load(path).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// `(bucket, start, goal, optimal)` rows of a `.scen` file, start and goal
-/// at cell centres (SPEC §12: index + 0.5).
+/// `(bucket, start, goal, optimal)` rows of a `.scen` file through core's
+/// importer, start and goal at cell centres (SPEC §12: index + 0.5).
 pub(super) fn load_scen(path: &std::path::Path) -> Vec<(u32, Point, Point, Real)> {
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    text.lines()
-        .skip(1)
-        .filter(|l| !l.trim().is_empty())
-        .map(|l| {
-            let f: Vec<&str> = l.split('\t').collect();
-            let num = |i: usize| f[i].parse::<Real>().unwrap();
-            (f[0].parse().unwrap(), p(num(4) + 0.5, num(5) + 0.5), p(num(6) + 0.5, num(7) + 0.5), num(8))
-        })
-        .collect()
+    let problems = indoorsim_core::grid::movingai::load_scen(path).unwrap_or_else(|e| panic!("{e}"));
+    problems.into_iter().map(|p| (p.bucket, p.start(), p.goal(), p.optimal_length)).collect()
 }
 
 #[test]
 fn shortest_path_8room_never_longer_than_scen_optimum() {
     let dir = movingai_dir();
-    let g = load_movingai(&dir.join("8room_000.map"));
+    let g = load_map(&dir.join("8room_000.map"));
     let rows = load_scen(&dir.join("8room_000.map.scen"));
     assert_eq!((g.width(), g.height(), rows.len()), (512, 512, 2140));
     let graph = VisibilityGraph::new(&g, 0.0).unwrap();

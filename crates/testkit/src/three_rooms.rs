@@ -1,4 +1,5 @@
-//! The floor plan the planner examples share, and how they print a plan.
+//! The floor plan the planner examples (`examples/rrt*.rs`) share, and how
+//! they print a plan.
 
 use indoorsim_core::{Occupancy, OccupancyGrid, Point};
 use indoorsim_planners::collision::BruteForceChecker;
@@ -23,7 +24,7 @@ const MAP: &str = "
 
 /// Plans from `S` to `G` with `planner` (robot radius 0.3 cells, λ = 5
 /// cells, seed 1) and prints the route and the statistics.
-pub(crate) fn plan_and_print(planner: &mut dyn Planner) -> Result<(), Box<dyn std::error::Error>> {
+pub fn plan_and_print(planner: &mut dyn Planner) -> Result<(), Box<dyn std::error::Error>> {
     let grid = OccupancyGrid::from_ascii(&MAP.replace(['S', 'G'], "."))?;
     let checker = BruteForceChecker::new(grid.clone(), 0.3);
     let (start, goal) = (Point::new(1.5, 1.5), Point::new(25.5, 8.5));
