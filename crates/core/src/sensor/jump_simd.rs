@@ -2,7 +2,7 @@
 //! sphere tracing of every beam on the chessboard distance field, eight
 //! beams at a time in `f32`, in two kernels that give the same bits — AVX2
 //! intrinsics with a gather, and portable code that the compiler vectorises
-//! for the build's baseline target (SSE2 on x86-64). [`jump_beams`] is the one
+//! for the build's baseline target (SSE2 on x86-64). `jump_beams` is the one
 //! dispatch between them; [`jump_path`] picks the default path once per
 //! process: AVX2 when the CPU has it, unless the environment variable
 //! [`FORCE_PORTABLE_ENV`] is `1`.
