@@ -13,7 +13,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use indoorsim_core::{OccupancyGrid, Point};
-use indoorsim_planners::{Bounds, PlanRequest, Planner, RrtStar, RrtStarParams, by_name};
+use indoorsim_planners::{Bounds, PlanRequest, Planner, PlannerConfig, RrtStar, RrtStarParams, by_name};
 use indoorsim_sim::{PlanQuery, run_seed};
 use rand::SeedableRng;
 
@@ -89,10 +89,9 @@ fn bench_scenario_a(c: &mut Criterion) {
         group.bench_function(name, |b| {
             b.iter(|| {
                 i += 1;
-                let mut planner = by_name(name).expect("known planner");
-                if name == "rrt-star" {
-                    planner.set_param("refine_samples", "0").expect("a valid parameter");
-                }
+                let mut config = PlannerConfig::new(name).expect("known planner");
+                config.set_refine_samples(0);
+                let mut planner = config.build();
                 let outcome = query.run(planner.as_mut(), run_seed(0, i % 100));
                 assert_eq!(outcome.status, "solved");
                 outcome

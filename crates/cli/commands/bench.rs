@@ -32,10 +32,11 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     let chart = args.plot.as_deref().map(|path| super::plot::chart_format(path).map(|f| (path, f))).transpose()?;
     let prepared: Vec<PreparedScenario> = args.scenarios.iter().map(|s| load_scenario(s)).collect::<Result<_, _>>()?;
     let choices = planners.iter().map(|p| planner_choice(p, &args.params.params)).collect::<Result<Vec<_>, _>>()?;
-    // Fail on bad overrides before any mission runs.
-    for (scenario, choice) in prepared.iter().flat_map(|s| choices.iter().map(move |c| (s, c))) {
-        scenario.planner(choice)?;
-    }
+    // Typed configurations per (scenario, planner), resolved once: bad overrides fail before any mission runs.
+    let configs = prepared
+        .iter()
+        .map(|s| choices.iter().map(|c| s.planner_config(c)).collect::<Result<Vec<_>, _>>())
+        .collect::<Result<Vec<_>, _>>()?;
     let names: Vec<&str> = prepared.iter().map(|p| p.scenario().name.as_str()).collect();
     let jobs = make_jobs(&names, &planners, args.runs, args.seed);
     let threads = args.threads.map_or(0, |t| t as usize);
@@ -50,7 +51,7 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     let output = run_jobs(&jobs, &options, |job| -> RunMetrics {
         let scenario = &prepared[job.scenario_index];
         scenario
-            .run(&choices[job.planner_index], job.run_index, job.seed, &mut NoObserver)
+            .run_config(&configs[job.scenario_index][job.planner_index], job.run_index, job.seed, &mut NoObserver)
             .expect("planner and scenario were validated before the benchmark")
     })?;
     progress.finish_and_clear();

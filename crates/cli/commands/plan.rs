@@ -3,8 +3,7 @@
 use std::io::Write;
 
 use indoorsim_core::{Occupancy, Point};
-use indoorsim_planners::by_name;
-use indoorsim_sim::{MetricStats, PlanOutcome, PlanQuery, run_seed};
+use indoorsim_sim::{MetricStats, PlanOutcome, PlanQuery, PlannerConfig, run_seed};
 
 use super::shared::{cpu_model, planner_choice, planner_list};
 use crate::args::PlanArgs;
@@ -29,15 +28,11 @@ pub(crate) fn run(args: PlanArgs) -> anyhow::Result<()> {
         return Err(bad_input(format!("--radius {}: expected a finite number >= 0 (cells)", args.radius)));
     }
     let planners = planner_list(&args.planner.split(',').map(str::to_string).collect::<Vec<_>>())?;
-    // Build every planner once up front so a bad --param fails before any work.
+    // Resolve every planner's parameters once up front, so a bad --param fails before any work.
     let mut choices = Vec::new();
     for name in &planners {
         let choice = planner_choice(name, &args.params.params)?;
-        let mut planner = by_name(name)?;
-        for (key, value) in &choice.params {
-            planner.set_param(key, value)?;
-        }
-        choices.push(choice);
+        choices.push(PlannerConfig::new(name)?.with_overrides(&choice.params)?);
     }
     let grid = indoorsim_core::load(&args.map)?;
     let query = PlanQuery::new(&grid, start, goal, args.radius)
@@ -64,13 +59,7 @@ pub(crate) fn run(args: PlanArgs) -> anyhow::Result<()> {
         let mut outcomes: Vec<PlanOutcome> = Vec::new();
         for i in 0..args.runs {
             let seed = run_seed(args.seed, i);
-            let solve = || -> anyhow::Result<PlanOutcome> {
-                let mut planner = by_name(&choice.name)?;
-                for (key, value) in &choice.params {
-                    planner.set_param(key, value)?;
-                }
-                Ok(query.run(planner.as_mut(), seed))
-            };
+            let solve = || -> anyhow::Result<PlanOutcome> { Ok(query.run(choice.build().as_mut(), seed)) };
             let mut outcome = solve()?;
             for _ in 1..args.repeats {
                 let again = solve()?;
@@ -79,12 +68,12 @@ pub(crate) fn run(args: PlanArgs) -> anyhow::Result<()> {
                 {
                     anyhow::bail!(
                         "{} seed {seed}: a repeat planned differently (non-deterministic planner)",
-                        choice.name
+                        choice.name()
                     );
                 }
                 outcome.time_s = outcome.time_s.min(again.time_s);
             }
-            let mut value = serde_json::json!({"run_index": i, "seed": seed, "planner": choice.name});
+            let mut value = serde_json::json!({"run_index": i, "seed": seed, "planner": choice.name()});
             if let (serde_json::Value::Object(head), serde_json::Value::Object(rest)) =
                 (&mut value, serde_json::to_value(&outcome)?)
             {
@@ -106,7 +95,7 @@ pub(crate) fn run(args: PlanArgs) -> anyhow::Result<()> {
         summaries.push(tagged_line(
             "summary",
             serde_json::json!({
-                "planner": choice.name,
+                "planner": choice.name(),
                 "runs": args.runs,
                 "success_rate": success_rate,
                 "length": length,
@@ -118,7 +107,7 @@ pub(crate) fn run(args: PlanArgs) -> anyhow::Result<()> {
         )?);
         let median_ms = time_s.map_or("–".into(), |s| format!("{:.3}", s.median * 1e3));
         rows.push(vec![
-            choice.name.clone(),
+            choice.name().to_string(),
             format!("{:.0} %", success_rate * 100.0),
             median_ms,
             mean_ci(length.as_ref(), 1),

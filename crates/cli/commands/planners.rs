@@ -2,7 +2,7 @@
 
 use std::io::Write;
 
-use indoorsim_planners::{all_planner_names, by_name};
+use indoorsim_planners::{PlannerConfig, all_planner_names, by_name};
 
 use crate::args::ShowArgs;
 use crate::output::text_table;
@@ -17,14 +17,15 @@ pub(crate) fn run(args: ShowArgs) -> anyhow::Result<()> {
             write!(stdout, "{}", text_table(&["planner", "summary"], &rows))?;
         }
         Some(name) => {
-            let info = by_name(name)?.info();
+            let config = PlannerConfig::new(name)?;
+            let info = config.build().info();
             writeln!(stdout, "{}: {}", info.name, info.summary)?;
             writeln!(stdout, "reference: {}", info.reference)?;
-            if info.params.is_empty() {
+            let params = config.describe();
+            if params.is_empty() {
                 writeln!(stdout, "no parameters")?;
             } else {
-                let rows: Vec<Vec<String>> = info
-                    .params
+                let rows: Vec<Vec<String>> = params
                     .iter()
                     .map(|p| {
                         vec![

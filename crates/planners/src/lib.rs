@@ -3,6 +3,7 @@
 
 pub mod collision;
 
+mod grow;
 mod nearest;
 pub mod params;
 mod planner;
@@ -13,14 +14,16 @@ mod rrt_dynamic;
 mod rrt_star;
 mod shortcut;
 mod steer;
+#[cfg(test)]
+mod test_support;
 mod tree;
 
-pub use params::{ParamDoc, RrtConnectParams, RrtDynamicParams, RrtParams, RrtStarParams};
+pub use params::{ParamDoc, Params, RrtConnectParams, RrtDynamicParams, RrtParams, RrtStarParams};
 pub use planner::{
     Bounds, Budget, MotionLimits, Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, TreeSnapshot,
     route_length,
 };
-pub use registry::{all_planner_names, by_name, planner_names, variant_names};
+pub use registry::{PlannerConfig, PlannerParams, all_planner_names, by_name, planner_names, variant_names};
 pub use rrt::Rrt;
 pub use rrt_connect::RrtConnect;
 pub use rrt_dynamic::RrtDynamic;

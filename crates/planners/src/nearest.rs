@@ -30,8 +30,27 @@
 //! best point so far is not opened. Buckets are intrusive singly linked
 //! lists over the points (one `u32` head per bucket), so resetting and
 //! inserting allocate nothing once the arrays have grown.
+//!
+//! Buckets have a fixed side, so they only suit points spread over the
+//! rectangle. When the points crowd into few buckets (a tree filling a
+//! sealed room on a large map: every query then scanned a bucket of ever
+//! more points, and planning cost grew quadratically with the sample budget,
+//! issue #13), more than [`CROWDED`] points per occupied bucket on average,
+//! the index moves its points to a [`kd_forest::KdForest`], whose queries
+//! cost O(log² n) whatever the distribution. Both answer exactly as a
+//! brute-force scan does, so the switch changes no result.
+//!
+//! `INDOORSIM_FORCE_PORTABLE=1` in the environment (read once per process)
+//! makes the linear scan use the portable kernel even on an AVX2 CPU, so the
+//! fallback can be tested anywhere.
+
+mod kd_forest;
+
+use std::sync::OnceLock;
 
 use indoorsim_core::{Point, Real};
+
+use kd_forest::KdForest;
 
 /// Marker for the end of a bucket list.
 const END: u32 = u32::MAX;
@@ -73,6 +92,12 @@ pub(crate) struct NearestIndex {
     /// `+∞` to a multiple of [`LANES`] (only while at most [`LINEAR_MAX`]).
     xs: Vec<Real>,
     ys: Vec<Real>,
+    /// Non-empty buckets.
+    occupied: usize,
+    /// Whether the points crowd the buckets: then `forest` holds them all
+    /// and answers every query (the buckets are no longer kept).
+    crowded: bool,
+    forest: KdForest,
 }
 
 /// Points the arrays hold before their first reallocation.
@@ -85,6 +110,27 @@ const LANES: usize = 8;
 /// (vectorised, a few instructions per point) instead of searching the
 /// buckets, whose set-up and ring walk cost more on small trees.
 const LINEAR_MAX: usize = 256;
+
+/// More points than this per occupied bucket on average (and at least
+/// [`CROWDED_MIN`] points) move the index to its kd-forest.
+const CROWDED: usize = 32;
+
+/// The fewest points for which the index moves to its kd-forest.
+const CROWDED_MIN: usize = 4096;
+
+/// Whether the linear scan runs its AVX2 build: the CPU has AVX2 and
+/// `INDOORSIM_FORCE_PORTABLE` is not `1` (read once).
+#[cfg(target_arch = "x86_64")]
+fn use_avx2() -> bool {
+    static AVX2: OnceLock<bool> = OnceLock::new();
+    *AVX2.get_or_init(|| std::arch::is_x86_feature_detected!("avx2") && !force_portable())
+}
+
+/// Whether `INDOORSIM_FORCE_PORTABLE=1` is set (read once).
+fn force_portable() -> bool {
+    static FORCED: OnceLock<bool> = OnceLock::new();
+    *FORCED.get_or_init(|| std::env::var_os("INDOORSIM_FORCE_PORTABLE").is_some_and(|v| v == "1"))
+}
 
 /// The most buckets an index lays along either side, whatever the
 /// rectangle (one 64-bit occupancy word per row and per column).
@@ -119,6 +165,9 @@ impl NearestIndex {
         self.ys.clear();
         self.xs.reserve(LINEAR_MAX);
         self.ys.reserve(LINEAR_MAX);
+        self.occupied = 0;
+        self.crowded = false;
+        self.forest.clear();
     }
 
     /// Bucket coordinate of `t` (cells from the origin, scaled): `floor`,
@@ -141,16 +190,27 @@ impl NearestIndex {
     /// Adds `p`; its index is the number of points inserted before it.
     pub(crate) fn insert(&mut self, p: Point) -> usize {
         let index = self.points.len();
+        self.points.push(p);
+        if self.crowded {
+            self.forest.insert(index as u32, &self.points);
+            return index;
+        }
         let (c, r) = (self.col_of(p.x), self.row_of(p.y));
         let b = r * self.cols + c;
+        self.occupied += usize::from(self.head[b] == END);
         self.next.push(self.head[b]);
         self.head[b] = index as u32;
-        self.points.push(p);
         self.by_row[r] |= 1 << c;
         self.by_col[c] |= 1 << r;
         let (c, r) = (c as isize, r as isize);
         let b = &mut self.bbox;
         *b = (b.0.min(c), b.1.max(c), b.2.min(r), b.3.max(r));
+        if self.points.len() >= CROWDED_MIN && self.points.len() > CROWDED * self.occupied {
+            self.crowded = true;
+            for i in 0..self.points.len() {
+                self.forest.insert(i as u32, &self.points);
+            }
+        }
         if index < LINEAR_MAX {
             if index.is_multiple_of(LANES) {
                 self.xs.resize(index + LANES, Real::INFINITY);
@@ -170,12 +230,13 @@ impl NearestIndex {
     /// finite query; 0 when no distance is below `+∞` (a NaN query).
     ///
     /// Runs the scan compiled for AVX2 when the CPU has it (detected at run
-    /// time; four lanes instead of SSE2's two), else for the baseline
-    /// target; the same operations in the same order, so the same bits.
+    /// time; four lanes instead of SSE2's two) and `INDOORSIM_FORCE_PORTABLE`
+    /// is not `1`, else for the baseline target; the same operations in the
+    /// same order, so the same bits.
     fn nearest_linear(&self, q: Point) -> usize {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2 (detected just above).
+        if use_avx2() {
+            // SAFETY: the CPU has AVX2 (`use_avx2` detected it).
             return unsafe { self.nearest_linear_avx2(q) };
         }
         self.nearest_linear_kernel(q)
@@ -260,7 +321,15 @@ impl NearestIndex {
         if self.points.is_empty() {
             return None;
         }
-        Some(if self.points.len() <= LINEAR_MAX { self.nearest_linear(q) } else { self.nearest_buckets(q) })
+        Some(if self.points.len() <= LINEAR_MAX {
+            self.nearest_linear(q)
+        } else if self.crowded {
+            let mut best = (Real::INFINITY, u32::MAX);
+            self.forest.nearest(q, &self.points, &mut best);
+            best.1 as usize
+        } else {
+            self.nearest_buckets(q)
+        })
     }
 
     /// [`NearestIndex::nearest`] through the buckets (a non-empty index).
@@ -360,6 +429,11 @@ impl NearestIndex {
         if self.points.is_empty() || radius.is_nan() || radius < 0.0 {
             return;
         }
+        if self.crowded {
+            self.forest.within(q, radius, &self.points, out);
+            out.sort_unstable();
+            return;
+        }
         let r2 = radius * radius;
         let (c0, c1) = (self.col_of(q.x - radius), self.col_of(q.x + radius));
         let (r0, r1) = (self.row_of(q.y - radius), self.row_of(q.y + radius));
@@ -432,6 +506,68 @@ mod tests {
                 (0..points.len() as u32).filter(|&i| (points[i as usize] - q).norm() <= 3.0).collect();
             assert_eq!(out, expected);
         }
+    }
+
+    /// Which build of the linear scan this process runs, said on stderr so a
+    /// run on a CPU without AVX2 (or with `INDOORSIM_FORCE_PORTABLE=1`) does
+    /// not pass for a test of the AVX2 path.
+    #[test]
+    #[allow(clippy::print_stderr)]
+    fn linear_scan_builds_agree_and_say_which_ran() {
+        #[cfg(target_arch = "x86_64")]
+        let avx2 = use_avx2();
+        #[cfg(not(target_arch = "x86_64"))]
+        let avx2 = false;
+        let path = if avx2 { "AVX2" } else { "portable (no AVX2, or INDOORSIM_FORCE_PORTABLE=1)" };
+        eprintln!("nearest::nearest_linear runs the {path} kernel");
+        let points: Vec<Point> =
+            (0..LINEAR_MAX).map(|i| Point::new((i * 37 % 100) as Real, (i * 11 % 60) as Real)).collect();
+        let index = build(&points, 10.0);
+        for k in 0..500 {
+            let q = Point::new((k * 7 % 120) as Real - 10.0, (k * 13 % 80) as Real * 0.9 - 10.0);
+            let want = brute_nearest(&points, q);
+            assert_eq!(index.nearest_linear(q), want, "dispatching scan ({path})");
+            assert_eq!(index.nearest_linear_kernel(q), want, "portable kernel");
+        }
+        assert_eq!(force_portable(), std::env::var_os("INDOORSIM_FORCE_PORTABLE").is_some_and(|v| v == "1"));
+        if force_portable() {
+            assert!(!avx2, "INDOORSIM_FORCE_PORTABLE=1 must select the portable kernel");
+        }
+    }
+
+    /// Issue #13: points crowding a few buckets (a tree filling a sealed
+    /// room) move to the kd-forest, which answers exactly as brute force.
+    #[test]
+    fn issue_13_crowded_points_use_the_forest_and_match_brute_force() {
+        // 6,000 points in a 12 × 12 corner of a 100 × 60 index: 1 or 2
+        // buckets of side 10. Rounded coordinates give ties and repeats.
+        let points: Vec<Point> = (0..6_000u64)
+            .map(|i| {
+                let h = i.wrapping_mul(0x9e37_79b9_7f4a_7c15);
+                Point::new(((h >> 40) % 480) as Real * 0.025, ((h >> 16) % 480) as Real * 0.025)
+            })
+            .collect();
+        let index = build(&points, 10.0);
+        assert!(index.crowded, "6,000 points in a few buckets should crowd the index");
+        let mut out = Vec::new();
+        for k in 0..300u64 {
+            let h = k.wrapping_mul(0xd1b5_4a32_d192_ed03);
+            let q = if k % 3 == 0 {
+                Point::new((h % 1200) as Real * 0.1 - 10.0, ((h >> 20) % 800) as Real * 0.1 - 10.0)
+            } else {
+                points[(h % 6_000) as usize] + indoorsim_core::Vector::new(0.0125, -0.025 * (k % 2) as Real)
+            };
+            assert_eq!(index.nearest(q), Some(brute_nearest(&points, q)), "query {q:?}");
+            let radius = (k % 7) as Real * 0.1;
+            index.within(q, radius, &mut out);
+            let expected: Vec<u32> =
+                (0..points.len() as u32).filter(|&i| (points[i as usize] - q).norm() <= radius).collect();
+            assert_eq!(out, expected, "within {radius} of {q:?}");
+        }
+        // As many points spread one per bucket do not crowd it.
+        let spread: Vec<Point> =
+            (0..6_000).map(|i| Point::new((i % 100) as Real + 0.5, (i / 100) as Real + 0.25)).collect();
+        assert!(!build(&spread, 1.0).crowded);
     }
 
     proptest! {

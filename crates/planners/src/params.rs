@@ -1,18 +1,24 @@
-//! Typed parameters of each planner, with the SPEC §12 defaults, validation,
-//! a `describe()` listing for the CLI's `planners --show`, and setting a
-//! parameter by name from text (the CLI's `--param rrt.goal_bias=0.1`).
+//! Typed parameters of each planner: one serde struct per planner with its
+//! SPEC §12 defaults written once (`DEFAULT`), and one table of parameter
+//! descriptors per struct ([`Params::SPECS`]) from which validation, the
+//! `describe()` listing (`indoorsim planners --show`) and the parsing of a
+//! `KEY=VALUE` override all come.
 //!
-//! The range λ, the goal tolerance and the sample budget live in the
+//! The range λ, the goal tolerance and the budget live in the
 //! [`crate::PlanRequest`], not here: they are the same for every planner.
 
+use std::fmt;
+
 use indoorsim_core::Real;
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
 
 use crate::planner::PlanError;
 
 /// One row of a parameter listing.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParamDoc {
-    /// snake_case name, as accepted by `set`.
+    /// snake_case name, as accepted by `KEY=VALUE` overrides.
     pub name: &'static str,
     /// The current value, as text.
     pub value: String,
@@ -26,118 +32,223 @@ pub struct ParamDoc {
     pub doc: &'static str,
 }
 
-fn invalid(name: &str, value: impl ToString, expected: &str) -> PlanError {
-    PlanError::InvalidParameter { name: name.into(), value: value.to_string(), expected: expected.into() }
+/// A parameter's value, typed by its [`ParamKind`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ParamValue {
+    /// A real number.
+    Real(Real),
+    /// A non-negative count.
+    Count(u64),
 }
 
-const PROBABILITY: &str = "a number in [0, 1]";
-const FACTOR: &str = "a finite number >= 1";
-const COUNT: &str = "an integer >= 0";
-
-fn parse_real(name: &str, text: &str, expected: &str) -> Result<Real, PlanError> {
-    text.trim().parse::<Real>().map_err(|_| invalid(name, text, expected))
+impl fmt::Display for ParamValue {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Real(v) => write!(f, "{v}"),
+            Self::Count(v) => write!(f, "{v}"),
+        }
+    }
 }
 
-fn parse_count(name: &str, text: &str) -> Result<u64, PlanError> {
-    text.trim().parse::<u64>().map_err(|_| invalid(name, text, COUNT))
+/// What values a parameter takes: its text form, its range and its check.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ParamKind {
+    /// A real number in `[0, 1]`.
+    Probability,
+    /// A finite real number `≥ 1`.
+    Factor,
+    /// An integer `≥ 0`.
+    Count,
 }
 
-fn check_probability(name: &str, v: Real) -> Result<(), PlanError> {
-    if (0.0..=1.0).contains(&v) { Ok(()) } else { Err(invalid(name, v, PROBABILITY)) }
+impl ParamKind {
+    /// The accepted values, as `planners --show` prints them.
+    ///
+    /// ```
+    /// use indoorsim_planners::params::ParamKind;
+    /// assert_eq!(ParamKind::Probability.range(), "[0, 1]");
+    /// ```
+    pub fn range(self) -> &'static str {
+        match self {
+            Self::Probability => "[0, 1]",
+            Self::Factor => ">= 1",
+            Self::Count => ">= 0",
+        }
+    }
+
+    /// The accepted values, as error messages say them.
+    fn expected(self) -> &'static str {
+        match self {
+            Self::Probability => "a number in [0, 1]",
+            Self::Factor => "a finite number >= 1",
+            Self::Count => "an integer >= 0",
+        }
+    }
+
+    /// Parses and checks the text form of parameter `name` (an override's
+    /// `VALUE`), as `InvalidParameter` on failure.
+    ///
+    /// ```
+    /// use indoorsim_planners::params::{ParamKind, ParamValue};
+    /// assert_eq!(ParamKind::Count.parse("refine_samples", " 10 ").unwrap(), ParamValue::Count(10));
+    /// assert!(ParamKind::Probability.parse("goal_bias", "1.5").is_err());
+    /// ```
+    pub fn parse(self, name: &str, text: &str) -> Result<ParamValue, PlanError> {
+        let bad = || self.invalid(name, text);
+        let value = match self {
+            Self::Probability | Self::Factor => ParamValue::Real(text.trim().parse().map_err(|_| bad())?),
+            Self::Count => ParamValue::Count(text.trim().parse().map_err(|_| bad())?),
+        };
+        self.check(name, value)?;
+        Ok(value)
+    }
+
+    /// Checks `value` of parameter `name`.
+    pub fn check(self, name: &str, value: ParamValue) -> Result<(), PlanError> {
+        let ok = match (self, value) {
+            (Self::Probability, ParamValue::Real(v)) => (0.0..=1.0).contains(&v),
+            (Self::Factor, ParamValue::Real(v)) => v.is_finite() && v >= 1.0,
+            (Self::Count, ParamValue::Count(_)) => true,
+            _ => false,
+        };
+        if ok { Ok(()) } else { Err(self.invalid(name, value)) }
+    }
+
+    fn invalid(self, name: &str, value: impl ToString) -> PlanError {
+        PlanError::InvalidParameter { name: name.into(), value: value.to_string(), expected: self.expected().into() }
+    }
 }
 
-fn check_factor(name: &str, v: Real) -> Result<(), PlanError> {
-    if v.is_finite() && v >= 1.0 { Ok(()) } else { Err(invalid(name, v, FACTOR)) }
+/// The descriptor of one field of a parameter struct `P`: name, kind,
+/// unit, doc, and typed access to the field.
+#[derive(Debug)]
+pub struct ParamSpec<P> {
+    /// snake_case name (the serde field name).
+    pub name: &'static str,
+    /// Accepted values.
+    pub kind: ParamKind,
+    /// Unit (`""` for a pure number).
+    pub unit: &'static str,
+    /// What it does.
+    pub doc: &'static str,
+    /// Reads the field.
+    pub get: fn(&P) -> ParamValue,
+    /// Writes the field (the value has the spec's kind).
+    pub set: fn(&mut P, ParamValue),
 }
 
-/// Applies `set` to a copy and keeps it only when the whole set validates.
-fn set_validated<P: Clone>(
-    params: &mut P,
-    set: impl FnOnce(&mut P) -> Result<(), PlanError>,
-    validate: impl FnOnce(&P) -> Result<(), PlanError>,
-) -> Result<(), PlanError> {
-    let mut next = params.clone();
-    set(&mut next)?;
-    validate(&next)?;
-    *params = next;
-    Ok(())
-}
+/// A planner's parameter struct: serde (unknown fields refused), defaults,
+/// and the descriptor table every generic operation below reads.
+pub trait Params: Clone + Default + PartialEq + fmt::Debug + Serialize + DeserializeOwned + Send + 'static {
+    /// One descriptor per field, in listing order.
+    const SPECS: &'static [ParamSpec<Self>];
 
-fn unknown(planner: &str, name: &str) -> PlanError {
-    PlanError::UnknownParameter { planner: planner.into(), name: name.into() }
+    /// Checks every field against its descriptor.
+    fn validate(&self) -> Result<(), PlanError> {
+        Self::SPECS.iter().try_for_each(|s| s.kind.check(s.name, (s.get)(self)))
+    }
+
+    /// Name, current value, default, range, unit and doc of every field.
+    fn describe(&self) -> Vec<ParamDoc> {
+        let defaults = Self::default();
+        Self::SPECS
+            .iter()
+            .map(|s| ParamDoc {
+                name: s.name,
+                value: (s.get)(self).to_string(),
+                default: (s.get)(&defaults).to_string(),
+                range: s.kind.range(),
+                unit: s.unit,
+                doc: s.doc,
+            })
+            .collect()
+    }
+
+    /// Parses the override `name=text` into its field; `planner` names the
+    /// planner in an `UnknownParameter` error. Unchanged on error.
+    fn set_text(&mut self, planner: &str, name: &str, text: &str) -> Result<(), PlanError> {
+        let spec = Self::SPECS
+            .iter()
+            .find(|s| s.name == name)
+            .ok_or_else(|| PlanError::UnknownParameter { planner: planner.into(), name: name.into() })?;
+        let value = spec.kind.parse(name, text)?;
+        (spec.set)(self, value);
+        Ok(())
+    }
 }
 
 const GOAL_BIAS_DOC: &str = "probability that a sample is the goal itself";
 const REFINE_DOC: &str = "samples drawn after the first solution to improve it (0 = stop at the first solution)";
 const REWIRE_DOC: &str = "γ = rewire_factor × γ*, γ* = sqrt(2 (1 + 1/d) μ/ζ_d) with μ = the bounds' area (as OMPL)";
 
+fn real(v: ParamValue) -> Real {
+    match v {
+        ParamValue::Real(v) => v,
+        ParamValue::Count(v) => v as Real,
+    }
+}
+
+fn count(v: ParamValue) -> u64 {
+    match v {
+        ParamValue::Count(v) => v,
+        ParamValue::Real(v) => v as u64,
+    }
+}
+
 /// Parameters of RRT (SPEC §5).
 ///
 /// ```
 /// use indoorsim_planners::RrtParams;
+/// use indoorsim_planners::params::Params;
 /// let mut p = RrtParams::default();
 /// assert_eq!(p.goal_bias, 0.05);
-/// p.set("goal_bias", "0.1").unwrap();
+/// p.set_text("rrt", "goal_bias", "0.1").unwrap();
 /// assert_eq!(p.goal_bias, 0.1);
-/// assert!(p.set("goal_bias", "1.5").is_err());
+/// assert!(p.set_text("rrt", "goal_bias", "1.5").is_err());
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct RrtParams {
     /// Probability that a sample is the goal, in `[0, 1]`.
     pub goal_bias: Real,
 }
 
+impl RrtParams {
+    /// The SPEC §12 defaults: goal bias 0.05.
+    pub const DEFAULT: Self = Self { goal_bias: 0.05 };
+}
+
 impl Default for RrtParams {
+    /// [`RrtParams::DEFAULT`].
     fn default() -> Self {
-        Self { goal_bias: 0.05 }
+        Self::DEFAULT
     }
 }
 
-impl RrtParams {
-    /// Checks every field.
-    pub fn validate(&self) -> Result<(), PlanError> {
-        check_probability("goal_bias", self.goal_bias)
-    }
-
-    /// Name, current value, default, range, unit and doc of every field.
-    pub fn describe(&self) -> Vec<ParamDoc> {
-        vec![ParamDoc {
-            name: "goal_bias",
-            value: self.goal_bias.to_string(),
-            default: Self::default().goal_bias.to_string(),
-            range: "[0, 1]",
-            unit: "",
-            doc: GOAL_BIAS_DOC,
-        }]
-    }
-
-    /// Sets the field `name` from `value`; unchanged on error.
-    pub fn set(&mut self, name: &str, value: &str) -> Result<(), PlanError> {
-        set_validated(
-            self,
-            |p| match name {
-                "goal_bias" => {
-                    p.goal_bias = parse_real(name, value, PROBABILITY)?;
-                    Ok(())
-                }
-                _ => Err(unknown("rrt", name)),
-            },
-            Self::validate,
-        )
-    }
+impl Params for RrtParams {
+    const SPECS: &'static [ParamSpec<Self>] = &[ParamSpec {
+        name: "goal_bias",
+        kind: ParamKind::Probability,
+        unit: "",
+        doc: GOAL_BIAS_DOC,
+        get: |p| ParamValue::Real(p.goal_bias),
+        set: |p, v| p.goal_bias = real(v),
+    }];
 }
 
 /// Parameters of RRT* (SPEC §5, §12); RRT-Dynamic uses the same set.
 ///
 /// ```
 /// use indoorsim_planners::RrtStarParams;
+/// use indoorsim_planners::params::Params;
 /// let mut p = RrtStarParams::default();
 /// assert_eq!(p.refine_samples, 1_000);
-/// p.set("refine_samples", "0").unwrap();
+/// p.set_text("rrt-star", "refine_samples", "0").unwrap();
 /// assert_eq!(p.refine_samples, 0);
-/// assert!(p.set("rewire_factor", "nan").is_err());
+/// assert!(p.set_text("rrt-star", "rewire_factor", "nan").is_err());
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct RrtStarParams {
     /// Probability that a sample is the goal, in `[0, 1]`.
     pub goal_bias: Real,
@@ -147,77 +258,11 @@ pub struct RrtStarParams {
     pub rewire_factor: Real,
 }
 
-impl Default for RrtStarParams {
-    fn default() -> Self {
-        Self { goal_bias: 0.05, refine_samples: 1_000, rewire_factor: 1.1 }
-    }
-}
-
 impl RrtStarParams {
-    /// Checks every field.
-    pub fn validate(&self) -> Result<(), PlanError> {
-        check_probability("goal_bias", self.goal_bias)?;
-        check_factor("rewire_factor", self.rewire_factor)
-    }
-
-    /// Name, current value, default, range, unit and doc of every field.
-    pub fn describe(&self) -> Vec<ParamDoc> {
-        let d = Self::default();
-        vec![
-            ParamDoc {
-                name: "goal_bias",
-                value: self.goal_bias.to_string(),
-                default: d.goal_bias.to_string(),
-                range: "[0, 1]",
-                unit: "",
-                doc: GOAL_BIAS_DOC,
-            },
-            ParamDoc {
-                name: "refine_samples",
-                value: self.refine_samples.to_string(),
-                default: d.refine_samples.to_string(),
-                range: ">= 0",
-                unit: "samples",
-                doc: REFINE_DOC,
-            },
-            ParamDoc {
-                name: "rewire_factor",
-                value: self.rewire_factor.to_string(),
-                default: d.rewire_factor.to_string(),
-                range: ">= 1",
-                unit: "",
-                doc: REWIRE_DOC,
-            },
-        ]
-    }
-
-    /// Sets the field `name` from `value`; unchanged on error.
-    pub fn set(&mut self, name: &str, value: &str) -> Result<(), PlanError> {
-        self.set_for("rrt-star", name, value)
-    }
-
-    /// Like [`RrtStarParams::set`], naming `planner` in errors.
-    pub(crate) fn set_for(&mut self, planner: &str, name: &str, value: &str) -> Result<(), PlanError> {
-        set_validated(
-            self,
-            |p| match name {
-                "goal_bias" => {
-                    p.goal_bias = parse_real(name, value, PROBABILITY)?;
-                    Ok(())
-                }
-                "refine_samples" => {
-                    p.refine_samples = parse_count(name, value)?;
-                    Ok(())
-                }
-                "rewire_factor" => {
-                    p.rewire_factor = parse_real(name, value, FACTOR)?;
-                    Ok(())
-                }
-                _ => Err(unknown(planner, name)),
-            },
-            Self::validate,
-        )
-    }
+    /// The SPEC §12 defaults: goal bias 0.05, 1,000 refine samples,
+    /// rewire factor 1.1 (OMPL's).
+    pub const DEFAULT: Self =
+        Self { goal_bias: RrtParams::DEFAULT.goal_bias, refine_samples: 1_000, rewire_factor: 1.1 };
 
     /// The RRT* neighbour radius for a tree that will hold `n` vertices:
     /// `min(γ (ln n / n)^½, range)` with γ from `area` (cells²), as OMPL.
@@ -236,32 +281,57 @@ impl RrtStarParams {
     }
 }
 
+impl Default for RrtStarParams {
+    /// [`RrtStarParams::DEFAULT`].
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+impl Params for RrtStarParams {
+    const SPECS: &'static [ParamSpec<Self>] = &[
+        ParamSpec {
+            name: "goal_bias",
+            kind: ParamKind::Probability,
+            unit: "",
+            doc: GOAL_BIAS_DOC,
+            get: |p| ParamValue::Real(p.goal_bias),
+            set: |p, v| p.goal_bias = real(v),
+        },
+        ParamSpec {
+            name: "refine_samples",
+            kind: ParamKind::Count,
+            unit: "samples",
+            doc: REFINE_DOC,
+            get: |p| ParamValue::Count(p.refine_samples),
+            set: |p, v| p.refine_samples = count(v),
+        },
+        ParamSpec {
+            name: "rewire_factor",
+            kind: ParamKind::Factor,
+            unit: "",
+            doc: REWIRE_DOC,
+            get: |p| ParamValue::Real(p.rewire_factor),
+            set: |p, v| p.rewire_factor = real(v),
+        },
+    ];
+}
+
 /// Parameters of RRT-Connect: none beyond the request's range λ (as OMPL's
 /// RRTConnect). Kept as a type so every planner has one.
 ///
 /// ```
 /// use indoorsim_planners::RrtConnectParams;
+/// use indoorsim_planners::params::Params;
 /// assert!(RrtConnectParams::default().describe().is_empty());
-/// assert!(RrtConnectParams::default().set("goal_bias", "0.1").is_err());
+/// assert!(RrtConnectParams::default().set_text("rrt-connect", "goal_bias", "0.1").is_err());
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RrtConnectParams {}
 
-impl RrtConnectParams {
-    /// Checks every field (there are none).
-    pub fn validate(&self) -> Result<(), PlanError> {
-        Ok(())
-    }
-
-    /// The empty parameter listing.
-    pub fn describe(&self) -> Vec<ParamDoc> {
-        Vec::new()
-    }
-
-    /// Always fails: RRT-Connect has no parameters.
-    pub fn set(&mut self, name: &str, _value: &str) -> Result<(), PlanError> {
-        Err(unknown("rrt-connect", name))
-    }
+impl Params for RrtConnectParams {
+    const SPECS: &'static [ParamSpec<Self>] = &[];
 }
 
 /// Parameters of RRT-Dynamic: the RRT* set (its tree is built with RRT*,
@@ -273,19 +343,22 @@ mod tests {
     use super::*;
 
     #[test]
-    fn set_rejects_bad_values_and_keeps_old_ones() {
+    fn set_text_rejects_bad_values_and_keeps_old_ones() {
         let mut p = RrtStarParams::default();
         assert_eq!(
-            p.set("goal_bias", "-0.1"),
+            p.set_text("rrt-star", "goal_bias", "-0.1"),
             Err(PlanError::InvalidParameter {
                 name: "goal_bias".into(),
                 value: "-0.1".into(),
-                expected: PROBABILITY.into()
+                expected: "a number in [0, 1]".into()
             })
         );
-        assert!(matches!(p.set("refine_samples", "-3"), Err(PlanError::InvalidParameter { .. })));
-        assert!(matches!(p.set("rewire_factor", "0.5"), Err(PlanError::InvalidParameter { .. })));
-        assert!(matches!(p.set("goal_bais", "0.1"), Err(PlanError::UnknownParameter { .. })));
+        assert!(matches!(p.set_text("rrt-star", "refine_samples", "-3"), Err(PlanError::InvalidParameter { .. })));
+        assert!(matches!(p.set_text("rrt-star", "rewire_factor", "0.5"), Err(PlanError::InvalidParameter { .. })));
+        assert_eq!(
+            p.set_text("rrt-dynamic", "goal_bais", "0.1"),
+            Err(PlanError::UnknownParameter { planner: "rrt-dynamic".into(), name: "goal_bais".into() })
+        );
         assert_eq!(p, RrtStarParams::default());
         assert!(RrtParams { goal_bias: Real::NAN }.validate().is_err());
     }
@@ -296,6 +369,28 @@ mod tests {
         let names: Vec<_> = rows.iter().map(|r| r.name).collect();
         assert_eq!(names, ["goal_bias", "refine_samples", "rewire_factor"]);
         assert!(rows.iter().all(|r| r.value == r.default));
+    }
+
+    #[test]
+    fn serde_names_are_the_descriptor_names_and_unknown_fields_are_refused() {
+        // A self-describing round trip through the listing: every descriptor
+        // names a serde field, and a field the table lacks is refused.
+        let p = RrtStarParams::DEFAULT;
+        let names: Vec<_> = RrtStarParams::SPECS.iter().map(|s| s.name).collect();
+        let text = format!("{p:?}");
+        for name in &names {
+            assert!(text.contains(name), "{name} not a field of {text}");
+        }
+        let err = RrtParams::deserialize(serde::de::value::MapDeserializer::<_, serde::de::value::Error>::new(
+            [("goal_bais", 0.1)].into_iter(),
+        ))
+        .unwrap_err();
+        assert!(err.to_string().contains("goal_bais"), "{err}");
+        let ok = RrtParams::deserialize(serde::de::value::MapDeserializer::<_, serde::de::value::Error>::new(
+            [("goal_bias", 0.25)].into_iter(),
+        ))
+        .unwrap();
+        assert_eq!(ok.goal_bias, 0.25);
     }
 
     #[test]

@@ -58,22 +58,38 @@ impl Bounds {
     }
 }
 
-/// How many samples a planner may draw in one call before it gives up.
+/// How much work a planner may do in one call before it gives up: a sample
+/// budget (deterministic) and, optionally, a wall-clock cap.
 ///
 /// ```
 /// use indoorsim_planners::Budget;
 /// assert_eq!(Budget::default().max_samples, 100_000);
+/// assert_eq!(Budget::default().max_time_s, None);
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Budget {
     /// Maximum number of samples (iterations) per `plan()` call; at least 1.
     pub max_samples: u64,
+    /// Wall-clock cap per `plan()` call, seconds; positive and finite. `None`
+    /// (the seed mode) plans until a route or the sample budget. Results
+    /// under a cap depend on the machine's speed.
+    pub max_time_s: Option<Real>,
+}
+
+impl Budget {
+    /// 100,000 samples per call (SPEC §12), no time cap.
+    pub const DEFAULT: Self = Self::samples(100_000);
+
+    /// `max_samples` samples per call, no time cap.
+    pub const fn samples(max_samples: u64) -> Self {
+        Self { max_samples, max_time_s: None }
+    }
 }
 
 impl Default for Budget {
-    /// 100,000 samples per call (SPEC §12).
+    /// [`Budget::DEFAULT`].
     fn default() -> Self {
-        Self { max_samples: 100_000 }
+        Self::DEFAULT
     }
 }
 
@@ -162,7 +178,8 @@ impl<'a> PlanRequest<'a> {
     }
 
     /// Checks the numeric fields: finite start, goal, heading and `t_now`;
-    /// valid bounds; `range > 0`; `goal_tolerance ≥ 0`; at least one sample.
+    /// valid bounds; `range > 0`; `goal_tolerance ≥ 0`; at least one sample;
+    /// a time cap, when set, positive and finite.
     /// Motion limits are checked by the planners that use them.
     pub fn validate(&self) -> Result<(), PlanError> {
         let bad = |name: &str, value: String, expected: &str| {
@@ -195,6 +212,11 @@ impl<'a> PlanRequest<'a> {
         }
         if self.budget.max_samples == 0 {
             return bad("max_samples", "0".into(), "at least 1");
+        }
+        if let Some(t) = self.budget.max_time_s
+            && !(t.is_finite() && t > 0.0)
+        {
+            return bad("max_time_s", t.to_string(), "a finite number > 0 (seconds)");
         }
         Ok(())
     }
@@ -287,6 +309,14 @@ pub enum PlanError {
         /// Samples drawn.
         samples: u64,
     },
+    /// No route was found before the wall-clock cap of the budget.
+    #[error("no route within the time limit of {max_time_s} s ({samples} samples drawn)")]
+    TimeLimit {
+        /// The cap, seconds.
+        max_time_s: Real,
+        /// Samples drawn before it.
+        samples: u64,
+    },
     /// A request field or planner parameter has a bad value.
     #[error("invalid parameter {name} = {value}: expected {expected}")]
     InvalidParameter {
@@ -331,7 +361,9 @@ pub struct PlannerInfo {
 /// A sampling-based planner. Object-safe, so registries hand out
 /// `Box<dyn Planner>`.
 ///
-/// Every call terminates after at most `req.budget.max_samples` samples.
+/// Every call terminates after at most `req.budget.max_samples` samples
+/// (and soon after `req.budget.max_time_s`, when set). Planners are built
+/// with their typed parameters ([`crate::PlannerConfig::build`]).
 /// The RNG is the only source of randomness: same request + same RNG state →
 /// same route.
 pub trait Planner: Send + std::fmt::Debug {
@@ -340,13 +372,6 @@ pub trait Planner: Send + std::fmt::Debug {
 
     /// Summary, reference and current parameters.
     fn info(&self) -> PlannerInfo;
-
-    /// Sets a parameter by name from its text form (`"goal_bias"`, `"0.1"`),
-    /// validating it. The default knows no parameters.
-    fn set_param(&mut self, name: &str, value: &str) -> Result<(), PlanError> {
-        let _ = value;
-        Err(PlanError::UnknownParameter { planner: self.name().into(), name: name.into() })
-    }
 
     /// Whether [`Plan::tree`] is filled in on success (off by default; it
     /// costs one allocation per call). The default records nothing.

@@ -1,7 +1,58 @@
-//! Planners by kebab-case name, as the CLI, scenarios and Python name them.
+//! Planners by kebab-case name, as the CLI, scenarios and Python name them,
+//! and [`PlannerConfig`]: a registry name plus its typed parameters, parsed
+//! once at the edge and built into a planner as often as needed.
 
+use indoorsim_core::Real;
+use serde::Serialize;
+
+use crate::params::{ParamDoc, Params};
 use crate::planner::{PlanError, Planner};
-use crate::{Rrt, RrtConnect, RrtDynamic, RrtStar, Shortcut};
+use crate::{
+    Rrt, RrtConnect, RrtConnectParams, RrtDynamic, RrtDynamicParams, RrtParams, RrtStar, RrtStarParams, Shortcut,
+};
+
+/// The algorithm behind a registry name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Algorithm {
+    Rrt,
+    RrtStar,
+    RrtDynamic,
+    RrtConnect,
+}
+
+/// One registered name: its algorithm, and whether the route is shortcut.
+#[derive(Debug)]
+struct Entry {
+    name: &'static str,
+    algorithm: Algorithm,
+    shortcut: bool,
+}
+
+/// Every registered name: the source study's four in its order (the
+/// default benchmark set), then the named variants.
+const ENTRIES: [Entry; 7] = [
+    Entry { name: "rrt", algorithm: Algorithm::Rrt, shortcut: false },
+    Entry { name: "rrt-star", algorithm: Algorithm::RrtStar, shortcut: false },
+    Entry { name: "rrt-dynamic", algorithm: Algorithm::RrtDynamic, shortcut: false },
+    Entry { name: "rrt-connect", algorithm: Algorithm::RrtConnect, shortcut: false },
+    Entry { name: "rrt+shortcut", algorithm: Algorithm::Rrt, shortcut: true },
+    Entry { name: "rrt-star+shortcut", algorithm: Algorithm::RrtStar, shortcut: true },
+    Entry { name: "rrt-connect+shortcut", algorithm: Algorithm::RrtConnect, shortcut: true },
+];
+
+/// How many of [`ENTRIES`] are the source study's planners.
+const PLANNERS: usize = 4;
+
+/// The names of [`ENTRIES`], in order.
+const NAMES: [&str; ENTRIES.len()] = {
+    let mut names = [""; ENTRIES.len()];
+    let mut i = 0;
+    while i < ENTRIES.len() {
+        names[i] = ENTRIES[i].name;
+        i += 1;
+    }
+    names
+};
 
 /// The source study's four planners, in the order it lists them: the
 /// default benchmark set.
@@ -10,7 +61,7 @@ use crate::{Rrt, RrtConnect, RrtDynamic, RrtStar, Shortcut};
 /// assert_eq!(indoorsim_planners::planner_names(), ["rrt", "rrt-star", "rrt-dynamic", "rrt-connect"]);
 /// ```
 pub fn planner_names() -> &'static [&'static str] {
-    &["rrt", "rrt-star", "rrt-dynamic", "rrt-connect"]
+    &NAMES[..PLANNERS]
 }
 
 /// The named variants [`by_name`] also accepts, which are not benchmarked
@@ -22,7 +73,7 @@ pub fn planner_names() -> &'static [&'static str] {
 /// assert_eq!(indoorsim_planners::variant_names(), ["rrt+shortcut", "rrt-star+shortcut", "rrt-connect+shortcut"]);
 /// ```
 pub fn variant_names() -> &'static [&'static str] {
-    &["rrt+shortcut", "rrt-star+shortcut", "rrt-connect+shortcut"]
+    &NAMES[PLANNERS..]
 }
 
 /// Every name [`by_name`] accepts: [`planner_names`], then [`variant_names`].
@@ -33,34 +84,172 @@ pub fn variant_names() -> &'static [&'static str] {
 /// assert!(names.contains(&"rrt-connect+shortcut"));
 /// ```
 pub fn all_planner_names() -> impl Iterator<Item = &'static str> {
-    planner_names().iter().chain(variant_names()).copied()
+    NAMES.iter().copied()
+}
+
+/// The registered name of the shortcut variant of the planner named
+/// `inner`, if there is one.
+pub(crate) fn shortcut_name(inner: &str) -> Option<&'static str> {
+    let algorithm = ENTRIES.iter().find(|e| !e.shortcut && e.name == inner)?.algorithm;
+    ENTRIES.iter().find(|e| e.shortcut && e.algorithm == algorithm).map(|e| e.name)
 }
 
 /// A planner with default parameters by name (see [`all_planner_names`]).
 ///
 /// ```
 /// use indoorsim_planners::{PlanError, by_name};
-/// let mut planner = by_name("rrt-star").unwrap();
-/// planner.set_param("goal_bias", "0.1").unwrap();
+/// let planner = by_name("rrt-star").unwrap();
 /// assert_eq!(planner.name(), "rrt-star");
 /// assert_eq!(by_name("rrt+shortcut").unwrap().name(), "rrt+shortcut");
 /// assert!(matches!(by_name("prm"), Err(PlanError::UnknownPlanner { .. })));
 /// assert!(matches!(by_name("rrt-dynamic+shortcut"), Err(PlanError::UnknownPlanner { .. })));
 /// ```
 pub fn by_name(name: &str) -> Result<Box<dyn Planner>, PlanError> {
-    Ok(match name {
-        "rrt" => Box::new(Rrt::default()),
-        "rrt-star" => Box::new(RrtStar::default()),
-        "rrt-dynamic" => Box::new(RrtDynamic::default()),
-        "rrt-connect" => Box::new(RrtConnect::default()),
-        "rrt+shortcut" => Box::new(Shortcut::new(Box::new(Rrt::default()))?),
-        "rrt-star+shortcut" => Box::new(Shortcut::new(Box::new(RrtStar::default()))?),
-        "rrt-connect+shortcut" => Box::new(Shortcut::new(Box::new(RrtConnect::default()))?),
-        _ => {
-            let known: Vec<_> = all_planner_names().collect();
-            return Err(PlanError::UnknownPlanner { name: name.into(), known: known.join(", ") });
+    Ok(PlannerConfig::new(name)?.build())
+}
+
+/// The typed parameters of one planner (the variants of a planner share
+/// its parameters). Serialises as the parameter struct itself.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+#[non_exhaustive]
+pub enum PlannerParams {
+    /// RRT's.
+    Rrt(RrtParams),
+    /// RRT*'s.
+    RrtStar(RrtStarParams),
+    /// RRT-Dynamic's.
+    RrtDynamic(RrtDynamicParams),
+    /// RRT-Connect's.
+    RrtConnect(RrtConnectParams),
+}
+
+impl PlannerParams {
+    fn defaults(algorithm: Algorithm) -> Self {
+        match algorithm {
+            Algorithm::Rrt => Self::Rrt(RrtParams::DEFAULT),
+            Algorithm::RrtStar => Self::RrtStar(RrtStarParams::DEFAULT),
+            Algorithm::RrtDynamic => Self::RrtDynamic(RrtDynamicParams::DEFAULT),
+            Algorithm::RrtConnect => Self::RrtConnect(RrtConnectParams::default()),
         }
-    })
+    }
+
+    /// Name, current value, default, range, unit and doc of every parameter.
+    pub fn describe(&self) -> Vec<ParamDoc> {
+        match self {
+            Self::Rrt(p) => p.describe(),
+            Self::RrtStar(p) | Self::RrtDynamic(p) => p.describe(),
+            Self::RrtConnect(p) => p.describe(),
+        }
+    }
+
+    fn set_text(&mut self, planner: &str, name: &str, text: &str) -> Result<(), PlanError> {
+        match self {
+            Self::Rrt(p) => p.set_text(planner, name, text),
+            Self::RrtStar(p) | Self::RrtDynamic(p) => p.set_text(planner, name, text),
+            Self::RrtConnect(p) => p.set_text(planner, name, text),
+        }
+    }
+}
+
+/// A registered planner and its typed parameters: made from a registry
+/// name ([`PlannerConfig::new`]), given `KEY=VALUE` overrides once at the
+/// edge ([`PlannerConfig::set`]), then built into as many planners as
+/// needed ([`PlannerConfig::build`], one per mission).
+///
+/// ```
+/// use indoorsim_planners::{PlanError, PlannerConfig};
+/// let mut config = PlannerConfig::new("rrt-star+shortcut").unwrap();
+/// config.set("refine_samples", "0").unwrap();
+/// assert_eq!(config.describe()[1].value, "0");
+/// assert!(matches!(config.set("nope", "1"), Err(PlanError::UnknownParameter { .. })));
+/// assert!(matches!(config.set("goal_bias", "2"), Err(PlanError::InvalidParameter { .. })));
+/// assert_eq!(config.build().name(), "rrt-star+shortcut");
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PlannerConfig {
+    /// The registry name (`rrt-star+shortcut`).
+    name: &'static str,
+    /// Its parameters, always valid.
+    params: PlannerParams,
+    #[serde(skip)]
+    shortcut: bool,
+}
+
+impl PlannerConfig {
+    /// The planner `name` (see [`all_planner_names`]) with its default
+    /// parameters; `UnknownPlanner` for a name the registry lacks.
+    pub fn new(name: &str) -> Result<Self, PlanError> {
+        let entry = ENTRIES
+            .iter()
+            .find(|e| e.name == name)
+            .ok_or_else(|| PlanError::UnknownPlanner { name: name.into(), known: NAMES.join(", ") })?;
+        Ok(Self { name: entry.name, params: PlannerParams::defaults(entry.algorithm), shortcut: entry.shortcut })
+    }
+
+    /// The registry name.
+    pub fn name(&self) -> &'static str {
+        self.name
+    }
+
+    /// The typed parameters.
+    pub fn params(&self) -> &PlannerParams {
+        &self.params
+    }
+
+    /// Parses the override `key=value` (text, as `--param` gives it) into the
+    /// typed parameter: `UnknownParameter` (naming this planner) for a key it
+    /// lacks, `InvalidParameter` for a bad value. Unchanged on error.
+    pub fn set(&mut self, key: &str, value: &str) -> Result<(), PlanError> {
+        self.params.set_text(self.name, key, value)
+    }
+
+    /// [`PlannerConfig::set`] for each override, in order.
+    pub fn with_overrides<K: AsRef<str>, V: AsRef<str>>(mut self, overrides: &[(K, V)]) -> Result<Self, PlanError> {
+        for (key, value) in overrides {
+            self.set(key.as_ref(), value.as_ref())?;
+        }
+        Ok(self)
+    }
+
+    /// Sets the goal bias of the planners that have one (every one but
+    /// RRT-Connect, whose goal is a tree root); `InvalidParameter` outside
+    /// `[0, 1]`, unchanged then.
+    pub fn set_goal_bias(&mut self, goal_bias: Real) -> Result<(), PlanError> {
+        let field = match &mut self.params {
+            PlannerParams::Rrt(p) => &mut p.goal_bias,
+            PlannerParams::RrtStar(p) | PlannerParams::RrtDynamic(p) => &mut p.goal_bias,
+            PlannerParams::RrtConnect(_) => return Ok(()),
+        };
+        crate::params::ParamKind::Probability.check("goal_bias", crate::params::ParamValue::Real(goal_bias))?;
+        *field = goal_bias;
+        Ok(())
+    }
+
+    /// Sets the refinement samples of the planners that refine after their
+    /// first solution (RRT*, RRT-Dynamic and RRT*'s variant).
+    pub fn set_refine_samples(&mut self, refine_samples: u64) {
+        if let PlannerParams::RrtStar(p) | PlannerParams::RrtDynamic(p) = &mut self.params {
+            p.refine_samples = refine_samples;
+        }
+    }
+
+    /// Name, current value, default, range, unit and doc of every parameter
+    /// (the listing of `indoorsim planners --show`).
+    pub fn describe(&self) -> Vec<ParamDoc> {
+        self.params.describe()
+    }
+
+    /// A fresh planner with these parameters.
+    pub fn build(&self) -> Box<dyn Planner> {
+        let inner: Box<dyn Planner> = match self.params {
+            PlannerParams::Rrt(p) => Box::new(Rrt::with_params(p)),
+            PlannerParams::RrtStar(p) => Box::new(RrtStar::with_params(p)),
+            PlannerParams::RrtDynamic(p) => Box::new(RrtDynamic::with_params(p)),
+            PlannerParams::RrtConnect(p) => Box::new(RrtConnect::with_params(p)),
+        };
+        if self.shortcut { Box::new(Shortcut::named(inner, self.name)) } else { inner }
+    }
 }
 
 #[cfg(test)]
@@ -73,6 +262,7 @@ mod tests {
             let planner = by_name(name).unwrap();
             assert_eq!(planner.name(), name);
             assert_eq!(planner.info().name, name);
+            assert_eq!(PlannerConfig::new(name).unwrap().describe(), planner.info().params);
         }
     }
 
@@ -83,19 +273,45 @@ mod tests {
     }
 
     #[test]
-    fn set_param_errors_name_the_planner() {
-        let mut planner = by_name("rrt-connect").unwrap();
+    fn override_errors_name_the_planner() {
+        let mut config = PlannerConfig::new("rrt-connect").unwrap();
         assert_eq!(
-            planner.set_param("goal_bias", "0.1"),
+            config.set("goal_bias", "0.1"),
             Err(PlanError::UnknownParameter { planner: "rrt-connect".into(), name: "goal_bias".into() })
         );
-        let mut planner = by_name("rrt-dynamic").unwrap();
+        let config = PlannerConfig::new("rrt-dynamic").unwrap();
         assert!(
-            matches!(planner.set_param("x", "1"), Err(PlanError::UnknownParameter { ref planner, .. }) if planner == "rrt-dynamic")
+            matches!(config.with_overrides(&[("x", "1")]), Err(PlanError::UnknownParameter { ref planner, .. }) if planner == "rrt-dynamic")
         );
-        let mut planner = by_name("rrt-connect+shortcut").unwrap();
+        let mut config = PlannerConfig::new("rrt-connect+shortcut").unwrap();
         assert!(
-            matches!(planner.set_param("goal_bias", "0.1"), Err(PlanError::UnknownParameter { ref planner, .. }) if planner == "rrt-connect+shortcut")
+            matches!(config.set("goal_bias", "0.1"), Err(PlanError::UnknownParameter { ref planner, .. }) if planner == "rrt-connect+shortcut")
         );
+    }
+
+    #[test]
+    fn shared_parameters_apply_only_where_they_exist() {
+        let mut connect = PlannerConfig::new("rrt-connect").unwrap();
+        connect.set_goal_bias(0.3).unwrap();
+        connect.set_refine_samples(0);
+        assert_eq!(connect, PlannerConfig::new("rrt-connect").unwrap());
+        let mut rrt = PlannerConfig::new("rrt").unwrap();
+        rrt.set_goal_bias(0.3).unwrap();
+        rrt.set_refine_samples(0);
+        assert_eq!(rrt.params(), &PlannerParams::Rrt(RrtParams { goal_bias: 0.3 }));
+        assert!(matches!(rrt.set_goal_bias(1.5), Err(PlanError::InvalidParameter { .. })));
+        let mut star = PlannerConfig::new("rrt-star+shortcut").unwrap();
+        star.set_refine_samples(7);
+        assert_eq!(
+            star.params(),
+            &PlannerParams::RrtStar(RrtStarParams { refine_samples: 7, ..RrtStarParams::DEFAULT })
+        );
+    }
+
+    #[test]
+    fn shortcut_names_come_from_the_registry() {
+        assert_eq!(shortcut_name("rrt-star"), Some("rrt-star+shortcut"));
+        assert_eq!(shortcut_name("rrt-dynamic"), None);
+        assert_eq!(shortcut_name("rrt+shortcut"), None);
     }
 }

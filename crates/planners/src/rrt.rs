@@ -15,9 +15,10 @@
 //!    to that vertex plus the exact goal. No free goal edge within the
 //!    budget → `BudgetExhausted`.
 
-use crate::params::RrtParams;
-use crate::planner::{Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, TreeSnapshot};
-use crate::steer::{Checks, Stopwatch, push_goal, sample, steer};
+use crate::grow::{Plain, finish, goal_from_start, grow, route_to, tree_planner};
+use crate::params::{Params, RrtParams};
+use crate::planner::{Plan, PlanError, PlanRequest};
+use crate::steer::{Checks, Stopwatch, sample};
 use crate::tree::Tree;
 
 /// The RRT planner (`rrt`). Buffers are kept between calls, so reuse one
@@ -46,133 +47,56 @@ impl Rrt {
     /// An RRT with `params`, validated.
     pub fn new(params: RrtParams) -> Result<Self, PlanError> {
         params.validate()?;
-        Ok(Self { params, ..Self::default() })
+        Ok(Self::with_params(params))
+    }
+
+    /// An RRT with `params`, already validated.
+    pub(crate) fn with_params(params: RrtParams) -> Self {
+        Self { params, ..Self::default() }
     }
 
     /// The current parameters.
     pub fn params(&self) -> &RrtParams {
         &self.params
     }
-}
 
-impl Planner for Rrt {
-    fn name(&self) -> &'static str {
-        "rrt"
-    }
-
-    fn info(&self) -> PlannerInfo {
-        PlannerInfo {
-            name: self.name(),
-            summary: "one goal-biased tree from the start; stops at the first route",
-            reference: "S. M. LaValle, Rapidly-exploring random trees, 1998",
-            params: self.params.describe(),
-        }
-    }
-
-    fn set_record_tree(&mut self, on: bool) {
-        self.record_tree = on;
-    }
-
-    fn set_param(&mut self, name: &str, value: &str) -> Result<(), PlanError> {
-        self.params.set(name, value)
-    }
-
-    fn plan(&mut self, req: &PlanRequest<'_>, rng: &mut dyn rand::Rng) -> Result<Plan, PlanError> {
+    /// Steps 1–4 of the module doc.
+    fn search(&mut self, req: &PlanRequest<'_>, rng: &mut dyn rand::Rng) -> Result<Plan, PlanError> {
         let watch = Stopwatch::start();
         let mut checks = Checks::for_request(req)?;
-        let (goal, range, reach) = (req.goal, req.range, req.goal_try_radius());
         let tree = &mut self.tree;
-        tree.reset(req.start, &req.bounds, range);
+        tree.reset(req.start, &req.bounds, req.range);
 
-        let mut goal_parent = None;
-        if (goal - req.start).norm() <= reach && checks.segment(req.start, goal) {
-            goal_parent = Some(0);
-        }
+        let mut goal_parent = goal_from_start(tree, &mut checks, &mut Plain, req).then_some(0);
         let mut iterations = 0;
         while goal_parent.is_none() && iterations < req.budget.max_samples {
+            if watch.out_of_time(&req.budget, iterations) {
+                return Err(Stopwatch::time_limit(&req.budget, iterations));
+            }
             iterations += 1;
-            let target = sample(rng, &req.bounds, goal, self.params.goal_bias);
-            let nearest = tree.nearest(target);
-            let from = tree.point(nearest);
-            let new = steer(from, target, range);
-            if new == from {
-                continue;
-            }
-            if new == goal {
-                if checks.segment(from, goal) {
-                    goal_parent = Some(nearest);
-                }
-                continue;
-            }
-            if !checks.segment(from, new) {
-                continue;
-            }
-            let node = tree.add(new, nearest, tree.cost(nearest) + (new - from).norm());
-            if (goal - new).norm() <= reach && checks.segment(new, goal) {
-                goal_parent = Some(node);
-            }
+            let target = sample(rng, &req.bounds, req.goal, self.params.goal_bias);
+            goal_parent = grow(tree, &mut checks, &mut Plain, req, target);
         }
-
         let Some(last) = goal_parent else {
             return Err(PlanError::BudgetExhausted { samples: iterations });
         };
-        let mut route = Vec::with_capacity(32);
-        tree.path_to(last, &mut route);
-        push_goal(&mut route, goal);
-        let snapshot = self.record_tree.then(|| {
-            let mut s = TreeSnapshot::default();
-            tree.append_edges(&mut s);
-            s
-        });
-        let stats =
-            PlanStats { iterations, tree_size: tree.len(), collision_checks: checks.count, time_s: watch.elapsed_s() };
-        Ok(Plan { route, stats, tree: snapshot })
+        Ok(finish(route_to(tree, last, req.goal), &[tree], self.record_tree, iterations, &checks, &watch))
     }
 }
 
-/// Used by the unit tests of every planner.
-#[cfg(test)]
-pub(crate) mod test_support {
-    use indoorsim_core::{OccupancyGrid, Point};
-
-    use crate::collision::{BruteForceChecker, CollisionChecker};
-    use crate::planner::{Bounds, Plan, PlanRequest};
-
-    /// A 60×40 map: two rooms joined by a door in a wall at x = 30.
-    pub(crate) fn two_rooms() -> OccupancyGrid {
-        let mut g = OccupancyGrid::new_free(60, 40);
-        for y in 0..40 {
-            if !(18..22).contains(&y) {
-                g.cells_mut()[y * 60 + 30] = 1;
-            }
-        }
-        g
-    }
-
-    /// A request from the left room to the right room, λ = 10.
-    pub(crate) fn request(checker: &dyn CollisionChecker) -> PlanRequest<'_> {
-        let mut req = PlanRequest::new(checker, Point::new(5.0, 5.0), Point::new(55.0, 35.0), Bounds::of_map(60, 40));
-        req.range = 10.0;
-        req.goal_tolerance = 10.0;
-        req
-    }
-
-    /// Panics unless `plan` is a valid route for `req` on `checker`.
-    pub(crate) fn assert_valid(plan: &Plan, req: &PlanRequest<'_>, checker: &BruteForceChecker) {
-        assert_eq!(plan.route.first(), Some(&req.start));
-        assert_eq!(plan.route.last(), Some(&req.goal));
-        for w in plan.route.windows(2) {
-            assert!((w[1] - w[0]).norm() <= req.range + 1e-9, "edge longer than λ");
-            assert!(checker.segment_free(w[0], w[1]), "edge {:?} -> {:?} collides", w[0], w[1]);
-        }
-    }
-}
+tree_planner!(
+    Rrt,
+    "rrt",
+    "one goal-biased tree from the start; stops at the first route",
+    "S. M. LaValle, Rapidly-exploring random trees, 1998"
+);
 
 #[cfg(test)]
 mod tests {
-    use super::test_support::*;
     use super::*;
     use crate::collision::BruteForceChecker;
+    use crate::planner::Planner;
+    use crate::test_support::*;
     use indoorsim_core::{Point, Real};
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;

@@ -16,11 +16,12 @@
 //!       the goal tree's path reversed. Otherwise swap the trees' roles.
 //! 3. No meeting within the budget → `BudgetExhausted`.
 
-use indoorsim_core::Point;
+use indoorsim_core::{Point, Real};
 
-use crate::params::RrtConnectParams;
-use crate::planner::{Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, TreeSnapshot};
-use crate::steer::{Checks, Stopwatch, sample_uniform, steer};
+use crate::grow::{Plain, extend, extend_from, finish, goal_from_start, tree_planner};
+use crate::params::{Params, RrtConnectParams};
+use crate::planner::{Plan, PlanError, PlanRequest};
+use crate::steer::{Checks, Stopwatch, sample_uniform};
 use crate::tree::{Extend, Tree};
 
 /// The RRT-Connect planner (`rrt-connect`). Buffers are kept between calls.
@@ -47,24 +48,6 @@ pub struct RrtConnect {
     scratch: Vec<Point>,
 }
 
-/// `extend` one tree toward `target`: the new vertex is added unless it is
-/// the target itself (then `Reached` names the vertex it connects from).
-fn extend(tree: &mut Tree, checks: &mut Checks<'_>, target: Point, range: f64) -> Extend {
-    let nearest = tree.nearest(target);
-    let from = tree.point(nearest);
-    let new = steer(from, target, range);
-    if new == from {
-        return Extend::Reached(nearest);
-    }
-    if !checks.segment(from, new) {
-        return Extend::Trapped;
-    }
-    if new == target {
-        return Extend::Reached(nearest);
-    }
-    Extend::Advanced(tree.add(new, nearest, tree.cost(nearest) + (new - from).norm()))
-}
-
 /// `connect`: extend `tree` toward `target` in λ steps until trapped or
 /// reached; returns the vertex that reaches `target`. Terminates because
 /// every advance lands λ closer to `target`.
@@ -74,23 +57,18 @@ fn extend(tree: &mut Tree, checks: &mut Checks<'_>, target: Point, range: f64) -
 /// so it is the nearest for the next step (the same squared distance the
 /// index compares; if rounding ever made it not strictly nearer, the index
 /// is asked again).
-fn connect(tree: &mut Tree, checks: &mut Checks<'_>, target: Point, range: f64) -> Option<usize> {
+fn connect(tree: &mut Tree, checks: &mut Checks<'_>, target: Point, range: Real) -> Option<usize> {
     let mut nearest = tree.nearest(target);
     loop {
         let from = tree.point(nearest);
-        let new = steer(from, target, range);
-        if new == from {
-            return Some(nearest);
+        match extend_from(tree, checks, &mut Plain, nearest, target, range, target) {
+            Extend::Trapped => return None,
+            Extend::Reached(v) => return Some(v),
+            Extend::Advanced(added) => {
+                let closer = (tree.point(added) - target).norm_squared() < (from - target).norm_squared();
+                nearest = if closer { added } else { tree.nearest(target) };
+            }
         }
-        if !checks.segment(from, new) {
-            return None;
-        }
-        if new == target {
-            return Some(nearest);
-        }
-        let added = tree.add(new, nearest, tree.cost(nearest) + (new - from).norm());
-        nearest =
-            if (new - target).norm_squared() < (from - target).norm_squared() { added } else { tree.nearest(target) };
     }
 }
 
@@ -98,7 +76,12 @@ impl RrtConnect {
     /// An RRT-Connect with `params`.
     pub fn new(params: RrtConnectParams) -> Result<Self, PlanError> {
         params.validate()?;
-        Ok(Self { params, ..Self::default() })
+        Ok(Self::with_params(params))
+    }
+
+    /// An RRT-Connect with `params`, already validated.
+    pub(crate) fn with_params(params: RrtConnectParams) -> Self {
+        Self { params, ..Self::default() }
     }
 
     /// The route through start-tree vertex `a` and goal-tree vertex `b`.
@@ -111,50 +94,28 @@ impl RrtConnect {
         route.extend(self.scratch.iter().rev().skip(shared));
         route
     }
-}
 
-impl Planner for RrtConnect {
-    fn name(&self) -> &'static str {
-        "rrt-connect"
-    }
-
-    fn info(&self) -> PlannerInfo {
-        PlannerInfo {
-            name: self.name(),
-            summary: "two trees (start, goal) that alternately extend and greedily connect",
-            reference: "J. J. Kuffner, S. M. LaValle, RRT-Connect, ICRA 2000",
-            params: self.params.describe(),
-        }
-    }
-
-    fn set_record_tree(&mut self, on: bool) {
-        self.record_tree = on;
-    }
-
-    fn set_param(&mut self, name: &str, value: &str) -> Result<(), PlanError> {
-        self.params.set(name, value)
-    }
-
-    fn plan(&mut self, req: &PlanRequest<'_>, rng: &mut dyn rand::Rng) -> Result<Plan, PlanError> {
+    /// Steps 1–3 of the module doc.
+    fn search(&mut self, req: &PlanRequest<'_>, rng: &mut dyn rand::Rng) -> Result<Plan, PlanError> {
         let watch = Stopwatch::start();
         let mut checks = Checks::for_request(req)?;
         let range = req.range;
         self.trees[0].reset(req.start, &req.bounds, range);
         self.trees[1].reset(req.goal, &req.bounds, range);
 
-        let mut meeting = None;
-        if (req.goal - req.start).norm() <= req.goal_try_radius() && checks.segment(req.start, req.goal) {
-            meeting = Some((0, 0));
-        }
+        let mut meeting = goal_from_start(&self.trees[0], &mut checks, &mut Plain, req).then_some((0, 0));
         let mut iterations = 0;
         let mut grow = 0;
         while meeting.is_none() && iterations < req.budget.max_samples {
+            if watch.out_of_time(&req.budget, iterations) {
+                return Err(Stopwatch::time_limit(&req.budget, iterations));
+            }
             iterations += 1;
             let target = sample_uniform(rng, &req.bounds);
             let (first, second) = self.trees.split_at_mut(1);
             let (tree, other) =
                 if grow == 0 { (&mut first[0], &mut second[0]) } else { (&mut second[0], &mut first[0]) };
-            let new = match extend(tree, &mut checks, target, range) {
+            let new = match extend(tree, &mut checks, &mut Plain, target, range, target) {
                 Extend::Trapped => None,
                 Extend::Advanced(v) => Some(v),
                 Extend::Reached(v) if tree.point(v) == target => Some(v),
@@ -175,26 +136,23 @@ impl Planner for RrtConnect {
             return Err(PlanError::BudgetExhausted { samples: iterations });
         };
         let route = self.route_through(a, b);
-        let snapshot = self.record_tree.then(|| {
-            let mut s = TreeSnapshot::default();
-            self.trees.iter().for_each(|t| t.append_edges(&mut s));
-            s
-        });
-        let stats = PlanStats {
-            iterations,
-            tree_size: self.trees[0].len() + self.trees[1].len(),
-            collision_checks: checks.count,
-            time_s: watch.elapsed_s(),
-        };
-        Ok(Plan { route, stats, tree: snapshot })
+        Ok(finish(route, &[&self.trees[0], &self.trees[1]], self.record_tree, iterations, &checks, &watch))
     }
 }
+
+tree_planner!(
+    RrtConnect,
+    "rrt-connect",
+    "two trees (start, goal) that alternately extend and greedily connect",
+    "J. J. Kuffner, S. M. LaValle, RRT-Connect, ICRA 2000"
+);
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::collision::BruteForceChecker;
-    use crate::rrt::test_support::*;
+    use crate::planner::Planner;
+    use crate::test_support::*;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
 
@@ -218,9 +176,18 @@ mod tests {
         let mut checks = Checks::for_request(&req).unwrap();
         let mut tree = Tree::default();
         tree.reset(Point::new(25.0, 5.0), &req.bounds, 10.0);
-        assert_eq!(extend(&mut tree, &mut checks, Point::new(35.0, 5.0), 10.0), Extend::Trapped);
-        assert_eq!(extend(&mut tree, &mut checks, Point::new(25.0, 25.0), 10.0), Extend::Advanced(1));
-        assert_eq!(extend(&mut tree, &mut checks, Point::new(28.0, 19.0), 10.0), Extend::Reached(1));
+        assert_eq!(
+            extend(&mut tree, &mut checks, &mut Plain, Point::new(35.0, 5.0), 10.0, Point::new(35.0, 5.0)),
+            Extend::Trapped
+        );
+        assert_eq!(
+            extend(&mut tree, &mut checks, &mut Plain, Point::new(25.0, 25.0), 10.0, Point::new(25.0, 25.0)),
+            Extend::Advanced(1)
+        );
+        assert_eq!(
+            extend(&mut tree, &mut checks, &mut Plain, Point::new(28.0, 19.0), 10.0, Point::new(28.0, 19.0)),
+            Extend::Reached(1)
+        );
         assert_eq!(connect(&mut tree, &mut checks, Point::new(25.0, 38.0), 10.0), Some(3));
         assert_eq!(tree.len(), 4);
     }

@@ -26,9 +26,11 @@
 use indoorsim_core::{Point, Real, wrap_angle};
 
 use crate::collision::TimedChecker;
-use crate::params::RrtDynamicParams;
-use crate::planner::{Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, TreeSnapshot};
-use crate::steer::{Checks, Stopwatch, push_goal, sample, steer};
+use crate::grow::{finish, route_to, tree_planner};
+use crate::params::{Params, RrtDynamicParams};
+use crate::planner::{Plan, PlanError, PlanRequest};
+use crate::rrt_star::{Costs, Neighbours, Star, refine};
+use crate::steer::{Checks, Stopwatch};
 use crate::tree::Tree;
 
 /// The RRT-Dynamic planner (`rrt-dynamic`). Buffers are kept between calls.
@@ -52,12 +54,17 @@ pub struct RrtDynamic {
     tree: Tree,
     /// Arrival heading of each vertex, radians.
     heading: Vec<Real>,
-    near: Vec<u32>,
-    candidates: Vec<(Real, u32)>,
+    neighbours: Neighbours,
+    scratch: Scratch,
+    goal_parents: Vec<u32>,
+}
+
+/// Buffers of `rewire` and of the route re-check, kept across calls.
+#[derive(Debug, Default)]
+struct Scratch {
     children: Vec<u32>,
     deltas: Vec<Real>,
     subtree: Vec<u32>,
-    goal_parents: Vec<u32>,
     path: Vec<u32>,
 }
 
@@ -102,11 +109,124 @@ fn direction(p: Point, q: Point) -> Real {
     (q.y - p.y).atan2(q.x - p.x)
 }
 
+/// RRT-Dynamic's costs for RRT*'s steps: arrival times over timed edges
+/// (step 3 of the module doc).
+struct Arrivals<'s, 'r, 'a> {
+    timing: Timing<'r, 'a>,
+    heading: &'s mut Vec<Real>,
+    scratch: &'s mut Scratch,
+}
+
+impl Arrivals<'_, '_, '_> {
+    /// Re-checks the timed edges root → … → `last` → goal with the current
+    /// times; true when all are free.
+    fn route_still_free(&mut self, checks: &mut Checks<'_>, tree: &Tree, last: usize) -> bool {
+        if self.timing.timed.is_none() {
+            return true; // static edges do not change with time
+        }
+        let path = &mut self.scratch.path;
+        path.clear();
+        let mut i = Some(last);
+        while let Some(k) = i {
+            path.push(k as u32);
+            i = tree.parent(k);
+        }
+        for w in path.windows(2).rev() {
+            let (child, parent) = (w[0] as usize, w[1] as usize);
+            let (pp, hp, tp) = (tree.point(parent), self.heading[parent], tree.cost(parent));
+            if !self.timing.edge_free(checks, pp, hp, tp, tree.point(child)) {
+                return false;
+            }
+        }
+        self.edge_free(checks, tree, last, self.timing.req.goal)
+    }
+
+    /// Picks the goal vertex with the earliest goal arrival whose route still
+    /// checks free; drops the ones that fail (step 4 of the module doc).
+    fn extract(&mut self, checks: &mut Checks<'_>, tree: &Tree, goal_parents: &mut Vec<u32>) -> Option<usize> {
+        let goal = self.timing.req.goal;
+        while !goal_parents.is_empty() {
+            let (k, _) = goal_parents
+                .iter()
+                .map(|&v| self.via(tree, v as usize, goal))
+                .enumerate()
+                .min_by(|a, b| a.1.total_cmp(&b.1))?;
+            let v = goal_parents[k] as usize;
+            if self.route_still_free(checks, tree, v) {
+                return Some(v);
+            }
+            goal_parents.swap_remove(k);
+        }
+        None
+    }
+}
+
+impl Costs for Arrivals<'_, '_, '_> {
+    const NEAREST_CHECKED_FIRST: bool = false;
+
+    /// Arrival time at `q` through vertex `i`.
+    fn via(&self, tree: &Tree, i: usize, q: Point) -> Real {
+        let (turn, travel) = self.timing.durations(tree.point(i), self.heading[i], q);
+        tree.cost(i) + turn + travel
+    }
+
+    fn edge_free(&mut self, checks: &mut Checks<'_>, tree: &Tree, i: usize, q: Point) -> bool {
+        self.timing.edge_free(checks, tree.point(i), self.heading[i], tree.cost(i), q)
+    }
+
+    fn add(&mut self, tree: &mut Tree, p: Point, parent: usize, time: Real) -> usize {
+        self.heading.push(direction(tree.point(parent), p));
+        tree.add(p, parent, time)
+    }
+
+    /// Moves `x` under `v` if that makes `x` arrive earlier and no child of
+    /// `x` later; shifts the subtree's arrival times.
+    fn rewire_one(&mut self, checks: &mut Checks<'_>, tree: &mut Tree, v: usize, x: usize) {
+        let (pv, px) = (tree.point(v), tree.point(x));
+        let t_x = self.via(tree, v, px);
+        if t_x >= tree.cost(x) {
+            return;
+        }
+        let h_x = direction(pv, px);
+        let Scratch { children, deltas, subtree, .. } = &mut *self.scratch;
+        tree.children(x, children);
+        deltas.clear();
+        for &c in children.iter() {
+            let c = c as usize;
+            let (turn, travel) = self.timing.durations(px, h_x, tree.point(c));
+            let delta = t_x + turn + travel - tree.cost(c);
+            if delta > 0.0 {
+                return;
+            }
+            deltas.push(delta);
+        }
+        if !self.timing.edge_free(checks, pv, self.heading[v], tree.cost(v), px) {
+            return;
+        }
+        tree.reparent(x, v, t_x);
+        self.heading[x] = h_x;
+        for (&c, &delta) in children.iter().zip(deltas.iter()) {
+            let c = c as usize;
+            tree.descendants(c, subtree);
+            subtree.push(c as u32);
+            for &d in subtree.iter() {
+                let d = d as usize;
+                tree.set_cost(d, tree.cost(d) + delta);
+            }
+        }
+    }
+}
+
 impl RrtDynamic {
     /// An RRT-Dynamic with `params`, validated.
     pub fn new(params: RrtDynamicParams) -> Result<Self, PlanError> {
         params.validate()?;
-        Ok(Self { params, ..Self::default() })
+        Ok(Self::with_params(params))
+    }
+
+    /// An RRT-Dynamic with `params`, already validated.
+    pub(crate) fn with_params(params: RrtDynamicParams) -> Self {
+        Self { params, ..Self::default() }
     }
 
     /// The current parameters.
@@ -114,235 +234,50 @@ impl RrtDynamic {
         &self.params
     }
 
-    fn add(&mut self, p: Point, parent: usize, time: Real) -> usize {
-        let h = direction(self.tree.point(parent), p);
-        self.heading.push(h);
-        self.tree.add(p, parent, time)
-    }
-
-    /// Arrival time at `q` through vertex `i`.
-    fn arrival_via(&self, timing: &Timing<'_, '_>, i: usize, q: Point) -> Real {
-        let (turn, travel) = timing.durations(self.tree.point(i), self.heading[i], q);
-        self.tree.cost(i) + turn + travel
-    }
-
-    /// One iteration after sampling `target`; returns the vertex whose goal
-    /// edge is free, if any.
-    fn grow(&mut self, checks: &mut Checks<'_>, timing: &Timing<'_, '_>, target: Point) -> Option<usize> {
-        let req = timing.req;
-        let nearest = self.tree.nearest(target);
-        let from = self.tree.point(nearest);
-        let new = steer(from, target, req.range);
-        if new == from {
-            return None;
-        }
-        if new == req.goal {
-            let free = timing.edge_free(checks, from, self.heading[nearest], self.tree.cost(nearest), new);
-            return free.then_some(nearest);
-        }
-        let radius = self.params.radius(self.tree.len() + 1, req.bounds.area(), req.range);
-        self.tree.near(new, radius, &mut self.near);
-
-        // choose_parent: the earliest free arrival among near vertices and the nearest.
-        self.candidates.clear();
-        self.candidates.push((self.arrival_via(timing, nearest, new), nearest as u32));
-        for k in 0..self.near.len() {
-            let i = self.near[k] as usize;
-            if i != nearest {
-                self.candidates.push((self.arrival_via(timing, i, new), i as u32));
-            }
-        }
-        self.candidates.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        let mut parent = None;
-        for k in 0..self.candidates.len() {
-            let (t, i) = self.candidates[k];
-            let i = i as usize;
-            if timing.edge_free(checks, self.tree.point(i), self.heading[i], self.tree.cost(i), new) {
-                parent = Some((t, i));
-                break;
-            }
-        }
-        let (t_new, parent) = parent?;
-        let node = self.add(new, parent, t_new);
-        for k in 0..self.near.len() {
-            let x = self.near[k] as usize;
-            if x != parent && x != 0 {
-                self.rewire(checks, timing, node, x);
-            }
-        }
-        let free_goal = (req.goal - new).norm() <= req.goal_try_radius()
-            && timing.edge_free(checks, new, self.heading[node], t_new, req.goal);
-        free_goal.then_some(node)
-    }
-
-    /// `rewire`: moves `x` under `v` if that makes `x` arrive earlier and no
-    /// child of `x` later; shifts the subtree's arrival times.
-    fn rewire(&mut self, checks: &mut Checks<'_>, timing: &Timing<'_, '_>, v: usize, x: usize) {
-        let (pv, px) = (self.tree.point(v), self.tree.point(x));
-        let t_x = self.arrival_via(timing, v, px);
-        if t_x >= self.tree.cost(x) {
-            return;
-        }
-        let h_x = direction(pv, px);
-        self.tree.children(x, &mut self.children);
-        self.deltas.clear();
-        for &c in &self.children {
-            let c = c as usize;
-            let (turn, travel) = timing.durations(px, h_x, self.tree.point(c));
-            let delta = t_x + turn + travel - self.tree.cost(c);
-            if delta > 0.0 {
-                return;
-            }
-            self.deltas.push(delta);
-        }
-        if !timing.edge_free(checks, pv, self.heading[v], self.tree.cost(v), px) {
-            return;
-        }
-        self.tree.reparent(x, v, t_x);
-        self.heading[x] = h_x;
-        for k in 0..self.children.len() {
-            let (c, delta) = (self.children[k] as usize, self.deltas[k]);
-            self.tree.descendants(c, &mut self.subtree);
-            self.subtree.push(c as u32);
-            for &d in &self.subtree {
-                let d = d as usize;
-                self.tree.set_cost(d, self.tree.cost(d) + delta);
-            }
-        }
-    }
-
-    /// Re-checks the timed edges root → … → `last` → goal with the current
-    /// times; true when all are free.
-    fn route_still_free(&mut self, checks: &mut Checks<'_>, timing: &Timing<'_, '_>, last: usize) -> bool {
-        if timing.timed.is_none() {
-            return true; // static edges do not change with time
-        }
-        self.path.clear();
-        let mut i = Some(last);
-        while let Some(k) = i {
-            self.path.push(k as u32);
-            i = self.tree.parent(k);
-        }
-        for w in self.path.windows(2).rev() {
-            let (child, parent) = (w[0] as usize, w[1] as usize);
-            let (pp, hp, tp) = (self.tree.point(parent), self.heading[parent], self.tree.cost(parent));
-            if !timing.edge_free(checks, pp, hp, tp, self.tree.point(child)) {
-                return false;
-            }
-        }
-        timing.edge_free(checks, self.tree.point(last), self.heading[last], self.tree.cost(last), timing.req.goal)
-    }
-}
-
-impl Planner for RrtDynamic {
-    fn name(&self) -> &'static str {
-        "rrt-dynamic"
-    }
-
-    fn predicts_movers(&self) -> bool {
-        true
-    }
-
-    fn info(&self) -> PlannerInfo {
-        PlannerInfo {
-            name: self.name(),
-            summary: "RRT* over timed turn-and-travel edges, checked against predicted movers",
-            reference: "S. Karaman, E. Frazzoli, IJRR 2011 (RRT*), with time-parameterised edge checks",
-            params: self.params.describe(),
-        }
-    }
-
-    fn set_record_tree(&mut self, on: bool) {
-        self.record_tree = on;
-    }
-
-    fn set_param(&mut self, name: &str, value: &str) -> Result<(), PlanError> {
-        self.params.set_for("rrt-dynamic", name, value)
-    }
-
-    fn plan(&mut self, req: &PlanRequest<'_>, rng: &mut dyn rand::Rng) -> Result<Plan, PlanError> {
+    /// Steps 1–4 of the module doc.
+    fn search(&mut self, req: &PlanRequest<'_>, rng: &mut dyn rand::Rng) -> Result<Plan, PlanError> {
         let watch = Stopwatch::start();
         let mut checks = Checks::for_request(req)?;
         req.validate_motion()?;
-        let timing = Timing { req, timed: req.timed };
-        let (goal, reach) = (req.goal, req.goal_try_radius());
         self.tree.reset(req.start, &req.bounds, req.range);
         self.heading.clear();
         self.heading.push(req.start_heading);
-        self.goal_parents.clear();
-
-        let mut first_solution = None;
-        if (goal - req.start).norm() <= reach && timing.edge_free(&mut checks, req.start, req.start_heading, 0.0, goal)
-        {
-            self.goal_parents.push(0);
-            first_solution = Some(0);
-        }
-        let mut iterations = 0;
-        let last = loop {
-            let refined = first_solution.is_some_and(|f| iterations >= f + self.params.refine_samples);
-            if refined || iterations >= req.budget.max_samples {
-                if let Some(last) = self.extract(&mut checks, &timing) {
-                    break last;
-                }
-                if iterations >= req.budget.max_samples {
-                    return Err(PlanError::BudgetExhausted { samples: iterations });
-                }
-                first_solution = None;
-            }
-            iterations += 1;
-            let target = sample(rng, &req.bounds, goal, self.params.goal_bias);
-            if let Some(v) = self.grow(&mut checks, &timing, target) {
-                if !self.goal_parents.contains(&(v as u32)) {
-                    self.goal_parents.push(v as u32);
-                }
-                first_solution.get_or_insert(iterations);
-            }
+        let arrivals = Arrivals {
+            timing: Timing { req, timed: req.timed },
+            heading: &mut self.heading,
+            scratch: &mut self.scratch,
         };
-        let mut route = Vec::with_capacity(32);
-        self.tree.path_to(last, &mut route);
-        push_goal(&mut route, goal);
-        let snapshot = self.record_tree.then(|| {
-            let mut s = TreeSnapshot::default();
-            self.tree.append_edges(&mut s);
-            s
-        });
-        let stats = PlanStats {
-            iterations,
-            tree_size: self.tree.len(),
-            collision_checks: checks.count,
-            time_s: watch.elapsed_s(),
-        };
-        Ok(Plan { route, stats, tree: snapshot })
+        let mut join = Star::new(arrivals, &self.params, req, &mut self.neighbours);
+        let (last, iterations) = refine(
+            &mut self.tree,
+            &mut checks,
+            &mut join,
+            req,
+            rng,
+            &self.params,
+            &mut self.goal_parents,
+            &watch,
+            |join, checks, tree, goal_parents| join.costs.extract(checks, tree, goal_parents),
+        )?;
+        let route = route_to(&self.tree, last, req.goal);
+        Ok(finish(route, &[&self.tree], self.record_tree, iterations, &checks, &watch))
     }
 }
 
-impl RrtDynamic {
-    /// Picks the goal vertex with the earliest goal arrival whose route still
-    /// checks free; drops the ones that fail.
-    fn extract(&mut self, checks: &mut Checks<'_>, timing: &Timing<'_, '_>) -> Option<usize> {
-        let goal = timing.req.goal;
-        while !self.goal_parents.is_empty() {
-            let (k, _) = self
-                .goal_parents
-                .iter()
-                .map(|&v| self.arrival_via(timing, v as usize, goal))
-                .enumerate()
-                .min_by(|a, b| a.1.total_cmp(&b.1))?;
-            let v = self.goal_parents[k] as usize;
-            if self.route_still_free(checks, timing, v) {
-                return Some(v);
-            }
-            self.goal_parents.swap_remove(k);
-        }
-        None
-    }
-}
+tree_planner!(
+    RrtDynamic,
+    "rrt-dynamic",
+    "RRT* over timed turn-and-travel edges, checked against predicted movers",
+    "S. Karaman, E. Frazzoli, IJRR 2011 (RRT*), with time-parameterised edge checks",
+    predicts_movers: true
+);
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::collision::{BruteForceChecker, CollisionChecker, point_segment_distance};
-    use crate::rrt::test_support::*;
+    use crate::planner::Planner;
+    use crate::test_support::*;
     use indoorsim_core::OccupancyGrid;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
@@ -473,13 +408,18 @@ mod tests {
         let req = corridor_request(&disc);
         let mut planner = RrtDynamic::default();
         planner.plan(&req, &mut ChaCha8Rng::seed_from_u64(4)).unwrap();
-        let timing = Timing { req: &req, timed: req.timed };
+        let mut scratch = Scratch::default();
+        let arrivals = Arrivals {
+            timing: Timing { req: &req, timed: req.timed },
+            heading: &mut planner.heading,
+            scratch: &mut scratch,
+        };
         let t = &planner.tree;
         for i in 1..t.len() {
             let p = t.parent(i).unwrap();
-            let expected = planner.arrival_via(&timing, p, t.point(i));
+            let expected = arrivals.via(t, p, t.point(i));
             assert!((t.cost(i) - expected).abs() < 1e-9, "arrival of {i} is not parent's + edge time");
-            assert!((planner.heading[i] - direction(t.point(p), t.point(i))).abs() < 1e-12);
+            assert!((arrivals.heading[i] - direction(t.point(p), t.point(i))).abs() < 1e-12);
         }
     }
 

@@ -25,9 +25,10 @@
 
 use indoorsim_core::{Point, Real};
 
-use crate::params::RrtStarParams;
-use crate::planner::{Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, TreeSnapshot};
-use crate::steer::{Checks, Stopwatch, push_goal, sample, steer};
+use crate::grow::{Join, finish, goal_from_start, grow, route_to, tree_planner};
+use crate::params::{Params, RrtStarParams};
+use crate::planner::{Plan, PlanError, PlanRequest};
+use crate::steer::{Checks, Stopwatch, sample};
 use crate::tree::Tree;
 
 /// The RRT* planner (`rrt-star`). Buffers are kept between calls.
@@ -49,29 +50,20 @@ pub struct RrtStar {
     params: RrtStarParams,
     record_tree: bool,
     tree: Tree,
-    near: Vec<u32>,
-    /// Edge length from the new vertex to each of `near`, cells.
-    lengths: Vec<Real>,
-    candidates: Vec<(Real, u32)>,
+    neighbours: Neighbours,
     goal_parents: Vec<u32>,
-}
-
-/// What one growth step did.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Grow {
-    /// Nothing added (blocked edge or degenerate sample).
-    Nothing,
-    /// The steered point was the goal; the edge from this vertex is free.
-    GoalFrom(usize),
-    /// A vertex was added at this index.
-    Added(usize),
 }
 
 impl RrtStar {
     /// An RRT* with `params`, validated.
     pub fn new(params: RrtStarParams) -> Result<Self, PlanError> {
         params.validate()?;
-        Ok(Self { params, ..Self::default() })
+        Ok(Self::with_params(params))
+    }
+
+    /// An RRT* with `params`, already validated.
+    pub(crate) fn with_params(params: RrtStarParams) -> Self {
+        Self { params, ..Self::default() }
     }
 
     /// The current parameters.
@@ -79,136 +71,240 @@ impl RrtStar {
         &self.params
     }
 
-    /// One iteration after sampling `target`: steer, choose the parent, rewire.
-    fn grow(&mut self, checks: &mut Checks<'_>, req: &PlanRequest<'_>, target: Point) -> Grow {
-        let tree = &mut self.tree;
-        let nearest = tree.nearest(target);
-        let from = tree.point(nearest);
-        let new = steer(from, target, req.range);
-        if new == from {
-            return Grow::Nothing;
-        }
-        if new == req.goal {
-            return if checks.segment(from, new) { Grow::GoalFrom(nearest) } else { Grow::Nothing };
-        }
-        if !checks.segment(from, new) {
-            return Grow::Nothing;
-        }
-        let radius = self.params.radius(tree.len() + 1, req.bounds.area(), req.range);
-        tree.near(new, radius, &mut self.near);
-
-        // Edge lengths to the near vertices, computed once for both loops.
-        self.lengths.clear();
-        self.lengths.extend(self.near.iter().map(|&i| (new - tree.point(i as usize)).norm()));
-
-        // choose_parent: cheapest near vertex with a free edge.
-        let mut best = (tree.cost(nearest) + (new - from).norm(), nearest);
-        self.candidates.clear();
-        for (&i, &length) in self.near.iter().zip(&self.lengths) {
-            let i = i as usize;
-            let c = tree.cost(i) + length;
-            if i != nearest && c < best.0 {
-                self.candidates.push((c, i as u32));
-            }
-        }
-        self.candidates.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        for &(c, i) in &self.candidates {
-            if checks.segment(tree.point(i as usize), new) {
-                best = (c, i as usize);
-                break;
-            }
-        }
-        let node = tree.add(new, best.1, best.0);
-
-        // rewire: near vertices that get cheaper through `node`.
-        for (&i, &length) in self.near.iter().zip(&self.lengths) {
-            let i = i as usize;
-            if i == best.1 {
-                continue;
-            }
-            let c = best.0 + length;
-            if c < tree.cost(i) && checks.segment(new, tree.point(i)) {
-                tree.reparent(i, node, c);
-                tree.propagate_lengths(i);
-            }
-        }
-        Grow::Added(node)
+    /// Steps 1–3 of the module doc.
+    fn search(&mut self, req: &PlanRequest<'_>, rng: &mut dyn rand::Rng) -> Result<Plan, PlanError> {
+        let watch = Stopwatch::start();
+        let mut checks = Checks::for_request(req)?;
+        self.tree.reset(req.start, &req.bounds, req.range);
+        let mut join = Star::new(Lengths, &self.params, req, &mut self.neighbours);
+        let (last, iterations) = refine(
+            &mut self.tree,
+            &mut checks,
+            &mut join,
+            req,
+            rng,
+            &self.params,
+            &mut self.goal_parents,
+            &watch,
+            |_, _, tree, goal_parents| cheapest_goal_parent(tree, goal_parents, req.goal),
+        )?;
+        let route = route_to(&self.tree, last, req.goal);
+        Ok(finish(route, &[&self.tree], self.record_tree, iterations, &checks, &watch))
     }
 }
 
-impl Planner for RrtStar {
-    fn name(&self) -> &'static str {
-        "rrt-star"
+tree_planner!(
+    RrtStar,
+    "rrt-star",
+    "RRT with choose-best-parent and rewiring; refines after the first route",
+    "S. Karaman, E. Frazzoli, Sampling-based algorithms for optimal motion planning, IJRR 2011"
+);
+
+/// What RRT*'s two steps need to know about costs: RRT* uses path length
+/// ([`Lengths`]), RRT-Dynamic arrival time.
+pub(crate) trait Costs {
+    /// Whether the edge from the nearest vertex is checked before `near`
+    /// (RRT*'s order: it is then `choose_parent`'s fallback, not checked
+    /// again) or only as one of the candidates (RRT-Dynamic).
+    const NEAREST_CHECKED_FIRST: bool;
+
+    /// Cost of reaching `q` through vertex `i`.
+    fn via(&self, tree: &Tree, i: usize, q: Point) -> Real;
+
+    /// Whether the edge from vertex `i` to `q` is free.
+    fn edge_free(&mut self, checks: &mut Checks<'_>, tree: &Tree, i: usize, q: Point) -> bool;
+
+    /// Adds the vertex `p` under `parent` at cost `cost`.
+    fn add(&mut self, tree: &mut Tree, p: Point, parent: usize, cost: Real) -> usize {
+        tree.add(p, parent, cost)
     }
 
-    fn info(&self) -> PlannerInfo {
-        PlannerInfo {
-            name: self.name(),
-            summary: "RRT with choose-best-parent and rewiring; refines after the first route",
-            reference: "S. Karaman, E. Frazzoli, Sampling-based algorithms for optimal motion planning, IJRR 2011",
-            params: self.params.describe(),
+    /// `rewire` one near vertex `x`: moves it under `v` when that is cheaper
+    /// (and allowed) through a free edge, updating its subtree.
+    fn rewire_one(&mut self, checks: &mut Checks<'_>, tree: &mut Tree, v: usize, x: usize);
+}
+
+/// RRT*'s costs: path length, static edges.
+#[derive(Debug)]
+pub(crate) struct Lengths;
+
+impl Costs for Lengths {
+    const NEAREST_CHECKED_FIRST: bool = true;
+
+    fn via(&self, tree: &Tree, i: usize, q: Point) -> Real {
+        tree.cost(i) + (q - tree.point(i)).norm()
+    }
+
+    fn edge_free(&mut self, checks: &mut Checks<'_>, tree: &Tree, i: usize, q: Point) -> bool {
+        checks.segment(tree.point(i), q)
+    }
+
+    fn rewire_one(&mut self, checks: &mut Checks<'_>, tree: &mut Tree, v: usize, x: usize) {
+        let c = self.via(tree, v, tree.point(x));
+        if c < tree.cost(x) && checks.segment(tree.point(v), tree.point(x)) {
+            tree.reparent(x, v, c);
+            tree.propagate_lengths(x);
         }
     }
+}
 
-    fn set_record_tree(&mut self, on: bool) {
-        self.record_tree = on;
+/// The buffers of `near` and `choose_parent`, kept across calls.
+#[derive(Debug, Default)]
+pub(crate) struct Neighbours {
+    near: Vec<u32>,
+    candidates: Vec<(Real, u32)>,
+}
+
+/// RRT*'s [`Join`] over costs `C`: `near`, `choose_parent`, add, `rewire`
+/// (steps 2.2–2.5 of the module doc).
+#[derive(Debug)]
+pub(crate) struct Star<'b, C> {
+    pub(crate) costs: C,
+    params: &'b RrtStarParams,
+    area: Real,
+    range: Real,
+    neighbours: &'b mut Neighbours,
+}
+
+impl<'b, C: Costs> Star<'b, C> {
+    /// The join of one call of `req`.
+    pub(crate) fn new(
+        costs: C,
+        params: &'b RrtStarParams,
+        req: &PlanRequest<'_>,
+        neighbours: &'b mut Neighbours,
+    ) -> Self {
+        Self { costs, params, area: req.bounds.area(), range: req.range, neighbours }
+    }
+}
+
+impl<C: Costs> Join for Star<'_, C> {
+    fn edge_free(&mut self, checks: &mut Checks<'_>, tree: &Tree, i: usize, q: Point) -> bool {
+        self.costs.edge_free(checks, tree, i, q)
     }
 
-    fn set_param(&mut self, name: &str, value: &str) -> Result<(), PlanError> {
-        self.params.set(name, value)
-    }
-
-    fn plan(&mut self, req: &PlanRequest<'_>, rng: &mut dyn rand::Rng) -> Result<Plan, PlanError> {
-        let watch = Stopwatch::start();
-        let mut checks = Checks::for_request(req)?;
-        let (goal, reach) = (req.goal, req.goal_try_radius());
-        self.tree.reset(req.start, &req.bounds, req.range);
-        self.goal_parents.clear();
-
-        let mut first_solution = None;
-        if (goal - req.start).norm() <= reach && checks.segment(req.start, goal) {
-            self.goal_parents.push(0);
-            first_solution = Some(0);
+    fn join(&mut self, checks: &mut Checks<'_>, tree: &mut Tree, nearest: usize, new: Point) -> Option<usize> {
+        if C::NEAREST_CHECKED_FIRST && !self.costs.edge_free(checks, tree, nearest, new) {
+            return None;
         }
-        let mut iterations = 0;
-        while iterations < req.budget.max_samples {
-            if first_solution.is_some_and(|f| iterations >= f + self.params.refine_samples) {
-                break;
+        let radius = self.params.radius(tree.len() + 1, self.area, self.range);
+        let Neighbours { near, candidates } = &mut *self.neighbours;
+        tree.near(new, radius, near);
+        let (cost, parent) = choose_parent(&mut self.costs, checks, tree, near, nearest, new, candidates)?;
+        let node = self.costs.add(tree, new, parent, cost);
+        rewire(&mut self.costs, checks, tree, near, node, parent);
+        Some(node)
+    }
+}
+
+/// `choose_parent`: among the `near` vertices and `nearest`, in increasing
+/// cost through them (then index), the first with a free edge to `new`;
+/// returns its cost and index. With [`Costs::NEAREST_CHECKED_FIRST`] only
+/// vertices cheaper than the nearest are tried and the nearest is the
+/// fallback (OMPL's delayed collision checking); otherwise `None` when no
+/// edge is free.
+pub(crate) fn choose_parent<C: Costs>(
+    costs: &mut C,
+    checks: &mut Checks<'_>,
+    tree: &Tree,
+    near: &[u32],
+    nearest: usize,
+    new: Point,
+    candidates: &mut Vec<(Real, u32)>,
+) -> Option<(Real, usize)> {
+    let via_nearest = costs.via(tree, nearest, new);
+    candidates.clear();
+    candidates.push((via_nearest, nearest as u32));
+    for &i in near {
+        let i = i as usize;
+        if i == nearest {
+            continue;
+        }
+        let c = costs.via(tree, i, new);
+        if !C::NEAREST_CHECKED_FIRST || c < via_nearest {
+            candidates.push((c, i as u32));
+        }
+    }
+    candidates.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    candidates
+        .iter()
+        .map(|&(c, i)| (c, i as usize))
+        .find(|&(_, i)| (C::NEAREST_CHECKED_FIRST && i == nearest) || costs.edge_free(checks, tree, i, new))
+}
+
+/// `rewire`: offers every `near` vertex but the root and `node`'s `parent`
+/// a cheaper way through `node` ([`Costs::rewire_one`]).
+pub(crate) fn rewire<C: Costs>(
+    costs: &mut C,
+    checks: &mut Checks<'_>,
+    tree: &mut Tree,
+    near: &[u32],
+    node: usize,
+    parent: usize,
+) {
+    for &x in near {
+        let x = x as usize;
+        if x != parent && x != 0 {
+            costs.rewire_one(checks, tree, node, x);
+        }
+    }
+}
+
+/// The goal parent with the cheapest route (cost-to-come + goal edge).
+fn cheapest_goal_parent(tree: &Tree, goal_parents: &[u32], goal: Point) -> Option<usize> {
+    let goal_cost = |&v: &u32| tree.cost(v as usize) + (goal - tree.point(v as usize)).norm();
+    goal_parents.iter().min_by(|a, b| goal_cost(a).total_cmp(&goal_cost(b))).map(|&v| v as usize)
+}
+
+/// Steps 1–3 of RRT*'s loop, shared with RRT-Dynamic: try the goal from the
+/// start, then `sample` and [`grow`] until `refine_samples` samples after
+/// the first solution, the sample budget or the time cap; remember every
+/// vertex with a free goal edge. `extract` then picks the goal parent of
+/// the route (`None` drops the solutions and the search goes on while
+/// budget remains). Returns that vertex and the samples drawn.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn refine<J: Join>(
+    tree: &mut Tree,
+    checks: &mut Checks<'_>,
+    join: &mut J,
+    req: &PlanRequest<'_>,
+    rng: &mut dyn rand::Rng,
+    params: &RrtStarParams,
+    goal_parents: &mut Vec<u32>,
+    watch: &Stopwatch,
+    mut extract: impl FnMut(&mut J, &mut Checks<'_>, &Tree, &mut Vec<u32>) -> Option<usize>,
+) -> Result<(usize, u64), PlanError> {
+    goal_parents.clear();
+    let mut first_solution = None;
+    if goal_from_start(tree, checks, join, req) {
+        goal_parents.push(0);
+        first_solution = Some(0);
+    }
+    let mut iterations = 0;
+    loop {
+        let refined = first_solution.is_some_and(|f| iterations >= f + params.refine_samples);
+        let exhausted = iterations >= req.budget.max_samples;
+        let timed_out = !(refined || exhausted) && watch.out_of_time(&req.budget, iterations);
+        if refined || exhausted || timed_out {
+            if let Some(last) = extract(join, checks, tree, goal_parents) {
+                return Ok((last, iterations));
             }
-            iterations += 1;
-            let target = sample(rng, &req.bounds, goal, self.params.goal_bias);
-            let connected = match self.grow(&mut checks, req, target) {
-                Grow::Nothing => None,
-                Grow::GoalFrom(v) => Some(v),
-                Grow::Added(v) => {
-                    let p = self.tree.point(v);
-                    ((goal - p).norm() <= reach && checks.segment(p, goal)).then_some(v)
-                }
-            };
-            if let Some(v) = connected {
-                if !self.goal_parents.contains(&(v as u32)) {
-                    self.goal_parents.push(v as u32);
-                }
-                first_solution.get_or_insert(iterations);
+            if exhausted {
+                return Err(PlanError::BudgetExhausted { samples: iterations });
             }
+            if timed_out {
+                return Err(Stopwatch::time_limit(&req.budget, iterations));
+            }
+            first_solution = None;
         }
-
-        let tree = &self.tree;
-        let goal_cost = |&v: &u32| tree.cost(v as usize) + (goal - tree.point(v as usize)).norm();
-        let Some(&last) = self.goal_parents.iter().min_by(|a, b| goal_cost(a).total_cmp(&goal_cost(b))) else {
-            return Err(PlanError::BudgetExhausted { samples: iterations });
-        };
-        let mut route = Vec::with_capacity(32);
-        tree.path_to(last as usize, &mut route);
-        push_goal(&mut route, goal);
-        let snapshot = self.record_tree.then(|| {
-            let mut s = TreeSnapshot::default();
-            tree.append_edges(&mut s);
-            s
-        });
-        let stats =
-            PlanStats { iterations, tree_size: tree.len(), collision_checks: checks.count, time_s: watch.elapsed_s() };
-        Ok(Plan { route, stats, tree: snapshot })
+        iterations += 1;
+        let target = sample(rng, &req.bounds, req.goal, params.goal_bias);
+        if let Some(v) = grow(tree, checks, join, req, target) {
+            if !goal_parents.contains(&(v as u32)) {
+                goal_parents.push(v as u32);
+            }
+            first_solution.get_or_insert(iterations);
+        }
     }
 }
 
@@ -216,9 +312,11 @@ impl Planner for RrtStar {
 mod tests {
     use super::*;
     use crate::collision::{BruteForceChecker, CollisionChecker};
-    use crate::planner::route_length;
-    use crate::rrt::test_support::*;
+    use crate::grow::extend;
+    use crate::planner::{Planner, route_length};
     use crate::steer::sample_uniform;
+    use crate::test_support::*;
+    use crate::tree::Extend;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
 
@@ -251,23 +349,28 @@ mod tests {
     fn rrt_star_costs_and_rewiring_invariants_hold_every_step() {
         let checker = BruteForceChecker::new(two_rooms(), 0.0);
         let req = request(&checker);
-        let mut planner = RrtStar::default();
+        let params = RrtStarParams::default();
+        let mut neighbours = Neighbours::default();
+        let mut tree = Tree::default();
         let mut checks = Checks::for_request(&req).unwrap();
-        planner.tree.reset(req.start, &req.bounds, req.range);
+        tree.reset(req.start, &req.bounds, req.range);
         let mut rng = ChaCha8Rng::seed_from_u64(11);
         let mut added = 0;
         for _ in 0..400 {
             let target = sample_uniform(&mut rng, &req.bounds);
-            let Grow::Added(v) = planner.grow(&mut checks, &req, target) else { continue };
+            let mut join = Star::new(Lengths, &params, &req, &mut neighbours);
+            let Extend::Advanced(v) = extend(&mut tree, &mut checks, &mut join, target, req.range, req.goal) else {
+                continue;
+            };
             added += 1;
-            let t = &planner.tree;
+            let t = &tree;
             for i in 1..t.len() {
                 let p = t.parent(i).unwrap();
                 let expected = t.cost(p) + (t.point(i) - t.point(p)).norm();
                 assert!((t.cost(i) - expected).abs() < 1e-9, "cost of {i} is not parent's + edge");
             }
             let pv = t.point(v);
-            for &y in &planner.near {
+            for &y in &neighbours.near {
                 let y = y as usize;
                 let edge = (t.point(y) - pv).norm();
                 if checker.segment_free(t.point(y), pv) {

@@ -28,12 +28,11 @@
 //! IJRR 2007 (here deterministic: the farthest visible point, not a random
 //! pair).
 
-use std::sync::{Mutex, PoisonError};
-
 use indoorsim_core::{Point, Real};
 
 use crate::collision::CollisionChecker;
 use crate::planner::{Plan, PlanError, PlanRequest, Planner, PlannerInfo};
+use crate::registry::shortcut_name;
 use crate::steer::Stopwatch;
 
 /// The shortcutting variant of an inner planner (`rrt+shortcut`, …).
@@ -59,40 +58,33 @@ pub struct Shortcut {
 }
 
 impl Shortcut {
-    /// Wraps `inner`; its name becomes `<inner>+shortcut`. A planner that
-    /// predicts movers over time is refused with
-    /// [`PlanError::InvalidParameter`] (its timed edges cannot be shortcut
-    /// without re-timing them).
+    /// Wraps `inner`; the variant's name is the registry's
+    /// `<inner>+shortcut`. A planner the registry has no shortcut variant
+    /// of — one that predicts movers over time (its timed edges cannot be
+    /// shortcut without re-timing them), or one it does not know — is
+    /// refused with [`PlanError::InvalidParameter`].
     pub fn new(inner: Box<dyn Planner>) -> Result<Self, PlanError> {
-        if inner.predicts_movers() {
+        let name = if inner.predicts_movers() { None } else { shortcut_name(inner.name()) };
+        let Some(name) = name else {
             return Err(PlanError::InvalidParameter {
                 name: "inner".into(),
                 value: inner.name().into(),
-                expected: "a planner with untimed edges (timed edges cannot be shortcut without re-timing)".into(),
+                expected: "a registered planner with untimed edges (timed edges cannot be shortcut without re-timing)"
+                    .into(),
             });
-        }
-        let name = variant_name(inner.name());
-        Ok(Self { inner, name })
+        };
+        Ok(Self::named(inner, name))
+    }
+
+    /// Wraps `inner` as the registered variant `name`.
+    pub(crate) fn named(inner: Box<dyn Planner>, name: &'static str) -> Self {
+        Self { inner, name }
     }
 
     /// The wrapped planner.
     pub fn inner(&self) -> &dyn Planner {
         self.inner.as_ref()
     }
-}
-
-/// `<inner>+shortcut` as a `&'static str`, made once per inner name (the
-/// names are the inner planners' own static names, so the set is small and
-/// fixed; nothing is allocated after the first call per name).
-fn variant_name(inner: &'static str) -> &'static str {
-    static NAMES: Mutex<Vec<(&'static str, &'static str)>> = Mutex::new(Vec::new());
-    let mut names = NAMES.lock().unwrap_or_else(PoisonError::into_inner);
-    if let Some(&(_, name)) = names.iter().find(|(known, _)| *known == inner) {
-        return name;
-    }
-    let name: &'static str = Box::leak(format!("{inner}+shortcut").into_boxed_str());
-    names.push((inner, name));
-    name
 }
 
 impl Planner for Shortcut {
@@ -107,13 +99,6 @@ impl Planner for Shortcut {
             reference: "R. Geraerts, M. H. Overmars, Creating high-quality paths for motion planning, 2007",
             params: self.inner.info().params,
         }
-    }
-
-    fn set_param(&mut self, name: &str, value: &str) -> Result<(), PlanError> {
-        self.inner.set_param(name, value).map_err(|err| match err {
-            PlanError::UnknownParameter { name, .. } => PlanError::UnknownParameter { planner: self.name.into(), name },
-            other => other,
-        })
     }
 
     fn set_record_tree(&mut self, on: bool) {
@@ -226,25 +211,20 @@ mod tests {
     }
 
     #[test]
-    fn variants_name_themselves_and_forward_parameters() {
-        let mut variant = Shortcut::new(Box::new(RrtStar::default())).unwrap();
+    fn variants_name_themselves_from_the_registry() {
+        let variant = Shortcut::new(Box::new(RrtStar::default())).unwrap();
         assert_eq!(variant.name(), "rrt-star+shortcut");
         assert_eq!(variant.info().name, "rrt-star+shortcut");
-        variant.set_param("refine_samples", "0").unwrap();
-        let value = |v: &Shortcut| v.info().params.iter().find(|p| p.name == "refine_samples").unwrap().value.clone();
-        assert_eq!(value(&variant), "0");
-        assert_eq!(
-            variant.set_param("nope", "1"),
-            Err(PlanError::UnknownParameter { planner: "rrt-star+shortcut".into(), name: "nope".into() })
-        );
-        assert!(matches!(variant.set_param("goal_bias", "2"), Err(PlanError::InvalidParameter { .. })));
-        assert!(std::ptr::eq(variant.name(), Shortcut::new(by_name("rrt-star").unwrap()).unwrap().name()));
+        assert_eq!(variant.info().params, RrtStar::default().info().params);
+        assert!(std::ptr::eq(variant.name(), by_name("rrt-star+shortcut").unwrap().name()));
     }
 
     #[test]
     fn planners_with_timed_edges_are_refused() {
         let err = Shortcut::new(Box::new(RrtDynamic::default())).unwrap_err();
         assert!(matches!(err, PlanError::InvalidParameter { ref value, .. } if value == "rrt-dynamic"), "{err:?}");
+        let twice = Shortcut::new(by_name("rrt+shortcut").unwrap()).unwrap_err();
+        assert!(matches!(twice, PlanError::InvalidParameter { ref value, .. } if value == "rrt+shortcut"));
     }
 
     #[test]

@@ -6,7 +6,7 @@ use indoorsim_core::{Point, Real};
 use rand::RngExt;
 
 use crate::collision::CollisionChecker;
-use crate::planner::{Bounds, PlanError, PlanRequest};
+use crate::planner::{Bounds, Budget, PlanError, PlanRequest};
 
 /// A uniform sample in `bounds`.
 pub(crate) fn sample_uniform(rng: &mut dyn rand::Rng, bounds: &Bounds) -> Point {
@@ -106,7 +106,25 @@ impl Stopwatch {
     pub(crate) fn elapsed_s(&self) -> Real {
         self.0.elapsed().as_secs_f64()
     }
+
+    /// Whether the wall-clock cap of `budget` has passed, read before
+    /// iteration `iterations + 1` (every [`CLOCK_EVERY`] iterations, so the
+    /// clock costs nothing measurable). Never without a cap (the seed mode).
+    pub(crate) fn out_of_time(&self, budget: &Budget, iterations: u64) -> bool {
+        match budget.max_time_s {
+            Some(limit) if iterations.is_multiple_of(CLOCK_EVERY) => self.elapsed_s() > limit,
+            _ => false,
+        }
+    }
+
+    /// The failure of a call stopped by [`Stopwatch::out_of_time`].
+    pub(crate) fn time_limit(budget: &Budget, iterations: u64) -> PlanError {
+        PlanError::TimeLimit { max_time_s: budget.max_time_s.unwrap_or(0.0), samples: iterations }
+    }
 }
+
+/// Iterations between two reads of the clock under a time cap.
+const CLOCK_EVERY: u64 = 64;
 
 #[cfg(test)]
 mod tests {

@@ -337,12 +337,21 @@ pub(crate) fn bench(
             }
         }
     }
-    // Bad planner names or parameters fail before any mission starts.
-    for planner in &planners {
-        if let (PlannerArg::Named(choice), Some(first)) = (planner, prepared.first()) {
-            first.prepared.planner(choice).map_err(sim_error_to_py)?;
-        }
-    }
+    // Typed configurations per (scenario, named planner), resolved once:
+    // bad planner names or parameters fail before any mission starts.
+    let configs = prepared
+        .iter()
+        .map(|s| {
+            planners
+                .iter()
+                .map(|p| match p {
+                    PlannerArg::Named(choice) => s.prepared.planner_config(choice).map(Some),
+                    PlannerArg::Python { .. } => Ok(None),
+                })
+                .collect::<Result<Vec<_>, _>>()
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(sim_error_to_py)?;
     let names: Vec<String> = prepared.iter().map(|p| p.prepared.scenario().name.clone()).collect();
     let planner_labels: Vec<&str> = planners.iter().map(PlannerArg::name).collect();
     let jobs = make_jobs(&names, &planner_labels, runs, seed);
@@ -356,7 +365,11 @@ pub(crate) fn bench(
             run_jobs(&jobs, &options, |job| {
                 let scenario = &prepared[job.scenario_index];
                 let planner = &planners[job.planner_index];
-                let result = planner.build(scenario, job.seed, &errors).and_then(|built| {
+                let built = match &configs[job.scenario_index][job.planner_index] {
+                    Some(config) => Ok(config.build()),
+                    None => planner.build(scenario, job.seed, &errors),
+                };
+                let result = built.and_then(|built| {
                     scenario.prepared.run_planner(
                         built,
                         &job.planner,

@@ -18,6 +18,7 @@ pub mod trace;
 
 pub use bench::{BenchOptions, BenchOutput, Job, Progress, ProgressFn, make_jobs, run_jobs};
 pub use error::{ScenarioError, SimError};
+pub use indoorsim_planners::PlannerConfig;
 pub use metrics::{CollisionKind, RunMetrics, RunStatus};
 pub use mission::{Mission, MissionConfig, MissionState, MissionTally, Outcome};
 pub use observer::{MissionEvent, MissionObserver, NoObserver};

@@ -241,9 +241,9 @@ mod tests {
         )
         .unwrap();
         let query = PlanQuery::new(&grid, Point::new(1.5, 1.5), Point::new(19.5, 1.5), 0.0).unwrap();
-        let mut planner = by_name("rrt").unwrap();
-        planner.set_param("goal_bias", "0.5").unwrap();
-        let out = query.run(planner.as_mut(), 1);
+        let mut config = indoorsim_planners::PlannerConfig::new("rrt").unwrap();
+        config.set_goal_bias(0.5).unwrap();
+        let out = query.run(config.build().as_mut(), 1);
         assert_eq!(out.status, "failed");
         assert_eq!(out.iterations, 100_000);
         assert!(out.route.is_empty() && out.length.is_none());

@@ -10,18 +10,20 @@ use indoorsim_core::kinematics::DiffDrive;
 use indoorsim_core::sensor::{RangeSensor, SensorModel};
 use indoorsim_core::{CollisionWith, LocalMap, MovingObstacle, OccupancyGrid, PathMode, Real, World};
 use indoorsim_planners::collision::CheckerKind;
-use indoorsim_planners::{Budget, PlanError, Planner, by_name};
+use indoorsim_planners::{Budget, Planner, PlannerConfig};
 
 use crate::error::SimError;
 use crate::metrics::{CollisionKind, RunMetrics, RunStatus};
 use crate::mission::{Mission, MissionConfig, Outcome};
 use crate::observer::MissionObserver;
 use crate::optimal::optimal_path_length;
-use crate::scenario::{MoverMode, Scenario, ScenarioFile, SensorKind, builtin_scenarios};
+use crate::scenario::{MoverMode, PlannerSpec, Scenario, ScenarioFile, SensorKind, builtin_scenarios};
 use crate::seed::{StreamId, stream_rng};
 
 /// A planner by name plus `KEY=VALUE` parameter overrides (applied after
-/// the scenario's own planner parameters).
+/// the scenario's own planner parameters), as a face receives them. Resolve
+/// it once into a typed [`PlannerConfig`] ([`PlannerChoice::resolve`]) and
+/// build planners from that.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct PlannerChoice {
     /// Registry name (`rrt`, `rrt-star`, …).
@@ -34,6 +36,28 @@ impl PlannerChoice {
     /// The planner `name` with no overrides.
     pub fn named(name: impl Into<String>) -> Self {
         Self { name: name.into(), params: Vec::new() }
+    }
+
+    /// The typed configuration: the registry's defaults, then the
+    /// scenario's `[planner]` parameters applied to the planners that have
+    /// them (`goal_bias`: all but RRT-Connect; `refine_samples`: RRT* and
+    /// RRT-Dynamic), then the overrides, each parsed once. An unknown
+    /// planner or override key, or a bad value, is an error.
+    ///
+    /// ```
+    /// use indoorsim_sim::{DEFAULTS, PlannerChoice};
+    /// let mut choice = PlannerChoice::named("rrt-star");
+    /// choice.params.push(("refine_samples".into(), "0".into()));
+    /// let config = choice.resolve(&DEFAULTS.planner).unwrap();
+    /// assert_eq!(config.describe()[1].value, "0");
+    /// choice.params.push(("refine".into(), "0".into()));
+    /// assert!(choice.resolve(&DEFAULTS.planner).is_err());
+    /// ```
+    pub fn resolve(&self, spec: &PlannerSpec) -> Result<PlannerConfig, SimError> {
+        let mut config = PlannerConfig::new(&self.name)?;
+        config.set_goal_bias(spec.goal_bias)?;
+        config.set_refine_samples(spec.refine_samples);
+        Ok(config.with_overrides(&self.params)?)
     }
 }
 
@@ -99,7 +123,7 @@ impl PreparedScenario {
             sense_every: scenario.sensor.sense_every,
             range: scenario.planner.range,
             goal_tolerance: scenario.goal_tolerance,
-            budget: Budget { max_samples: scenario.planner.max_samples },
+            budget: Budget { max_samples: scenario.planner.max_samples, max_time_s: scenario.planner.max_time_s },
             max_steps: scenario.limits.max_steps,
             max_time_s: scenario.limits.max_time_s,
             checker: CheckerKind::default(),
@@ -134,28 +158,22 @@ impl PreparedScenario {
         self.optimal_length
     }
 
-    /// Builds the planner of `choice` with the scenario's planner parameters
-    /// and then the overrides. A scenario parameter the planner does not have
-    /// (`refine_samples` for RRT) is skipped; an unknown override is an error.
+    /// The typed configuration of `choice` on this scenario
+    /// ([`PlannerChoice::resolve`] with the scenario's `[planner]` table):
+    /// resolve it once, then run missions with [`PreparedScenario::run_config`].
+    pub fn planner_config(&self, choice: &PlannerChoice) -> Result<PlannerConfig, SimError> {
+        choice.resolve(&self.scenario.planner)
+    }
+
+    /// A fresh planner of `choice` on this scenario (resolved as
+    /// [`PreparedScenario::planner_config`]).
     pub fn planner(&self, choice: &PlannerChoice) -> Result<Box<dyn Planner>, SimError> {
-        let mut planner = by_name(&choice.name)?;
-        let spec = &self.scenario.planner;
-        for (key, value) in
-            [("goal_bias", spec.goal_bias.to_string()), ("refine_samples", spec.refine_samples.to_string())]
-        {
-            match planner.set_param(key, &value) {
-                Ok(()) | Err(PlanError::UnknownParameter { .. }) => {}
-                Err(other) => return Err(other.into()),
-            }
-        }
-        for (key, value) in &choice.params {
-            planner.set_param(key, value)?;
-        }
-        Ok(planner)
+        Ok(self.planner_config(choice)?.build())
     }
 
     /// Runs one mission with `choice` and `seed` and returns its record.
-    /// `observer` sees every transition (pass [`crate::NoObserver`]).
+    /// `observer` sees every transition (pass [`crate::NoObserver`]). Many
+    /// missions: resolve once and use [`PreparedScenario::run_config`].
     pub fn run(
         &self,
         choice: &PlannerChoice,
@@ -163,8 +181,18 @@ impl PreparedScenario {
         seed: u64,
         observer: &mut dyn MissionObserver,
     ) -> Result<RunMetrics, SimError> {
-        let planner = self.planner(choice)?;
-        Ok(self.run_planner(planner, &choice.name, run_index, seed, observer)?.0)
+        self.run_config(&self.planner_config(choice)?, run_index, seed, observer)
+    }
+
+    /// Runs one mission with a fresh planner of `config` and `seed`.
+    pub fn run_config(
+        &self,
+        config: &PlannerConfig,
+        run_index: u64,
+        seed: u64,
+        observer: &mut dyn MissionObserver,
+    ) -> Result<RunMetrics, SimError> {
+        Ok(self.run_planner(config.build(), config.name(), run_index, seed, observer)?.0)
     }
 
     /// Runs one mission with an already built `planner` (a custom one, say)

@@ -39,6 +39,7 @@
 //! | `planner.goal_bias` | probability | 0.05 | in `[0, 1]` | |
 //! | `planner.max_samples` | samples per call | 100000 | ≥ 1 | |
 //! | `planner.refine_samples` | samples | 1000 | ≥ 0 | |
+//! | `planner.max_time_s` | wall-clock s per planner call | none (off) | > 0 | |
 //! | `limits.max_steps` | motion commands | 10000 | ≥ 1 | |
 //! | `limits.max_time_s` | simulated s | 3600.0 | > 0 | |
 //! | `movers[i].shape` | | `"disc"` | `"disc"`, `"box"` | |
@@ -81,6 +82,7 @@ mod resolve;
 use std::path::{Path, PathBuf};
 
 use indoorsim_core::{MoverShape, Point, Real};
+use indoorsim_planners::{Budget, RrtParams, RrtStarParams};
 use serde::{Deserialize, Serialize};
 
 pub use builtin::{BuiltinScenario, ScenarioRegistry, builtin_scenarios};
@@ -175,6 +177,10 @@ pub struct PlannerSpec {
     pub max_samples: u64,
     /// Extra samples after the first solution (RRT*, RRT-Dynamic); 0 = stop at the first.
     pub refine_samples: u64,
+    /// Wall-clock cap per planner call, seconds; `None` (the seed mode) = no
+    /// cap. A call that reaches it fails like an exhausted budget (typed
+    /// `TimeLimit`); results under a cap depend on the machine's speed.
+    pub max_time_s: Option<Real>,
 }
 
 /// When a mission gives up (`step_limit`).
@@ -237,7 +243,13 @@ pub const DEFAULTS: ScenarioDefaults = ScenarioDefaults {
     robot: RobotSpec { radius: 0.0, speed: 20.0, angular_speed: std::f64::consts::FRAC_PI_2, track_width: 10.0 },
     sensor: SensorSpec { model: SensorKind::Beams, max_range: 150.0, sense_every: 0.0 },
     sense_every_with_movers: 10.0,
-    planner: PlannerSpec { range: 50.0, goal_bias: 0.05, max_samples: 100_000, refine_samples: 1000 },
+    planner: PlannerSpec {
+        range: 50.0,
+        goal_bias: RrtParams::DEFAULT.goal_bias,
+        max_samples: Budget::DEFAULT.max_samples,
+        refine_samples: RrtStarParams::DEFAULT.refine_samples,
+        max_time_s: None,
+    },
     limits: LimitsSpec { max_steps: 10_000, max_time_s: 3600.0 },
     mover_shape: MoverShapeKind::Disc,
     mover_radius: 5.0,

@@ -100,6 +100,8 @@ pub struct PlannerConfig {
     pub max_samples: Int,
     /// `refine_samples` after the first solution.
     pub refine_samples: Int,
+    /// `max_time_s`, wall-clock seconds per planner call.
+    pub max_time_s: Num,
 }
 
 /// The `[limits]` table.

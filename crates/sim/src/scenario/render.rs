@@ -69,6 +69,10 @@ impl Out {
         }
     }
 
+    fn comment(&mut self, text: &str) {
+        let _ = writeln!(self.text, "# {text}");
+    }
+
     fn header(&mut self, header: &str) {
         let _ = writeln!(self.text, "\n{header}");
     }
@@ -107,6 +111,13 @@ pub(super) fn render(s: &Scenario, comments: bool) -> String {
         s.planner.refine_samples.to_string(),
         "RRT* / RRT-Dynamic samples after the first solution",
     );
+    // Off by default: the canonical rendering (and so the hash) of a
+    // scenario without the cap is what it was before the key existed.
+    match s.planner.max_time_s {
+        Some(t) => o.line("max_time_s", float(t), "wall-clock cap per planner call, s"),
+        None if comments => o.comment("max_time_s = off (wall-clock cap per planner call, s; > 0 to set)"),
+        None => {}
+    }
 
     o.header("[limits]");
     o.line("max_steps", s.limits.max_steps.to_string(), "motion commands");

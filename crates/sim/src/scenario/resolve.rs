@@ -331,6 +331,7 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         goal_bias: ctx.plain("planner.goal_bias", &p.goal_bias, d.planner.goal_bias, Bound::UnitInterval)?,
         max_samples: ctx.count("planner.max_samples", &p.max_samples, d.planner.max_samples, 1)?,
         refine_samples: ctx.count("planner.refine_samples", &p.refine_samples, d.planner.refine_samples, 0)?,
+        max_time_s: p.max_time_s.as_ref().map(|t| ctx.number("planner.max_time_s", t, Bound::Positive)).transpose()?,
     };
 
     let l = &c.limits;
