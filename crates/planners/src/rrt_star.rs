@@ -275,14 +275,14 @@ pub(crate) fn refine<J: Join>(
     mut extract: impl FnMut(&mut J, &mut Checks<'_>, &Tree, &mut Vec<u32>) -> Option<usize>,
 ) -> Result<(usize, u64), PlanError> {
     goal_parents.clear();
-    let mut first_solution = None;
+    let mut first_solution: Option<u64> = None;
     if goal_from_start(tree, checks, join, req) {
         goal_parents.push(0);
         first_solution = Some(0);
     }
     let mut iterations = 0;
     loop {
-        let refined = first_solution.is_some_and(|f| iterations >= f + params.refine_samples);
+        let refined = first_solution.is_some_and(|f| iterations >= f.saturating_add(params.refine_samples));
         let exhausted = iterations >= req.budget.max_samples;
         let timed_out = !(refined || exhausted) && watch.out_of_time(&req.budget, iterations);
         if refined || exhausted || timed_out {

@@ -310,3 +310,63 @@ fn grid_checker_agrees_with_brute_force() {
         }
     }
 }
+
+/// A 200 × 200 map, free but for a sealed room (walls two cells thick)
+/// around `sealed_start()`; the goal outside it is unreachable.
+fn sealed_room() -> OccupancyGrid {
+    let mut grid = OccupancyGrid::new_free(200, 200);
+    for y in 20..81 {
+        for x in 20..81 {
+            if [20, 21, 79, 80].contains(&x) || [20, 21, 79, 80].contains(&y) {
+                grid.cells_mut()[y * 200 + x] = 1;
+            }
+        }
+    }
+    grid
+}
+
+fn sealed_request(checker: &dyn CollisionChecker, max_samples: u64) -> PlanRequest<'_> {
+    let mut req = PlanRequest::new(checker, Point::new(50.5, 50.5), Point::new(150.5, 150.5), Bounds::of_map(200, 200));
+    req.budget.max_samples = max_samples;
+    req
+}
+
+/// Issue #13: planning cost grew quadratically with `max_samples` in a sealed
+/// room (the tree crowds a few buckets of the nearest index, and every query
+/// scanned them). A large budget now completes quickly and still draws every
+/// sample. No timing assert: a regression shows as a test that takes minutes.
+#[test]
+fn issue_13_sealed_room_with_a_large_sample_budget_draws_every_sample() {
+    let grid = sealed_room();
+    let checker = GridChecker::new(&grid, 0.0);
+    for (name, max_samples) in
+        [("rrt", 150_000), ("rrt-connect", 150_000), ("rrt-star", 40_000), ("rrt-dynamic", 40_000)]
+    {
+        let req = sealed_request(&checker, max_samples);
+        let err = by_name(name).unwrap().plan(&req, &mut rng(3)).unwrap_err();
+        assert_eq!(err, PlanError::BudgetExhausted { samples: max_samples }, "{name}");
+    }
+}
+
+/// Issue #13: `Budget::max_time_s` caps a call's wall time; a sealed room
+/// with a sample budget no machine exhausts ends with the typed `TimeLimit`.
+#[test]
+fn issue_13_time_cap_stops_every_planner_with_a_typed_error() {
+    let grid = sealed_room();
+    let checker = GridChecker::new(&grid, 0.0);
+    for name in all_planner_names() {
+        let mut req = sealed_request(&checker, u64::MAX);
+        req.budget.max_time_s = Some(0.05);
+        let err = by_name(name).unwrap().plan(&req, &mut rng(3)).unwrap_err();
+        assert!(
+            matches!(err, PlanError::TimeLimit { max_time_s, samples } if max_time_s == 0.05 && samples > 0),
+            "{name}: {err:?}"
+        );
+    }
+    let mut req = sealed_request(&checker, 10);
+    for bad in [0.0, -1.0, Real::NAN, Real::INFINITY] {
+        req.budget.max_time_s = Some(bad);
+        let err = by_name("rrt").unwrap().plan(&req, &mut rng(3)).unwrap_err();
+        assert!(matches!(err, PlanError::InvalidParameter { ref name, .. } if name == "max_time_s"), "{bad}: {err:?}");
+    }
+}

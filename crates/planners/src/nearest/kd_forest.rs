@@ -15,15 +15,18 @@
 //!
 //! Answers are those of a brute-force scan: the same squared distances
 //! (`(p − q).norm_squared()`), the lowest index among equally near points,
-//! and the closed ball for radius queries. A subtree is skipped only when
-//! the squared distance along the split axis, which no point beyond the
-//! split can undercut (rounding is monotone), already exceeds the best
-//! squared distance (nearest) or `radius²` (within).
+//! and the closed ball for radius queries. A subtree is skipped only when a
+//! lower bound of its points' squared distances exceeds the best so far
+//! (nearest) or `radius²` (within). The bound is the squared distance to the
+//! subtree's region (the level's bounding box cut by the splits above it),
+//! computed as `dx² + dy²` from per-axis gaps that no point of the region
+//! undercuts, so with rounding being monotone no point's computed squared
+//! distance is below it: ties are never skipped.
 
 use indoorsim_core::{Point, Real};
 
 /// Points in the buffer before it becomes a level.
-const BLOCK: usize = 64;
+const BLOCK: usize = 32;
 
 /// Ranges of at most this many points are scanned, not split.
 const LEAF: usize = 8;
@@ -37,12 +40,16 @@ pub(super) struct KdForest {
     levels: Vec<Level>,
 }
 
-/// One static kd-tree: point indices in kd order and each node's split axis.
+/// One static kd-tree: point indices in kd order, each node's split axis,
+/// and the points' bounding box.
 #[derive(Debug, Clone, Default)]
 struct Level {
     order: Vec<u32>,
     /// Split axis (0 = x, 1 = y) of the node at each position.
     axis: Vec<u8>,
+    /// Smallest and largest corner of the points.
+    lo: Point,
+    hi: Point,
 }
 
 /// The coordinate of `p` on `axis`.
@@ -84,6 +91,7 @@ impl KdForest {
         let level = &mut self.levels[k];
         level.axis.clear();
         level.axis.resize(order.len(), 0);
+        (level.lo, level.hi) = bounding_box(&order, points);
         build(&mut order, &mut level.axis, points);
         level.order = order;
     }
@@ -95,7 +103,9 @@ impl KdForest {
             consider(i, q, points, best);
         }
         for level in self.levels.iter().filter(|l| !l.order.is_empty()) {
-            level.nearest(0, level.order.len(), q, points, best);
+            let gap = |t: Real, lo: Real, hi: Real| (lo - t).max(t - hi).max(0.0);
+            let offsets = [gap(q.x, level.lo.x, level.hi.x), gap(q.y, level.lo.y, level.hi.y)];
+            level.nearest(0, level.order.len(), q, offsets, points, best);
         }
     }
 
@@ -120,17 +130,23 @@ fn consider(i: u32, q: Point, points: &[Point], best: &mut (Real, u32)) {
     }
 }
 
+/// The smallest and largest corner of the points `order` names.
+fn bounding_box(order: &[u32], points: &[Point]) -> (Point, Point) {
+    let (mut lo, mut hi) = (Point::new(Real::INFINITY, Real::INFINITY), Point::new(-Real::INFINITY, -Real::INFINITY));
+    for &i in order {
+        let p = points[i as usize];
+        lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
+        hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
+    }
+    (lo, hi)
+}
+
 /// Arranges `order` as a kd-tree (module docs), filling `axis`.
 fn build(order: &mut [u32], axis: &mut [u8], points: &[Point]) {
     if order.len() <= LEAF {
         return;
     }
-    let (mut lo, mut hi) = (Point::new(Real::INFINITY, Real::INFINITY), Point::new(-Real::INFINITY, -Real::INFINITY));
-    for &i in order.iter() {
-        let p = points[i as usize];
-        lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
-        hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
-    }
+    let (lo, hi) = bounding_box(order, points);
     let a = u8::from(hi.y - lo.y > hi.x - lo.x);
     let mid = order.len() / 2;
     order.select_nth_unstable_by(mid, |&i, &j| {
@@ -144,7 +160,14 @@ fn build(order: &mut [u32], axis: &mut [u8], points: &[Point]) {
 }
 
 impl Level {
-    fn nearest(&self, lo: usize, hi: usize, q: Point, points: &[Point], best: &mut (Real, u32)) {
+    /// Nearest search in the subtree of `lo..hi`, whose region lies at
+    /// least `offsets` (per axis, ≥ 0) from `q`: skipped when that bound —
+    /// computed as a squared distance is, so never above one — exceeds the
+    /// best (Arya & Mount's incremental distance, recomputed per node).
+    fn nearest(&self, lo: usize, hi: usize, q: Point, offsets: [Real; 2], points: &[Point], best: &mut (Real, u32)) {
+        if offsets[0] * offsets[0] + offsets[1] * offsets[1] > best.0 {
+            return;
+        }
         if hi - lo <= LEAF {
             for &i in &self.order[lo..hi] {
                 consider(i, q, points, best);
@@ -154,12 +177,13 @@ impl Level {
         let mid = lo + (hi - lo) / 2;
         let node = self.order[mid];
         consider(node, q, points, best);
-        let diff = coord(q, self.axis[mid]) - coord(points[node as usize], self.axis[mid]);
+        let a = self.axis[mid];
+        let diff = coord(q, a) - coord(points[node as usize], a);
         let (near, far) = if diff < 0.0 { ((lo, mid), (mid + 1, hi)) } else { ((mid + 1, hi), (lo, mid)) };
-        self.nearest(near.0, near.1, q, points, best);
-        if diff * diff <= best.0 {
-            self.nearest(far.0, far.1, q, points, best);
-        }
+        self.nearest(near.0, near.1, q, offsets, points, best);
+        let mut far_offsets = offsets;
+        far_offsets[usize::from(a)] = diff.abs();
+        self.nearest(far.0, far.1, q, far_offsets, points, best);
     }
 
     fn within(&self, lo: usize, hi: usize, q: Point, r2: Real, points: &[Point], out: &mut Vec<u32>) {
