@@ -1,5 +1,26 @@
 //! Sampling-based planners of indoorsim (RRT family) and the collision
 //! checking they plan with. Planners never read map cells directly.
+//!
+//! Planners are built from typed parameters: [`PlannerConfig::new`] takes a
+//! registry name (`rrt-star`, `rrt+shortcut`, …) with the defaults of its
+//! parameter struct ([`RrtParams`], [`RrtStarParams`], …; serde, unknown
+//! fields refused), [`PlannerConfig::set`] parses a `KEY=VALUE` override
+//! once, and [`PlannerConfig::build`] makes a fresh planner, e.g. one per
+//! mission. Each struct's descriptor table ([`Params::SPECS`]: name, range,
+//! unit, doc) drives its validation, its parsing and the listing
+//! `indoorsim planners --show` prints.
+//!
+//! The RRT variants share one skeleton (`grow.rs`: `extend`, one iteration,
+//! the route and the end of a call); RRT\* adds `choose_parent` and `rewire`
+//! (`rrt_star.rs`), which RRT-Dynamic reuses with arrival times as costs.
+//!
+//! ```
+//! use indoorsim_planners::PlannerConfig;
+//! let mut config = PlannerConfig::new("rrt-star").unwrap();
+//! config.set("refine_samples", "0").unwrap();
+//! let planner = config.build();
+//! assert_eq!(planner.info().params[1].value, "0");
+//! ```
 
 pub mod collision;
 

@@ -14,15 +14,18 @@ pub(crate) const NONE: u32 = u32::MAX;
 /// Vertices the arrays hold before their first reallocation.
 const INITIAL_CAPACITY: usize = 512;
 
-/// Outcome of extending a tree toward a target (RRT-Connect's `GrowState`).
+/// Outcome of `extend` (`crate::grow::extend`) toward a target, for
+/// every variant (OMPL RRT-Connect's `GrowState`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Extend {
-    /// The edge toward the target is blocked; nothing was added.
+    /// The edge toward the target is blocked (or the step does not move);
+    /// nothing was added.
     Trapped,
-    /// A new vertex (the given index) was added, short of the target.
+    /// A new vertex (the given index) was added, short of the end point.
     Advanced(usize),
-    /// The target itself is within λ and the edge to it is free; the
-    /// given index is the vertex it connects from (the target is not added).
+    /// The end point (the goal, or RRT-Connect's target) is within λ and the
+    /// edge to it is free; the given index is the vertex it connects from
+    /// (the end point is not added).
     Reached(usize),
 }
 

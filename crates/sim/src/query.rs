@@ -163,7 +163,7 @@ impl PlanQuery {
             Err(err) => PlanOutcome {
                 status: "failed",
                 iterations: match err {
-                    PlanError::BudgetExhausted { samples } => samples,
+                    PlanError::BudgetExhausted { samples } | PlanError::TimeLimit { samples, .. } => samples,
                     _ => 0,
                 },
                 error: Some(err.to_string()),

@@ -254,3 +254,68 @@ impl PreparedScenario {
         &self.sensor
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use indoorsim_planners::{PlanError, PlannerParams, RrtParams, RrtStarParams};
+
+    use super::*;
+    use crate::DEFAULTS;
+
+    #[test]
+    fn resolve_applies_the_scenario_table_typed_then_the_overrides() {
+        let spec = PlannerSpec { goal_bias: 0.2, refine_samples: 7, ..DEFAULTS.planner };
+        let connect = PlannerChoice::named("rrt-connect").resolve(&spec).unwrap();
+        assert_eq!(connect, PlannerConfig::new("rrt-connect").unwrap(), "RRT-Connect has neither parameter");
+        let rrt = PlannerChoice::named("rrt").resolve(&spec).unwrap();
+        assert_eq!(rrt.params(), &PlannerParams::Rrt(RrtParams { goal_bias: 0.2 }));
+        let mut choice = PlannerChoice::named("rrt-star+shortcut");
+        choice.params.push(("goal_bias".into(), "0.3".into()));
+        let star = choice.resolve(&spec).unwrap();
+        let expected = RrtStarParams { goal_bias: 0.3, refine_samples: 7, ..RrtStarParams::DEFAULT };
+        assert_eq!(star.params(), &PlannerParams::RrtStar(expected));
+        choice.params.push(("refine".into(), "1".into()));
+        assert_eq!(
+            choice.resolve(&spec),
+            Err(SimError::from(PlanError::UnknownParameter {
+                planner: "rrt-star+shortcut".into(),
+                name: "refine".into()
+            }))
+        );
+        let defaults = PlannerChoice::named("rrt-star").resolve(&DEFAULTS.planner).unwrap();
+        assert_eq!(defaults, PlannerConfig::new("rrt-star").unwrap(), "the scenario defaults are the planners'");
+    }
+
+    #[test]
+    fn issue_13_max_time_s_caps_the_plans_of_a_mission() {
+        // A 40 × 40 map with a sealed 16 × 16 room around the start: the goal
+        // outside is unreachable, and no machine draws 10^12 samples.
+        let mut grid = OccupancyGrid::new_free(40, 40);
+        for i in 2..18 {
+            for (x, y) in [(i, 2), (i, 17), (2, i), (17, i)] {
+                grid.cells_mut()[y * 40 + x] = 1;
+            }
+        }
+        let text = "map = \"m.png\"\nstart = [9.5, 9.5]\ngoal = [30.5, 30.5]\n\
+                    [planner]\nmax_samples = 1000000000000\nmax_time_s = 0.05\n";
+        let scenario = ScenarioFile::parse(text, "s.toml").unwrap().resolve(None).unwrap();
+        let prepared = PreparedScenario::new(scenario, grid).unwrap();
+        assert_eq!(prepared.config().budget.max_time_s, Some(0.05));
+        #[derive(Debug, Default)]
+        struct Failure(Option<PlanError>);
+        impl MissionObserver for Failure {
+            fn on_event(&mut self, event: &crate::MissionEvent<'_>) {
+                if let crate::MissionEvent::PlanFailed { error, .. } = event {
+                    self.0 = Some((*error).clone());
+                }
+            }
+        }
+        let mut failure = Failure::default();
+        let record = prepared.run(&PlannerChoice::named("rrt"), 0, 1, &mut failure).unwrap();
+        assert_eq!((record.status, record.plans), (RunStatus::PlannerFailed, 1));
+        assert!(
+            matches!(failure.0, Some(PlanError::TimeLimit { max_time_s, .. }) if max_time_s == 0.05),
+            "{failure:?}"
+        );
+    }
+}

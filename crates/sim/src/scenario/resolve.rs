@@ -363,3 +363,47 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         lines,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::ScenarioFile;
+
+    fn with_planner(table: &str) -> String {
+        format!("map = \"room.png\"\nstart = [1.5, 1.5]\ngoal = [20.5, 8.5]\n[planner]\n{table}")
+    }
+
+    #[test]
+    fn issue_13_max_time_s_is_optional_positive_and_finite() {
+        let off = ScenarioFile::parse(&with_planner(""), "s.toml").unwrap().resolve(None).unwrap();
+        assert_eq!(off.planner.max_time_s, None);
+        let on = ScenarioFile::parse(&with_planner("max_time_s = 0.25\n"), "s.toml").unwrap().resolve(None).unwrap();
+        assert_eq!(on.planner.max_time_s, Some(0.25));
+        for bad in ["0.0", "-1.0", "nan", "inf"] {
+            let file = ScenarioFile::parse(&with_planner(&format!("max_time_s = {bad}\n")), "s.toml").unwrap();
+            let err = file.resolve(None).unwrap_err().to_string();
+            assert!(err.contains("planner.max_time_s") && err.contains("line 5"), "{bad}: {err}");
+        }
+    }
+
+    #[test]
+    fn issue_13_max_time_s_renders_only_when_set() {
+        // The [planner] table of a rendering ([limits] has a max_time_s of its own).
+        let planner_table = |text: String| {
+            let from = text.find("[planner]").unwrap();
+            let to = text.find("[limits]").unwrap();
+            text[from..to].to_string()
+        };
+        let off = ScenarioFile::parse(&with_planner(""), "s.toml").unwrap().resolve(None).unwrap();
+        let canonical = planner_table(off.canonical_toml());
+        assert!(
+            !canonical.contains("max_time_s"),
+            "the seed mode's canonical form (and hash) is unchanged: {canonical}"
+        );
+        assert!(planner_table(off.to_toml()).contains("# max_time_s = off"));
+        let on = ScenarioFile::parse(&with_planner("max_time_s = 0.25\n"), "s.toml").unwrap().resolve(None).unwrap();
+        assert!(planner_table(on.canonical_toml()).contains("max_time_s = 0.25"));
+        assert_ne!(on.hash(), off.hash());
+        let again = ScenarioFile::parse(&on.to_toml(), "s.toml").unwrap().resolve(None).unwrap();
+        assert_eq!(again.planner, on.planner);
+    }
+}
