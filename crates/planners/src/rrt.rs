@@ -13,7 +13,8 @@
 //!      within `min(goal_tolerance, λ)` of the goal, try the edge to the goal.
 //! 4. The first free goal edge ends the search: the route is the tree path
 //!    to that vertex plus the exact goal. No free goal edge within the
-//!    budget → `BudgetExhausted`.
+//!    budget → `BudgetExhausted` (`TimeLimit` when the budget's time cap
+//!    passes first).
 
 use crate::grow::{Plain, finish, goal_from_start, grow, route_to, tree_planner};
 use crate::params::{Params, RrtParams};

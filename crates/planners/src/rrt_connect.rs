@@ -14,7 +14,8 @@
 //!       extend it in λ steps until trapped or the new vertex is reached.
 //!    4. Reached → the route is the start tree's path, the meeting edge and
 //!       the goal tree's path reversed. Otherwise swap the trees' roles.
-//! 3. No meeting within the budget → `BudgetExhausted`.
+//! 3. No meeting within the budget → `BudgetExhausted` (`TimeLimit` when
+//!    the budget's time cap passes first).
 
 use indoorsim_core::{Point, Real};
 

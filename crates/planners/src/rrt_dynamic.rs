@@ -21,7 +21,8 @@
 //!    `refine_samples` samples (or at the budget), the route with the earliest
 //!    goal arrival is extracted and its timed edges are re-checked with the
 //!    current times (rewiring shifts them). A route that fails is dropped
-//!    and the search goes on while budget remains.
+//!    and the search goes on while budget remains (`BudgetExhausted`, or
+//!    `TimeLimit` when the budget's time cap passes first, otherwise).
 
 use indoorsim_core::{Point, Real, wrap_angle};
 

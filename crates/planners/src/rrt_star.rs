@@ -21,7 +21,8 @@
 //!    6. If the new vertex is within `min(goal_tolerance, λ)` of the goal,
 //!       try the edge to the goal; each free one is remembered.
 //! 3. Return the cheapest remembered goal edge's route (costs only go down
-//!    while refining), or `BudgetExhausted`.
+//!    while refining), or `BudgetExhausted` (`TimeLimit` when the budget's
+//!    time cap passes first).
 
 use indoorsim_core::{Point, Real};
 
