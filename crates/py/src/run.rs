@@ -69,7 +69,7 @@ impl PlannerArg {
     fn build(&self, prepared: Option<&Prepared>, seed: u64) -> Result<Box<dyn indoorsim_sim::Planner>, SimError> {
         match (self, prepared) {
             (Self::Named(choice), Some(prepared)) => prepared.prepared.planner(choice),
-            (Self::Named(choice), None) => choice.build(),
+            (Self::Named(choice), None) => Ok(choice.config()?.build()),
             (Self::Python { build, .. }, _) => build(seed),
         }
     }

@@ -10,7 +10,7 @@
 
 use std::collections::HashSet;
 
-use indoorsim_planners::Planner;
+use indoorsim_planners::{Planner, PlannerConfig};
 
 use crate::bench::{BenchOptions, BenchOutput, make_jobs, run_jobs};
 use crate::error::SimError;
@@ -55,10 +55,27 @@ impl BenchPlanner<'_> {
         }
     }
 
-    fn build(&self, scenario: &PreparedScenario, seed: u64) -> Result<Box<dyn Planner>, SimError> {
+    /// What builds this planner's missions on `scenario`: a registry
+    /// planner's typed configuration, resolved now, or the caller's builder.
+    fn resolve(&self, scenario: &PreparedScenario) -> Result<Resolved<'_>, SimError> {
         match self {
-            Self::Registry(choice) => scenario.planner(choice),
-            Self::Custom { build, .. } => build(seed),
+            Self::Registry(choice) => Ok(Resolved::Config(scenario.planner_config(choice)?)),
+            Self::Custom { build, .. } => Ok(Resolved::Custom(*build)),
+        }
+    }
+}
+
+/// A benchmark planner ready to build one planner per mission.
+enum Resolved<'a> {
+    Config(PlannerConfig),
+    Custom(&'a BuildPlanner<'a>),
+}
+
+impl Resolved<'_> {
+    fn build(&self, seed: u64) -> Result<Box<dyn Planner>, SimError> {
+        match self {
+            Self::Config(config) => Ok(config.build()),
+            Self::Custom(build) => build(seed),
         }
     }
 }
@@ -141,18 +158,19 @@ pub fn run_bench(spec: &BenchSpec<'_>, options: &BenchOptions<'_>) -> Result<Ben
             return Err(SimError::DuplicateScenario { name: name.clone() });
         }
     }
-    for (scenario, planner) in spec.scenarios.iter().flat_map(|s| spec.planners.iter().map(move |p| (s, p))) {
-        if let BenchPlanner::Registry(choice) = planner {
-            scenario.planner(choice)?;
-        }
-    }
+    // Typed configurations per (scenario, registry planner), resolved once:
+    // a bad override fails before any mission runs.
+    let configs = spec
+        .scenarios
+        .iter()
+        .map(|s| spec.planners.iter().map(|p| p.resolve(s)).collect::<Result<Vec<_>, _>>())
+        .collect::<Result<Vec<_>, _>>()?;
     let scenario_names: Vec<&str> = spec.scenarios.iter().map(|s| s.scenario().name.as_str()).collect();
     let planner_names: Vec<&str> = spec.planners.iter().map(BenchPlanner::name).collect();
     let jobs = make_jobs(&scenario_names, &planner_names, spec.runs, spec.base_seed);
     let output = run_jobs(&jobs, options, |job| {
         let scenario = spec.scenarios[job.scenario_index];
-        let planner = &spec.planners[job.planner_index];
-        let built = planner.build(scenario, job.seed)?;
+        let built = configs[job.scenario_index][job.planner_index].build(job.seed)?;
         Ok(scenario.run_planner(built, &job.planner, job.run_index, job.seed, &mut NoObserver)?.0)
     })?;
     let meta = Meta::for_scenarios(spec.scenarios.iter().copied(), spec.base_seed, output.threads);

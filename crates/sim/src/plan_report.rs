@@ -8,6 +8,7 @@
 //! and the report fails.
 
 use indoorsim_core::{OccupancyGrid, Point, Real};
+use indoorsim_planners::PlannerConfig;
 use serde::Serialize;
 
 use crate::benchmark::check_runs;
@@ -130,36 +131,34 @@ impl PlanReport {
 /// ```
 pub fn plan_report(spec: &PlanSpec<'_>) -> Result<PlanReport, QueryError> {
     check_runs(spec.runs)?;
-    for choice in &spec.planners {
-        choice.build()?;
-    }
+    let configs = spec.planners.iter().map(PlannerChoice::config).collect::<Result<Vec<_>, _>>()?;
     let query = PlanQuery::new(spec.grid, spec.start, spec.goal, spec.radius)?;
     let repeats = spec.repeats.max(1);
     let mut records = Vec::new();
     let mut summaries = Vec::new();
-    for choice in &spec.planners {
+    for config in &configs {
         let first = records.len();
         for run_index in 0..spec.runs {
             let seed = run_seed(spec.base_seed, run_index);
-            let outcome = fastest_repeat(&query, choice, seed, repeats)?;
-            records.push(PlanRecord { run_index, seed, planner: choice.name.clone(), outcome });
+            let outcome = fastest_repeat(&query, config, seed, repeats)?;
+            records.push(PlanRecord { run_index, seed, planner: config.name().to_string(), outcome });
         }
-        summaries.push(summarize_plans(&choice.name, spec.runs, &records[first..]));
+        summaries.push(summarize_plans(config.name(), spec.runs, &records[first..]));
     }
     let map = MapMeta::of(spec.map_file.clone(), spec.grid);
     let meta = Meta::for_query(map, spec.start, spec.goal, spec.radius, spec.base_seed, repeats);
     Ok(PlanReport { meta, records, summaries })
 }
 
-/// Plans `repeats` times with a fresh planner of `choice` and `seed`; keeps
+/// Plans `repeats` times with a fresh planner of `config` and `seed`; keeps
 /// the first outcome with the fastest time, after checking every repeat
 /// planned the same.
-fn fastest_repeat(query: &PlanQuery, choice: &PlannerChoice, seed: u64, repeats: u64) -> Result<PlanOutcome, SimError> {
-    let mut outcome = query.run(choice.build()?.as_mut(), seed);
+fn fastest_repeat(query: &PlanQuery, config: &PlannerConfig, seed: u64, repeats: u64) -> Result<PlanOutcome, SimError> {
+    let mut outcome = query.run(config.build().as_mut(), seed);
     for _ in 1..repeats {
-        let again = query.run(choice.build()?.as_mut(), seed);
+        let again = query.run(config.build().as_mut(), seed);
         if (&again.route, again.iterations, again.checks) != (&outcome.route, outcome.iterations, outcome.checks) {
-            return Err(SimError::NonDeterministic { planner: choice.name.clone(), seed });
+            return Err(SimError::NonDeterministic { planner: config.name().to_string(), seed });
         }
         outcome.time_s = outcome.time_s.min(again.time_s);
     }

@@ -10,18 +10,20 @@ use indoorsim_core::kinematics::DiffDrive;
 use indoorsim_core::sensor::RangeSensor;
 use indoorsim_core::{LocalMap, MovingObstacle, OccupancyGrid, Real, World};
 use indoorsim_planners::collision::CheckerKind;
-use indoorsim_planners::{Budget, PlanError, Planner, by_name};
+use indoorsim_planners::{Budget, Planner, PlannerConfig};
 
 use crate::error::SimError;
 use crate::metrics::RunMetrics;
 use crate::mission::{Mission, MissionConfig};
 use crate::observer::MissionObserver;
 use crate::optimal::optimal_path_length;
-use crate::scenario::{Scenario, ScenarioFile, builtin_scenarios};
+use crate::scenario::{PlannerSpec, Scenario, ScenarioFile, builtin_scenarios};
 use crate::seed::{StreamId, stream_rng};
 
 /// A planner by name plus `KEY=VALUE` parameter overrides (applied after
-/// the scenario's own planner parameters).
+/// the scenario's own planner parameters), as a face receives them. Resolve
+/// it once into a typed [`PlannerConfig`] ([`PlannerChoice::resolve`]) and
+/// build planners from that.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct PlannerChoice {
     /// Registry name (`rrt`, `rrt-star`, …).
@@ -36,15 +38,33 @@ impl PlannerChoice {
         Self { name: name.into(), params: Vec::new() }
     }
 
-    /// The planner with its default parameters and then the overrides, for
-    /// queries outside a scenario (`plan`); an unknown name or parameter
-    /// and a bad value are errors.
-    pub fn build(&self) -> Result<Box<dyn Planner>, SimError> {
-        let mut planner = by_name(&self.name)?;
-        for (key, value) in &self.params {
-            planner.set_param(key, value)?;
-        }
-        Ok(planner)
+    /// The typed configuration outside a scenario (`plan`): the registry's
+    /// defaults, then the overrides, each parsed once. An unknown planner or
+    /// override key, or a bad value, is an error.
+    pub fn config(&self) -> Result<PlannerConfig, SimError> {
+        Ok(PlannerConfig::new(&self.name)?.with_overrides(&self.params)?)
+    }
+
+    /// The typed configuration: the registry's defaults, then the
+    /// scenario's `[planner]` parameters applied to the planners that have
+    /// them (`goal_bias`: all but RRT-Connect; `refine_samples`: RRT* and
+    /// RRT-Dynamic), then the overrides, each parsed once. An unknown
+    /// planner or override key, or a bad value, is an error.
+    ///
+    /// ```
+    /// use indoorsim_sim::{DEFAULTS, PlannerChoice};
+    /// let mut choice = PlannerChoice::named("rrt-star");
+    /// choice.params.push(("refine_samples".into(), "0".into()));
+    /// let config = choice.resolve(&DEFAULTS.planner).unwrap();
+    /// assert_eq!(config.describe()[1].value, "0");
+    /// choice.params.push(("refine".into(), "0".into()));
+    /// assert!(choice.resolve(&DEFAULTS.planner).is_err());
+    /// ```
+    pub fn resolve(&self, spec: &PlannerSpec) -> Result<PlannerConfig, SimError> {
+        let mut config = PlannerConfig::new(&self.name)?;
+        config.set_goal_bias(spec.goal_bias)?;
+        config.set_refine_samples(spec.refine_samples);
+        Ok(config.with_overrides(&self.params)?)
     }
 }
 
@@ -110,7 +130,7 @@ impl PreparedScenario {
             sense_every: scenario.sensor.sense_every,
             range: scenario.planner.range,
             goal_tolerance: scenario.goal_tolerance,
-            budget: Budget { max_samples: scenario.planner.max_samples },
+            budget: Budget { max_samples: scenario.planner.max_samples, max_time_s: scenario.planner.max_time_s },
             max_steps: scenario.limits.max_steps,
             max_time_s: scenario.limits.max_time_s,
             checker: CheckerKind::default(),
@@ -145,28 +165,22 @@ impl PreparedScenario {
         self.optimal_length
     }
 
-    /// Builds the planner of `choice` with the scenario's planner parameters
-    /// and then the overrides. A scenario parameter the planner does not have
-    /// (`refine_samples` for RRT) is skipped; an unknown override is an error.
+    /// The typed configuration of `choice` on this scenario
+    /// ([`PlannerChoice::resolve`] with the scenario's `[planner]` table):
+    /// resolve it once, then run missions with [`PreparedScenario::run_config`].
+    pub fn planner_config(&self, choice: &PlannerChoice) -> Result<PlannerConfig, SimError> {
+        choice.resolve(&self.scenario.planner)
+    }
+
+    /// A fresh planner of `choice` on this scenario (resolved as
+    /// [`PreparedScenario::planner_config`]).
     pub fn planner(&self, choice: &PlannerChoice) -> Result<Box<dyn Planner>, SimError> {
-        let mut planner = by_name(&choice.name)?;
-        let spec = &self.scenario.planner;
-        for (key, value) in
-            [("goal_bias", spec.goal_bias.to_string()), ("refine_samples", spec.refine_samples.to_string())]
-        {
-            match planner.set_param(key, &value) {
-                Ok(()) | Err(PlanError::UnknownParameter { .. }) => {}
-                Err(other) => return Err(other.into()),
-            }
-        }
-        for (key, value) in &choice.params {
-            planner.set_param(key, value)?;
-        }
-        Ok(planner)
+        Ok(self.planner_config(choice)?.build())
     }
 
     /// Runs one mission with `choice` and `seed` and returns its record.
-    /// `observer` sees every transition (pass [`crate::NoObserver`]).
+    /// `observer` sees every transition (pass [`crate::NoObserver`]). Many
+    /// missions: resolve once and use [`PreparedScenario::run_config`].
     pub fn run(
         &self,
         choice: &PlannerChoice,
@@ -174,8 +188,18 @@ impl PreparedScenario {
         seed: u64,
         observer: &mut dyn MissionObserver,
     ) -> Result<RunMetrics, SimError> {
-        let planner = self.planner(choice)?;
-        Ok(self.run_planner(planner, &choice.name, run_index, seed, observer)?.0)
+        self.run_config(&self.planner_config(choice)?, run_index, seed, observer)
+    }
+
+    /// Runs one mission with a fresh planner of `config` and `seed`.
+    pub fn run_config(
+        &self,
+        config: &PlannerConfig,
+        run_index: u64,
+        seed: u64,
+        observer: &mut dyn MissionObserver,
+    ) -> Result<RunMetrics, SimError> {
+        Ok(self.run_planner(config.build(), config.name(), run_index, seed, observer)?.0)
     }
 
     /// Runs one mission with an already built `planner` (a custom one, say)
@@ -225,5 +249,70 @@ impl PreparedScenario {
     /// The prepared range sensor (for sensing outside a mission).
     pub fn sensor(&self) -> &RangeSensor {
         &self.sensor
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use indoorsim_planners::{PlanError, PlannerParams, RrtParams, RrtStarParams};
+
+    use super::*;
+    use crate::DEFAULTS;
+
+    #[test]
+    fn resolve_applies_the_scenario_table_typed_then_the_overrides() {
+        let spec = PlannerSpec { goal_bias: 0.2, refine_samples: 7, ..DEFAULTS.planner };
+        let connect = PlannerChoice::named("rrt-connect").resolve(&spec).unwrap();
+        assert_eq!(connect, PlannerConfig::new("rrt-connect").unwrap(), "RRT-Connect has neither parameter");
+        let rrt = PlannerChoice::named("rrt").resolve(&spec).unwrap();
+        assert_eq!(rrt.params(), &PlannerParams::Rrt(RrtParams { goal_bias: 0.2 }));
+        let mut choice = PlannerChoice::named("rrt-star+shortcut");
+        choice.params.push(("goal_bias".into(), "0.3".into()));
+        let star = choice.resolve(&spec).unwrap();
+        let expected = RrtStarParams { goal_bias: 0.3, refine_samples: 7, ..RrtStarParams::DEFAULT };
+        assert_eq!(star.params(), &PlannerParams::RrtStar(expected));
+        choice.params.push(("refine".into(), "1".into()));
+        assert_eq!(
+            choice.resolve(&spec),
+            Err(SimError::from(PlanError::UnknownParameter {
+                planner: "rrt-star+shortcut".into(),
+                name: "refine".into()
+            }))
+        );
+        let defaults = PlannerChoice::named("rrt-star").resolve(&DEFAULTS.planner).unwrap();
+        assert_eq!(defaults, PlannerConfig::new("rrt-star").unwrap(), "the scenario defaults are the planners'");
+    }
+
+    #[test]
+    fn issue_13_max_time_s_caps_the_plans_of_a_mission() {
+        // A 40 × 40 map with a sealed 16 × 16 room around the start: the goal
+        // outside is unreachable, and no machine draws 10^12 samples.
+        let mut grid = OccupancyGrid::new_free(40, 40);
+        for i in 2..18 {
+            for (x, y) in [(i, 2), (i, 17), (2, i), (17, i)] {
+                grid.cells_mut()[y * 40 + x] = 1;
+            }
+        }
+        let text = "map = \"m.png\"\nstart = [9.5, 9.5]\ngoal = [30.5, 30.5]\n\
+                    [planner]\nmax_samples = 1000000000000\nmax_time_s = 0.05\n";
+        let scenario = ScenarioFile::parse(text, "s.toml").unwrap().resolve(None).unwrap();
+        let prepared = PreparedScenario::new(scenario, grid).unwrap();
+        assert_eq!(prepared.config().budget.max_time_s, Some(0.05));
+        #[derive(Debug, Default)]
+        struct Failure(Option<PlanError>);
+        impl MissionObserver for Failure {
+            fn on_event(&mut self, event: &crate::MissionEvent<'_>) {
+                if let crate::MissionEvent::PlanFailed { error, .. } = event {
+                    self.0 = Some((*error).clone());
+                }
+            }
+        }
+        let mut failure = Failure::default();
+        let record = prepared.run(&PlannerChoice::named("rrt"), 0, 1, &mut failure).unwrap();
+        assert_eq!((record.status, record.plans), (crate::metrics::RunStatus::PlannerFailed, 1));
+        assert!(
+            matches!(failure.0, Some(PlanError::TimeLimit { max_time_s, .. }) if max_time_s == 0.05),
+            "{failure:?}"
+        );
     }
 }
