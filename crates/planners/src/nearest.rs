@@ -127,6 +127,7 @@ fn use_avx2() -> bool {
 }
 
 /// Whether `INDOORSIM_FORCE_PORTABLE=1` is set (read once).
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 fn force_portable() -> bool {
     static FORCED: OnceLock<bool> = OnceLock::new();
     *FORCED.get_or_init(|| std::env::var_os("INDOORSIM_FORCE_PORTABLE").is_some_and(|v| v == "1"))
