@@ -22,8 +22,7 @@
 //!   extent overlaps, at the distance of its nearest point; per bin the
 //!   nearest wins (ties by smallest `(row, col)`).
 //!
-//! [`RangeSensor`] is the enum over both, prepared once per static map; the
-//! object-safe [`Sense`] trait lets wrappers (noise) and test doubles stand in.
+//! [`RangeSensor`] is the enum over both, prepared once per static map.
 //!
 //! ```
 //! use indoorsim_core::{OccupancyGrid, Pose};
@@ -302,18 +301,6 @@ pub(crate) fn check_range(max_range: Real) -> Result<(), CoreError> {
     }
 }
 
-/// Anything that can fill a [`Scan`] from a pose: the two models, the
-/// [`RangeSensor`] enum, and later wrappers (noise) and test doubles.
-/// Object-safe, so a `Box<dyn Sense>` works.
-pub trait Sense: Send + Sync + std::fmt::Debug {
-    /// The max range, cells.
-    fn max_range(&self) -> Real;
-
-    /// Sweeps all 360 readings from `pose` among `movers` into `scan`
-    /// (overwriting it). A pose with a non-finite field yields no hits.
-    fn sweep(&self, pose: Pose, movers: &[MoverState], scan: &mut Scan);
-}
-
 /// The range sensor of a scenario, prepared once per static map.
 #[derive(Debug, Clone)]
 pub enum RangeSensor {
@@ -364,15 +351,6 @@ impl RangeSensor {
             RangeSensor::Beams(s) => s.sweep(pose, movers, scan),
             RangeSensor::Bins(s) => s.sweep(pose, movers, scan),
         }
-    }
-}
-
-impl Sense for RangeSensor {
-    fn max_range(&self) -> Real {
-        RangeSensor::max_range(self)
-    }
-    fn sweep(&self, pose: Pose, movers: &[MoverState], scan: &mut Scan) {
-        RangeSensor::sweep(self, pose, movers, scan)
     }
 }
 

@@ -27,7 +27,7 @@
 //! part of the beam inside the map; a mover wins when strictly nearer than
 //! the static hit.
 
-use super::{DistanceField, Hit, HitKind, READINGS, Scan, Sense, SweepStats, check_range, pose_is_finite, rotate};
+use super::{DistanceField, Hit, HitKind, READINGS, Scan, SweepStats, check_range, pose_is_finite, rotate};
 use crate::error::CoreError;
 use crate::grid::{Occupancy, OccupancyGrid};
 use crate::math::{Point, Pose, Real, Vector};
@@ -412,15 +412,6 @@ pub(super) struct Beam {
 impl Beam {
     const DEAD: Beam =
         Beam { dir: Vector::new(1.0, 0.0), t_in: 0.0, t_out: 0.0, t_land: 0.0, open: false, live: false };
-}
-
-impl Sense for BeamSensor {
-    fn max_range(&self) -> Real {
-        self.max_range
-    }
-    fn sweep(&self, pose: Pose, movers: &[MoverState], scan: &mut Scan) {
-        BeamSensor::sweep(self, pose, movers, scan)
-    }
 }
 
 #[cfg(test)]

@@ -16,7 +16,7 @@
 
 use std::f64::consts::TAU;
 
-use super::{Hit, HitKind, READINGS, Scan, Sense, SweepStats, check_range, pose_is_finite};
+use super::{Hit, HitKind, READINGS, Scan, SweepStats, check_range, pose_is_finite};
 use crate::error::CoreError;
 use crate::grid::{Occupancy, OccupancyGrid};
 use crate::math::{Point, Pose, Real, wrap_angle};
@@ -243,15 +243,6 @@ pub(crate) fn mover_extent(m: &MoverState, p: Point) -> Option<(Real, Extent)> {
             let (y0, y1) = (m.center.y - half_height, m.center.y + half_height);
             Some((box_distance(p, x0, y0, x1, y1), box_extent(p, x0, y0, x1, y1)))
         }
-    }
-}
-
-impl Sense for BinSensor {
-    fn max_range(&self) -> Real {
-        self.max_range
-    }
-    fn sweep(&self, pose: Pose, movers: &[MoverState], scan: &mut Scan) {
-        BinSensor::sweep(self, pose, movers, scan)
     }
 }
 
