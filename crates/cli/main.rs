@@ -1,8 +1,10 @@
 //! The `indoorsim` command-line tool: parse, dispatch, exit code.
 
 mod args;
+mod atomic;
 mod commands;
 mod output;
+mod signals;
 
 use std::process::ExitCode;
 
@@ -19,6 +21,7 @@ fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
+    signals::install();
     let result = match cli.command {
         Command::Bench(args) => commands::bench::run(args),
         Command::Run(args) => commands::run::run(args),

@@ -1,6 +1,5 @@
 //! Output helpers: error classification, JSON Lines records, terminal tables.
 
-use std::io::Write;
 use std::path::Path;
 
 use indoorsim_sim::{BenchSummary, MetricStats, RunMetrics};
@@ -74,25 +73,14 @@ pub(crate) fn tagged_line(kind: &str, value: serde_json::Value) -> anyhow::Resul
     Ok(serde_json::to_string(&serde_json::Value::Object(object))?)
 }
 
-/// Writes `text` to `path` whole or not at all (temp file + rename).
+/// Writes `text` to `path` whole or not at all ([`crate::atomic`]).
 pub(crate) fn write_atomically(path: &Path, text: &str) -> anyhow::Result<()> {
-    write_bytes_atomically(path, text.as_bytes())
+    crate::atomic::write_whole(path, text.as_bytes())
 }
 
-/// Writes `bytes` to `path` whole or not at all (temp file in the same
-/// directory, synced, then renamed over `path`).
+/// Writes `bytes` to `path` whole or not at all ([`crate::atomic`]).
 pub(crate) fn write_bytes_atomically(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().ok_or_else(|| bad_input(format!("{}: not a file name", path.display())))?;
-    let tmp = dir.join(format!(".{}.tmp-{}", name.to_string_lossy(), std::process::id()));
-    let result = std::fs::File::create(&tmp)
-        .and_then(|mut f| f.write_all(bytes).and_then(|()| f.sync_all()))
-        .and_then(|()| std::fs::rename(&tmp, path));
-    if let Err(err) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(anyhow::Error::new(err).context(format!("cannot write {}", path.display())));
-    }
-    Ok(())
+    crate::atomic::write_whole(path, bytes)
 }
 
 /// `mean ± ci95` with `digits` decimals, `–` when missing.

@@ -1,32 +1,22 @@
 //! `indoorsim bench`: runs × planners × scenarios, a table or JSON Lines.
 
 use std::io::Write;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 
 use indoorsim_sim::{BenchOptions, NoObserver, PreparedScenario, RunMetrics, make_jobs, run_jobs};
 
 use super::shared::{load_scenario, meta_line, planner_choice, planner_list};
 use crate::args::BenchArgs;
-use crate::output::{mean_ci, mean_ci_scaled, run_line, summary_line, table, write_atomically};
+use crate::atomic::OutputFile;
+use crate::output::{mean_ci, mean_ci_scaled, run_line, summary_line, table};
 
-/// Set by the first Ctrl-C: the bench stops starting missions.
+/// Set by the first Ctrl-C or SIGTERM: the bench stops starting missions,
+/// exits 1 with nothing on stdout and no `--out` file. A second one exits at
+/// once ([`crate::signals`]).
 static CANCEL: AtomicBool = AtomicBool::new(false);
 
-/// First Ctrl-C: finish the missions in flight, start no more, exit 1 with
-/// nothing on stdout and no `--out` file. Second Ctrl-C: exit at once.
-fn install_ctrl_c() {
-    let result = ctrlc::set_handler(|| {
-        if CANCEL.swap(true, Ordering::SeqCst) {
-            std::process::exit(130);
-        }
-    });
-    if let Err(err) = result {
-        eprintln!("warning: cannot install the Ctrl-C handler: {err}");
-    }
-}
-
 pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
-    install_ctrl_c();
+    crate::signals::cancel_on_interrupt(&CANCEL);
     let planners = planner_list(&args.planner)?;
     // Check the chart's file name before any mission runs.
     let chart = args.plot.as_deref().map(|path| super::plot::chart_format(path).map(|f| (path, f))).transpose()?;
@@ -36,6 +26,8 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     for (scenario, choice) in prepared.iter().flat_map(|s| choices.iter().map(move |c| (s, c))) {
         scenario.planner(choice)?;
     }
+    // Open `--out` before any mission runs: an unwritable path fails at once.
+    let out = args.out.as_deref().map(OutputFile::create).transpose()?;
     let names: Vec<&str> = prepared.iter().map(|p| p.scenario().name.as_str()).collect();
     let jobs = make_jobs(&names, &planners, args.runs, args.seed);
     let threads = args.threads.map_or(0, |t| t as usize);
@@ -69,8 +61,9 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
         jsonl.push_str(&summary_line(summary)?);
         jsonl.push('\n');
     }
-    if let Some(path) = &args.out {
-        write_atomically(path, &jsonl)?;
+    if let Some(mut out) = out {
+        out.write_all(jsonl.as_bytes())?;
+        out.commit()?;
     }
     if let Some((path, format)) = chart {
         super::plot::write_chart(path, &output.summaries, &indoorsim_sim::plot::PlotMetric::ALL, format)?;

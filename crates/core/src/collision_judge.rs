@@ -247,11 +247,43 @@ pub fn first_mover_contact(
         return None;
     }
     let duration = t1 - t0;
-    let robot_velocity = if duration > 0.0 { (b - a) / duration } else { Vector::zeros() };
+    let velocity = if duration > 0.0 { (b - a) / duration } else { Vector::zeros() };
+    let robot = RobotMotion { a, t0, velocity };
+    match mover.cycle_duration_s() {
+        Some(period) if duration > PERIODIC_CYCLES * period => periodic_contact(mover, radius, &robot, t1, period),
+        _ => walk_contact(mover, radius, &robot, t0, t1),
+    }
+}
+
+/// A motion that spans more than this many cycles of a mover is judged
+/// cycle-wise ([`periodic_contact`]), so the work per motion does not grow
+/// with speeds; shorter ones leg by leg ([`walk_contact`]).
+const PERIODIC_CYCLES: Real = 4.0;
+
+/// Most evaluations of one search over cycles (the search halves or thirds
+/// its interval each time, so this covers any `f64` count of cycles).
+const MAX_SEARCH_STEPS: usize = 4096;
+
+/// The robot's centre moving at constant velocity: at `a` at time `t0`.
+struct RobotMotion {
+    a: Point,
+    t0: Real,
+    velocity: Vector,
+}
+
+impl RobotMotion {
+    fn at(&self, t: Real) -> Point {
+        self.a + self.velocity * (t - self.t0)
+    }
+}
+
+/// First contact time in `[from, to]`, stepping through the mover's legs
+/// one piece of linear motion at a time.
+fn walk_contact(mover: &MovingObstacle, radius: Real, robot: &RobotMotion, from: Real, to: Real) -> Option<Real> {
     let shape = mover.shape();
-    let mut t = t0;
+    let mut t = from;
     loop {
-        let mut end = mover.next_change_after(t).map_or(t1, |c| c.min(t1));
+        let mut end = mover.next_change_after(t).map_or(to, |c| c.min(to));
         if end < t {
             end = t;
         }
@@ -259,25 +291,151 @@ pub fn first_mover_contact(
         let mid = 0.5 * (t + end);
         let state = mover.state_at(mid);
         let mover_at_t = state.center - state.velocity * (mid - t);
-        let robot_at_t = a + robot_velocity * (t - t0);
-        let relative = robot_at_t - mover_at_t;
-        let relative_velocity = robot_velocity - state.velocity;
-        let hit = match shape {
-            MoverShape::Disc { radius: mover_radius } => {
-                disc_entry(relative, relative_velocity, end - t, radius + mover_radius)
-            }
-            MoverShape::Box { half_width, half_height } => {
-                rounded_box_entry(relative, relative_velocity, end - t, Vector::new(half_width, half_height), radius)
-            }
-        };
-        if let Some(dt) = hit {
+        let relative = robot.at(t) - mover_at_t;
+        if let Some(dt) = entry(shape, radius, relative, robot.velocity - state.velocity, end - t) {
             return Some(t + dt);
         }
-        if end >= t1 {
+        if end >= to {
             return None;
         }
         t = end;
     }
+}
+
+/// First `τ ∈ [0, tmax]` at which the robot disc of radius `radius` at
+/// relative position `p + v·τ` (robot minus mover centre) touches `shape`.
+fn entry(shape: MoverShape, radius: Real, p: Vector, v: Vector, tmax: Real) -> Option<Real> {
+    match shape {
+        MoverShape::Disc { radius: mover_radius } => disc_entry(p, v, tmax, radius + mover_radius),
+        MoverShape::Box { half_width, half_height } => {
+            rounded_box_entry(p, v, tmax, Vector::new(half_width, half_height), radius)
+        }
+    }
+}
+
+/// Smallest gap between the robot disc and `shape` while the relative
+/// position moves from `p` to `p + v·tmax`: negative or zero when they
+/// touch. Convex in `p`, which [`periodic_contact`] relies on.
+fn gap(shape: MoverShape, radius: Real, p: Vector, v: Vector, tmax: Real) -> Real {
+    let q = p + v * tmax;
+    match shape {
+        MoverShape::Disc { radius: mover_radius } => segment_origin_distance(p, q) - radius - mover_radius,
+        MoverShape::Box { half_width, half_height } => {
+            let half = Vector::new(half_width, half_height);
+            if box_entry(p, v, tmax, -half, half).is_some() {
+                return -radius;
+            }
+            let corners = [half, Vector::new(-half.x, half.y), -half, Vector::new(half.x, -half.y)];
+            let to_corners = corners.iter().map(|c| segment_origin_distance(p - c, q - c));
+            let to_box = [p, q].into_iter().map(|e| (e.abs() - half).sup(&Vector::zeros()).norm());
+            to_corners.chain(to_box).fold(Real::INFINITY, Real::min) - radius
+        }
+    }
+}
+
+/// Distance from the origin to the segment `p → q`.
+fn segment_origin_distance(p: Vector, q: Vector) -> Real {
+    let d = q - p;
+    let length_squared = d.norm_squared();
+    let s = if length_squared > 0.0 { (-p.dot(&d) / length_squared).clamp(0.0, 1.0) } else { 0.0 };
+    (p + d * s).norm()
+}
+
+/// First contact time in `[robot.t0, t1]` for a motion spanning more than
+/// [`PERIODIC_CYCLES`] cycles of `period` seconds.
+///
+/// The mover repeats its cycle exactly, so while it is on leg `j` of cycle
+/// `k` the relative position (robot minus mover) is the one of cycle 0
+/// shifted by `k · period · robot velocity`. Contact on that leg is the
+/// relative start lying in a convex set (the contact region swept back along
+/// the leg), so the cycles with contact on leg `j` form an interval of `k`
+/// along the line `base + k · shift`, and the first one is found by a
+/// ternary then a binary search over `k` on the convex [`gap`]: a few dozen
+/// evaluations per leg, whatever the speeds. The part before the first
+/// whole cycle and after the last one is walked leg by leg.
+fn periodic_contact(mover: &MovingObstacle, radius: Real, robot: &RobotMotion, t1: Real, period: Real) -> Option<Real> {
+    let shape = mover.shape();
+    let first_cycle = mover.next_cycle_start(robot.t0).map_or(t1, |c| c.min(t1));
+    if let Some(t) = walk_contact(mover, radius, robot, robot.t0, first_cycle) {
+        return Some(t);
+    }
+    let cycles = ((t1 - first_cycle) / period).floor();
+    if cycles >= 1.0 {
+        let shift = robot.velocity * period;
+        let mut best: Option<Real> = None;
+        for (start, end, offset) in mover.cycle_legs() {
+            let leg_s = (end - start).norm() / mover.speed();
+            if !(leg_s > 0.0) {
+                continue;
+            }
+            let relative_velocity = robot.velocity - (end - start) / leg_s;
+            let leg_start = first_cycle + offset;
+            let base = robot.at(leg_start) - start;
+            let at_cycle = |k: Real| base + shift * k;
+            let touches = |k: Real| gap(shape, radius, at_cycle(k), relative_velocity, leg_s) <= 0.0;
+            let hit = first_touching_cycle(|k| gap(shape, radius, at_cycle(k), relative_velocity, leg_s), cycles)
+                .filter(|&k| touches(k))
+                .and_then(|k| {
+                    entry(shape, radius, at_cycle(k), relative_velocity, leg_s).map(|dt| leg_start + k * period + dt)
+                });
+            if let Some(t) = hit
+                && best.is_none_or(|b| t < b)
+            {
+                best = Some(t);
+            }
+        }
+        if best.is_some() {
+            return best;
+        }
+    }
+    walk_contact(mover, radius, robot, first_cycle + cycles.max(0.0) * period, t1)
+}
+
+/// The first integer `k` in `[0, count)` with `gap(k) <= 0`, for a `gap`
+/// convex in `k` (so the `k` with contact form an interval), or `None`.
+fn first_touching_cycle(gap: impl Fn(Real) -> Real, count: Real) -> Option<Real> {
+    let touches = |k: Real| gap(k) <= 0.0;
+    // Ternary search toward the minimum until some k touches.
+    let (mut lo, mut hi) = (0.0, count - 1.0);
+    let mut touching = None;
+    for _ in 0..MAX_SEARCH_STEPS {
+        if hi - lo < 3.0 {
+            touching = [lo, lo + 1.0, lo + 2.0, hi].into_iter().filter(|&k| k <= hi).find(|&k| touches(k));
+            break;
+        }
+        let third = ((hi - lo) / 3.0).floor();
+        let (m1, m2) = (lo + third, hi - third);
+        let (g1, g2) = (gap(m1), gap(m2));
+        if g1 <= 0.0 {
+            touching = Some(m1);
+            break;
+        }
+        if g2 <= 0.0 {
+            touching = Some(m2);
+            break;
+        }
+        if g1 < g2 {
+            hi = m2 - 1.0;
+        } else if g1 > g2 {
+            lo = m1 + 1.0;
+        } else {
+            (lo, hi) = (m1, m2);
+        }
+    }
+    let touching = touching?;
+    // Binary search for the first touching k at or before it.
+    if touches(0.0) {
+        return Some(0.0);
+    }
+    let (mut lo, mut hi) = (0.0, touching);
+    for _ in 0..MAX_SEARCH_STEPS {
+        let mid = ((lo + hi) / 2.0).floor();
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if touches(mid) { hi = mid } else { lo = mid }
+    }
+    Some(hi)
 }
 
 enum CeilOrFloor {
@@ -671,6 +829,25 @@ mod tests {
     }
 
     #[test]
+    fn issue_13_mover_contact_work_does_not_grow_with_speed() {
+        // A person pacing x = 5 between y = 0 and y = 10; the robot crosses
+        // its path along y = 4 from x = 0, reaching the contact band
+        // (|x − 5| <= 1) at t = 4 s. Fast pacers make the motion span up to
+        // 10¹¹ cycles: judged cycle-wise, each call does bounded work.
+        let path = vec![Point::new(5.0, 0.0), Point::new(5.0, 10.0)];
+        for speed in [1e7, 1e8, 1e12] {
+            let person =
+                MovingObstacle::new(0, MoverShape::Disc { radius: 0.5 }, path.clone(), speed, PathMode::PingPong)
+                    .unwrap();
+            let t = first_mover_contact(&person, 0.5, Point::new(0.0, 4.0), Point::new(10.0, 4.0), 0.0, 10.0).unwrap();
+            assert!((4.0 - 1e-6..=4.0 + 1e-6).contains(&t), "speed {speed}: contact at {t}");
+            // Standing still beside the path for a long turn: no contact.
+            let none = first_mover_contact(&person, 0.5, Point::new(7.0, 4.0), Point::new(7.0, 4.0), 0.0, 1e6);
+            assert_eq!(none, None, "speed {speed}");
+        }
+    }
+
+    #[test]
     fn new_rejects_negative_and_nan_radius() {
         assert!(CollisionJudge::new(-0.1).is_err());
         assert!(CollisionJudge::new(Real::NAN).is_err());
@@ -791,6 +968,52 @@ mod tests {
                 }
                 let d = distance_at(t);
                 prop_assert!(d >= r - 1e-7, "contact at t = {t} (distance {d}) before the judged {judged:?}");
+            }
+        }
+
+        /// Issue 13: a motion spanning many mover cycles is judged cycle-wise;
+        /// it must find the same first contact as walking every leg.
+        #[test]
+        fn issue_13_periodic_contact_matches_the_leg_walk(
+            waypoints in prop::collection::vec((0.0..20.0f64, 0.0..20.0f64), 2..5),
+            speed in 1.0..40.0f64,
+            ping_pong in any::<bool>(),
+            phase in 0.0..10.0f64,
+            is_box in any::<bool>(),
+            size in (0.2..2.0f64, 0.2..2.0f64),
+            a in (0.0..20.0f64, 0.0..20.0f64),
+            b in (0.0..20.0f64, 0.0..20.0f64),
+            standing in prop::bool::weighted(0.2),
+            t0 in -5.0..5.0f64,
+            cycles in 4.5..80.0f64,
+            r in radius(),
+        ) {
+            let waypoints: Vec<Point> = waypoints.into_iter().map(|(x, y)| Point::new(x, y)).collect();
+            let mode = if ping_pong { PathMode::PingPong } else { PathMode::Loop };
+            let shape = if is_box {
+                MoverShape::Box { half_width: size.0, half_height: size.1 }
+            } else {
+                MoverShape::Disc { radius: size.0 }
+            };
+            let mover = MovingObstacle::new(0, shape, waypoints, speed, mode).unwrap().with_phase(phase).unwrap();
+            let Some(period) = mover.cycle_duration_s() else { return Ok(()) };
+            let a = Point::new(a.0, a.1);
+            let b = if standing { a } else { Point::new(b.0, b.1) };
+            let t1 = t0 + cycles * period;
+            let judged = first_mover_contact(&mover, r, a, b, t0, t1);
+            let robot = RobotMotion { a, t0, velocity: (b - a) / (t1 - t0) };
+            let walked = walk_contact(&mover, r, &robot, t0, t1);
+            match (judged, walked) {
+                (Some(j), Some(w)) => prop_assert!((j - w).abs() <= 1e-6 * (1.0 + w.abs()), "judged {j}, walked {w}"),
+                (None, None) => {}
+                (one, other) => {
+                    // Only a grazing contact (gap within rounding) may be seen by one method alone.
+                    let t = one.or(other).unwrap();
+                    let state = mover.state_at(t);
+                    let p = robot.at(t) - state.center;
+                    let g = gap(shape, r, p, Vector::zeros(), 0.0);
+                    prop_assert!(g.abs() < 1e-6, "judged {judged:?}, walked {walked:?}, gap {g} at {t}");
+                }
             }
         }
     }

@@ -105,6 +105,16 @@ pub enum MapError {
         /// The resolved image path that was looked for.
         image: PathBuf,
     },
+    /// The image a ROS map yaml refers to is a directory.
+    #[error("{}{}: image `{}` is a directory, not an image file", path.display(), line_suffix(*line), image.display())]
+    ImageIsDirectory {
+        /// The yaml file.
+        path: PathBuf,
+        /// 1-based line of the `image` field, when known.
+        line: Option<usize>,
+        /// The resolved image path.
+        image: PathBuf,
+    },
     /// A MovingAI `.map` header line is malformed.
     #[error("{}:{line}: bad movingai header: {message}", path.display())]
     MovingAiHeader {

@@ -274,6 +274,41 @@ impl MovingObstacle {
         self.speed == 0.0 || self.cycle_length() == 0.0
     }
 
+    /// The legs of one cycle in order (ping-pong: out and back), each as its
+    /// start point, end point and the time into the cycle at which the mover
+    /// sets out on it, seconds (not finite for a mover of speed 0, see
+    /// [`MovingObstacle::is_stationary`]).
+    ///
+    /// ```
+    /// use indoorsim_core::{MoverShape, MovingObstacle, PathMode, Point};
+    /// let path = vec![Point::new(0.0, 0.0), Point::new(4.0, 0.0)];
+    /// let m = MovingObstacle::new(0, MoverShape::Disc { radius: 0.5 }, path, 2.0, PathMode::PingPong).unwrap();
+    /// let legs: Vec<_> = m.cycle_legs().collect();
+    /// assert_eq!(legs, vec![(Point::new(0.0, 0.0), Point::new(4.0, 0.0), 0.0), (Point::new(4.0, 0.0), Point::new(0.0, 0.0), 2.0)]);
+    /// ```
+    pub fn cycle_legs(&self) -> impl Iterator<Item = (Point, Point, Real)> + '_ {
+        self.legs.iter().zip(&self.breaks).map(|(&(a, b), &arc)| (a, b, arc / self.speed))
+    }
+
+    /// The first time at or after `t` (seconds) at which the mover starts a
+    /// cycle (sets out on its first leg), or `None` for a stationary mover or
+    /// a non-finite `t`.
+    ///
+    /// ```
+    /// use indoorsim_core::{MoverShape, MovingObstacle, PathMode, Point};
+    /// let path = vec![Point::new(0.0, 0.0), Point::new(4.0, 0.0)];
+    /// let m = MovingObstacle::new(0, MoverShape::Disc { radius: 0.5 }, path, 2.0, PathMode::PingPong).unwrap();
+    /// assert_eq!(m.next_cycle_start(1.0), Some(4.0));
+    /// assert_eq!(m.next_cycle_start(8.0), Some(8.0));
+    /// ```
+    pub fn next_cycle_start(&self, t: Real) -> Option<Real> {
+        if self.is_stationary() || !t.is_finite() {
+            return None;
+        }
+        let s = self.arc_at(t);
+        Some(if s == 0.0 { t } else { t + (self.cycle_length() - s) / self.speed })
+    }
+
     /// Arc length into the cycle at time `t`, in `[0, cycle_length)`.
     fn arc_at(&self, t: Real) -> Real {
         let cycle = self.cycle_length();

@@ -3,7 +3,7 @@
 //! offending value, e.g.
 //! `scenario maps/x.toml line 7: robot.radius must be >= 0, got -1`.
 
-use indoorsim_core::{CoreError, MapError};
+use indoorsim_core::{Compact, CoreError, MapError};
 
 /// Renders the location prefix of a scenario message: `scenario FILE` or
 /// `scenario FILE line N`.
@@ -105,7 +105,7 @@ pub enum ScenarioError {
     },
     /// The start or goal (or a mover waypoint) does not fit the loaded map:
     /// outside it, or the robot's footprint touches an obstacle there.
-    #[error("{}: {field} ({x}, {y}) {reason}", at(.file, .line))]
+    #[error("{}: {field} ({}, {}) {reason}", at(.file, .line), Compact::of(.x), Compact::of(.y))]
     Placement {
         /// The scenario's name for messages.
         file: String,

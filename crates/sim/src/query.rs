@@ -10,20 +10,21 @@
 
 use std::time::Instant;
 
-use indoorsim_core::{Occupancy, OccupancyGrid, Point, Real};
+use indoorsim_core::{Compact, Occupancy, OccupancyGrid, Point, Real};
 use indoorsim_planners::collision::{CheckerKind, MapChecker, inflate_grid};
 use indoorsim_planners::{Bounds, PlanError, PlanRequest, Planner};
 use serde::Serialize;
 
 use crate::error::SimError;
-use crate::scenario::placement::footprint_blocked;
+use crate::scenario::placement::{footprint_blocked, map_diagonal};
 use crate::seed::{StreamId, stream_rng};
 
 /// Why a planning query could not be set up (bad input, not a failed plan).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum QueryError {
-    /// A coordinate or the radius is not a finite number (or the radius is negative).
+    /// A coordinate is not a finite number, or the radius is negative, not
+    /// finite or longer than the map's diagonal.
     #[error("{field} {value} is not valid: expected {expected}")]
     Invalid {
         /// `start`, `goal` or `radius`.
@@ -31,10 +32,10 @@ pub enum QueryError {
         /// The value as given.
         value: String,
         /// What is accepted.
-        expected: &'static str,
+        expected: String,
     },
     /// The start or goal lies outside the map.
-    #[error("{field} ({x}, {y}) is outside the {width}x{height} map")]
+    #[error("{field} ({}, {}) is outside the {width}x{height} map", Compact::of(.x), Compact::of(.y))]
     Outside {
         /// `start` or `goal`.
         field: &'static str,
@@ -48,7 +49,7 @@ pub enum QueryError {
         height: usize,
     },
     /// The footprint at the start or goal touches a blocked or unknown cell or the map edge.
-    #[error("{field} ({x}, {y}) is blocked (footprint radius {radius})")]
+    #[error("{field} ({}, {}) is blocked (footprint radius {})", Compact::of(.x), Compact::of(.y), Compact::of(.radius))]
     Blocked {
         /// `start` or `goal`.
         field: &'static str,
@@ -107,19 +108,20 @@ impl PlanQuery {
     /// assert_eq!(err.to_string(), "goal (2.5, 1.5) is blocked (footprint radius 0)");
     /// ```
     pub fn new(grid: &OccupancyGrid, start: Point, goal: Point, radius: Real) -> Result<Self, QueryError> {
-        if !(radius.is_finite() && radius >= 0.0) {
+        let diagonal = map_diagonal(grid);
+        if !(radius.is_finite() && radius >= 0.0 && radius <= diagonal) {
             return Err(QueryError::Invalid {
                 field: "radius",
-                value: radius.to_string(),
-                expected: "a finite number >= 0",
+                value: Compact(radius).to_string(),
+                expected: format!("a number in [0, {}] (the map's diagonal, cells)", Compact(diagonal)),
             });
         }
         for (field, p) in [("start", start), ("goal", goal)] {
             if !(p.x.is_finite() && p.y.is_finite()) {
                 return Err(QueryError::Invalid {
                     field,
-                    value: format!("({}, {})", p.x, p.y),
-                    expected: "finite coordinates",
+                    value: format!("({}, {})", Compact(p.x), Compact(p.y)),
+                    expected: "finite coordinates".into(),
                 });
             }
             if !grid.contains_point(p) {

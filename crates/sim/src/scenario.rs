@@ -25,29 +25,36 @@
 //! |---|---|---|---|---|
 //! | `name` | | file stem | non-empty, one line | |
 //! | `description` | | `""` | one line | |
-//! | `map` | path | *required* | image, ROS `.yaml` or MovingAI `.map` | |
-//! | `start`, `goal` | cells `[x, y]` | *required* | finite, ≥ 0; goal farther than `goal_tolerance` from start | |
-//! | `goal_tolerance` | cells | 1.0 | > 0 | yes |
-//! | `robot.radius` | cells | 0.0 (point robot) | ≥ 0 | yes |
-//! | `robot.speed` | cells/s | 20.0 | > 0 | yes |
-//! | `robot.angular_speed` | rad/s | π/2 ≈ 1.5707963 | > 0 | |
-//! | `robot.track_width` | cells | 10.0 | > 0 | yes |
+//! | `map` | path | *required* | image, ROS `.yaml` or MovingAI `.map` (a regular file) | |
+//! | `start`, `goal` | cells `[x, y]` | *required* | finite, ≥ 0, inside the map, footprint free; goal farther than `goal_tolerance` from start | |
+//! | `goal_tolerance` | cells | 1.0 | in (0, 1e7] | yes |
+//! | `robot.radius` | cells | 0.0 (point robot) | in [0, 1e7] and ≤ the map's diagonal | yes |
+//! | `robot.speed` | cells/s | 20.0 | in [0.001, 1e6] | yes |
+//! | `robot.angular_speed` | rad/s | π/2 ≈ 1.5707963 | in [0.001, 1000] | |
+//! | `robot.track_width` | cells | 10.0 | in (0, 1e7] | yes |
 //! | `sensor.model` | | `"beams"` | `"beams"`, `"bins"` | |
-//! | `sensor.max_range` | cells | 150.0 | > 0 | yes |
-//! | `sensor.sense_every` | cells of travel | 0.0 (off) without movers, 10.0 with movers | ≥ 0 (0 = off) | yes |
-//! | `planner.range` (λ) | cells | 50.0 | > 0 | yes |
-//! | `planner.goal_bias` | probability | 0.05 | in `[0, 1]` | |
-//! | `planner.max_samples` | samples per call | 100000 | ≥ 1 | |
-//! | `planner.refine_samples` | samples | 1000 | ≥ 0 | |
-//! | `limits.max_steps` | motion commands | 10000 | ≥ 1 | |
-//! | `limits.max_time_s` | simulated s | 3600.0 | > 0 | |
+//! | `sensor.max_range` | cells | 150.0 | in (0, 1e7] | yes |
+//! | `sensor.sense_every` | cells of travel | 0.0 (off) without movers, 10.0 with movers | 0 (off) or in [0.01, 1e7] | yes |
+//! | `planner.range` (λ) | cells | 50.0 | in (0, 1e7] | yes |
+//! | `planner.goal_bias` | probability | 0.05 | in [0, 1] | |
+//! | `planner.max_samples` | samples per call | 100000 | in [1, 1e7] | |
+//! | `planner.refine_samples` | samples | 1000 | in [0, 1e7] | |
+//! | `limits.max_steps` | motion commands | 10000 | in [1, 1e6] | |
+//! | `limits.max_time_s` | simulated s | 3600.0 | in (0, 1e7] | |
+//! | `movers` | | none | at most 256 | |
 //! | `movers[i].shape` | | `"disc"` | `"disc"`, `"box"` | |
-//! | `movers[i].radius` (disc) | cells | 5.0 | > 0 | yes |
-//! | `movers[i].half_width`, `half_height` (box) | cells | 5.0 | > 0 | yes |
-//! | `movers[i].speed` | cells/s | 12.0 | ≥ 0 | yes |
-//! | `movers[i].path` | cells `[[x, y], …]` | *required* | ≥ 1 point, finite, ≥ 0 | |
+//! | `movers[i].radius` (disc) | cells | 5.0 | in (0, 1e7] | yes |
+//! | `movers[i].half_width`, `half_height` (box) | cells | 5.0 | in (0, 1e7] | yes |
+//! | `movers[i].speed` | cells/s | 12.0 | in [0, 1e6] | yes |
+//! | `movers[i].path` | cells `[[x, y], …]` | *required* | 1 to 1000 points of 2 coordinates, finite, ≥ 0, inside the map | |
 //! | `movers[i].mode` | | `"ping-pong"` | `"ping-pong"`, `"loop"` | |
-//! | `movers[i].phase` | s of head start | 0.0 | ≥ 0 | |
+//! | `movers[i].phase` | s of head start | 0.0 | in [0, 1e7] | |
+//!
+//! The ranges are one table, [`bounds::BOUNDS`]: physical plausibility plus
+//! bounded work (a mission's work is at most `limits.max_steps` times a
+//! constant that does not depend on speeds). A `_m` key's range is its
+//! key's, after conversion to cells. Out of range is bad input naming the
+//! key, the value and the range.
 //!
 //! "Finite" applies everywhere: `nan` and `inf` are rejected. A key and its
 //! `_m` variant may not both be given; `_m` keys need a map with a
@@ -72,6 +79,7 @@
 //! );
 //! ```
 
+pub mod bounds;
 mod builtin;
 pub(crate) mod placement;
 mod raw;
@@ -80,7 +88,8 @@ mod resolve;
 
 use std::path::{Path, PathBuf};
 
-use indoorsim_core::{MoverShape, Point, Real};
+use indoorsim_core::input::{MAX_SMALL_TEXT_BYTES, read_text_file};
+use indoorsim_core::{MoverShape, Point, Real, compact_numbers_in};
 use serde::{Deserialize, Serialize};
 
 pub use builtin::{BuiltinScenario, ScenarioRegistry, builtin_scenarios};
@@ -266,11 +275,12 @@ pub struct ScenarioFile {
 }
 
 impl ScenarioFile {
-    /// Reads and parses the scenario at `path`. The map path is taken
-    /// relative to the file's directory; the default name is the file stem.
+    /// Reads and parses the scenario at `path` (a regular file of at most
+    /// [`MAX_SMALL_TEXT_BYTES`], 1 MiB). The map path is taken relative to
+    /// the file's directory; the default name is the file stem.
     pub fn load(path: &Path) -> Result<Self, ScenarioError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path)
+        let text = read_text_file(path, MAX_SMALL_TEXT_BYTES)
             .map_err(|e| ScenarioError::Io { file: file.clone(), message: e.to_string() })?;
         Self::parse(&text, &file)
     }
@@ -301,10 +311,15 @@ impl ScenarioFile {
         base_dir: Option<PathBuf>,
         default_name: String,
     ) -> Result<Self, ScenarioError> {
-        let config: ScenarioConfig = toml::from_str(text).map_err(|e| ScenarioError::Parse {
-            line: e.span().and_then(|s| line_of(text, s.start)),
-            message: e.message().trim().replace('\n', " "),
-            file: file.clone(),
+        let config: ScenarioConfig = toml::from_str(text).map_err(|e| {
+            let message = compact_numbers_in(&e.message().trim().replace('\n', " "));
+            // Name the key when the error points at a `key = value` line's value.
+            let key = e.span().and_then(|s| key_before(text, s.start));
+            ScenarioError::Parse {
+                line: e.span().and_then(|s| line_of(text, s.start)),
+                message: key.map_or_else(|| message.clone(), |key| format!("{key}: {message}")),
+                file: file.clone(),
+            }
         })?;
         Ok(Self { file, base_dir, default_name, text: text.to_string(), config })
     }
@@ -343,6 +358,15 @@ impl ScenarioFile {
     }
 }
 
+/// The key of the `key = value` line whose value starts at byte `offset`.
+fn key_before(text: &str, offset: usize) -> Option<String> {
+    let line_start = text.get(..offset)?.rfind('\n').map_or(0, |i| i + 1);
+    let (key, value) = text.get(line_start..offset)?.split_once('=')?;
+    let key = key.trim();
+    let plain = !key.is_empty() && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+    (plain && value.trim().is_empty()).then(|| key.to_string())
+}
+
 /// 1-based line of byte `offset` in `text`, if the offset lies in it.
 fn line_of(text: &str, offset: usize) -> Option<usize> {
     text.get(..offset).map(|before| before.bytes().filter(|&b| b == b'\n').count() + 1)
@@ -351,6 +375,7 @@ fn line_of(text: &str, offset: usize) -> Option<usize> {
 /// Source lines of the values [`Scenario::check_placement`] reports on.
 #[derive(Debug, Clone, Default, PartialEq)]
 struct PlacementLines {
+    radius: Option<usize>,
     start: Option<usize>,
     goal: Option<usize>,
     movers: Vec<Option<usize>>,

@@ -27,14 +27,13 @@
 //! against the cell limit before any pixel buffer is allocated. 0×0 images are
 //! [`MapError::Empty`].
 
-use std::fs::File;
 use std::io::BufReader;
 use std::path::Path;
 
 use ::image::{DynamicImage, ImageDecoder, ImageError, ImageFormat, ImageReader, Limits};
 
 use super::OccupancyGrid;
-use super::load::{LoadOptions, check_size, io_error};
+use super::load::{LoadOptions, check_size, io_error, open_input};
 use crate::error::MapError;
 use crate::grid::CellState;
 
@@ -115,7 +114,7 @@ impl Samples {
 /// Opens and decodes an image under limits derived from `cell_limit`, checking
 /// the header's dimensions before the pixels are decoded.
 pub(crate) fn decode(path: &Path, cell_limit: u64) -> Result<DynamicImage, MapError> {
-    let file = File::open(path).map_err(|e| io_error(path, &e))?;
+    let file = open_input(path)?;
     decode_from(BufReader::new(file), path, cell_limit)
 }
 

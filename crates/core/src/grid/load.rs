@@ -13,6 +13,7 @@ use std::path::{Path, PathBuf};
 
 use super::{DEFAULT_CELL_LIMIT, OccupancyGrid};
 use crate::error::MapError;
+use crate::input::{InputError, open_regular_file, read_text_file};
 
 /// Options shared by all map loaders.
 ///
@@ -99,9 +100,7 @@ pub fn detect_format(path: impl AsRef<Path>) -> Result<MapFormat, MapError> {
         return Ok(format);
     }
     let mut head = Vec::with_capacity(SNIFF_BYTES);
-    std::fs::File::open(path)
-        .and_then(|f| f.take(SNIFF_BYTES as u64).read_to_end(&mut head))
-        .map_err(|e| io_error(path, &e))?;
+    open_input(path)?.take(SNIFF_BYTES as u64).read_to_end(&mut head).map_err(|e| io_error(path, &e))?;
     format_from_contents(&head).ok_or_else(|| MapError::UnknownFormat { path: path.to_path_buf() })
 }
 
@@ -135,13 +134,23 @@ fn format_from_contents(head: &[u8]) -> Option<MapFormat> {
     None
 }
 
-/// Reads a whole (small, text) file, naming `path` on failure.
-pub(crate) fn read_text(path: &Path) -> Result<String, MapError> {
-    let bytes = std::fs::read(path).map_err(|e| io_error(path, &e))?;
-    String::from_utf8(bytes).map_err(|e| MapError::Io {
-        path: path.to_path_buf(),
-        message: format!("not utf-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to()),
-    })
+/// Reads a whole text file of at most `limit` bytes (a regular file:
+/// [`crate::input`]), naming `path` on failure.
+pub(crate) fn read_text(path: &Path, limit: u64) -> Result<String, MapError> {
+    read_text_file(path, limit).map_err(|e| input_error(path, e))
+}
+
+/// Opens the regular file at `path` ([`crate::input::open_regular_file`]).
+pub(crate) fn open_input(path: &Path) -> Result<std::fs::File, MapError> {
+    open_regular_file(path).map_err(|e| input_error(path, e))
+}
+
+/// Converts an input error into [`MapError::NotFound`] or [`MapError::Io`].
+fn input_error(path: &Path, error: InputError) -> MapError {
+    match error {
+        InputError::NotFound => MapError::NotFound { path: path.to_path_buf() },
+        other => MapError::Io { path: path.to_path_buf(), message: other.to_string() },
+    }
 }
 
 /// Converts an io error into [`MapError::NotFound`] or [`MapError::Io`].

@@ -41,7 +41,7 @@ use crate::math::{Point, Real};
 /// ```
 pub fn load_movingai_map(path: impl AsRef<Path>, options: &LoadOptions) -> Result<OccupancyGrid, MapError> {
     let path = path.as_ref();
-    let text = read_text(path)?;
+    let text = read_text(path, crate::input::max_movingai_map_bytes(options.cell_limit()))?;
     parse_movingai_map(&text, path, options)
 }
 
@@ -216,7 +216,7 @@ impl ScenProblem {
 /// ```
 pub fn load_scen(path: impl AsRef<Path>) -> Result<Vec<ScenProblem>, MapError> {
     let path = path.as_ref();
-    let text = read_text(path)?;
+    let text = read_text(path, crate::input::MAX_SCEN_BYTES)?;
     parse_scen(&text, path)
 }
 

@@ -3,7 +3,7 @@
 //!
 //! ```yaml
 //! image: depot.pgm          # relative to the yaml file (absolute paths allowed)
-//! resolution: 0.05          # metres per cell, > 0
+//! resolution: 0.05          # metres per cell, in [1e-6, 1000]
 //! origin: [0.0, 0.0, 0]     # world pose [x m, y m, yaw rad] of the bottom-left pixel's corner
 //! negate: 0                 # 0/1 or false/true
 //! occupied_thresh: 0.65     # in [0, 1]
@@ -50,6 +50,14 @@ use serde_saphyr::Spanned;
 
 use super::image::{Samples, classify, decode, one_line};
 use super::load::{LoadOptions, read_text};
+use crate::math::Compact;
+
+/// Smallest accepted `resolution`, metres per cell (a micrometre).
+pub const MIN_RESOLUTION: f64 = 1e-6;
+
+/// Largest accepted `resolution`, metres per cell (a kilometre: sizes in
+/// metres stay finite and printable).
+pub const MAX_RESOLUTION: f64 = 1e3;
 use super::{CellState, GeoReference, OccupancyGrid};
 use crate::error::MapError;
 
@@ -97,7 +105,7 @@ impl RosMapYaml {
     /// ```
     pub fn from_file(path: impl AsRef<Path>) -> Result<Self, MapError> {
         let path = path.as_ref();
-        let text = read_text(path)?;
+        let text = read_text(path, crate::input::MAX_SMALL_TEXT_BYTES)?;
         Self::from_str_at(&text, path)
     }
 
@@ -128,8 +136,17 @@ impl RosMapYaml {
         let image = path.parent().unwrap_or(Path::new("")).join(&image_text);
 
         let (resolution, line) = fields.number("resolution", raw.resolution)?;
-        if resolution <= 0.0 {
-            return Err(fields.invalid("resolution", line, format!("must be > 0, got {resolution}")));
+        if !(MIN_RESOLUTION..=MAX_RESOLUTION).contains(&resolution) {
+            return Err(fields.invalid(
+                "resolution",
+                line,
+                format!(
+                    "must be in [{}, {}] metres per cell, got {}",
+                    Compact(MIN_RESOLUTION),
+                    Compact(MAX_RESOLUTION),
+                    Compact(resolution)
+                ),
+            ));
         }
 
         let origin = fields.origin(raw.origin)?;
@@ -267,7 +284,10 @@ impl RosMapYaml {
 /// ```
 pub fn load_ros_yaml(path: impl AsRef<Path>, options: &LoadOptions) -> Result<OccupancyGrid, MapError> {
     let meta = RosMapYaml::from_file(path)?;
-    if !meta.image.is_file() {
+    if meta.image.is_dir() {
+        return Err(MapError::ImageIsDirectory { path: meta.path, line: meta.image_line, image: meta.image });
+    }
+    if !meta.image.exists() {
         return Err(MapError::ImageNotFound { path: meta.path, line: meta.image_line, image: meta.image });
     }
     let image = decode(&meta.image, options.cell_limit())?;

@@ -4,6 +4,8 @@
 
 use std::path::Path;
 
+use indoorsim_core::input::{MAX_RECORDS_BYTES, read_text_file};
+
 use super::PlotError;
 use crate::metrics::RunMetrics;
 
@@ -40,10 +42,11 @@ pub fn parse_runs(text: &str, file: &str) -> Result<Vec<RunMetrics>, PlotError> 
     Ok(runs)
 }
 
-/// [`parse_runs`] of the file at `path`.
+/// [`parse_runs`] of the file at `path` (a regular file of at most
+/// [`MAX_RECORDS_BYTES`], 1 GiB).
 pub fn load_runs(path: &Path) -> Result<Vec<RunMetrics>, PlotError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path)
+    let text = read_text_file(path, MAX_RECORDS_BYTES)
         .map_err(|err| PlotError::Read { file: file.clone(), message: err.to_string() })?;
     parse_runs(&text, &file)
 }

@@ -92,6 +92,10 @@ pub struct Animation {
 /// movers and markers), `scale` pixels per cell, with `caption` and the
 /// frame's time under each frame. A mission without motion gives one frame
 /// of the final state.
+///
+/// Frames are drawn one at a time and handed to the encoder as they are
+/// drawn (the first and the last are drawn first, for the palette), so
+/// memory holds three frames whatever the number of frames.
 pub fn render_gif(
     recording: &RenderObserver,
     base: MissionScene<'_>,
@@ -100,20 +104,24 @@ pub fn render_gif(
     every: usize,
 ) -> Result<Animation, RenderError> {
     let step = frame_step(recording.motion_commands(), every)?;
-    let scenes: Vec<MissionScene<'_>> = match frame_indices(recording.motion_commands(), step) {
-        indices if indices.is_empty() => vec![recording.final_scene(base)],
-        indices => indices.into_iter().filter_map(|i| recording.frame_scene(i, base)).collect(),
-    };
+    let indices = frame_indices(recording.motion_commands(), step);
     // One legend for all frames (beams included when any frame has them).
     let mut legend_scene = recording.final_scene(base);
-    legend_scene.beams = scenes.iter().find_map(|s| s.beams);
+    legend_scene.beams = indices.iter().find_map(|&i| recording.frame_beams(i));
     let legend = legend_for(&legend_scene);
-    let draw = |scene: &MissionScene<'_>| -> Result<RgbImage, RenderError> {
-        let map = render_mission(scene, scale)?;
+    let mut replay = recording.replay(base);
+    // Frame `k` of `frames` (the final scene when there is no motion).
+    let frames = indices.len().max(1);
+    let mut draw = |k: usize| -> Result<RgbImage, RenderError> {
+        let scene = match indices.get(k) {
+            Some(&index) => replay.scene(index).unwrap_or_else(|| recording.final_scene(base)),
+            None => recording.final_scene(base),
+        };
+        let map = render_mission(&scene, scale)?;
         with_footer(&map, &format!("{caption} · t = {:.1} s", scene.time_s), &legend)
     };
-    let first = draw(&scenes[0])?;
-    let last = if scenes.len() > 1 { Some(draw(&scenes[scenes.len() - 1])?) } else { None };
+    let first = draw(0)?;
+    let last = if frames > 1 { Some(draw(frames - 1)?) } else { None };
     let fixed = [
         FREE_COLOUR,
         GLOBAL_COLOUR,
@@ -131,15 +139,15 @@ pub fn render_gif(
     let samples: Vec<&RgbImage> = std::iter::once(&first).chain(last.as_ref()).collect();
     let (width, height) = first.dimensions();
     let mut writer = GifWriter::new(width, height, &fixed, &samples)?;
-    let delay_cs = frame_delay_cs(scenes.len());
+    let delay_cs = frame_delay_cs(frames);
     writer.push(&first, delay_cs)?;
-    for scene in &scenes[1..scenes.len().saturating_sub(1)] {
-        writer.push(&fit_height(draw(scene)?, height), delay_cs)?;
+    for k in 1..frames.saturating_sub(1) {
+        writer.push(&fit_height(draw(k)?, height), delay_cs)?;
     }
-    if let Some(last) = &last {
-        writer.push(&fit_height(last.clone(), height), delay_cs)?;
+    if let Some(last) = last {
+        writer.push(&fit_height(last, height), delay_cs)?;
     }
-    Ok(Animation { bytes: writer.finish()?, frames: scenes.len(), delay_cs, step })
+    Ok(Animation { bytes: writer.finish()?, frames, delay_cs, step })
 }
 
 /// `image` cropped or padded (with the background) to `height` rows, in

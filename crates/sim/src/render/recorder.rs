@@ -1,6 +1,10 @@
 //! [`RenderObserver`]: records what the pictures of a mission show. It only
-//! reads the events (copies of the plan's tree, the local map, the scan), so
-//! a recorded mission behaves exactly like an unrecorded one.
+//! reads the events (copies of the plan's tree, the new hits of each scan,
+//! the beams), so a recorded mission behaves exactly like an unrecorded one.
+//!
+//! An animation does not keep a local map per scan (a 4000 × 4000 map is
+//! 32 MB per copy): it keeps the cells each scan added, and
+//! [`FrameReplay`] rebuilds the local map of each frame in order from them.
 
 use indoorsim_core::sensor::Scan;
 use indoorsim_core::{LocalMap, Point};
@@ -49,14 +53,16 @@ struct FrameMark {
 /// A [`MissionObserver`] that records what the pictures draw: the trace
 /// (poses, routes), the tree of every plan (when the planner records trees:
 /// set [`crate::MissionConfig::record_trees`]), and, when built with
-/// [`RenderObserver::animated`], the local map and beams of every scan and
-/// a mark per motion command for the frames of an animation.
+/// [`RenderObserver::animated`], the hit cells each scan added to the local
+/// map, the beams of every scan and a mark per motion command for the
+/// frames of an animation.
 #[derive(Debug, Default, Clone)]
 pub struct RenderObserver {
     trace: TraceObserver,
     trees: Vec<Option<TreeSnapshot>>,
     animated: bool,
-    maps: Vec<LocalMap>,
+    /// Per scan, the cells `(col, row)` it added to the local map.
+    map_changes: Vec<Vec<(usize, usize)>>,
     beams: Vec<Beams>,
     frames: Vec<FrameMark>,
 }
@@ -95,23 +101,59 @@ impl RenderObserver {
         }
     }
 
+    /// A replay of the animation frames over `base` (which supplies the
+    /// final local map — cleared and rebuilt scan by scan — the maps before
+    /// the first scan, movers and markers).
+    pub fn replay<'a>(&'a self, base: MissionScene<'a>) -> FrameReplay<'a> {
+        let mut map = base.local_map.clone();
+        map.clear();
+        FrameReplay { recording: self, base, map, applied: 0 }
+    }
+
+    /// The beams of the latest scan at motion command `index`, if any.
+    pub fn frame_beams(&self, index: usize) -> Option<&Beams> {
+        let scans = self.frames.get(index)?.scans;
+        scans.checked_sub(1).and_then(|i| self.beams.get(i))
+    }
+}
+
+/// The frames of a recorded animation, one at a time: the local map of a
+/// frame is rebuilt from the recorded hits, so only one copy exists. Asking
+/// for frames in increasing order only adds the new hits; going back starts
+/// the map over.
+#[derive(Debug)]
+pub struct FrameReplay<'a> {
+    recording: &'a RenderObserver,
+    base: MissionScene<'a>,
+    map: LocalMap,
+    /// Scans whose hits are in `map`.
+    applied: usize,
+}
+
+impl FrameReplay<'_> {
     /// The state right after motion command `index` (0-based, below
     /// [`RenderObserver::motion_commands`]): the poses, routes, latest tree,
-    /// local map and beams of that moment, over `base` (which supplies the
-    /// maps before the first scan, movers and markers). `None` for an index
-    /// out of range.
-    pub fn frame_scene<'a>(&'a self, index: usize, base: MissionScene<'a>) -> Option<MissionScene<'a>> {
-        let mark = self.frames.get(index)?;
-        let trace = self.trace();
-        let latest_scan = mark.scans.checked_sub(1);
+    /// local map and beams of that moment. `None` for an index out of range.
+    pub fn scene(&mut self, index: usize) -> Option<MissionScene<'_>> {
+        let recording = self.recording;
+        let mark = *recording.frames.get(index)?;
+        if mark.scans < self.applied {
+            self.map.clear();
+            self.applied = 0;
+        }
+        for cells in &recording.map_changes[self.applied..mark.scans] {
+            self.map.insert_hits(cells.iter().copied());
+        }
+        self.applied = mark.scans;
+        let trace = recording.trace();
         Some(MissionScene {
-            local_map: latest_scan.and_then(|i| self.maps.get(i)).unwrap_or(base.local_map),
+            local_map: if mark.scans == 0 { self.base.local_map } else { &self.map },
             poses: &trace.poses[..mark.poses],
             routes: &trace.routes[..mark.routes],
-            tree: mark.routes.checked_sub(1).and_then(|i| self.trees[i].as_ref()),
-            beams: latest_scan.and_then(|i| self.beams.get(i)),
+            tree: mark.routes.checked_sub(1).and_then(|i| recording.trees[i].as_ref()),
+            beams: recording.frame_beams(index),
             time_s: mark.time_s,
-            ..base
+            ..self.base
         })
     }
 }
@@ -122,7 +164,7 @@ impl MissionObserver for RenderObserver {
         match event {
             MissionEvent::Planned { plan, .. } => self.trees.push(plan.tree.clone()),
             MissionEvent::Sensed { scan, local_map, .. } if self.animated => {
-                self.maps.push((*local_map).clone());
+                self.map_changes.push(local_map.changed_raw().to_vec());
                 self.beams.push(Beams::from_scan(scan));
             }
             MissionEvent::Moved { segment } if self.animated => {
@@ -131,7 +173,7 @@ impl MissionObserver for RenderObserver {
                     time_s: segment.end_s(),
                     poses: trace.poses.len(),
                     routes: trace.routes.len(),
-                    scans: self.maps.len(),
+                    scans: self.map_changes.len(),
                 });
             }
             _ => {}
@@ -154,30 +196,72 @@ mod tests {
             .unwrap();
         assert!(observer.motion_commands() > 2);
         assert_eq!(observer.trace().routes.len() as u64, record.plans);
-        let world = scenario.world();
-        let base = MissionScene {
-            global: world.grid(),
-            local_map: &local,
-            poses: &[],
-            routes: &[],
-            tree: None,
-            beams: None,
-            movers: world.movers(),
-            start: scenario.scenario().start,
-            goal: scenario.scenario().goal,
-            robot_radius: scenario.scenario().robot.radius,
-            time_s: record.mission_time_s,
-        };
-        let first = observer.frame_scene(0, base).unwrap();
+        let base = super::super::tests::final_base(&scenario, &local, record.mission_time_s);
+        let mut replay = observer.replay(base);
+        let first = replay.scene(0).unwrap();
         assert_eq!(first.poses.len(), 2, "the start pose and the end of the first command");
         assert!(first.tree.is_some_and(|t| !t.edges.is_empty()), "trees are recorded");
         assert_eq!(first.beams.unwrap().ends.len(), 360);
-        let last = observer.frame_scene(observer.motion_commands() - 1, base).unwrap();
+        let last = replay.scene(observer.motion_commands() - 1).unwrap();
         assert_eq!(last.poses, observer.trace().poses.as_slice());
         assert!((last.time_s - record.mission_time_s).abs() < 1e-9);
-        assert!(observer.frame_scene(observer.motion_commands(), base).is_none());
-        let times: Vec<f64> =
-            (0..observer.motion_commands()).map(|i| observer.frame_scene(i, base).unwrap().time_s).collect();
+        assert!(replay.scene(observer.motion_commands()).is_none());
+        let times: Vec<f64> = (0..observer.motion_commands()).map(|i| replay.scene(i).unwrap().time_s).collect();
         assert!(times.windows(2).all(|w| w[1] >= w[0]), "frames are in time order");
+    }
+
+    /// Records a copy of the local map after every scan and, per motion
+    /// command, how many scans came before it (what the recorder used to keep).
+    #[derive(Default)]
+    struct MapCopies {
+        maps: Vec<LocalMap>,
+        scans_at_move: Vec<usize>,
+    }
+
+    impl MissionObserver for MapCopies {
+        fn on_event(&mut self, event: &MissionEvent<'_>) {
+            match event {
+                MissionEvent::Sensed { local_map, .. } => self.maps.push((*local_map).clone()),
+                MissionEvent::Moved { .. } => self.scans_at_move.push(self.maps.len()),
+                _ => {}
+            }
+        }
+    }
+
+    /// Both observers at once.
+    struct Both<'a>(&'a mut RenderObserver, &'a mut MapCopies);
+
+    impl MissionObserver for Both<'_> {
+        fn on_event(&mut self, event: &MissionEvent<'_>) {
+            self.0.on_event(event);
+            self.1.on_event(event);
+        }
+    }
+
+    #[test]
+    fn replayed_local_maps_equal_the_maps_of_the_mission_in_any_order() {
+        let scenario = PreparedScenario::load("B").unwrap();
+        let (mut observer, mut copies) = (RenderObserver::animated(), MapCopies::default());
+        let (record, local) = scenario
+            .run_planner(
+                scenario.planner(&PlannerChoice::named("rrt-connect")).unwrap(),
+                "rrt-connect",
+                0,
+                2,
+                &mut Both(&mut observer, &mut copies),
+            )
+            .unwrap();
+        let base = super::super::tests::final_base(&scenario, &local, record.mission_time_s);
+        let n = observer.motion_commands();
+        assert_eq!(n, copies.scans_at_move.len());
+        let mut replay = observer.replay(base);
+        let order: Vec<usize> = (0..n).chain((0..n).rev().step_by(3)).collect();
+        for i in order {
+            let scans = copies.scans_at_move[i];
+            let want = scans.checked_sub(1).map_or(&local, |s| &copies.maps[s]);
+            let got = replay.scene(i).unwrap().local_map;
+            assert_eq!(got.raw(), want.raw(), "frame {i}: raw map");
+            assert_eq!(got.inflated(), want.inflated(), "frame {i}: inflated map");
+        }
     }
 }

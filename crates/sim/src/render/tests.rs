@@ -175,3 +175,50 @@ fn bad_scales_and_sizes_are_errors() {
     assert!(matches!(picture_size(100_000, 100_000, 1.0), Err(RenderError::BadSize { .. })));
     assert_eq!(picture_size(3, 2, 1.0), Ok((3, 2)));
 }
+
+/// The final-state scene of a recorded mission of `prepared` (what the CLI
+/// hands [`animation::render_gif`]): its maps, movers and markers.
+pub(super) fn final_base<'a>(
+    prepared: &'a crate::PreparedScenario,
+    local: &'a LocalMap,
+    time_s: Real,
+) -> MissionScene<'a> {
+    let world = prepared.world();
+    MissionScene {
+        global: world.grid(),
+        local_map: local,
+        poses: &[],
+        routes: &[],
+        tree: None,
+        beams: None,
+        movers: world.movers(),
+        start: prepared.scenario().start,
+        goal: prepared.scenario().goal,
+        robot_radius: prepared.scenario().robot.radius,
+        time_s,
+    }
+}
+
+fn gif_frame_count(bytes: &[u8]) -> usize {
+    use image::AnimationDecoder;
+    let decoder = image::codecs::gif::GifDecoder::new(std::io::Cursor::new(bytes)).unwrap();
+    decoder.into_frames().collect_frames().unwrap().len()
+}
+
+#[test]
+fn issue_13_an_animation_of_one_frame_encodes() {
+    let prepared = crate::PreparedScenario::load("B").unwrap();
+    let mut observer = RenderObserver::animated();
+    let planner = prepared.planner(&crate::PlannerChoice::named("rrt")).unwrap();
+    let (record, local) = prepared.run_planner(planner, "rrt", 0, 4, &mut observer).unwrap();
+    let base = final_base(&prepared, &local, record.mission_time_s);
+    // `render --every K` with K at least the motion commands: one frame.
+    for every in [observer.motion_commands(), observer.motion_commands() + 15] {
+        let animation = animation::render_gif(&observer, base, 1.0, "one frame", every).unwrap();
+        assert_eq!((animation.frames, gif_frame_count(&animation.bytes)), (1, 1), "every {every}");
+    }
+    // A mission that never moved (e.g. the planner failed at once): one frame of the final state.
+    let still = RenderObserver::animated();
+    let animation = animation::render_gif(&still, base, 1.0, "no motion", 1).unwrap();
+    assert_eq!((animation.frames, gif_frame_count(&animation.bytes)), (1, 1));
+}

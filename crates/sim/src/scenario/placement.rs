@@ -1,7 +1,7 @@
 //! Checks of a resolved scenario against its loaded map (start and goal
 //! free for the footprint, waypoints inside the map) and non-fatal warnings.
 
-use indoorsim_core::{Occupancy, Point, Real};
+use indoorsim_core::{Compact, Occupancy, Point, Real};
 
 use super::Scenario;
 use crate::error::ScenarioError;
@@ -54,12 +54,31 @@ impl std::fmt::Display for ScenarioWarning {
     }
 }
 
+/// The diagonal of `map`, cells: the largest robot radius accepted on it
+/// (a larger disc cannot be placed anywhere).
+pub(crate) fn map_diagonal<O: Occupancy + ?Sized>(map: &O) -> Real {
+    (map.width() as Real).hypot(map.height() as Real)
+}
+
 /// Whether a disc of radius `r` centred at `p` touches a blocked cell of
 /// `map` or any cell outside it (cells are closed unit squares, so touching
 /// counts; `r = 0` is a point).
+///
+/// The outside is the closed complement of the open rectangle
+/// `(0, W) × (0, H)`, so it is touched exactly when the disc reaches a map
+/// edge; otherwise only the cells under the disc's bounding box — all inside
+/// the map — are tested. The work is at most the map's cells whatever `r`.
 pub(crate) fn footprint_blocked<O: Occupancy + ?Sized>(map: &O, p: Point, r: Real) -> bool {
-    let (c0, c1) = ((p.x - r).floor() as i64 - 1, (p.x + r).floor() as i64 + 1);
-    let (r0, r1) = ((p.y - r).floor() as i64 - 1, (p.y + r).floor() as i64 + 1);
+    let (w, h) = (map.width() as Real, map.height() as Real);
+    if !(p.x - r > 0.0 && p.x + r < w && p.y - r > 0.0 && p.y + r < h) {
+        return true;
+    }
+    // Inside the edges, so every index below is in 0..W and 0..H.
+    // A cell `[c, c + 1]` can touch the disc when `c + 1 >= x − r` and `c <= x + r`.
+    let span =
+        |lo: Real, hi: Real, len: usize| ((lo.ceil() as i64 - 1).max(0), (hi.floor() as i64).min(len as i64 - 1));
+    let (c0, c1) = span(p.x - r, p.x + r, map.width());
+    let (r0, r1) = span(p.y - r, p.y + r, map.height());
     for row in r0..=r1 {
         for col in c0..=c1 {
             let dx = (col as Real - p.x).max(p.x - (col + 1) as Real).max(0.0);
@@ -90,6 +109,16 @@ impl Scenario {
     /// ```
     pub fn check_placement<O: Occupancy + ?Sized>(&self, map: &O) -> Result<(), ScenarioError> {
         let (w, h) = (map.width(), map.height());
+        let diagonal = map_diagonal(map);
+        if self.robot.radius > diagonal {
+            return Err(ScenarioError::Invalid {
+                file: self.file.clone(),
+                line: self.lines.radius,
+                field: "robot.radius".into(),
+                expected: format!("<= the map's diagonal ({} cells)", Compact(diagonal)),
+                value: Compact(self.robot.radius).to_string(),
+            });
+        }
         let placement = |field: String, line: Option<usize>, p: Point, reason: String| ScenarioError::Placement {
             file: self.file.clone(),
             line,
@@ -107,7 +136,7 @@ impl Scenario {
                     field.into(),
                     line,
                     p,
-                    format!("is blocked (footprint radius {})", self.robot.radius),
+                    format!("is blocked (footprint radius {})", Compact(self.robot.radius)),
                 ));
             }
         }

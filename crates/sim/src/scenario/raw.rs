@@ -134,8 +134,9 @@ pub struct MoverConfig {
     pub speed: Num,
     /// `speed_m`, m/s.
     pub speed_m: Num,
-    /// `path`: waypoints `[[x, y], …]`, cells (required).
-    pub path: Spanned<Vec<[f64; 2]>>,
+    /// `path`: waypoints `[[x, y], …]`, cells (required). Each waypoint is
+    /// read as a list so that one of the wrong length is reported, not cut.
+    pub path: Spanned<Vec<Vec<f64>>>,
     /// `mode`: `"ping-pong"` or `"loop"`.
     pub mode: Option<Spanned<MoverMode>>,
     /// `phase`, seconds of head start.

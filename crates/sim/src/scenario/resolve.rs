@@ -4,9 +4,10 @@
 
 use std::ops::Range;
 
-use indoorsim_core::{MoverShape, Point, Real};
+use indoorsim_core::{Compact, MoverShape, Point, Real};
 use toml::Spanned;
 
+use super::bounds::{Bound, MAX_MOVERS, MAX_WAYPOINTS, bound_of};
 use super::raw::{MoverConfig, ScenarioConfig};
 use super::{
     DEFAULTS, LimitsSpec, MoverShapeKind, MoverSpec, PlacementLines, PlannerSpec, RobotSpec, Scenario, ScenarioFile,
@@ -17,33 +18,10 @@ use crate::error::ScenarioError;
 /// A key name with its optional spanned number.
 type KeyedNum<'a> = (&'static str, &'a Option<Spanned<f64>>);
 
-/// The valid range of a number.
-#[derive(Debug, Clone, Copy)]
-enum Bound {
-    /// `>= 0`.
-    NonNegative,
-    /// `> 0`.
-    Positive,
-    /// `[0, 1]`.
-    UnitInterval,
-}
-
-impl Bound {
-    fn accepts(self, v: f64) -> bool {
-        match self {
-            Bound::NonNegative => v >= 0.0,
-            Bound::Positive => v > 0.0,
-            Bound::UnitInterval => (0.0..=1.0).contains(&v),
-        }
-    }
-
-    fn words(self) -> &'static str {
-        match self {
-            Bound::NonNegative => ">= 0",
-            Bound::Positive => "> 0",
-            Bound::UnitInterval => "between 0 and 1",
-        }
-    }
+/// The range of `key` from [`super::bounds::BOUNDS`] (any finite value for a
+/// key the table lacks; a unit test checks that every key has one).
+fn bound(key: &str) -> Bound {
+    bound_of(key).unwrap_or(Bound { min: Real::MIN, min_inclusive: true, max: Real::MAX, zero_is_off: false })
 }
 
 /// Whether any `*_m` key is set.
@@ -85,37 +63,33 @@ impl Ctx<'_> {
         }
     }
 
-    /// A finite number within `bound`.
-    fn number(&self, field: &str, value: &Spanned<f64>, bound: Bound) -> Result<Real, ScenarioError> {
+    /// A finite number within the range of `key` (`field` names it in the
+    /// message: the key itself or one mover's).
+    fn number(&self, field: &str, value: &Spanned<f64>) -> Result<Real, ScenarioError> {
         let v = *value.get_ref();
         if !v.is_finite() {
-            return Err(self.invalid(value.span(), field, "a finite number", v.to_string()));
+            return Err(self.invalid(value.span(), field, "a finite number", Compact(v).to_string()));
         }
+        let bound = bound(field);
         if !bound.accepts(v) {
-            return Err(self.invalid(value.span(), field, bound.words(), v.to_string()));
+            return Err(self.invalid(value.span(), field, bound.words(), Compact(v).to_string()));
         }
         Ok(v)
     }
 
-    /// An optional number within `bound`, or `default`.
-    fn plain(
-        &self,
-        field: &str,
-        value: &Option<Spanned<f64>>,
-        default: Real,
-        bound: Bound,
-    ) -> Result<Real, ScenarioError> {
-        value.as_ref().map_or(Ok(default), |v| self.number(field, v, bound))
+    /// An optional number within its range, or `default`.
+    fn plain(&self, field: &str, value: &Option<Spanned<f64>>, default: Real) -> Result<Real, ScenarioError> {
+        value.as_ref().map_or(Ok(default), |v| self.number(field, v))
     }
 
-    /// A length or speed given in cells (`field`) or metres (`field_m`), or `default` cells.
+    /// A length or speed given in cells (`field`) or metres (`field_m`), or
+    /// `default` cells; the range is that of `field`, in cells.
     fn cells(
         &self,
         field: &str,
         cells: &Option<Spanned<f64>>,
         metres: &Option<Spanned<f64>>,
         default: Real,
-        bound: Bound,
     ) -> Result<Real, ScenarioError> {
         let metric_field = format!("{field}_m");
         match (cells, metres) {
@@ -125,9 +99,12 @@ impl Ctx<'_> {
                 field: field.to_string(),
                 other: metric_field,
             }),
-            (Some(c), None) => self.number(field, c, bound),
+            (Some(c), None) => self.number(field, c),
             (None, Some(m)) => {
-                let v = self.number(&metric_field, m, bound)?;
+                let v = *m.get_ref();
+                if !v.is_finite() {
+                    return Err(self.invalid(m.span(), &metric_field, "a finite number", Compact(v).to_string()));
+                }
                 let Some(res) = self.resolution else {
                     return Err(ScenarioError::NeedsResolution {
                         file: self.file.to_string(),
@@ -137,12 +114,13 @@ impl Ctx<'_> {
                     });
                 };
                 let converted = v / res;
-                if !converted.is_finite() {
+                let bound = bound(field);
+                if !bound.accepts(converted) {
                     return Err(self.invalid(
                         m.span(),
                         &metric_field,
-                        format!("small enough to convert to cells at {res} m per cell"),
-                        v.to_string(),
+                        format!("{} cells at {} m per cell", bound.words(), Compact(res)),
+                        format!("{} m = {} cells", Compact(v), Compact(converted)),
                     ));
                 }
                 Ok(converted)
@@ -151,28 +129,30 @@ impl Ctx<'_> {
         }
     }
 
-    /// An optional count `>= min`, or `default`.
-    fn count(&self, field: &str, value: &Option<Spanned<i64>>, default: u64, min: i64) -> Result<u64, ScenarioError> {
+    /// An optional count within the range of `field`, or `default`.
+    fn count(&self, field: &str, value: &Option<Spanned<i64>>, default: u64) -> Result<u64, ScenarioError> {
+        let bound = bound(field);
         match value {
             None => Ok(default),
-            Some(v) if *v.get_ref() >= min => Ok(*v.get_ref() as u64),
-            Some(v) => Err(self.invalid(v.span(), field, format!(">= {min}"), v.get_ref().to_string())),
+            Some(v) if bound.accepts(*v.get_ref() as Real) => Ok(*v.get_ref() as u64),
+            Some(v) => Err(self.invalid(v.span(), field, bound.words(), v.get_ref().to_string())),
         }
     }
 
-    /// A point with finite, non-negative coordinates.
-    fn point(&self, field: &str, span: Range<usize>, xy: [f64; 2]) -> Result<Point, ScenarioError> {
-        if xy.iter().all(|c| c.is_finite() && *c >= 0.0) {
-            Ok(Point::new(xy[0], xy[1]))
-        } else {
-            Err(self.invalid(span, field, "finite coordinates >= 0", format!("[{}, {}]", xy[0], xy[1])))
+    /// A point `[x, y]` with finite, non-negative coordinates.
+    fn point(&self, field: &str, span: Range<usize>, xy: &[f64]) -> Result<Point, ScenarioError> {
+        let shown = || format!("[{}]", xy.iter().map(|c| Compact(*c).to_string()).collect::<Vec<_>>().join(", "));
+        match xy {
+            [x, y] if [x, y].iter().all(|c| c.is_finite() && **c >= 0.0) => Ok(Point::new(*x, *y)),
+            [_, _] => Err(self.invalid(span, field, "finite coordinates >= 0", shown())),
+            _ => Err(self.invalid(span, field, "a point [x, y] of 2 coordinates", shown())),
         }
     }
 
     /// A required position.
     fn position(&self, field: &str, value: &Option<Spanned<[f64; 2]>>) -> Result<Point, ScenarioError> {
         match value {
-            Some(v) => self.point(field, v.span(), *v.get_ref()),
+            Some(v) => self.point(field, v.span(), v.get_ref()),
             None => Err(ScenarioError::Missing { file: self.file.to_string(), line: None, field: field.to_string() }),
         }
     }
@@ -216,42 +196,45 @@ impl Ctx<'_> {
             });
         }
         let shape = match kind {
-            MoverShapeKind::Disc => MoverShape::Disc {
-                radius: self.cells(&key("radius"), &m.radius, &m.radius_m, DEFAULTS.mover_radius, Bound::Positive)?,
-            },
+            MoverShapeKind::Disc => {
+                MoverShape::Disc { radius: self.cells(&key("radius"), &m.radius, &m.radius_m, DEFAULTS.mover_radius)? }
+            }
             MoverShapeKind::Box => MoverShape::Box {
                 half_width: self.cells(
                     &key("half_width"),
                     &m.half_width,
                     &m.half_width_m,
                     DEFAULTS.mover_half_extent,
-                    Bound::Positive,
                 )?,
                 half_height: self.cells(
                     &key("half_height"),
                     &m.half_height,
                     &m.half_height_m,
                     DEFAULTS.mover_half_extent,
-                    Bound::Positive,
                 )?,
             },
         };
-        if m.path.get_ref().is_empty() {
+        let waypoints = m.path.get_ref().len();
+        if waypoints == 0 {
             return Err(self.invalid(m.path.span(), &key("path"), "at least one waypoint", "[]".into()));
+        }
+        if waypoints > MAX_WAYPOINTS {
+            let count = format!("{waypoints} waypoints");
+            return Err(self.invalid(m.path.span(), &key("path"), format!("at most {MAX_WAYPOINTS} waypoints"), count));
         }
         let path = m
             .path
             .get_ref()
             .iter()
             .enumerate()
-            .map(|(j, xy)| self.point(&format!("movers[{index}].path[{j}]"), m.path.span(), *xy))
+            .map(|(j, xy)| self.point(&format!("movers[{index}].path[{j}]"), m.path.span(), xy))
             .collect::<Result<Vec<_>, _>>()?;
         Ok(MoverSpec {
             shape,
-            speed: self.cells(&key("speed"), &m.speed, &m.speed_m, DEFAULTS.mover_speed, Bound::NonNegative)?,
+            speed: self.cells(&key("speed"), &m.speed, &m.speed_m, DEFAULTS.mover_speed)?,
             path,
             mode: m.mode.as_ref().map_or(DEFAULTS.mover_mode, |s| *s.get_ref()),
-            phase: self.plain(&key("phase"), &m.phase, DEFAULTS.mover_phase, Bound::NonNegative)?,
+            phase: self.plain(&key("phase"), &m.phase, DEFAULTS.mover_phase)?,
         })
     }
 }
@@ -266,7 +249,7 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
             line: None,
             field: "map resolution".into(),
             expected: "> 0 and finite (metres per cell)".into(),
-            value: res.to_string(),
+            value: Compact(res).to_string(),
         });
     }
     let ctx = Ctx { file: &file.file, text: &file.text, resolution };
@@ -283,63 +266,55 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
     let map = ctx.text("map", &c.map, true)?;
     let start = ctx.position("start", &c.start)?;
     let goal = ctx.position("goal", &c.goal)?;
-    let goal_tolerance =
-        ctx.cells("goal_tolerance", &c.goal_tolerance, &c.goal_tolerance_m, d.goal_tolerance, Bound::Positive)?;
+    let goal_tolerance = ctx.cells("goal_tolerance", &c.goal_tolerance, &c.goal_tolerance_m, d.goal_tolerance)?;
     if (goal - start).norm() <= goal_tolerance {
         let span = c.goal.as_ref().map_or(0..0, Spanned::span);
         return Err(ctx.invalid(
             span,
             "goal",
-            format!("farther than goal_tolerance ({goal_tolerance}) from start"),
-            format!("[{}, {}]", goal.x, goal.y),
+            format!("farther than goal_tolerance ({}) from start", Compact(goal_tolerance)),
+            format!("[{}, {}]", Compact(goal.x), Compact(goal.y)),
         ));
     }
 
     let r = &c.robot;
     let robot = RobotSpec {
-        radius: ctx.cells("robot.radius", &r.radius, &r.radius_m, d.robot.radius, Bound::NonNegative)?,
-        speed: ctx.cells("robot.speed", &r.speed, &r.speed_m, d.robot.speed, Bound::Positive)?,
-        angular_speed: ctx.plain("robot.angular_speed", &r.angular_speed, d.robot.angular_speed, Bound::Positive)?,
-        track_width: ctx.cells(
-            "robot.track_width",
-            &r.track_width,
-            &r.track_width_m,
-            d.robot.track_width,
-            Bound::Positive,
-        )?,
+        radius: ctx.cells("robot.radius", &r.radius, &r.radius_m, d.robot.radius)?,
+        speed: ctx.cells("robot.speed", &r.speed, &r.speed_m, d.robot.speed)?,
+        angular_speed: ctx.plain("robot.angular_speed", &r.angular_speed, d.robot.angular_speed)?,
+        track_width: ctx.cells("robot.track_width", &r.track_width, &r.track_width_m, d.robot.track_width)?,
     };
 
+    if c.movers.len() > MAX_MOVERS {
+        let span = c.movers[MAX_MOVERS].span();
+        return Err(ctx.invalid(span, "movers", format!("at most {MAX_MOVERS} movers"), c.movers.len().to_string()));
+    }
     let movers = c.movers.iter().enumerate().map(|(i, m)| ctx.mover(i, m)).collect::<Result<Vec<_>, _>>()?;
 
     let s = &c.sensor;
     let sense_default = if movers.is_empty() { d.sensor.sense_every } else { d.sense_every_with_movers };
     let sensor = SensorSpec {
         model: s.model.as_ref().map_or(d.sensor.model, |m| *m.get_ref()),
-        max_range: ctx.cells("sensor.max_range", &s.max_range, &s.max_range_m, d.sensor.max_range, Bound::Positive)?,
-        sense_every: ctx.cells(
-            "sensor.sense_every",
-            &s.sense_every,
-            &s.sense_every_m,
-            sense_default,
-            Bound::NonNegative,
-        )?,
+        max_range: ctx.cells("sensor.max_range", &s.max_range, &s.max_range_m, d.sensor.max_range)?,
+        sense_every: ctx.cells("sensor.sense_every", &s.sense_every, &s.sense_every_m, sense_default)?,
     };
 
     let p = &c.planner;
     let planner = PlannerSpec {
-        range: ctx.cells("planner.range", &p.range, &p.range_m, d.planner.range, Bound::Positive)?,
-        goal_bias: ctx.plain("planner.goal_bias", &p.goal_bias, d.planner.goal_bias, Bound::UnitInterval)?,
-        max_samples: ctx.count("planner.max_samples", &p.max_samples, d.planner.max_samples, 1)?,
-        refine_samples: ctx.count("planner.refine_samples", &p.refine_samples, d.planner.refine_samples, 0)?,
+        range: ctx.cells("planner.range", &p.range, &p.range_m, d.planner.range)?,
+        goal_bias: ctx.plain("planner.goal_bias", &p.goal_bias, d.planner.goal_bias)?,
+        max_samples: ctx.count("planner.max_samples", &p.max_samples, d.planner.max_samples)?,
+        refine_samples: ctx.count("planner.refine_samples", &p.refine_samples, d.planner.refine_samples)?,
     };
 
     let l = &c.limits;
     let limits = LimitsSpec {
-        max_steps: ctx.count("limits.max_steps", &l.max_steps, d.limits.max_steps, 1)?,
-        max_time_s: ctx.plain("limits.max_time_s", &l.max_time_s, d.limits.max_time_s, Bound::Positive)?,
+        max_steps: ctx.count("limits.max_steps", &l.max_steps, d.limits.max_steps)?,
+        max_time_s: ctx.plain("limits.max_time_s", &l.max_time_s, d.limits.max_time_s)?,
     };
 
     let lines = PlacementLines {
+        radius: r.radius.as_ref().or(r.radius_m.as_ref()).and_then(|v| ctx.line(v.span())),
         start: c.start.as_ref().and_then(|v| ctx.line(v.span())),
         goal: c.goal.as_ref().and_then(|v| ctx.line(v.span())),
         movers: c.movers.iter().map(|m| ctx.line(m.get_ref().path.span())).collect(),

@@ -1,0 +1,206 @@
+//! The valid range of every scenario value (issue 13): one table, [`BOUNDS`],
+//! checked by the resolver (so the CLI, `plan` and Python all refuse the same
+//! values), printed beside each key by `scenarios --show` and listed in the
+//! scenario module docs (a test keeps the docs in step).
+//!
+//! The ranges are physical plausibility plus bounded work: every speed, rate
+//! and count has an upper bound, every length one cap (map-dependent bounds
+//! — the robot's radius at most the map's diagonal — are checked against the
+//! loaded map by [`super::Scenario::check_placement`]). With them, one
+//! mission's work is bounded by `limits.max_steps` times a constant that does
+//! not depend on speeds: each motion command is judged in time independent
+//! of the speeds (see `indoorsim_core::collision_judge`), `sense_every`
+//! chunks count as motion commands, and each planner call has its sample
+//! budget.
+
+use indoorsim_core::{Compact, Real};
+
+/// Longest length any scenario key may have, cells (lengths: radii,
+/// ranges, tolerances, `sense_every`; positions are checked against the map).
+pub const MAX_LENGTH: Real = 1e7;
+
+/// Most `[[movers]]` a scenario may have.
+pub const MAX_MOVERS: usize = 256;
+
+/// Most waypoints a mover's `path` may have.
+pub const MAX_WAYPOINTS: usize = 1000;
+
+/// A closed or half-open interval of valid values, optionally with 0 as a
+/// separate "off" value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bound {
+    /// Smallest valid value.
+    pub min: Real,
+    /// Whether `min` itself is valid (`>=`) or only larger values (`>`).
+    pub min_inclusive: bool,
+    /// Largest valid value (inclusive).
+    pub max: Real,
+    /// Whether 0 is also valid (meaning "off") although below `min`.
+    pub zero_is_off: bool,
+}
+
+impl Bound {
+    const fn closed(min: Real, max: Real) -> Self {
+        Self { min, min_inclusive: true, max, zero_is_off: false }
+    }
+
+    const fn above(min: Real, max: Real) -> Self {
+        Self { min, min_inclusive: false, max, zero_is_off: false }
+    }
+
+    /// Whether `v` is valid (finite and in range).
+    ///
+    /// ```
+    /// use indoorsim_sim::scenario::bounds::bound_of;
+    /// let speed = bound_of("robot.speed").unwrap();
+    /// assert!(speed.accepts(20.0) && !speed.accepts(1e300) && !speed.accepts(1e-300));
+    /// assert!(bound_of("sensor.sense_every").unwrap().accepts(0.0));
+    /// ```
+    pub fn accepts(&self, v: Real) -> bool {
+        if !v.is_finite() {
+            return false;
+        }
+        if self.zero_is_off && v == 0.0 {
+            return true;
+        }
+        let above_min = if self.min_inclusive { v >= self.min } else { v > self.min };
+        above_min && v <= self.max
+    }
+
+    /// The range in words, as error messages and `scenarios --show` print it.
+    ///
+    /// ```
+    /// use indoorsim_sim::scenario::bounds::bound_of;
+    /// assert_eq!(bound_of("planner.goal_bias").unwrap().words(), "in [0, 1]");
+    /// assert_eq!(bound_of("robot.speed").unwrap().words(), "in [0.001, 1e6]");
+    /// assert_eq!(bound_of("sensor.sense_every").unwrap().words(), "0 (off) or in [0.01, 1e7]");
+    /// ```
+    pub fn words(&self) -> String {
+        let open = if self.min_inclusive { '[' } else { '(' };
+        let interval = format!("{open}{}, {}]", Compact(self.min), Compact(self.max));
+        if self.zero_is_off { format!("0 (off) or in {interval}") } else { format!("in {interval}") }
+    }
+}
+
+/// Every bounded scenario key (dotted, as written; `movers[i].` keys apply
+/// to each mover; the `_m` variants share their key's range, after
+/// conversion to cells) with its unit and range.
+pub const BOUNDS: &[(&str, &str, Bound)] = &[
+    ("goal_tolerance", "cells", Bound::above(0.0, MAX_LENGTH)),
+    ("robot.radius", "cells", Bound::closed(0.0, MAX_LENGTH)),
+    ("robot.speed", "cells/s", Bound::closed(1e-3, 1e6)),
+    ("robot.angular_speed", "rad/s", Bound::closed(1e-3, 1e3)),
+    ("robot.track_width", "cells", Bound::above(0.0, MAX_LENGTH)),
+    ("sensor.max_range", "cells", Bound::above(0.0, MAX_LENGTH)),
+    ("sensor.sense_every", "cells", Bound { min: 0.01, min_inclusive: true, max: MAX_LENGTH, zero_is_off: true }),
+    ("planner.range", "cells", Bound::above(0.0, MAX_LENGTH)),
+    ("planner.goal_bias", "probability", Bound::closed(0.0, 1.0)),
+    ("planner.max_samples", "samples", Bound::closed(1.0, 1e7)),
+    ("planner.refine_samples", "samples", Bound::closed(0.0, 1e7)),
+    ("limits.max_steps", "motion commands", Bound::closed(1.0, 1e6)),
+    ("limits.max_time_s", "s", Bound::above(0.0, 1e7)),
+    ("movers[i].radius", "cells", Bound::above(0.0, MAX_LENGTH)),
+    ("movers[i].half_width", "cells", Bound::above(0.0, MAX_LENGTH)),
+    ("movers[i].half_height", "cells", Bound::above(0.0, MAX_LENGTH)),
+    ("movers[i].speed", "cells/s", Bound::closed(0.0, 1e6)),
+    ("movers[i].phase", "s", Bound::closed(0.0, 1e7)),
+];
+
+/// The range of `key` (`robot.speed`; mover keys as `movers[i].speed` or
+/// with any index, `movers[3].speed`), or `None` for keys without one.
+pub fn bound_of(key: &str) -> Option<Bound> {
+    let generic = match key.strip_prefix("movers[").and_then(|rest| rest.split_once("].")) {
+        Some((_, field)) => format!("movers[i].{field}"),
+        None => key.to_string(),
+    };
+    BOUNDS.iter().find(|(k, _, _)| *k == generic).map(|(_, _, b)| *b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn issue_13_the_module_docs_list_every_range_of_the_table() {
+        let docs = include_str!("../scenario.rs");
+        for (key, _, bound) in BOUNDS {
+            let name = key.rsplit('.').next().unwrap();
+            let first_cell = |l: &str| l.strip_prefix("//! | ").and_then(|r| r.split(" |").next()).map(str::to_owned);
+            let line = docs
+                .lines()
+                .find(|l| {
+                    first_cell(l).is_some_and(|cell| {
+                        cell.contains(&format!("`{key}`")) || key.contains("[i]") && cell.contains(&format!("`{name}`"))
+                    })
+                })
+                .unwrap_or_else(|| panic!("no docs row for {key}"));
+            assert!(line.contains(&bound.words()), "docs row of {key} lacks {:?}: {line}", bound.words());
+        }
+    }
+
+    #[test]
+    fn mover_keys_of_any_index_share_one_range() {
+        assert_eq!(bound_of("movers[7].speed"), bound_of("movers[i].speed"));
+        assert!(bound_of("movers[0].speed").is_some());
+        assert_eq!(bound_of("robot.nothing"), None);
+    }
+
+    /// A scenario setting `key` to the TOML value `value` (mover keys on one box mover).
+    fn scenario_with(key: &str, value: &str) -> String {
+        let head = "map = \"m.png\"\nstart = [1.5, 1.5]\ngoal = [20.5, 8.5]\n";
+        match key.split_once('.') {
+            None => format!("{head}{key} = {value}\n"),
+            Some(("movers[i]", field)) => {
+                let shape = if field.starts_with("half_") { "box" } else { "disc" };
+                format!("{head}[[movers]]\nshape = \"{shape}\"\npath = [[1, 1]]\n{field} = {value}\n")
+            }
+            Some((table, field)) => format!("{head}[{table}]\n{field} = {value}\n"),
+        }
+    }
+
+    #[test]
+    fn issue_13_every_bounded_key_refuses_values_outside_its_range() {
+        let counts = ["planner.max_samples", "planner.refine_samples", "limits.max_steps"];
+        for (key, _, bound) in BOUNDS {
+            let (below, above) = if counts.contains(key) {
+                (format!("{}", bound.min as i64 - 1), format!("{}", bound.max as i64 + 1))
+            } else {
+                let below = if bound.min_inclusive && bound.min > 0.0 { bound.min / 2.0 } else { bound.min - 1e-300 };
+                let below = if bound.min_inclusive { below } else { bound.min };
+                (format!("{below:e}"), format!("{:e}", bound.max * 10.0))
+            };
+            for value in [below, above, "1e300".to_string(), "nan".to_string()] {
+                let text = scenario_with(key, &value);
+                let resolved = super::super::ScenarioFile::parse(&text, "x.toml").and_then(|f| f.resolve(None));
+                let message = match resolved {
+                    Ok(_) => panic!("{key} = {value} was accepted"),
+                    Err(err) => err.to_string(),
+                };
+                let shown = key.replace("[i]", "[0]");
+                let field = key.rsplit('.').next().unwrap();
+                assert!(
+                    message.contains(&shown) || message.contains(&format!("{field}: ")),
+                    "{key} = {value}: {message}"
+                );
+                assert_eq!(message.lines().count(), 1, "{message}");
+                assert!(message.len() < 200, "compact: {message}");
+                if value != "nan" && !counts.contains(key) {
+                    assert!(message.contains(&bound.words()), "{key} = {value}: {message}");
+                }
+            }
+            // The default itself is inside the range (the defaults resolve).
+            let defaults = super::super::ScenarioFile::parse(&scenario_with("name", "\"n\""), "x.toml").unwrap();
+            assert!(defaults.resolve(None).is_ok());
+        }
+    }
+
+    #[test]
+    fn issue_13_a_mover_waypoint_of_three_coordinates_is_refused() {
+        let text = "map = \"m.png\"\nstart = [1.5, 1.5]\ngoal = [20.5, 8.5]\n[[movers]]\npath = [[1, 1], [5, 5, 9]]\n";
+        let err = super::super::ScenarioFile::parse(text, "x.toml").unwrap().resolve(None).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "scenario x.toml line 5: movers[0].path[1] must be a point [x, y] of 2 coordinates, got [5, 5, 9]"
+        );
+    }
+}
