@@ -41,7 +41,9 @@ pub(crate) fn is_broken_pipe(err: &anyhow::Error) -> bool {
         .any(|cause| cause.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe))
 }
 
-/// The error and its causes on one line.
+/// The error and its causes on one line, control characters escaped as
+/// Rust writes them (`\0`, `\u{1b}`) so no raw NUL or escape sequence
+/// reaches the terminal.
 pub(crate) fn one_line(err: &anyhow::Error) -> String {
     let mut parts: Vec<String> = Vec::new();
     for cause in err.chain() {
@@ -50,7 +52,8 @@ pub(crate) fn one_line(err: &anyhow::Error) -> String {
             parts.push(text);
         }
     }
-    parts.join(": ").replace('\n', " ")
+    let text = parts.join(": ").replace('\n', " ");
+    text.chars().map(|c| if c.is_control() { c.escape_debug().to_string() } else { c.to_string() }).collect()
 }
 
 /// One JSON Lines `run` record: `{"type":"run", …record keys…}`.

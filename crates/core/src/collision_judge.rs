@@ -628,6 +628,26 @@ mod tests {
         waypoints[0]
     }
 
+    /// The mover a property test draws: its waypoints, mode, shape and phase.
+    fn proptest_mover(
+        waypoints: &[(Real, Real)],
+        speed: Real,
+        ping_pong: bool,
+        phase: Real,
+        is_box: bool,
+        size: (Real, Real),
+    ) -> (MovingObstacle, Vec<Point>) {
+        let waypoints: Vec<Point> = waypoints.iter().map(|&(x, y)| Point::new(x, y)).collect();
+        let mode = if ping_pong { PathMode::PingPong } else { PathMode::Loop };
+        let shape = if is_box {
+            MoverShape::Box { half_width: size.0, half_height: size.1 }
+        } else {
+            MoverShape::Disc { radius: size.0 }
+        };
+        let mover = MovingObstacle::new(0, shape, waypoints.clone(), speed, mode).unwrap().with_phase(phase).unwrap();
+        (mover, waypoints)
+    }
+
     fn grid_from(width: usize, height: usize, bits: &[bool]) -> OccupancyGrid {
         let cells = (0..width * height).map(|i| u8::from(bits[i % bits.len()])).collect();
         OccupancyGrid::from_cells(width, height, cells).unwrap()
@@ -930,14 +950,8 @@ mod tests {
             duration in 0.0..12.0f64,
             r in radius(),
         ) {
-            let waypoints: Vec<Point> = waypoints.into_iter().map(|(x, y)| Point::new(x, y)).collect();
-            let mode = if ping_pong { PathMode::PingPong } else { PathMode::Loop };
-            let shape = if is_box {
-                MoverShape::Box { half_width: size.0, half_height: size.1 }
-            } else {
-                MoverShape::Disc { radius: size.0 }
-            };
-            let mover = MovingObstacle::new(0, shape, waypoints.clone(), speed, mode).unwrap().with_phase(phase).unwrap();
+            let (mover, waypoints) = proptest_mover(&waypoints, speed, ping_pong, phase, is_box, size);
+            let (mode, shape) = (mover.mode(), mover.shape());
             let a = Point::new(a.0, a.1);
             let b = if standing { a } else { Point::new(b.0, b.1) };
             let t1 = t0 + duration;
@@ -988,14 +1002,8 @@ mod tests {
             cycles in 4.5..80.0f64,
             r in radius(),
         ) {
-            let waypoints: Vec<Point> = waypoints.into_iter().map(|(x, y)| Point::new(x, y)).collect();
-            let mode = if ping_pong { PathMode::PingPong } else { PathMode::Loop };
-            let shape = if is_box {
-                MoverShape::Box { half_width: size.0, half_height: size.1 }
-            } else {
-                MoverShape::Disc { radius: size.0 }
-            };
-            let mover = MovingObstacle::new(0, shape, waypoints, speed, mode).unwrap().with_phase(phase).unwrap();
+            let (mover, _) = proptest_mover(&waypoints, speed, ping_pong, phase, is_box, size);
+            let shape = mover.shape();
             let Some(period) = mover.cycle_duration_s() else { return Ok(()) };
             let a = Point::new(a.0, a.1);
             let b = if standing { a } else { Point::new(b.0, b.1) };

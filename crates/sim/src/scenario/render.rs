@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 use indoorsim_core::{MoverShape, Point, Real};
 
 use super::Scenario;
+use super::bounds::bound_of;
 
 /// FNV-1a, 64-bit: offset basis `0xcbf29ce484222325`, prime `0x100000001b3`,
 /// one byte at a time (Fowler, Noll & Vo). Stable across platforms and
@@ -52,31 +53,37 @@ fn point(p: Point) -> String {
     format!("[{}, {}]", float(p.x), float(p.y))
 }
 
-/// Accumulates `key = value  # comment` lines.
+/// Accumulates `key = value  # comment` lines; each comment ends with the
+/// key's range from [`super::bounds::BOUNDS`] when it has one.
 struct Out {
     text: String,
     comments: bool,
+    /// Dotted prefix of the current table (`robot.`, `movers[i].`).
+    table: String,
 }
 
 impl Out {
     fn line(&mut self, key: &str, value: String, comment: &str) {
         let entry = format!("{key} = {value}");
         if self.comments && !comment.is_empty() {
+            let range = bound_of(&format!("{}{key}", self.table)).map(|b| format!("; {}", b.words()));
             // At least two spaces before the comment, also after a long value.
-            let _ = writeln!(self.text, "{:<36}# {comment}", format!("{entry}  "));
+            let _ = writeln!(self.text, "{:<36}# {comment}{}", format!("{entry}  "), range.unwrap_or_default());
         } else {
             let _ = writeln!(self.text, "{entry}");
         }
     }
 
     fn header(&mut self, header: &str) {
+        let name = header.trim_matches(|c| c == '[' || c == ']');
+        self.table = if header.starts_with("[[") { format!("{name}[i].") } else { format!("{name}.") };
         let _ = writeln!(self.text, "\n{header}");
     }
 }
 
 /// See [`Scenario::to_toml`] (`comments = true`) and [`Scenario::canonical_toml`].
 pub(super) fn render(s: &Scenario, comments: bool) -> String {
-    let mut o = Out { text: String::new(), comments };
+    let mut o = Out { text: String::new(), comments, table: String::new() };
     if comments {
         o.text.push_str("# indoorsim scenario, every default filled in (units: cells, cells/s, rad/s, seconds)\n");
     }
