@@ -365,7 +365,7 @@ fn periodic_contact(mover: &MovingObstacle, radius: Real, robot: &RobotMotion, t
         let mut best: Option<Real> = None;
         for (start, end, offset) in mover.cycle_legs() {
             let leg_s = (end - start).norm() / mover.speed();
-            if !(leg_s > 0.0) {
+            if leg_s.is_nan() || leg_s <= 0.0 {
                 continue;
             }
             let relative_velocity = robot.velocity - (end - start) / leg_s;

@@ -156,12 +156,24 @@ mod tests {
 
     #[test]
     fn comments_stay_apart_from_long_values() {
-        let mut out = Out { text: String::new(), comments: true };
+        let mut out = Out { text: String::new(), comments: true, table: String::new() };
         out.line("short", "1".into(), "unit");
         out.line("description", string(&"x".repeat(40)), "one line");
         let lines: Vec<&str> = out.text.lines().collect();
         assert_eq!(lines[0].find('#'), Some(36));
         assert!(lines[1].ends_with(&format!("{}  # one line", string(&"x".repeat(40)))), "{}", lines[1]);
+    }
+
+    #[test]
+    fn issue_13_comments_end_with_the_range_of_the_key() {
+        let mut out = Out { text: String::new(), comments: true, table: String::new() };
+        out.header("[robot]");
+        out.line("speed", "20.0".into(), "cells/s");
+        out.header("[[movers]]");
+        out.line("speed", "12.0".into(), "cells/s");
+        let lines: Vec<&str> = out.text.lines().filter(|l| l.contains('#')).collect();
+        assert!(lines[0].ends_with("# cells/s; in [0.001, 1e6]"), "{}", lines[0]);
+        assert!(lines[1].ends_with("# cells/s; in [0, 1e6]"), "{}", lines[1]);
     }
 
     #[test]
