@@ -1,6 +1,5 @@
 //! Output helpers: error classification, JSON Lines records, terminal tables.
 
-use std::io::Write;
 use std::path::Path;
 
 use indoorsim_sim::{MetricStats, QueryError, SimError};
@@ -42,7 +41,9 @@ pub(crate) fn is_broken_pipe(err: &anyhow::Error) -> bool {
         .any(|cause| cause.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe))
 }
 
-/// The error and its causes on one line.
+/// The error and its causes on one line, control characters escaped as
+/// Rust writes them (`\0`, `\u{1b}`) so no raw NUL or escape sequence
+/// reaches the terminal.
 pub(crate) fn one_line(err: &anyhow::Error) -> String {
     let mut parts: Vec<String> = Vec::new();
     for cause in err.chain() {
@@ -51,28 +52,18 @@ pub(crate) fn one_line(err: &anyhow::Error) -> String {
             parts.push(text);
         }
     }
-    parts.join(": ").replace('\n', " ")
+    let text = parts.join(": ").replace('\n', " ");
+    text.chars().map(|c| if c.is_control() { c.escape_debug().to_string() } else { c.to_string() }).collect()
 }
 
-/// Writes `text` to `path` whole or not at all (temp file + rename).
+/// Writes `text` to `path` whole or not at all ([`crate::atomic`]).
 pub(crate) fn write_atomically(path: &Path, text: &str) -> anyhow::Result<()> {
-    write_bytes_atomically(path, text.as_bytes())
+    crate::atomic::write_whole(path, text.as_bytes())
 }
 
-/// Writes `bytes` to `path` whole or not at all (temp file in the same
-/// directory, synced, then renamed over `path`).
+/// Writes `bytes` to `path` whole or not at all ([`crate::atomic`]).
 pub(crate) fn write_bytes_atomically(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().ok_or_else(|| bad_input(format!("{}: not a file name", path.display())))?;
-    let tmp = dir.join(format!(".{}.tmp-{}", name.to_string_lossy(), std::process::id()));
-    let result = std::fs::File::create(&tmp)
-        .and_then(|mut f| f.write_all(bytes).and_then(|()| f.sync_all()))
-        .and_then(|()| std::fs::rename(&tmp, path));
-    if let Err(err) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(anyhow::Error::new(err).context(format!("cannot write {}", path.display())));
-    }
-    Ok(())
+    crate::atomic::write_whole(path, bytes)
 }
 
 /// `mean ± ci95` with `digits` decimals, `–` when missing.

@@ -286,7 +286,7 @@ mod tests {
     #[test]
     fn issue_13_max_time_s_caps_the_plans_of_a_mission() {
         // A 40 × 40 map with a sealed 16 × 16 room around the start: the goal
-        // outside is unreachable, and no machine draws 10^12 samples.
+        // outside is unreachable, and 10^7 samples take far longer than the cap.
         let mut grid = OccupancyGrid::new_free(40, 40);
         for i in 2..18 {
             for (x, y) in [(i, 2), (i, 17), (2, i), (17, i)] {
@@ -294,7 +294,7 @@ mod tests {
             }
         }
         let text = "map = \"m.png\"\nstart = [9.5, 9.5]\ngoal = [30.5, 30.5]\n\
-                    [planner]\nmax_samples = 1000000000000\nmax_time_s = 0.05\n";
+                    [planner]\nmax_samples = 10000000\nmax_time_s = 0.05\n";
         let scenario = ScenarioFile::parse(text, "s.toml").unwrap().resolve(None).unwrap();
         let prepared = PreparedScenario::new(scenario, grid).unwrap();
         assert_eq!(prepared.config().budget.max_time_s, Some(0.05));

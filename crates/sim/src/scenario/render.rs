@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 use indoorsim_core::{MoverShape, Point, Real};
 
 use super::Scenario;
+use super::bounds::bound_of;
 
 /// FNV-1a, 64-bit: offset basis `0xcbf29ce484222325`, prime `0x100000001b3`,
 /// one byte at a time (Fowler, Noll & Vo). Stable across platforms and
@@ -52,18 +53,22 @@ fn point(p: Point) -> String {
     format!("[{}, {}]", float(p.x), float(p.y))
 }
 
-/// Accumulates `key = value  # comment` lines.
+/// Accumulates `key = value  # comment` lines; each comment ends with the
+/// key's range from [`super::bounds::BOUNDS`] when it has one.
 struct Out {
     text: String,
     comments: bool,
+    /// Dotted prefix of the current table (`robot.`, `movers[i].`).
+    table: String,
 }
 
 impl Out {
     fn line(&mut self, key: &str, value: String, comment: &str) {
         let entry = format!("{key} = {value}");
         if self.comments && !comment.is_empty() {
+            let range = bound_of(&format!("{}{key}", self.table)).map(|b| format!("; {}", b.words()));
             // At least two spaces before the comment, also after a long value.
-            let _ = writeln!(self.text, "{:<36}# {comment}", format!("{entry}  "));
+            let _ = writeln!(self.text, "{:<36}# {comment}{}", format!("{entry}  "), range.unwrap_or_default());
         } else {
             let _ = writeln!(self.text, "{entry}");
         }
@@ -74,13 +79,15 @@ impl Out {
     }
 
     fn header(&mut self, header: &str) {
+        let name = header.trim_matches(|c| c == '[' || c == ']');
+        self.table = if header.starts_with("[[") { format!("{name}[i].") } else { format!("{name}.") };
         let _ = writeln!(self.text, "\n{header}");
     }
 }
 
 /// See [`Scenario::to_toml`] (`comments = true`) and [`Scenario::canonical_toml`].
 pub(super) fn render(s: &Scenario, comments: bool) -> String {
-    let mut o = Out { text: String::new(), comments };
+    let mut o = Out { text: String::new(), comments, table: String::new() };
     if comments {
         o.text.push_str("# indoorsim scenario, every default filled in (units: cells, cells/s, rad/s, seconds)\n");
     }
@@ -160,12 +167,24 @@ mod tests {
 
     #[test]
     fn comments_stay_apart_from_long_values() {
-        let mut out = Out { text: String::new(), comments: true };
+        let mut out = Out { text: String::new(), comments: true, table: String::new() };
         out.line("short", "1".into(), "unit");
         out.line("description", string(&"x".repeat(40)), "one line");
         let lines: Vec<&str> = out.text.lines().collect();
         assert_eq!(lines[0].find('#'), Some(36));
         assert!(lines[1].ends_with(&format!("{}  # one line", string(&"x".repeat(40)))), "{}", lines[1]);
+    }
+
+    #[test]
+    fn issue_13_comments_end_with_the_range_of_the_key() {
+        let mut out = Out { text: String::new(), comments: true, table: String::new() };
+        out.header("[robot]");
+        out.line("speed", "20.0".into(), "cells/s");
+        out.header("[[movers]]");
+        out.line("speed", "12.0".into(), "cells/s");
+        let lines: Vec<&str> = out.text.lines().filter(|l| l.contains('#')).collect();
+        assert!(lines[0].ends_with("# cells/s; in [0.001, 1e6]"), "{}", lines[0]);
+        assert!(lines[1].ends_with("# cells/s; in [0, 1e6]"), "{}", lines[1]);
     }
 
     #[test]
