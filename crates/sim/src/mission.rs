@@ -424,6 +424,14 @@ impl<'w> Mission<'w> {
             return state;
         }
         if arrives {
+            // The pose at the end time can round short of the target: by
+            // ~1e-14 cells at ordinary speeds, but by more than the goal
+            // epsilon when the travel time is tiny next to the mission time
+            // (robot speed 1e8), which replanned the last cell until the step
+            // limit (#13). The robot has arrived; only then put it there.
+            if (self.pose.position() - target).norm() > AT_GOAL_EPS {
+                self.pose = Pose::new(target.x, target.y, self.pose.theta);
+            }
             self.tally.control_points += 1;
             observer.on_event(&MissionEvent::ControlPointReached { index: self.next });
             self.next += 1;
@@ -481,5 +489,25 @@ fn truncate(segment: &MotionSegment, t_s: Real) -> MotionSegment {
             duration_s: done_s,
         },
         _ => *segment,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{NoObserver, PlannerChoice, PreparedScenario, RunStatus};
+
+    #[test]
+    fn issue_13_a_very_fast_robot_reaches_the_goal() {
+        // Above the scenario range (1e6 cells/s), through the library: a
+        // travel time of ~1e-7 s next to ~1 s of turning used to leave the
+        // robot 1e-8 cells short of each target, replanning to the step limit.
+        for speed in [1e8, 1e10] {
+            let mut prepared = PreparedScenario::load("B").unwrap();
+            let drive = prepared.config_mut().drive;
+            let fast = indoorsim_core::DiffDrive::new(drive.track_width(), speed, drive.angular_speed()).unwrap();
+            prepared.config_mut().drive = fast;
+            let record = prepared.run(&PlannerChoice::named("rrt-connect"), 0, 1, &mut NoObserver).unwrap();
+            assert_eq!(record.status, RunStatus::Reached, "speed {speed}: {} plans", record.plans);
+        }
     }
 }
