@@ -54,40 +54,24 @@ impl PyScenario {
         self.inner.prepared.scenario()
     }
 
-    /// Re-prepares a modified copy of the resolved scenario on the same map.
-    fn rebuild(&mut self, edit: impl FnOnce(&mut indoorsim_sim::Scenario)) -> PyResult<()> {
+    /// Re-prepares a modified copy of the resolved scenario on the same map;
+    /// sim checks the new value (its range, and start and goal on the map),
+    /// and the `ValueError` names the Python `attribute` first.
+    fn rebuild(&mut self, attribute: &str, edit: impl FnOnce(&mut indoorsim_sim::Scenario)) -> PyResult<()> {
         let mut scenario = self.scenario().clone();
         edit(&mut scenario);
         let grid = self.inner.prepared.world().grid().clone();
-        self.inner = Arc::new(Prepared::new(scenario, grid).map_err(sim_error_to_py)?);
+        let prepared =
+            Prepared::new(scenario, grid).map_err(|err| PyValueError::new_err(format!("{attribute}: {err}")))?;
+        self.inner = Arc::new(prepared);
         Ok(())
     }
 }
 
-/// Checks that a point given from Python is finite.
-fn finite_point(name: &str, (x, y): (Real, Real)) -> PyResult<Point> {
-    if x.is_finite() && y.is_finite() {
-        Ok(Point::new(x, y))
-    } else {
-        Err(PyValueError::new_err(format!("{name} must be finite, got ({x}, {y})")))
-    }
-}
-
-/// Checks that a value given from Python is finite and `> 0`.
-fn positive(name: &str, value: Real) -> PyResult<Real> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(PyValueError::new_err(format!("{name} must be > 0 and finite, got {value}")))
-    }
-}
-
-/// Checks that a count given from Python is at least `min`.
-fn count(name: &str, value: i64, min: u64) -> PyResult<u64> {
-    match u64::try_from(value) {
-        Ok(v) if v >= min => Ok(v),
-        _ => Err(PyValueError::new_err(format!("{name} must be an integer >= {min}, got {value}"))),
-    }
+/// A Python int as a count; a negative one is a `ValueError` naming `attribute`.
+fn count(attribute: &str, value: i64) -> PyResult<u64> {
+    u64::try_from(value)
+        .map_err(|_| PyValueError::new_err(format!("{attribute} must be a non-negative integer, got {value}")))
 }
 
 #[pymethods]
@@ -114,8 +98,7 @@ impl PyScenario {
     /// Replaces the start (cells) and re-checks it against the map.
     #[setter]
     fn set_start(&mut self, start: (Real, Real)) -> PyResult<()> {
-        let start = finite_point("start", start)?;
-        self.rebuild(|s| s.start = start)
+        self.rebuild("start", |s| s.start = Point::new(start.0, start.1))
     }
 
     /// Goal position ``(x, y)``, cells.
@@ -128,8 +111,7 @@ impl PyScenario {
     /// Replaces the goal (cells) and re-checks it against the map.
     #[setter]
     fn set_goal(&mut self, goal: (Real, Real)) -> PyResult<()> {
-        let goal = finite_point("goal", goal)?;
-        self.rebuild(|s| s.goal = goal)
+        self.rebuild("goal", |s| s.goal = Point::new(goal.0, goal.1))
     }
 
     /// Goal tolerance, cells.
@@ -148,10 +130,7 @@ impl PyScenario {
     /// and goal with the new footprint.
     #[setter]
     fn set_robot_radius(&mut self, radius: Real) -> PyResult<()> {
-        if !(radius.is_finite() && radius >= 0.0) {
-            return Err(PyValueError::new_err(format!("robot_radius must be >= 0 and finite, got {radius}")));
-        }
-        self.rebuild(|s| s.robot.radius = radius)
+        self.rebuild("robot_radius", |s| s.robot.radius = radius)
     }
 
     /// Robot linear speed, cells/s.
@@ -160,11 +139,10 @@ impl PyScenario {
         self.scenario().robot.speed
     }
 
-    /// Replaces the linear speed (cells/s, finite, > 0).
+    /// Replaces the linear speed (cells/s; its range as in ``scenarios --show``).
     #[setter]
     fn set_robot_speed(&mut self, speed: Real) -> PyResult<()> {
-        let speed = positive("robot_speed", speed)?;
-        self.rebuild(|s| s.robot.speed = speed)
+        self.rebuild("robot_speed", |s| s.robot.speed = speed)
     }
 
     /// Robot angular speed turning in place, rad/s.
@@ -173,11 +151,10 @@ impl PyScenario {
         self.scenario().robot.angular_speed
     }
 
-    /// Replaces the angular speed (rad/s, finite, > 0).
+    /// Replaces the angular speed (rad/s; its range as in ``scenarios --show``).
     #[setter]
     fn set_robot_angular_speed(&mut self, angular_speed: Real) -> PyResult<()> {
-        let angular_speed = positive("robot_angular_speed", angular_speed)?;
-        self.rebuild(|s| s.robot.angular_speed = angular_speed)
+        self.rebuild("robot_angular_speed", |s| s.robot.angular_speed = angular_speed)
     }
 
     /// Sensor maximum range, cells.
@@ -186,11 +163,10 @@ impl PyScenario {
         self.scenario().sensor.max_range
     }
 
-    /// Replaces the sensor maximum range (cells, finite, > 0).
+    /// Replaces the sensor maximum range (cells; its range as in ``scenarios --show``).
     #[setter]
     fn set_sensor_range(&mut self, range: Real) -> PyResult<()> {
-        let range = positive("sensor_range", range)?;
-        self.rebuild(|s| s.sensor.max_range = range)
+        self.rebuild("sensor_range", |s| s.sensor.max_range = range)
     }
 
     /// Sensor model, ``"beams"`` or ``"bins"``.
@@ -205,7 +181,7 @@ impl PyScenario {
         let model = SensorModel::from_name(model).ok_or_else(|| {
             PyValueError::new_err(format!("sensor_model must be \"beams\" or \"bins\", got {model:?}"))
         })?;
-        self.rebuild(|s| s.sensor.model = model)
+        self.rebuild("sensor_model", |s| s.sensor.model = model)
     }
 
     /// Planner edge length λ, cells.
@@ -214,11 +190,10 @@ impl PyScenario {
         self.scenario().planner.range
     }
 
-    /// Replaces the planner edge length λ (cells, finite, > 0).
+    /// Replaces the planner edge length λ (cells; its range as in ``scenarios --show``).
     #[setter]
     fn set_planner_range(&mut self, range: Real) -> PyResult<()> {
-        let range = positive("planner_range", range)?;
-        self.rebuild(|s| s.planner.range = range)
+        self.rebuild("planner_range", |s| s.planner.range = range)
     }
 
     /// Planner goal bias, a probability.
@@ -230,10 +205,7 @@ impl PyScenario {
     /// Replaces the goal bias (a probability in ``[0, 1]``).
     #[setter]
     fn set_goal_bias(&mut self, bias: Real) -> PyResult<()> {
-        if !(0.0..=1.0).contains(&bias) {
-            return Err(PyValueError::new_err(format!("goal_bias must be between 0 and 1, got {bias}")));
-        }
-        self.rebuild(|s| s.planner.goal_bias = bias)
+        self.rebuild("goal_bias", |s| s.planner.goal_bias = bias)
     }
 
     /// Sample budget per planner call.
@@ -245,8 +217,8 @@ impl PyScenario {
     /// Replaces the sample budget per planner call (an integer >= 1).
     #[setter]
     fn set_max_samples(&mut self, samples: i64) -> PyResult<()> {
-        let samples = count("max_samples", samples, 1)?;
-        self.rebuild(|s| s.planner.max_samples = samples)
+        let samples = count("max_samples", samples)?;
+        self.rebuild("max_samples", |s| s.planner.max_samples = samples)
     }
 
     /// Refinement samples after the first solution (RRT*, RRT-Dynamic).
@@ -258,8 +230,8 @@ impl PyScenario {
     /// Replaces the refinement samples after the first solution (an integer >= 0).
     #[setter]
     fn set_refine_samples(&mut self, samples: i64) -> PyResult<()> {
-        let samples = count("refine_samples", samples, 0)?;
-        self.rebuild(|s| s.planner.refine_samples = samples)
+        let samples = count("refine_samples", samples)?;
+        self.rebuild("refine_samples", |s| s.planner.refine_samples = samples)
     }
 
     /// Number of moving obstacles.

@@ -65,6 +65,11 @@ def test_scenario_start_goal_and_radius_are_replaceable() -> None:
         b.goal = (-5.0, 3.0)
     with pytest.raises(ValueError, match="robot_radius"):
         b.robot_radius = -1.0
+    # The ranges are sim's, the same as a scenario file's (`scenarios --show`).
+    with pytest.raises(ValueError, match=r"robot_speed: .*robot\.speed must be in \[0\.001, 1e6\]"):
+        b.robot_speed = 1e300
+    with pytest.raises(ValueError, match=r"max_samples: .*planner\.max_samples must be in \[1, 1e7\]"):
+        b.max_samples = 0
     assert indoorsim.run(b, seed=3).status == "reached"
 
 

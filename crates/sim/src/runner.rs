@@ -111,6 +111,7 @@ impl PreparedScenario {
     /// the global map (footprint included), builds movers, sensor and the
     /// optimal-path yardstick.
     pub fn new(scenario: Scenario, grid: OccupancyGrid) -> Result<Self, SimError> {
+        scenario.check_bounds()?;
         scenario.check_placement(&grid)?;
         let sensor = RangeSensor::new(&grid, scenario.sensor.max_range, scenario.sensor.model)?;
         let movers = scenario

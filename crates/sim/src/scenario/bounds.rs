@@ -15,6 +15,8 @@
 
 use indoorsim_core::{Compact, Real};
 
+use crate::error::ScenarioError;
+
 /// Longest length any scenario key may have, cells (lengths: radii,
 /// ranges, tolerances, `sense_every`; positions are checked against the map).
 pub const MAX_LENGTH: Real = 1e7;
@@ -117,9 +119,81 @@ pub fn bound_of(key: &str) -> Option<Bound> {
     BOUNDS.iter().find(|(k, _, _)| *k == generic).map(|(_, _, b)| *b)
 }
 
+impl super::Scenario {
+    /// Checks the resolved values against [`BOUNDS`]: the resolver checks
+    /// what a file says, this checks a scenario edited after resolving (from
+    /// Python, say), so every face refuses the same values with the same
+    /// message. Movers are checked when they are resolved.
+    ///
+    /// ```
+    /// use indoorsim_sim::ScenarioFile;
+    /// let text = "map = \"m.png\"\nstart = [1.5, 1.5]\ngoal = [8.5, 1.5]\n";
+    /// let mut scenario = ScenarioFile::parse(text, "m.toml").unwrap().resolve(None).unwrap();
+    /// assert!(scenario.check_bounds().is_ok());
+    /// scenario.robot.speed = -1.0;
+    /// assert_eq!(
+    ///     scenario.check_bounds().unwrap_err().to_string(),
+    ///     "scenario m.toml: robot.speed must be in [0.001, 1e6], got -1"
+    /// );
+    /// ```
+    pub fn check_bounds(&self) -> Result<(), ScenarioError> {
+        let (robot, sensor, planner, limits) = (&self.robot, &self.sensor, &self.planner, &self.limits);
+        let values = [
+            ("goal_tolerance", Some(self.goal_tolerance)),
+            ("robot.radius", Some(robot.radius)),
+            ("robot.speed", Some(robot.speed)),
+            ("robot.angular_speed", Some(robot.angular_speed)),
+            ("robot.track_width", Some(robot.track_width)),
+            ("sensor.max_range", Some(sensor.max_range)),
+            ("sensor.sense_every", Some(sensor.sense_every)),
+            ("planner.range", Some(planner.range)),
+            ("planner.goal_bias", Some(planner.goal_bias)),
+            ("planner.max_samples", Some(planner.max_samples as Real)),
+            ("planner.refine_samples", Some(planner.refine_samples as Real)),
+            ("planner.max_time_s", planner.max_time_s),
+            ("limits.max_steps", Some(limits.max_steps as Real)),
+            ("limits.max_time_s", Some(limits.max_time_s)),
+        ];
+        for (key, value) in values {
+            let (Some(value), Some(bound)) = (value, bound_of(key)) else { continue };
+            if !bound.accepts(value) {
+                return Err(ScenarioError::Invalid {
+                    file: self.file.clone(),
+                    line: None,
+                    field: key.to_string(),
+                    expected: bound.words(),
+                    value: Compact(value).to_string(),
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_bounded_scalar_key_is_checked_on_resolved_scenarios() {
+        let text = "map = \"m.png\"\nstart = [1.5, 1.5]\ngoal = [8.5, 1.5]\n";
+        let resolved = super::super::ScenarioFile::parse(text, "m.toml").unwrap().resolve(None).unwrap();
+        type Edit = fn(&mut super::super::Scenario);
+        let edits: [(&str, Edit); 6] = [
+            ("robot.radius", |s| s.robot.radius = -1.0),
+            ("sensor.sense_every", |s| s.sensor.sense_every = 1e-300),
+            ("planner.goal_bias", |s| s.planner.goal_bias = 2.0),
+            ("planner.max_samples", |s| s.planner.max_samples = 0),
+            ("planner.max_time_s", |s| s.planner.max_time_s = Some(Real::NAN)),
+            ("limits.max_steps", |s| s.limits.max_steps = u64::MAX),
+        ];
+        for (key, edit) in edits {
+            let mut scenario = resolved.clone();
+            edit(&mut scenario);
+            let err = scenario.check_bounds().unwrap_err().to_string();
+            assert!(err.contains(&format!("{key} must be")), "{key}: {err}");
+        }
+    }
 
     #[test]
     fn issue_13_the_module_docs_list_every_range_of_the_table() {
