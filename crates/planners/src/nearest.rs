@@ -126,11 +126,12 @@ fn use_avx2() -> bool {
     *AVX2.get_or_init(|| std::arch::is_x86_feature_detected!("avx2") && !force_portable())
 }
 
-/// Whether `INDOORSIM_FORCE_PORTABLE=1` is set (read once).
+/// Whether `INDOORSIM_FORCE_PORTABLE=1` is set (core's one reading of it,
+/// shared with the sensor's jump kernels; cached here).
 #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 fn force_portable() -> bool {
     static FORCED: OnceLock<bool> = OnceLock::new();
-    *FORCED.get_or_init(|| std::env::var_os("INDOORSIM_FORCE_PORTABLE").is_some_and(|v| v == "1"))
+    *FORCED.get_or_init(indoorsim_core::sensor::jump_simd::portable_forced)
 }
 
 /// The most buckets an index lays along either side, whatever the
