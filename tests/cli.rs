@@ -7,11 +7,7 @@ use std::process::{Command, Output, Stdio};
 
 use serde_json::Value;
 
-use crate::util::{assert_bad_input, bin, run, scratch, stderr, stdout};
-
-fn repo(path: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(path).display().to_string()
-}
+use crate::util::{assert_bad_input, bin, repo, run, scratch, stderr, stdout};
 
 /// Writes a binary PGM from rows of `.` (free) and `#` (occupied).
 fn write_pgm(path: &Path, rows: &[&str]) {

@@ -9,22 +9,17 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
+use crate::util::repo;
+
 /// Wall time a reproducer may take before it counts as a hang.
 const HANG_GUARD: Duration = Duration::from_secs(10);
 
 /// Address-space limit of the child, KiB (1 GB).
 const ADDRESS_SPACE_KIB: u64 = 1 << 20;
 
-/// A fresh scratch directory under the target dir.
+/// A fresh scratch directory `hostile/NAME` under the target dir.
 fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("hostile").join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn repo(path: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(path).display().to_string()
+    crate::util::scratch(&format!("hostile/{name}"))
 }
 
 /// The binary under `ulimit -v`, its output going to files in `dir`.

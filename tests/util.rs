@@ -24,6 +24,11 @@ pub(crate) fn stderr(out: &Output) -> String {
     String::from_utf8(out.stderr.clone()).expect("utf-8 stderr")
 }
 
+/// `path` (relative to the repository root) as an absolute path string.
+pub(crate) fn repo(path: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(path).display().to_string()
+}
+
 /// A fresh, empty scratch directory `name` (a relative path, e.g.
 /// `"render/bad"`) under Cargo's temporary directory for integration tests.
 pub(crate) fn scratch(name: &str) -> PathBuf {
