@@ -41,7 +41,9 @@ pub use meta::{MapMeta, Meta, MetaSubject, ScenarioMeta};
 pub use metrics::{CollisionKind, RunMetrics, RunStatus};
 pub use mission::{Mission, MissionConfig, MissionState, MissionTally, Outcome};
 pub use observer::{MissionEvent, MissionObserver, NoObserver};
-pub use optimal::{OptimalError, OptimalPath, VisibilityGraph, optimal_path, optimal_path_length};
+pub use optimal::{
+    OptimalError, OptimalPath, VisibilityGraph, cached_optimal_length, optimal_path, optimal_path_length,
+};
 pub use plan_report::{PlanRecord, PlanReport, PlanSpec, PlanSummary, plan_report};
 pub use query::{PlanOutcome, PlanQuery, QueryError};
 pub use render::{

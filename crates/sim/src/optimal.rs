@@ -32,9 +32,12 @@
 //!    corner it bends at). This is the classical reduced visibility graph.
 //! 4. **Search.** A\* with the Euclidean heuristic, edges generated lazily while
 //!    expanding. An 8-connected grid A\* (no corner cutting) first gives an
-//!    upper bound `U` (and proves unreachability); corners are kept in spatial
-//!    buckets so an expansion only looks at corners inside the ellipse
-//!    `|u v| + |v goal| <= U − g(u)`.
+//!    upper bound `U` (and proves unreachability). An expansion looks only at
+//!    corners that a shadow-casting sweep over runs of blocked cells does not
+//!    hide from the expanded node (`optimal/sight.rs`, a superset of the
+//!    visible ones) and that lie inside the ellipse
+//!    `|u v| + |v goal| <= U − g(u)`; each is then checked exactly. On a maze
+//!    this looks at a handful of corners per expansion instead of all of them.
 //!
 //! Coordinates are continuous cells (origin top-left, `x` = column, `y` = row
 //! down). Walks compare crossing parameters by cross-multiplication, which is
@@ -47,8 +50,11 @@ use std::collections::BinaryHeap;
 use indoorsim_core::inflation::inflate_grid;
 use indoorsim_core::{CellState, Occupancy, Point, Real};
 
-/// Side length of the square spatial buckets the corners are filed in, cells.
-const BUCKET: i64 = 16;
+pub use cache::cached_optimal_length;
+use sight::{Sight, SweepScratch};
+
+mod cache;
+mod sight;
 
 /// Why an optimal-path query could not be answered.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -134,10 +140,8 @@ pub struct VisibilityGraph {
     /// Row-major `[row, col]`: cell blocked after inflation.
     blocked: Vec<bool>,
     corners: Vec<Corner>,
-    /// Corner indices per bucket, row-major over `bucket_cols × bucket_rows`.
-    buckets: Vec<Vec<u32>>,
-    bucket_cols: i64,
-    bucket_rows: i64,
+    /// Blocked runs and corners by grid line, for the candidate sweep.
+    sight: Sight,
 }
 
 impl VisibilityGraph {
@@ -154,19 +158,12 @@ impl VisibilityGraph {
             return Err(OptimalError::EmptyMap { width, height });
         }
         // Row-major `[row, col]`, the inflation rule of SPEC §12.
-        let blocked = inflate_grid(grid, radius).cells().iter().map(|&v| v != CellState::Free as u8).collect();
-        let mut graph = Self {
-            width,
-            height,
-            radius,
-            blocked,
-            corners: Vec::new(),
-            buckets: Vec::new(),
-            bucket_cols: (width as i64) / BUCKET + 1,
-            bucket_rows: (height as i64) / BUCKET + 1,
-        };
-        graph.collect_corners();
-        Ok(graph)
+        let blocked: Vec<bool> =
+            inflate_grid(grid, radius).cells().iter().map(|&v| v != CellState::Free as u8).collect();
+        let corners = collect_corners(width, height, &blocked);
+        let vertices: Vec<(i64, i64)> = corners.iter().map(|c| (c.x, c.y)).collect();
+        let sight = Sight::new(width, height, |col, row| blocked[row * width + col], &vertices);
+        Ok(Self { width, height, radius, blocked, corners, sight })
     }
 
     /// Number of columns of the underlying map.
@@ -259,33 +256,8 @@ impl VisibilityGraph {
         let Some(bound) = self.grid_upper_bound(start, goal) else {
             return Ok(None);
         };
-        Ok(self.search(start, goal, bound))
-    }
-
-    fn collect_corners(&mut self) {
-        let mut buckets = vec![Vec::new(); (self.bucket_cols * self.bucket_rows) as usize];
-        for y in 1..self.height as i64 {
-            for x in 1..self.width as i64 {
-                // Cells around vertex (x, y): up-left, up-right, down-left, down-right.
-                let quads = [(-1, -1), (1, -1), (-1, 1), (1, 1)];
-                let mut count = 0;
-                let mut dir = (0, 0);
-                for (sx, sy) in quads {
-                    let col = if sx > 0 { x } else { x - 1 };
-                    let row = if sy > 0 { y } else { y - 1 };
-                    if self.is_cell_blocked(col, row) {
-                        count += 1;
-                        dir = (sx, sy);
-                    }
-                }
-                if count == 1 {
-                    let index = self.corners.len() as u32;
-                    self.corners.push(Corner { x, y, sx: dir.0, sy: dir.1 });
-                    buckets[((y / BUCKET) * self.bucket_cols + x / BUCKET) as usize].push(index);
-                }
-            }
-        }
-        self.buckets = buckets;
+        let (mut scratch, sight) = (SweepScratch::default(), &self.sight);
+        Ok(self.search(start, goal, bound, |from, range, out| sight.candidates(from, range, &mut scratch, out)))
     }
 
     /// A segment along one axis from `from` to `to` at the fixed other
@@ -426,8 +398,16 @@ impl VisibilityGraph {
     }
 
     /// A\* over the reduced visibility graph. Node ids: corners `0..n`, then
-    /// start `n`, goal `n + 1`.
-    fn search(&self, start: Point, goal: Point, bound: Real) -> Option<OptimalPath> {
+    /// start `n`, goal `n + 1`. `candidates(from, range, out)` appends the
+    /// corners an expansion at `from` looks at (within distance `range`; a
+    /// superset of the visible ones, duplicates allowed).
+    fn search(
+        &self,
+        start: Point,
+        goal: Point,
+        bound: Real,
+        mut candidates: impl FnMut(Point, Real, &mut Vec<u32>),
+    ) -> Option<OptimalPath> {
         let n = self.corners.len();
         let (s, t) = (n, n + 1);
         let point = |i: usize| match i {
@@ -439,6 +419,7 @@ impl VisibilityGraph {
         let mut parent = vec![u32::MAX; n + 2];
         let mut closed = vec![false; n + 2];
         let mut heap = BinaryHeap::new();
+        let mut looked_at = Vec::new();
         // Slack so the bound never prunes the optimum by rounding.
         let mut limit = bound * (1.0 + 1e-9) + 1e-9;
         g[s] = 0.0;
@@ -471,40 +452,65 @@ impl VisibilityGraph {
                 limit = limit.min(to_goal * (1.0 + 1e-12));
                 heap.push(Entry { f: to_goal, node: t as u32 });
             }
-            // Corners inside the ellipse |u v| + |v goal| <= limit - g(u).
-            let budget = limit - gu;
-            let half = budget / 2.0;
-            let (cx, cy) = ((pu.x + goal.x) / 2.0, (pu.y + goal.y) / 2.0);
-            let bx0 = (((cx - half).floor() as i64) / BUCKET).clamp(0, self.bucket_cols - 1);
-            let bx1 = (((cx + half).ceil() as i64) / BUCKET).clamp(0, self.bucket_cols - 1);
-            let by0 = (((cy - half).floor() as i64) / BUCKET).clamp(0, self.bucket_rows - 1);
-            let by1 = (((cy + half).ceil() as i64) / BUCKET).clamp(0, self.bucket_rows - 1);
-            for by in by0..=by1 {
-                for bx in bx0..=bx1 {
-                    for &v in &self.buckets[(by * self.bucket_cols + bx) as usize] {
-                        let v = v as usize;
-                        if v == u || closed[v] {
-                            continue;
-                        }
-                        let corner = self.corners[v];
-                        let pv = corner.point();
-                        let (dx, dy) = (pv.x - pu.x, pv.y - pu.y);
-                        let cand = gu + (dx * dx + dy * dy).sqrt();
-                        if cand >= g[v] || cand + (goal - pv).norm() > limit {
-                            continue;
-                        }
-                        if !corner.is_tangent(dx, dy) || !tangent_at_u(dx, dy) || !self.is_visible(pu, pv) {
-                            continue;
-                        }
-                        g[v] = cand;
-                        parent[v] = u as u32;
-                        heap.push(Entry { f: cand + (goal - pv).norm(), node: v as u32 });
-                    }
+            // Corners the sweep does not hide, inside the ellipse
+            // |u v| + |v goal| <= limit - g(u).
+            looked_at.clear();
+            candidates(pu, limit - gu, &mut looked_at);
+            for &v in &looked_at {
+                let v = v as usize;
+                if v == u || closed[v] {
+                    continue;
                 }
+                let corner = self.corners[v];
+                let pv = corner.point();
+                let (dx, dy) = (pv.x - pu.x, pv.y - pu.y);
+                let cand = gu + (dx * dx + dy * dy).sqrt();
+                if cand >= g[v] || cand + (goal - pv).norm() > limit {
+                    continue;
+                }
+                if !corner.is_tangent(dx, dy) || !tangent_at_u(dx, dy) || !self.is_visible(pu, pv) {
+                    continue;
+                }
+                g[v] = cand;
+                parent[v] = u as u32;
+                heap.push(Entry { f: cand + (goal - pv).norm(), node: v as u32 });
             }
         }
         None
     }
+}
+
+/// The convex corners of the blocked cells `blocked` (row-major, `width ×
+/// height`, cells outside blocked): the inner grid vertices touched by
+/// exactly one blocked square, in row-major vertex order.
+fn collect_corners(width: usize, height: usize, blocked: &[bool]) -> Vec<Corner> {
+    let is_blocked = |col: i64, row: i64| {
+        col < 0
+            || row < 0
+            || col >= width as i64
+            || row >= height as i64
+            || blocked[row as usize * width + col as usize]
+    };
+    let mut corners = Vec::new();
+    for y in 1..height as i64 {
+        for x in 1..width as i64 {
+            // Cells around vertex (x, y): up-left, up-right, down-left, down-right.
+            let mut count = 0;
+            let mut dir = (0, 0);
+            for (sx, sy) in [(-1, -1), (1, -1), (-1, 1), (1, 1)] {
+                let col = if sx > 0 { x } else { x - 1 };
+                let row = if sy > 0 { y } else { y - 1 };
+                if is_blocked(col, row) {
+                    count += 1;
+                    dir = (sx, sy);
+                }
+            }
+            if count == 1 {
+                corners.push(Corner { x, y, sx: dir.0, sy: dir.1 });
+            }
+        }
+    }
+    corners
 }
 
 /// The exact shortest any-angle path from `start` to `goal` on `grid`

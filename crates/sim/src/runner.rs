@@ -2,6 +2,7 @@
 //! the sensor and the optimal-path yardstick, then run missions.
 
 use std::path::Path;
+use std::sync::OnceLock;
 use std::time::Instant;
 
 use indoorsim_core::grid::image::decode_image_bytes;
@@ -16,7 +17,7 @@ use crate::error::SimError;
 use crate::metrics::RunMetrics;
 use crate::mission::{Mission, MissionConfig};
 use crate::observer::MissionObserver;
-use crate::optimal::optimal_path_length;
+use crate::optimal::cached_optimal_length;
 use crate::scenario::{PlannerSpec, Scenario, ScenarioFile, builtin_scenarios};
 use crate::seed::{StreamId, stream_rng};
 
@@ -77,7 +78,8 @@ pub struct PreparedScenario {
     world: World,
     sensor: RangeSensor,
     config: MissionConfig,
-    optimal_length: Option<Real>,
+    /// Computed on first use (through the process-wide cache).
+    optimal_length: OnceLock<Option<Real>>,
 }
 
 impl PreparedScenario {
@@ -108,8 +110,8 @@ impl PreparedScenario {
     }
 
     /// Prepares `scenario` on its loaded map: checks start and goal against
-    /// the global map (footprint included), builds movers, sensor and the
-    /// optimal-path yardstick.
+    /// the global map (footprint included), builds movers and sensor (the
+    /// optimal-path yardstick waits for [`PreparedScenario::optimal_length`]).
     pub fn new(scenario: Scenario, grid: OccupancyGrid) -> Result<Self, SimError> {
         scenario.check_bounds()?;
         scenario.check_placement(&grid)?;
@@ -122,8 +124,6 @@ impl PreparedScenario {
                 MovingObstacle::new(id, spec.shape, spec.path.clone(), spec.speed, spec.mode)?.with_phase(spec.phase)
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let optimal_length =
-            optimal_path_length(&grid, scenario.robot.radius, scenario.start, scenario.goal).ok().flatten();
         let robot = &scenario.robot;
         let config = MissionConfig {
             robot_radius: robot.radius,
@@ -137,7 +137,7 @@ impl PreparedScenario {
             checker: CheckerKind::default(),
             record_trees: false,
         };
-        Ok(Self { scenario, world: World::new(grid, movers), sensor, config, optimal_length })
+        Ok(Self { scenario, world: World::new(grid, movers), sensor, config, optimal_length: OnceLock::new() })
     }
 
     /// The resolved scenario.
@@ -161,9 +161,14 @@ impl PreparedScenario {
     }
 
     /// Exact any-angle optimum on the inflated global map, cells (`None`
-    /// when the goal is unreachable on the global map).
+    /// when the goal is unreachable on the global map). Computed on the first
+    /// call, once per map digest and pair in the process
+    /// ([`cached_optimal_length`]); preparing a scenario does not compute it.
     pub fn optimal_length(&self) -> Option<Real> {
-        self.optimal_length
+        *self.optimal_length.get_or_init(|| {
+            let s = &self.scenario;
+            cached_optimal_length(self.world.grid(), s.robot.radius, s.start, s.goal)
+        })
     }
 
     /// The typed configuration of `choice` on this scenario
@@ -235,7 +240,7 @@ impl PreparedScenario {
         record.control_points = tally.control_points;
         record.distance = tally.distance;
         record.distance_ratio = tally.distance / self.scenario.straight_line_distance();
-        record.optimality_ratio = self.optimal_length.filter(|l| *l > 0.0).map(|l| tally.distance / l);
+        record.optimality_ratio = self.optimal_length().filter(|l| *l > 0.0).map(|l| tally.distance / l);
         record.planning_time_s = tally.planning_time_s;
         record.map_update_time_s = tally.map_update_time_s;
         record.mission_time_s = mission.time_s();
@@ -315,5 +320,16 @@ mod tests {
             matches!(failure.0, Some(PlanError::TimeLimit { max_time_s, .. }) if max_time_s == 0.05),
             "{failure:?}"
         );
+    }
+
+    #[test]
+    fn optimal_length_waits_for_its_first_use() {
+        let prepared = PreparedScenario::load_builtin("B").unwrap();
+        assert!(prepared.optimal_length.get().is_none(), "preparing computed the optimum");
+        let length = prepared.optimal_length().unwrap();
+        assert!(prepared.optimal_length.get().is_some());
+        let s = prepared.scenario();
+        let direct = crate::optimal_path_length(prepared.world().grid(), s.robot.radius, s.start, s.goal);
+        assert_eq!(Some(length), direct.unwrap());
     }
 }

@@ -6,7 +6,8 @@
 //! about 140 cells apart, 2-cell walls, doors of 8–14 cells, furniture; the
 //! sensor tests' and benches' plan) and [`FloorPlan::rooms`] (a regular grid
 //! of square rooms, 1-cell walls, doors of one width, no furniture; the
-//! planner tests' plan); [`FloorPlan::scatter`] is clutter without walls.
+//! planner tests' plan); [`FloorPlan::scatter`] is clutter without walls and [`FloorPlan::maze`] a
+//! perfect maze.
 //! Every draw comes from [`Draws`], in a fixed order, so
 //! a layout and a seed give the same cells on every platform.
 
@@ -92,6 +93,60 @@ impl FloorPlan {
         let mut draws = Draws::new(seed);
         let cells = (0..width * height).map(|_| u8::from(draws.range(0, 100) < percent)).collect();
         Self { width, height, cells }
+    }
+
+    /// A perfect maze (one path between any two passages, drawn by a seeded
+    /// depth-first backtracker) on `width × height` cells: passages
+    /// `corridor` cells wide between walls `wall` cells thick, outer walls
+    /// included; the free passage cells start at `(wall, wall)`. MovingAI's
+    /// `maze512-1-*` maps are this shape with `corridor = wall = 1`.
+    ///
+    /// ```
+    /// let plan = indoorsim_testkit::FloorPlan::maze(21, 21, 1, 1, 3);
+    /// assert!(plan.is_free(1, 1) && !plan.is_free(0, 0));
+    /// // A perfect maze on 10 × 10 passages: 100 passage cells, 99 openings.
+    /// assert_eq!(plan.cells.iter().filter(|&&c| c == 0).count(), 100 + 99);
+    /// ```
+    pub fn maze(width: usize, height: usize, corridor: usize, wall: usize, seed: u64) -> Self {
+        let mut plan = Self { width, height, cells: vec![1; width * height] };
+        let pitch = corridor + wall;
+        let (cols, rows) = ((width.saturating_sub(wall)) / pitch, (height.saturating_sub(wall)) / pitch);
+        if cols == 0 || rows == 0 {
+            return plan;
+        }
+        let origin = |i: usize| wall + i * pitch;
+        let mut draws = Draws::new(seed);
+        let mut visited = vec![false; cols * rows];
+        let mut stack = vec![(0usize, 0usize)];
+        visited[0] = true;
+        plan.fill(origin(0), origin(0), origin(0) + corridor, origin(0) + corridor, 0);
+        while let Some(&(i, j)) = stack.last() {
+            let mut next = Vec::with_capacity(4);
+            if i > 0 && !visited[j * cols + i - 1] {
+                next.push((i - 1, j));
+            }
+            if i + 1 < cols && !visited[j * cols + i + 1] {
+                next.push((i + 1, j));
+            }
+            if j > 0 && !visited[(j - 1) * cols + i] {
+                next.push((i, j - 1));
+            }
+            if j + 1 < rows && !visited[(j + 1) * cols + i] {
+                next.push((i, j + 1));
+            }
+            if next.is_empty() {
+                stack.pop();
+                continue;
+            }
+            let (ni, nj) = next[draws.range(0, next.len())];
+            visited[nj * cols + ni] = true;
+            // Open the passage cell and the wall between it and the current one.
+            let (c0, r0) = (origin(i.min(ni)), origin(j.min(nj)));
+            let (c1, r1) = (origin(i.max(ni)) + corridor, origin(j.max(nj)) + corridor);
+            plan.fill(c0, r0, c1, r1, 0);
+            stack.push((ni, nj));
+        }
+        plan
     }
 
     /// Whether cell `(col, row)` is free.

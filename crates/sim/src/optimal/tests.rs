@@ -441,6 +441,132 @@ proptest! {
 }
 
 // ---------------------------------------------------------------------------
+// The candidate sweep against looking at every corner.
+
+/// The search of [`VisibilityGraph::shortest_path`] with every corner as a
+/// candidate of every expansion (no sweep), the graph's reference.
+fn every_corner_length(graph: &VisibilityGraph, start: Point, goal: Point) -> Option<Real> {
+    if !graph.is_point_free(start) || !graph.is_point_free(goal) {
+        return None;
+    }
+    if graph.is_visible(start, goal) {
+        return Some((goal - start).norm());
+    }
+    let bound = graph.grid_upper_bound(start, goal)?;
+    let all: Vec<u32> = (0..graph.corner_count() as u32).collect();
+    graph.search(start, goal, bound, |_, _, out| out.extend_from_slice(&all)).map(|path| path.length)
+}
+
+/// Maps with walls as well as clutter: `walls` random wall segments (1–2
+/// cells thick, axis-aligned) over random clutter of density `percent`.
+fn walled_map() -> impl Strategy<Value = OccupancyGrid> {
+    (6usize..48, 6usize..40, 0u32..12, prop::collection::vec((0.0..1.0f64, 0.0..1.0f64, 0.0..1.0f64, 0..4u8), 0..12))
+        .prop_flat_map(|(w, h, percent, walls)| {
+            prop::collection::vec(0u32..100, w * h).prop_map(move |noise| {
+                let mut cells: Vec<u8> = noise.iter().map(|&n| u8::from(n < percent)).collect();
+                for &(fx, fy, fl, kind) in &walls {
+                    let (x0, y0) = ((fx * w as f64) as usize, (fy * h as f64) as usize);
+                    let thick = 1 + usize::from(kind & 1);
+                    let (cw, ch) = if kind & 2 == 0 {
+                        (((fl * w as f64) as usize).max(1), thick)
+                    } else {
+                        (thick, ((fl * h as f64) as usize).max(1))
+                    };
+                    for r in y0..(y0 + ch).min(h) {
+                        for c in x0..(x0 + cw).min(w) {
+                            cells[r * w + c] = 1;
+                        }
+                    }
+                }
+                OccupancyGrid::from_cells(w, h, cells).unwrap()
+            })
+        })
+}
+
+fn walled_map_and_points() -> impl Strategy<Value = (OccupancyGrid, Point, Point)> {
+    walled_map().prop_flat_map(|g| {
+        let (w, h) = (g.width(), g.height());
+        (Just(g), lattice_point(w, h), lattice_point(w, h))
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1000))]
+
+    #[test]
+    fn sweep_lists_every_visible_corner(
+        (g, origin, _) in walled_map_and_points(),
+        r in prop::sample::select(vec![0.0, 0.5, 1.0, 1.5]),
+        range in 1.0..60.0f64,
+        on_corner in any::<prop::sample::Index>(),
+        use_corner in any::<bool>(),
+    ) {
+        let graph = VisibilityGraph::new(&g, r).unwrap();
+        let corners: Vec<Point> = graph.corners().collect();
+        let origin = if use_corner && !corners.is_empty() { corners[on_corner.index(corners.len())] } else { origin };
+        let mut listed = Vec::new();
+        graph.sight.candidates(origin, range, &mut SweepScratch::default(), &mut listed);
+        for (id, &corner) in corners.iter().enumerate() {
+            let near = (corner.x - origin.x).abs().max((corner.y - origin.y).abs()) <= range;
+            if near && corner != origin && graph.is_visible(origin, corner) {
+                prop_assert!(listed.contains(&(id as u32)), "visible corner {corner:?} from {origin:?} not listed");
+            }
+        }
+    }
+
+    #[test]
+    fn shortest_path_equals_the_every_corner_search(
+        (g, a, b) in walled_map_and_points(),
+        r in prop::sample::select(vec![0.0, 0.5, 1.0]),
+    ) {
+        let graph = VisibilityGraph::new(&g, r).unwrap();
+        let ours = graph.shortest_path(a, b).unwrap().map(|path| path.length);
+        match (ours, every_corner_length(&graph, a, b)) {
+            (Some(x), Some(y)) => prop_assert!((x - y).abs() <= 1e-9 * y.max(1.0), "sweep {x} vs every corner {y}"),
+            (x, y) => prop_assert_eq!(x, y),
+        }
+    }
+}
+
+#[test]
+fn shortest_path_on_a_maze_equals_the_every_corner_search() {
+    // A 1-cell-corridor maze drawn by a depth-first backtracker: the sweep's
+    // hard case for correctness (every corner is a grazing tangent) and the
+    // one it is fastest on.
+    let (w, h) = (61, 41);
+    let mut cells = vec![1u8; w * h];
+    let (cols, rows) = ((w - 1) / 2, (h - 1) / 2);
+    let mut visited = vec![false; cols * rows];
+    let mut stack = vec![(0usize, 0usize)];
+    let mut state = 7u64;
+    visited[0] = true;
+    cells[w + 1] = 0;
+    while let Some(&(i, j)) = stack.last() {
+        let next: Vec<(usize, usize)> = [(i.wrapping_sub(1), j), (i + 1, j), (i, j.wrapping_sub(1)), (i, j + 1)]
+            .into_iter()
+            .filter(|&(a, b)| a < cols && b < rows && !visited[b * cols + a])
+            .collect();
+        if next.is_empty() {
+            stack.pop();
+            continue;
+        }
+        state = crate::run_seed(state, 1);
+        let (a, b) = next[(state % next.len() as u64) as usize];
+        visited[b * cols + a] = true;
+        cells[(2 * b + 1) * w + 2 * a + 1] = 0;
+        cells[(j + b + 1) * w + i + a + 1] = 0;
+        stack.push((a, b));
+    }
+    let graph = VisibilityGraph::new(&OccupancyGrid::from_cells(w, h, cells).unwrap(), 0.0).unwrap();
+    for (a, b) in [((1.5, 1.5), (59.5, 39.5)), ((1.5, 39.5), (59.5, 1.5)), ((29.5, 19.5), (1.5, 1.5))] {
+        let (a, b) = (p(a.0, a.1), p(b.0, b.1));
+        let ours = graph.shortest_path(a, b).unwrap().unwrap().length;
+        let reference = every_corner_length(&graph, a, b).unwrap();
+        assert!((ours - reference).abs() <= 1e-9 * reference, "{ours} vs {reference}");
+    }
+}
+
+// ---------------------------------------------------------------------------
 // MovingAI cross-check.
 
 /// The repository's copies of the MovingAI files (`tests/data/real/movingai/`).
@@ -478,5 +604,26 @@ fn shortest_path_8room_never_longer_than_scen_optimum() {
             .unwrap_or_else(|| panic!("bucket {bucket}: {start:?} -> {goal:?} unreachable"));
         assert!(path.length <= optimal8 + 1e-6, "bucket {bucket}: {} > scen {optimal8}", path.length);
         assert!(path.length >= (goal - start).norm() - 1e-9);
+        let reference = every_corner_length(&graph, *start, *goal).unwrap();
+        assert!((path.length - reference).abs() <= 1e-9 * reference, "bucket {bucket}: {} vs {reference}", path.length);
+    }
+}
+
+#[test]
+fn shortest_path_arena2_equals_the_every_corner_search_on_every_row() {
+    let dir = movingai_dir();
+    let g = load_map(&dir.join("arena2.map"));
+    let graph = VisibilityGraph::new(&g, 0.0).unwrap();
+    let rows = load_scen(&dir.join("arena2.map.scen"));
+    for (bucket, start, goal, optimal8) in &rows {
+        let ours = graph.shortest_path(*start, *goal).unwrap().map(|path| path.length);
+        let reference = every_corner_length(&graph, *start, *goal);
+        match (ours, reference) {
+            (Some(x), Some(y)) => {
+                assert!((x - y).abs() <= 1e-9 * y, "bucket {bucket}: {x} vs {y}");
+                assert!(x <= optimal8 + 1e-6, "bucket {bucket}: {x} > scen {optimal8}");
+            }
+            (x, y) => assert_eq!(x, y, "bucket {bucket}: {start:?} -> {goal:?}"),
+        }
     }
 }
