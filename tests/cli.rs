@@ -79,6 +79,9 @@ fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
             ("map_update_time_s", Num, true),
             ("wall_time_s", Num, true),
             ("distance_m", OptNum, false),
+            ("clearance_min", Num, false),
+            ("clearance_mean", Num, false),
+            ("path_irregularity", Num, false),
         ],
         "summary" => vec![
             ("type", Str, true),
@@ -86,6 +89,7 @@ fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
             ("runs", UInt, true),
             ("success_rate", Num, true),
             ("scenario", Str, false),
+            ("spl", Num, false),
         ],
         "plan" => vec![
             ("type", Str, true),
@@ -105,7 +109,7 @@ fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
     }
 }
 
-const BENCH_SUMMARY_STATS: [&str; 14] = [
+const BENCH_SUMMARY_STATS: [&str; 17] = [
     "plans",
     "control_points",
     "distance_ratio",
@@ -120,7 +124,12 @@ const BENCH_SUMMARY_STATS: [&str; 14] = [
     "map_update_time_s",
     "wall_time_s",
     "distance_m",
+    "clearance_min",
+    "clearance_mean",
+    "path_irregularity",
 ];
+/// Summary statistics present only with their optional run keys.
+const OPTIONAL_SUMMARY_STATS: [&str; 4] = ["distance_m", "clearance_min", "clearance_mean", "path_irregularity"];
 const PLAN_SUMMARY_STATS: [&str; 5] = ["length", "time_s", "iterations", "tree_size", "checks"];
 
 fn type_ok(value: &Value, t: T) -> bool {
@@ -153,7 +162,7 @@ fn check_record(line: &Value) {
     if kind == "summary" {
         let names: &[&'static str] =
             if object.contains_key("scenario") { &BENCH_SUMMARY_STATS } else { &PLAN_SUMMARY_STATS };
-        fields.extend(names.iter().map(|n| (*n, T::OptStats, *n != "distance_m")));
+        fields.extend(names.iter().map(|n| (*n, T::OptStats, !OPTIONAL_SUMMARY_STATS.contains(n))));
         if !object.contains_key("scenario") {
             assert!(object.len() == 4 + PLAN_SUMMARY_STATS.len(), "plan summary fields: {line}");
         }
@@ -222,6 +231,40 @@ fn bench_json_matches_the_golden_file_and_the_schema() {
     }
     let expected = std::fs::read_to_string(&golden).expect("golden file (INDOORSIM_UPDATE_GOLDEN=1 writes it)");
     assert_eq!(masked, expected, "bench output drifted from {golden}");
+}
+
+#[test]
+fn bench_path_metrics_follow_the_schema_and_spl_follows_its_definition() {
+    let args = ["bench", "--scenario", "A", "--runs", "6", "--planner", "rrt,rrt-connect", "--seed", "3", "--json"];
+    let plain = check_stream(&stdout(&run(&args)), "run");
+    let out = run(&[&args[..], &["--path-metrics"]].concat());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let records = check_stream(&stdout(&out), "run");
+    assert!(plain[1..13].iter().all(|r| r.get("clearance_min").is_none()), "path metrics are off by default");
+    for (with, without) in records[1..13].iter().zip(&plain[1..13]) {
+        let (min, mean) = (with["clearance_min"].as_f64().unwrap(), with["clearance_mean"].as_f64().unwrap());
+        assert!((0.0..=mean).contains(&min), "{with}");
+        let irregularity = with["rotation_rad"].as_f64().unwrap() / with["distance"].as_f64().unwrap();
+        assert!((with["path_irregularity"].as_f64().unwrap() - irregularity).abs() < 1e-12);
+        let mut masked = mask(with.clone());
+        for key in ["clearance_min", "clearance_mean", "path_irregularity"] {
+            masked.as_object_mut().unwrap().remove(key);
+        }
+        assert_eq!(masked, mask(without.clone()), "the flag changes no other field");
+    }
+    for summary in &records[13..] {
+        let planner = summary["planner"].as_str().unwrap();
+        let runs: Vec<&Value> = records[1..13].iter().filter(|r| r["planner"] == planner).collect();
+        let spl: f64 = runs
+            .iter()
+            .filter(|r| r["status"] == "reached")
+            .map(|r| 1.0 / r["optimality_ratio"].as_f64().unwrap().max(1.0))
+            .sum::<f64>()
+            / runs.len() as f64;
+        assert!((summary["spl"].as_f64().unwrap() - spl).abs() < 1e-12, "{summary}");
+        assert!(summary["clearance_mean"]["mean"].is_number(), "{summary}");
+    }
+    assert!(plain[13..].iter().all(|s| s.get("spl").is_none() && s.get("clearance_min").is_none()));
 }
 
 #[test]

@@ -77,6 +77,9 @@ pub(crate) struct BenchArgs {
     /// Worker threads (default: all cores).
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     pub(crate) threads: Option<u64>,
+    /// Also measure the path metrics: clearance_min, clearance_mean, path_irregularity per run, spl per summary.
+    #[arg(long)]
+    pub(crate) path_metrics: bool,
     #[command(flatten)]
     pub(crate) params: PlannerParams,
     /// Print JSON Lines (meta, run and summary records; see docs/json-schema.md) instead of a table.
@@ -113,6 +116,9 @@ pub(crate) struct RunArgs {
     /// Print JSON Lines: the meta line, then the run record (docs/json-schema.md).
     #[arg(long)]
     pub(crate) json: bool,
+    /// Also measure the path metrics: clearance_min, clearance_mean, path_irregularity per run, spl per summary.
+    #[arg(long)]
+    pub(crate) path_metrics: bool,
     /// Write a JSON trace (timed poses, routes, sensing points, outcome) to this file.
     #[arg(long, value_name = "FILE")]
     pub(crate) trace: Option<PathBuf>,

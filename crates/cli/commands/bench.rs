@@ -20,7 +20,9 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     let planners = planner_choices(&args.planner, &args.params.params)?;
     // Check the chart's file name before any mission runs.
     let chart = args.plot.as_deref().map(|path| super::plot::chart_format(path).map(|f| (path, f))).transpose()?;
-    let prepared: Vec<PreparedScenario> = args.scenarios.iter().map(|s| load_scenario(s)).collect::<Result<_, _>>()?;
+    let mut prepared: Vec<PreparedScenario> =
+        args.scenarios.iter().map(|s| load_scenario(s)).collect::<Result<_, _>>()?;
+    prepared.iter_mut().for_each(|p| p.set_path_metrics(args.path_metrics));
     // Open `--out` before any mission runs: an unwritable path fails at once.
     let out = args.out.as_deref().map(OutputFile::create).transpose()?;
     let spec = BenchSpec {

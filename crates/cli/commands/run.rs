@@ -9,7 +9,8 @@ use crate::args::RunArgs;
 use crate::output::write_atomically;
 
 pub(crate) fn run(args: RunArgs) -> anyhow::Result<()> {
-    let (prepared, choice) = one_mission(&args.mission, "run")?;
+    let (mut prepared, choice) = one_mission(&args.mission, "run")?;
+    prepared.set_path_metrics(args.path_metrics);
     let document = trace_mission(&prepared, &choice, args.mission.seed)?;
     if let Some(path) = &args.trace {
         write_atomically(path, &(document.to_json() + "\n"))?;
@@ -33,6 +34,9 @@ fn write_text(out: &mut impl Write, record: &RunMetrics) -> anyhow::Result<()> {
     let value = serde_json::to_value(record)?;
     let width = RunMetrics::KEYS.iter().map(|k| k.len()).max().unwrap_or(0);
     for key in RunMetrics::KEYS {
+        if RunMetrics::PATH_KEYS.contains(&key) && value.get(key).is_none() {
+            continue;
+        }
         let text = match value.get(key) {
             Some(serde_json::Value::String(s)) => s.clone(),
             Some(serde_json::Value::Null) | None => "–".into(),

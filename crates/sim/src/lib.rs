@@ -11,6 +11,7 @@ pub mod metrics;
 pub mod mission;
 pub mod observer;
 pub mod optimal;
+pub mod path_metrics;
 pub mod plan_report;
 pub mod plot;
 pub mod query;

@@ -111,12 +111,23 @@ pub struct RunMetrics {
     /// Distance travelled, metres (only where the map has a resolution).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub distance_m: Option<f64>,
+    /// Smallest clearance of the disc over the driven path, cells (with path
+    /// metrics on; see [`crate::path_metrics`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clearance_min: Option<f64>,
+    /// Mean clearance over the path's samples, cells (with path metrics on).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clearance_mean: Option<f64>,
+    /// `rotation_rad ÷ distance`, radians per cell (with path metrics on).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub path_irregularity: Option<f64>,
 }
 
 impl RunMetrics {
-    /// Every key of the serialised record, in order (`distance_m` last; it is
-    /// omitted when the map has no resolution).
-    pub const KEYS: [&'static str; 20] = [
+    /// Every key of the serialised record, in order. `distance_m` is omitted
+    /// when the map has no resolution, the [`RunMetrics::PATH_KEYS`] when path
+    /// metrics are off.
+    pub const KEYS: [&'static str; 23] = [
         "scenario",
         "planner",
         "run_index",
@@ -137,7 +148,13 @@ impl RunMetrics {
         "map_update_time_s",
         "wall_time_s",
         "distance_m",
+        "clearance_min",
+        "clearance_mean",
+        "path_irregularity",
     ];
+
+    /// The path metrics' keys, present only when a run measured them.
+    pub const PATH_KEYS: [&'static str; 3] = ["clearance_min", "clearance_mean", "path_irregularity"];
 
     /// The keys that hold wall-clock measurements: the only ones allowed to
     /// differ between two runs with the same inputs and seed (mask them in
@@ -176,6 +193,9 @@ impl RunMetrics {
             map_update_time_s: 0.0,
             wall_time_s: 0.0,
             distance_m: None,
+            clearance_min: None,
+            clearance_mean: None,
+            path_irregularity: None,
         }
     }
 
@@ -189,9 +209,9 @@ impl RunMetrics {
     /// let m = RunMetrics::new("A", "rrt", 0, 0);
     /// let keys: Vec<&str> = m.numeric_metrics().iter().map(|(k, _)| *k).collect();
     /// assert_eq!(keys[0], "plans");
-    /// assert_eq!(*keys.last().unwrap(), "distance_m");
+    /// assert_eq!(*keys.last().unwrap(), "path_irregularity");
     /// ```
-    pub fn numeric_metrics(&self) -> [(&'static str, Option<f64>); 14] {
+    pub fn numeric_metrics(&self) -> [(&'static str, Option<f64>); 17] {
         [
             ("plans", Some(self.plans as f64)),
             ("control_points", Some(self.control_points as f64)),
@@ -207,6 +227,9 @@ impl RunMetrics {
             ("map_update_time_s", Some(self.map_update_time_s)),
             ("wall_time_s", Some(self.wall_time_s)),
             ("distance_m", self.distance_m),
+            ("clearance_min", self.clearance_min),
+            ("clearance_mean", self.clearance_mean),
+            ("path_irregularity", self.path_irregularity),
         ]
     }
 }
@@ -237,6 +260,9 @@ mod tests {
             map_update_time_s: 0.01,
             wall_time_s: 0.5,
             distance_m: Some(22.525),
+            clearance_min: Some(0.25),
+            clearance_mean: Some(4.5),
+            path_irregularity: Some(0.0144),
         }
     }
 
@@ -261,9 +287,10 @@ mod tests {
     }
 
     #[test]
-    fn serialize_without_resolution_skips_distance_m_but_keeps_nulls() {
+    fn serialize_without_resolution_or_path_metrics_skips_their_keys_but_keeps_nulls() {
         let mut m = sample();
         m.distance_m = None;
+        (m.clearance_min, m.clearance_mean, m.path_irregularity) = (None, None, None);
         m.collision_with = None;
         m.optimality_ratio = None;
         let json = serde_json::to_string(&m).unwrap();

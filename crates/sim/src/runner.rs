@@ -18,6 +18,7 @@ use crate::metrics::RunMetrics;
 use crate::mission::{Mission, MissionConfig};
 use crate::observer::MissionObserver;
 use crate::optimal::cached_optimal_length;
+use crate::path_metrics::{ClearanceField, TravelRecorder, path_metrics};
 use crate::scenario::{PlannerSpec, Scenario, ScenarioFile, builtin_scenarios};
 use crate::seed::{StreamId, stream_rng};
 
@@ -80,6 +81,10 @@ pub struct PreparedScenario {
     config: MissionConfig,
     /// Computed on first use (through the process-wide cache).
     optimal_length: OnceLock<Option<Real>>,
+    /// Whether runs measure the path metrics (off by default).
+    path_metrics: bool,
+    /// The ground truth indexed for clearance, built on first use.
+    clearance: OnceLock<ClearanceField>,
 }
 
 impl PreparedScenario {
@@ -137,7 +142,15 @@ impl PreparedScenario {
             checker: CheckerKind::default(),
             record_trees: false,
         };
-        Ok(Self { scenario, world: World::new(grid, movers), sensor, config, optimal_length: OnceLock::new() })
+        Ok(Self {
+            scenario,
+            world: World::new(grid, movers),
+            sensor,
+            config,
+            optimal_length: OnceLock::new(),
+            path_metrics: false,
+            clearance: OnceLock::new(),
+        })
     }
 
     /// The resolved scenario.
@@ -169,6 +182,18 @@ impl PreparedScenario {
             let s = &self.scenario;
             cached_optimal_length(self.world.grid(), s.robot.radius, s.start, s.goal)
         })
+    }
+
+    /// Turns the path metrics (`clearance_min`, `clearance_mean`,
+    /// `path_irregularity`; [`crate::path_metrics`]) of every later run on or
+    /// off. Off by default: records then carry none of these keys.
+    pub fn set_path_metrics(&mut self, on: bool) {
+        self.path_metrics = on;
+    }
+
+    /// Whether runs measure the path metrics.
+    pub fn path_metrics(&self) -> bool {
+        self.path_metrics
     }
 
     /// The typed configuration of `choice` on this scenario
@@ -230,7 +255,8 @@ impl PreparedScenario {
             planner,
             rng,
         )?;
-        let outcome = mission.run(observer);
+        let mut recorder = TravelRecorder::new(observer);
+        let outcome = if self.path_metrics { mission.run(&mut recorder) } else { mission.run(recorder.inner()) };
         let tally = mission.tally();
         let mut record = RunMetrics::new(&self.scenario.name, planner_name, run_index, seed);
         record.status = outcome.status();
@@ -248,6 +274,14 @@ impl PreparedScenario {
         record.tree_size = tally.tree_size;
         record.sensor_updates = tally.sensor_updates;
         record.distance_m = self.world.grid().georef().map(|g| tally.distance * g.resolution);
+        if self.path_metrics {
+            let field = self.clearance.get_or_init(|| ClearanceField::new(self.world.grid()));
+            let (start, radius) = (self.scenario.start, self.config.robot_radius);
+            let path = path_metrics(field, start, recorder.travels(), radius, tally.rotation_rad, tally.distance);
+            record.clearance_min = Some(path.clearance_min);
+            record.clearance_mean = Some(path.clearance_mean);
+            record.path_irregularity = Some(path.path_irregularity);
+        }
         record.wall_time_s = started.elapsed().as_secs_f64();
         Ok((record, mission.into_local_map()))
     }

@@ -15,7 +15,14 @@
 //! * Optional metrics (`optimality_ratio`, `distance_m`) are summarised over
 //!   the successful runs that carry a value. `distance_m` is left out of the
 //!   summary altogether when no run of the group has it (non-metric maps),
-//!   mirroring the records.
+//!   mirroring the records; so are the path metrics (`clearance_min`,
+//!   `clearance_mean`, `path_irregularity`) when no run measured them.
+//! * `spl` (success weighted by path length, Anderson et al. 2018) is the
+//!   mean over **all** runs of `S · ℓ* / max(ℓ, ℓ*)`, with `S` 1 for a run
+//!   that reached the goal and 0 otherwise, `ℓ` the distance travelled and
+//!   `ℓ*` the exact optimum — for a successful run `1 / max(optimality_ratio,
+//!   1)`. It appears with the path metrics, and is left out when a
+//!   successful run does not know its optimum.
 
 use serde::{Deserialize, Deserializer, Serialize};
 use statrs::distribution::{ContinuousCDF, StudentsT};
@@ -140,6 +147,21 @@ pub struct BenchSummary {
     /// run has it.
     #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
     pub distance_m: Option<Option<MetricStats>>,
+    /// Smallest clearance over the path, cells: outer `None` (key skipped)
+    /// when no run measured path metrics, like `distance_m`.
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub clearance_min: Option<Option<MetricStats>>,
+    /// Mean clearance, cells (as `clearance_min`).
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub clearance_mean: Option<Option<MetricStats>>,
+    /// Rotation per cell, radians per cell (as `clearance_min`).
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub path_irregularity: Option<Option<MetricStats>>,
+    /// Success weighted by path length over all runs, in `[0, 1]` (module
+    /// docs); skipped without path metrics or when a successful run does not
+    /// know the optimum.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spl: Option<f64>,
 }
 
 impl BenchSummary {
@@ -165,7 +187,8 @@ impl BenchSummary {
         let successes = runs.iter().filter(|r| r.status.is_success()).count();
         let success_rate = if runs.is_empty() { 0.0 } else { successes as f64 / runs.len() as f64 };
         let any_metric_map = runs.iter().any(|r| r.distance_m.is_some());
-        let mut columns: Vec<Vec<f64>> = vec![Vec::new(); 14];
+        let any_path_metrics = runs.iter().any(|r| r.clearance_min.is_some());
+        let mut columns: Vec<Vec<f64>> = vec![Vec::new(); 17];
         for run in runs.iter().filter(|r| r.status.is_success()) {
             for (column, (_, value)) in columns.iter_mut().zip(run.numeric_metrics()) {
                 if let Some(v) = value {
@@ -197,6 +220,19 @@ impl BenchSummary {
                 let d = next();
                 any_metric_map.then_some(d)
             },
+            clearance_min: {
+                let d = next();
+                any_path_metrics.then_some(d)
+            },
+            clearance_mean: {
+                let d = next();
+                any_path_metrics.then_some(d)
+            },
+            path_irregularity: {
+                let d = next();
+                any_path_metrics.then_some(d)
+            },
+            spl: if any_path_metrics { spl(&runs) } else { None },
         }
     }
 
@@ -218,7 +254,7 @@ impl BenchSummary {
     }
 
     /// Every numeric metric with its statistics, in record key order.
-    pub fn metrics(&self) -> [(&'static str, Option<&MetricStats>); 14] {
+    pub fn metrics(&self) -> [(&'static str, Option<&MetricStats>); 17] {
         [
             ("plans", self.plans.as_ref()),
             ("control_points", self.control_points.as_ref()),
@@ -234,8 +270,24 @@ impl BenchSummary {
             ("map_update_time_s", self.map_update_time_s.as_ref()),
             ("wall_time_s", self.wall_time_s.as_ref()),
             ("distance_m", self.distance_m.as_ref().and_then(Option::as_ref)),
+            ("clearance_min", self.clearance_min.as_ref().and_then(Option::as_ref)),
+            ("clearance_mean", self.clearance_mean.as_ref().and_then(Option::as_ref)),
+            ("path_irregularity", self.path_irregularity.as_ref().and_then(Option::as_ref)),
         ]
     }
+}
+
+/// Success weighted by path length over `runs` (module docs); `None` for no
+/// runs or when a successful run lacks its optimality ratio.
+fn spl(runs: &[&RunMetrics]) -> Option<f64> {
+    if runs.is_empty() {
+        return None;
+    }
+    let mut sum = 0.0;
+    for run in runs.iter().filter(|r| r.status.is_success()) {
+        sum += 1.0 / run.optimality_ratio?.max(1.0);
+    }
+    Some(sum / runs.len() as f64)
 }
 
 /// Groups `runs` by (scenario, planner), in order of first appearance, and

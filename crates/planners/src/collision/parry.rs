@@ -239,6 +239,40 @@ impl ParryChecker {
         }
     }
 
+    /// The smallest distance from the segment `a → b` (a point when `a == b`)
+    /// to an occupied cell's closed square, cells, when some square is
+    /// nearer than `within`; `None` otherwise. Exact up to rounding (the
+    /// leaf test is [`segment_box_distance`]); the robot radius plays no
+    /// part. `within` bounds the search: subtrees farther away are skipped.
+    ///
+    /// ```
+    /// use indoorsim_core::{OccupancyGrid, Point};
+    /// use indoorsim_planners::collision::ParryChecker;
+    /// let raw = OccupancyGrid::from_ascii("......\n....#.\n......").unwrap();
+    /// let rects = ParryChecker::new(&raw, 0.0).unwrap();
+    /// let d = rects.occupied_distance(Point::new(0.5, 1.5), Point::new(2.0, 1.5), f64::INFINITY);
+    /// assert_eq!(d, Some(2.0));
+    /// assert_eq!(rects.occupied_distance(Point::new(0.5, 1.5), Point::new(0.5, 1.5), 3.0), None);
+    /// ```
+    pub fn occupied_distance(&self, a: Point, b: Point, within: Real) -> Option<Real> {
+        let mut best = within;
+        let mut found = false;
+        self.bvh.traverse(|node| {
+            if segment_box_distance(a, b, node.mins(), node.maxs()) >= best {
+                return TraversalAction::Prune;
+            }
+            if let Some(leaf) = node.leaf_data() {
+                let rect = self.rects[leaf as usize];
+                let d = segment_box_distance(a, b, rect.min, rect.max);
+                if d < best {
+                    (best, found) = (d, true);
+                }
+            }
+            TraversalAction::Continue
+        });
+        found.then_some(best)
+    }
+
     /// Whether the disc stays inside the map's extent at `p` (NaN is outside).
     #[inline]
     fn inside(&self, p: Point) -> bool {
@@ -344,6 +378,30 @@ mod tests {
             for col in 0..g.width() {
                 assert_eq!(count[row * g.width() + col], usize::from(g.is_blocked(col, row)));
             }
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn occupied_distance_equals_the_nearest_square(
+            cells in prop::collection::vec(prop::bool::weighted(0.08), 24 * 18),
+            (ax, ay, bx, by) in (0.0..24.0f64, 0.0..18.0f64, 0.0..24.0f64, 0.0..18.0f64),
+            within in prop::sample::select(vec![2.0, 6.0, f64::INFINITY]),
+        ) {
+            let g = OccupancyGrid::from_cells(24, 18, cells.into_iter().map(u8::from).collect()).unwrap();
+            let rects = ParryChecker::new(&g, 0.0).unwrap();
+            let (a, b) = (Point::new(ax, ay), Point::new(bx, by));
+            let mut nearest = f64::INFINITY;
+            for row in 0..18 {
+                for col in 0..24 {
+                    if g.is_blocked(col, row) {
+                        let (min, max) = (Point::new(col as f64, row as f64), Point::new(col as f64 + 1.0, row as f64 + 1.0));
+                        nearest = nearest.min(segment_box_distance(a, b, min, max));
+                    }
+                }
+            }
+            let expected = (nearest < within).then_some(nearest);
+            prop_assert_eq!(rects.occupied_distance(a, b, within), expected);
         }
     }
 
