@@ -61,6 +61,8 @@ fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
             ("type", Str, true),
             ("scenario", Str, true),
             ("planner", Str, true),
+            ("variant", Str, false),
+            ("params", Obj, false),
             ("run_index", UInt, true),
             ("seed", UInt, true),
             ("status", Str, true),
@@ -89,6 +91,7 @@ fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
             ("runs", UInt, true),
             ("success_rate", Num, true),
             ("scenario", Str, false),
+            ("variant", Str, false),
             ("spl", Num, false),
         ],
         "plan" => vec![
@@ -265,6 +268,46 @@ fn bench_path_metrics_follow_the_schema_and_spl_follows_its_definition() {
         assert!(summary["clearance_mean"]["mean"].is_number(), "{summary}");
     }
     assert!(plain[13..].iter().all(|s| s.get("spl").is_none() && s.get("clearance_min").is_none()));
+}
+
+#[test]
+fn bench_sweep_3x2_gives_six_labelled_variants_with_their_params() {
+    let out = run(&[
+        "bench",
+        "--scenario",
+        "B",
+        "--runs",
+        "2",
+        "--planner",
+        "rrt-star",
+        "--json",
+        "--param",
+        "rrt-star.goal_bias=0.05,0.1,0.2",
+        "--param",
+        "rrt-star.refine_samples=0,200",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let records = check_stream(&stdout(&out), "run");
+    assert_eq!(records.len(), 1 + 12 + 6);
+    let mut labels = Vec::new();
+    for record in &records[1..13] {
+        assert_eq!(record["planner"], "rrt-star");
+        let (bias, refine) = (&record["params"]["goal_bias"], &record["params"]["refine_samples"]);
+        let label = format!("rrt-star[goal_bias={bias},refine_samples={refine}]");
+        assert_eq!(record["variant"].as_str(), Some(label.as_str()), "{record}");
+        assert!(record["params"].as_object().unwrap().len() >= 3, "the full effective set: {record}");
+        if !labels.contains(&label) {
+            labels.push(label);
+        }
+    }
+    assert_eq!(labels.len(), 6, "{labels:?}");
+    let summaries: Vec<&str> = records[13..].iter().map(|s| s["variant"].as_str().unwrap()).collect();
+    assert_eq!(summaries, labels.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(records[13..].iter().all(|s| s["runs"] == 2));
+    // Runs of one index share the seed across variants (a paired design).
+    let seeds: Vec<&Value> = records[1..13].iter().filter(|r| r["run_index"] == 0).map(|r| &r["seed"]).collect();
+    assert!(seeds.windows(2).all(|w| w[0] == w[1]));
+    assert_bad_input(&["bench", "--scenario", "B", "--runs", "1", "--param", "rrt.goal_bias=0.1,,0.2"], "empty value");
 }
 
 #[test]

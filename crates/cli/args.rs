@@ -55,7 +55,8 @@ pub(crate) enum Command {
 /// Options shared by the commands that simulate missions.
 #[derive(Debug, Args)]
 pub(crate) struct PlannerParams {
-    /// Override a planner parameter: PLANNER.KEY=VALUE (e.g. rrt-star.refine_samples=0); repeatable.
+    /// Override a planner parameter: PLANNER.KEY=VALUE (e.g. rrt-star.refine_samples=0); repeatable. A comma-separated
+    /// VALUE list sweeps it: one labelled variant per value, several lists give their product (bench).
     #[arg(long = "param", value_name = "PLANNER.KEY=VALUE")]
     pub(crate) params: Vec<String>,
 }

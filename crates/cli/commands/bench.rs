@@ -67,7 +67,7 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
                 .filter(|s| &s.scenario == name)
                 .map(|s| {
                     vec![
-                        s.planner.clone(),
+                        s.label().to_string(),
                         format!("{:.0} %", s.success_rate * 100.0),
                         mean_ci(s.plans.as_ref(), 2),
                         mean_ci(s.control_points.as_ref(), 2),

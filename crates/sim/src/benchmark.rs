@@ -47,10 +47,11 @@ pub enum BenchPlanner<'a> {
 }
 
 impl BenchPlanner<'_> {
-    /// The name the records carry.
+    /// What the records are grouped under: a sweep variant's label, else
+    /// the planner name.
     pub fn name(&self) -> &str {
         match self {
-            Self::Registry(choice) => &choice.name,
+            Self::Registry(choice) => choice.variant.as_deref().unwrap_or(&choice.name),
             Self::Custom { name, .. } => name,
         }
     }
@@ -170,11 +171,34 @@ pub fn run_bench(spec: &BenchSpec<'_>, options: &BenchOptions<'_>) -> Result<Ben
     let jobs = make_jobs(&scenario_names, &planner_names, spec.runs, spec.base_seed);
     let output = run_jobs(&jobs, options, |job| {
         let scenario = spec.scenarios[job.scenario_index];
-        let built = configs[job.scenario_index][job.planner_index].build(job.seed)?;
-        Ok(scenario.run_planner(built, &job.planner, job.run_index, job.seed, &mut NoObserver)?.0)
+        let resolved = &configs[job.scenario_index][job.planner_index];
+        let built = resolved.build(job.seed)?;
+        let mut record = scenario.run_planner(built, &job.planner, job.run_index, job.seed, &mut NoObserver)?.0;
+        if let (BenchPlanner::Registry(choice), Resolved::Config(config)) =
+            (&spec.planners[job.planner_index], resolved)
+            && choice.variant.is_some()
+        {
+            record.planner = choice.name.clone();
+            record.variant = choice.variant.clone();
+            record.params = Some(effective_params(config));
+        }
+        Ok(record)
     })?;
     let meta = Meta::for_scenarios(spec.scenarios.iter().copied(), spec.base_seed, output.threads);
     Ok(BenchReport { meta, output })
+}
+
+/// Every parameter of `config` with its effective value, as JSON (numbers
+/// and booleans as such, anything else as text).
+fn effective_params(config: &PlannerConfig) -> serde_json::Map<String, serde_json::Value> {
+    config
+        .describe()
+        .into_iter()
+        .map(|doc| {
+            let value = serde_json::from_str(&doc.value).unwrap_or(serde_json::Value::String(doc.value));
+            (doc.name.to_string(), value)
+        })
+        .collect()
 }
 
 #[cfg(test)]

@@ -73,6 +73,14 @@ pub struct RunMetrics {
     pub scenario: String,
     /// Planner name (kebab-case, e.g. `rrt-star`).
     pub planner: String,
+    /// The parameter-sweep variant's label, e.g. `rrt[range=25]`; only in
+    /// sweeps (`--param PLANNER.KEY=V1,V2,…`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub variant: Option<String>,
+    /// The variant's full effective parameter set (name → value); only in
+    /// sweeps.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub params: Option<serde_json::Map<String, serde_json::Value>>,
     /// Index of the run within its benchmark (0-based).
     pub run_index: u64,
     /// The run's seed, `run_seed(base, run_index)`.
@@ -124,12 +132,14 @@ pub struct RunMetrics {
 }
 
 impl RunMetrics {
-    /// Every key of the serialised record, in order. `distance_m` is omitted
-    /// when the map has no resolution, the [`RunMetrics::PATH_KEYS`] when path
-    /// metrics are off.
-    pub const KEYS: [&'static str; 23] = [
+    /// Every key of the serialised record, in order. `variant` and `params`
+    /// are omitted outside parameter sweeps, `distance_m` when the map has no
+    /// resolution, the [`RunMetrics::PATH_KEYS`] when path metrics are off.
+    pub const KEYS: [&'static str; 25] = [
         "scenario",
         "planner",
+        "variant",
+        "params",
         "run_index",
         "seed",
         "status",
@@ -175,6 +185,8 @@ impl RunMetrics {
         Self {
             scenario: scenario.into(),
             planner: planner.into(),
+            variant: None,
+            params: None,
             run_index,
             seed,
             status: RunStatus::PlannerFailed,
@@ -197,6 +209,12 @@ impl RunMetrics {
             clearance_mean: None,
             path_irregularity: None,
         }
+    }
+
+    /// What summaries, comparisons and charts group this run under: its
+    /// sweep variant's label, else its planner name.
+    pub fn group(&self) -> &str {
+        self.variant.as_deref().unwrap_or(&self.planner)
     }
 
     /// The numeric metrics of this record, in key order, as
@@ -242,6 +260,8 @@ mod tests {
         RunMetrics {
             scenario: "A".into(),
             planner: "rrt-connect".into(),
+            variant: Some("rrt-connect[range=25]".into()),
+            params: Some(serde_json::from_str(r#"{"goal_bias":0.05,"range":25.0}"#).unwrap()),
             run_index: 4,
             seed: u64::MAX,
             status: RunStatus::Collision,
@@ -293,8 +313,11 @@ mod tests {
         (m.clearance_min, m.clearance_mean, m.path_irregularity) = (None, None, None);
         m.collision_with = None;
         m.optimality_ratio = None;
+        (m.variant, m.params) = (None, None);
         let json = serde_json::to_string(&m).unwrap();
-        assert_eq!(keys_of(&json), RunMetrics::KEYS[..19].to_vec());
+        let skipped = ["variant", "params", "distance_m", "clearance_min", "clearance_mean", "path_irregularity"];
+        let expected: Vec<&str> = RunMetrics::KEYS.iter().copied().filter(|k| !skipped.contains(k)).collect();
+        assert_eq!(keys_of(&json), expected);
         assert!(json.contains(r#""collision_with":null"#));
         assert!(json.contains(r#""optimality_ratio":null"#));
     }

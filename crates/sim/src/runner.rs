@@ -32,12 +32,15 @@ pub struct PlannerChoice {
     pub name: String,
     /// Overrides in order, e.g. `("refine_samples", "0")`.
     pub params: Vec<(String, String)>,
+    /// The sweep variant's label (`rrt[range=25]`) when this choice is one
+    /// point of a parameter sweep ([`crate::selection::planner_choices`]).
+    pub variant: Option<String>,
 }
 
 impl PlannerChoice {
     /// The planner `name` with no overrides.
     pub fn named(name: impl Into<String>) -> Self {
-        Self { name: name.into(), params: Vec::new() }
+        Self { name: name.into(), params: Vec::new(), variant: None }
     }
 
     /// The typed configuration outside a scenario (`plan`): the registry's

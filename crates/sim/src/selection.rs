@@ -55,24 +55,45 @@ pub fn planner_choices<S: AsRef<str>, P: AsRef<str>>(
 ) -> Result<Vec<PlannerChoice>, SimError> {
     let split: Vec<&str> = names.iter().flat_map(|n| n.as_ref().split(',')).collect();
     let overrides = params.iter().map(|p| parse_override(p.as_ref())).collect::<Result<Vec<_>, _>>()?;
-    Ok(expand_planner_names(&split)?
-        .into_iter()
-        .map(|name| {
-            let params = overrides
+    let mut choices = Vec::new();
+    for name in expand_planner_names(&split)? {
+        let mine: Vec<&Override<'_>> = overrides.iter().filter(|o| o.planner == "all" || o.planner == name).collect();
+        let swept = mine.iter().any(|o| o.values.len() > 1);
+        // The product of every override's values, the last override fastest.
+        let mut points: Vec<Vec<(String, String)>> = vec![Vec::new()];
+        for o in &mine {
+            points = points
                 .iter()
-                .filter(|o| o.planner == "all" || o.planner == name)
-                .map(|o| (o.key.to_string(), o.value.to_string()))
+                .flat_map(|point| {
+                    o.values.iter().map(move |v| {
+                        let mut next = point.clone();
+                        next.push((o.key.to_string(), v.to_string()));
+                        next
+                    })
+                })
                 .collect();
-            PlannerChoice { name, params }
-        })
-        .collect())
+        }
+        for params in points {
+            let variant = swept.then(|| {
+                let labels: Vec<String> = mine
+                    .iter()
+                    .zip(&params)
+                    .filter(|(o, _)| o.values.len() > 1)
+                    .map(|(_, (key, value))| format!("{key}={value}"))
+                    .collect();
+                format!("{name}[{}]", labels.join(","))
+            });
+            choices.push(PlannerChoice { name: name.clone(), params, variant });
+        }
+    }
+    Ok(choices)
 }
 
-/// One parsed `PLANNER.KEY=VALUE`.
 struct Override<'a> {
     planner: &'a str,
     key: &'a str,
-    value: &'a str,
+    /// One value, or the comma-separated values of a sweep.
+    values: Vec<&'a str>,
 }
 
 fn parse_override(text: &str) -> Result<Override<'_>, SimError> {
@@ -82,7 +103,17 @@ fn parse_override(text: &str) -> Result<Override<'_>, SimError> {
     if planner != "all" && !all_planner_names().any(|known| known == planner) {
         return Err(SimError::BadOverride { text: text.into(), reason: format!("unknown planner {planner:?}") });
     }
-    Ok(Override { planner, key, value })
+    let values: Vec<&str> = value.split(',').map(str::trim).collect();
+    if values.iter().any(|v| v.is_empty()) {
+        return Err(SimError::BadOverride { text: text.into(), reason: "empty value in the sweep list".into() });
+    }
+    let mut distinct = values.clone();
+    distinct.sort_unstable();
+    distinct.dedup();
+    if distinct.len() != values.len() {
+        return Err(SimError::BadOverride { text: text.into(), reason: "a sweep value is repeated".into() });
+    }
+    Ok(Override { planner, key, values })
 }
 
 fn unknown_planner(name: &str) -> SimError {
@@ -107,6 +138,30 @@ mod tests {
         let err = planner_choices(&["nope"], &[] as &[&str]).unwrap_err().to_string();
         assert!(err.starts_with(r#"unknown planner "nope"; known planners: rrt, "#), "{err}");
         assert_eq!(planner_choices(&[" , "], &[] as &[&str]).unwrap_err(), SimError::NoPlanner);
+    }
+
+    #[test]
+    fn sweeps_expand_into_labelled_variants_of_their_product() {
+        let choices = planner_choices(
+            &["rrt,rrt-connect"],
+            &["rrt.range=25,50,100", "all.goal_bias=0.05,0.1", "rrt.max_samples=9"],
+        )
+        .unwrap();
+        let rrt: Vec<_> = choices.iter().filter(|c| c.name == "rrt").collect();
+        assert_eq!(rrt.len(), 6);
+        assert_eq!(rrt[0].variant.as_deref(), Some("rrt[range=25,goal_bias=0.05]"));
+        assert_eq!(rrt[5].variant.as_deref(), Some("rrt[range=100,goal_bias=0.1]"));
+        assert_eq!(
+            rrt[5].params,
+            [("range", "100"), ("goal_bias", "0.1"), ("max_samples", "9")].map(|(k, v)| (k.to_string(), v.to_string()))
+        );
+        let connect: Vec<_> = choices.iter().filter(|c| c.name == "rrt-connect").map(|c| c.variant.clone()).collect();
+        assert_eq!(connect, [Some("rrt-connect[goal_bias=0.05]".into()), Some("rrt-connect[goal_bias=0.1]".into())]);
+        let plain = planner_choices(&["rrt"], &["rrt.range=25"]).unwrap();
+        assert_eq!((plain.len(), plain[0].variant.clone()), (1, None), "one value is an override, not a sweep");
+        for bad in ["rrt.range=25,,50", "rrt.range=25,25"] {
+            assert!(matches!(planner_choices(&["rrt"], &[bad]), Err(SimError::BadOverride { .. })), "{bad}");
+        }
     }
 
     #[test]

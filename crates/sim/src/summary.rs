@@ -112,6 +112,9 @@ pub struct BenchSummary {
     pub scenario: String,
     /// Planner name.
     pub planner: String,
+    /// The sweep variant's label, when the runs are one (as in the records).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub variant: Option<String>,
     /// Number of runs in the group.
     pub runs: u64,
     /// Fraction of the runs that reached the goal, in `[0, 1]` (0 for no runs).
@@ -201,6 +204,7 @@ impl BenchSummary {
         Self {
             scenario: scenario.into(),
             planner: planner.into(),
+            variant: runs.first().and_then(|r| r.variant.clone()),
             runs: runs.len() as u64,
             success_rate,
             plans: next(),
@@ -234,6 +238,12 @@ impl BenchSummary {
             },
             spl: if any_path_metrics { spl(&runs) } else { None },
         }
+    }
+
+    /// What the group is shown as: the sweep variant's label, else the
+    /// planner name ([`RunMetrics::group`]).
+    pub fn label(&self) -> &str {
+        self.variant.as_deref().unwrap_or(&self.planner)
     }
 
     /// The statistics of the metric named `key` (a [`RunMetrics`] key such
@@ -290,8 +300,9 @@ fn spl(runs: &[&RunMetrics]) -> Option<f64> {
     Some(sum / runs.len() as f64)
 }
 
-/// Groups `runs` by (scenario, planner), in order of first appearance, and
-/// summarises each group.
+/// Groups `runs` by (scenario, [`RunMetrics::group`]: the sweep variant or
+/// else the planner), in order of first appearance, and summarises each
+/// group.
 ///
 /// ```
 /// use indoorsim_sim::{RunMetrics, summarize};
@@ -307,7 +318,7 @@ fn spl(runs: &[&RunMetrics]) -> Option<f64> {
 pub fn summarize(runs: &[RunMetrics]) -> Vec<BenchSummary> {
     let mut groups: Vec<((&str, &str), Vec<&RunMetrics>)> = Vec::new();
     for run in runs {
-        let key = (run.scenario.as_str(), run.planner.as_str());
+        let key = (run.scenario.as_str(), run.group());
         match groups.iter_mut().find(|(k, _)| *k == key) {
             Some((_, members)) => members.push(run),
             None => groups.push((key, vec![run])),
@@ -315,7 +326,10 @@ pub fn summarize(runs: &[RunMetrics]) -> Vec<BenchSummary> {
     }
     groups
         .into_iter()
-        .map(|((scenario, planner), members)| BenchSummary::from_runs(scenario, planner, members))
+        .map(|((scenario, _), members)| {
+            let planner = members[0].planner.clone();
+            BenchSummary::from_runs(scenario, planner, members)
+        })
         .collect()
 }
 

@@ -56,8 +56,8 @@ impl<'a> Groups<'a> {
         let mut planners: Vec<&str> = Vec::new();
         let mut scenarios: Vec<&str> = Vec::new();
         for s in summaries {
-            if !planners.contains(&s.planner.as_str()) {
-                planners.push(&s.planner);
+            if !planners.contains(&s.label()) {
+                planners.push(s.label());
             }
             if !scenarios.contains(&s.scenario.as_str()) {
                 scenarios.push(&s.scenario);
@@ -67,7 +67,7 @@ impl<'a> Groups<'a> {
     }
 
     fn bar(&self, planner: &str, scenario: &str, metric: PlotMetric) -> Option<Bar> {
-        self.summaries.iter().find(|s| s.planner == planner && s.scenario == scenario).and_then(|s| metric.bar(s))
+        self.summaries.iter().find(|s| s.label() == planner && s.scenario == scenario).and_then(|s| metric.bar(s))
     }
 
     fn runs(&self) -> u64 {
