@@ -10,6 +10,7 @@
 
 use serde::Serialize;
 
+use crate::compare::Comparison;
 use crate::map_info::MapInfo;
 use crate::meta::Meta;
 use crate::metrics::RunMetrics;
@@ -33,6 +34,8 @@ pub enum Line<'a> {
     PlanSummary(&'a PlanSummary),
     /// A map's size and cell counts (`map info`).
     Map(&'a MapInfo),
+    /// A paired comparison of a planner with the baseline (`compare`).
+    Comparison(&'a Comparison),
 }
 
 impl Line<'_> {

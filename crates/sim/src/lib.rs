@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod benchmark;
+pub mod compare;
 pub mod error;
 mod font;
 pub mod jsonl;

@@ -52,6 +52,11 @@ pub enum MetaSubject {
         /// Robot radius, cells.
         radius: Real,
     },
+    /// Statistics over records read from files (`compare`).
+    Results {
+        /// The results files, as given.
+        inputs: Vec<String>,
+    },
 }
 
 /// A scenario as the meta line identifies it.
@@ -108,6 +113,12 @@ impl Meta {
     ) -> Self {
         let scenarios = scenarios.into_iter().map(ScenarioMeta::of).collect();
         Self::new(MetaSubject::Scenarios { scenarios }, base_seed, None, threads)
+    }
+
+    /// The meta line of statistics over the records of `inputs` (files),
+    /// seeded by `seed`, computed on one thread.
+    pub fn for_results(inputs: Vec<String>, seed: u64) -> Self {
+        Self::new(MetaSubject::Results { inputs }, seed, None, 1)
     }
 
     /// The meta line of planning queries on `map` from `start` to `goal`

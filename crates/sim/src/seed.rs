@@ -61,6 +61,8 @@ pub enum StreamId {
     MoverPhase,
     /// Seeds handed to a planner written in Python, one per plan.
     PythonPlanner,
+    /// Bootstrap resamples of a paired comparison (`indoorsim compare`).
+    Bootstrap,
 }
 
 impl StreamId {
@@ -77,6 +79,7 @@ impl StreamId {
             StreamId::ActuatorNoise => 3,
             StreamId::MoverPhase => 4,
             StreamId::PythonPlanner => 5,
+            StreamId::Bootstrap => 6,
         }
     }
 }
@@ -185,6 +188,7 @@ mod tests {
             StreamId::ActuatorNoise,
             StreamId::MoverPhase,
             StreamId::PythonPlanner,
+            StreamId::Bootstrap,
         ];
         let mut firsts = std::collections::HashSet::new();
         for seed in [0u64, 1, 2] {

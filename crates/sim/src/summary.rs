@@ -51,7 +51,7 @@ pub struct MetricStats {
 
 /// The `q`-quantile (`0 ≤ q ≤ 1`) of ascending-sorted, non-empty `sorted`,
 /// linearly interpolated at rank `(n − 1) q` (numpy `method="linear"`).
-fn quantile_sorted(sorted: &[f64], q: f64) -> f64 {
+pub(crate) fn quantile_sorted(sorted: &[f64], q: f64) -> f64 {
     let rank = (sorted.len() - 1) as f64 * q;
     let lo = rank.floor() as usize;
     let hi = (lo + 1).min(sorted.len() - 1);
