@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::builder::PossibleValuesParser;
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use indoorsim_sim::compare::CompareMetric;
 use indoorsim_sim::plot::PlotMetric;
 
 /// Simulate indoor missions of a differential-drive robot in an unknown building
@@ -33,6 +34,10 @@ pub(crate) enum Command {
     ///
     /// Example: indoorsim plot results.jsonl -o chart.png --metric all
     Plot(PlotArgs),
+    /// Paired significance tests of `bench --json` results: each planner against a baseline, run by run.
+    ///
+    /// Example: indoorsim compare results.jsonl --baseline rrt --metric success --metric distance_ratio
+    Compare(CompareArgs),
     /// Plan on a fully known map (no simulation): a planner-only comparison.
     ///
     /// Example: indoorsim plan --map maps/scenario_a.png --start 60.5,200.5 --goal 400.5,480.5 --planner rrt --runs 100
@@ -146,6 +151,32 @@ pub(crate) struct PlotArgs {
     /// optimality_ratio, success_rate in %), or `all` for a 2×3 grid of the six.
     #[arg(long, default_value = "all", value_parser = PossibleValuesParser::new(PlotMetric::CHOICES))]
     pub(crate) metric: String,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct CompareArgs {
+    /// Results to compare: the JSON Lines of `bench --json` (their `run` records); several files are read as one.
+    #[arg(value_name = "RESULTS.jsonl", required = true)]
+    pub(crate) results: Vec<PathBuf>,
+    /// The planner every other one is compared with (default: the first planner in the records).
+    #[arg(long, value_name = "PLANNER")]
+    pub(crate) baseline: Option<String>,
+    /// Metric: `success` (exact McNemar) or a numeric run-record key such as plans, distance_ratio,
+    /// planning_time_s, mission_time_s (Wilcoxon signed-rank); repeatable.
+    /// Default: success, plans, control_points, distance_ratio, planning_time_s.
+    #[arg(long = "metric", value_name = "M", value_parser = parse_compare_metric)]
+    pub(crate) metrics: Vec<CompareMetric>,
+    /// Seed of the bootstrap confidence intervals.
+    #[arg(long, default_value_t = 0)]
+    pub(crate) seed: u64,
+    /// Print JSON Lines (a meta line, then one comparison line each; see docs/json-schema.md) instead of a table.
+    #[arg(long)]
+    pub(crate) json: bool,
+}
+
+/// `--metric` of `compare`, checked by the library (the message lists the choices).
+fn parse_compare_metric(key: &str) -> Result<CompareMetric, String> {
+    CompareMetric::from_key(key).map_err(|err| err.to_string())
 }
 
 #[derive(Debug, Args)]

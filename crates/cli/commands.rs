@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub(crate) mod bench;
+pub(crate) mod compare;
 pub(crate) mod map;
 pub(crate) mod plan;
 pub(crate) mod planners;

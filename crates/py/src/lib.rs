@@ -13,6 +13,7 @@
 //! never links libpython. Its behaviour is tested from Python
 //! (`crates/py/tests`, run by `scripts/test-all`).
 
+mod compare;
 mod errors;
 mod map;
 mod pyplanner;
@@ -24,6 +25,8 @@ mod scenario;
 mod _indoorsim {
     use pyo3::prelude::*;
 
+    #[pymodule_export]
+    use crate::compare::compare;
     #[pymodule_export]
     use crate::errors::PlanningError;
     #[pymodule_export]

@@ -132,9 +132,23 @@ impl MissionObserver for Recorder {
     }
 }
 
+/// The run records of an iterable of dicts (as ``bench`` returns them);
+/// ``ValueError`` naming the index of a dict that is not a run record.
+pub(crate) fn run_records(py: Python<'_>, records: &Bound<'_, PyAny>) -> PyResult<Vec<RunMetrics>> {
+    let json = py.import("json")?;
+    let mut runs = Vec::new();
+    for (i, record) in records.try_iter()?.enumerate() {
+        let text: String = json.call_method1("dumps", (record?,))?.extract()?;
+        let run: RunMetrics = serde_json::from_str(&text)
+            .map_err(|err| PyValueError::new_err(format!("records[{i}] is not a run record: {err}")))?;
+        runs.push(run);
+    }
+    Ok(runs)
+}
+
 /// Serialises `value` with serde_json and parses it with Python's `json`,
 /// keeping the field order.
-fn to_py_json<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
+pub(crate) fn to_py_json<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
     let text =
         serde_json::to_string(value).map_err(|err| PyValueError::new_err(format!("cannot serialise record: {err}")))?;
     py.import("json")?.call_method1("loads", (text,))
@@ -392,14 +406,7 @@ pub(crate) fn bench(
 /// Raises ``ValueError`` for a record that is not a valid run record.
 #[pyfunction]
 pub(crate) fn summarize(py: Python<'_>, records: &Bound<'_, PyAny>) -> PyResult<Py<PyList>> {
-    let json = py.import("json")?;
-    let mut runs = Vec::new();
-    for (i, record) in records.try_iter()?.enumerate() {
-        let text: String = json.call_method1("dumps", (record?,))?.extract()?;
-        let run: RunMetrics = serde_json::from_str(&text)
-            .map_err(|err| PyValueError::new_err(format!("records[{i}] is not a run record: {err}")))?;
-        runs.push(run);
-    }
+    let runs = run_records(py, records)?;
     let summaries = indoorsim_sim::summarize(&runs);
     let list = PyList::empty(py);
     for summary in &summaries {

@@ -80,7 +80,9 @@ pub enum CompareError {
     #[error("no metric to compare")]
     NoMetrics,
     /// Two runs of one planner with the same scenario and `run_index`.
-    #[error("scenario {scenario}, planner {group}: run_index {run_index} appears twice (the same results given twice?)")]
+    #[error(
+        "scenario {scenario}, planner {group}: run_index {run_index} appears twice (the same results given twice?)"
+    )]
     DuplicateRun {
         /// Scenario name.
         scenario: String,
@@ -422,14 +424,10 @@ mod tests {
         records.extend(runs("A", "rrt-star", &[true, false, false, false, true], &[1.0; 5]));
         let report = compare_runs(&records, &spec(&["success"])).unwrap();
         let c = &report.comparisons[0];
-        assert_eq!((c.test, c.method, c.n, c.positive, c.negative, c.zeros), (
-            CompareTest::Mcnemar,
-            TestMethod::Binomial,
-            5,
-            0,
-            2,
-            3
-        ));
+        assert_eq!(
+            (c.test, c.method, c.n, c.positive, c.negative, c.zeros),
+            (CompareTest::Mcnemar, TestMethod::Binomial, 5, 0, 2, 3)
+        );
         assert_eq!((c.baseline_value, c.planner_value), (Some(0.8), Some(0.4)));
         assert_eq!(c.effect_size, Some(-1.0));
         assert_eq!((c.p_value, c.p_holm), (mcnemar::mcnemar(2, 0), c.p_value));

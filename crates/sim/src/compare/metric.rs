@@ -48,9 +48,11 @@ impl CompareMetric {
 
     /// The metric named `key`, or [`CompareError::UnknownMetric`] listing the choices.
     pub fn from_key(key: &str) -> Result<Self, CompareError> {
-        Self::choices().into_iter().find(|k| *k == key).map(|key| Self { key }).ok_or_else(|| {
-            CompareError::UnknownMetric { metric: key.to_string(), choices: Self::choices().join(", ") }
-        })
+        Self::choices()
+            .into_iter()
+            .find(|k| *k == key)
+            .map(|key| Self { key })
+            .ok_or_else(|| CompareError::UnknownMetric { metric: key.to_string(), choices: Self::choices().join(", ") })
     }
 
     /// The name (`success` or the record key).

@@ -121,9 +121,7 @@ pub(crate) fn pair_runs<'a>(runs: &'a [RunMetrics], baseline: Option<&str>) -> R
         }
     }
     let baseline = groups.names[baseline_id];
-    if let Some(lonely) =
-        groups.names.iter().find(|g| **g != baseline && !sets.iter().any(|s| s.group == **g))
-    {
+    if let Some(lonely) = groups.names.iter().find(|g| **g != baseline && !sets.iter().any(|s| s.group == **g)) {
         return Err(CompareError::NoPairs { group: lonely.to_string(), baseline: baseline.to_string() });
     }
     Ok(Paired { baseline, sets })
