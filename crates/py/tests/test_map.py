@@ -202,6 +202,7 @@ def test_package_exports() -> None:
         "Scenario",
         "__version__",
         "bench",
+        "compare",
         "load_map",
         "load_scenario",
         "plan",

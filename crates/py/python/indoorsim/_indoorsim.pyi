@@ -1,6 +1,6 @@
 """Type stubs of the native module ``indoorsim._indoorsim`` (checked by mypy.stubtest)."""
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from os import PathLike
 from typing import Any, Protocol, TypeAlias, final
 
@@ -14,6 +14,7 @@ __all__ = [
     "Scenario",
     "__version__",
     "bench",
+    "compare",
     "load_map",
     "load_scenario",
     "plan",
@@ -237,6 +238,18 @@ def bench(
 
 def summarize(records: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
     """Summaries per (scenario, planner)."""
+
+def compare(
+    records: Iterable[dict[str, Any]],
+    baseline: str | None = None,
+    metrics: Sequence[str] | None = None,
+    seed: int = 0,
+) -> list[dict[str, Any]]:
+    """Paired comparisons of every planner with ``baseline``: the ``comparison`` JSON lines as dicts.
+
+    ``metrics``: ``"success"`` (exact McNemar) and run-record keys (Wilcoxon signed-rank);
+    ``seed`` seeds the bootstrap intervals of the median differences.
+    """
 
 def plan(
     map: Map,
