@@ -37,6 +37,7 @@ enum T {
     Obj,
     Arr,
     OptPoint,
+    Bool,
 }
 
 fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
@@ -56,6 +57,7 @@ fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
             ("goal", Arr, false),
             ("radius", Num, false),
             ("repeats", UInt, false),
+            ("inputs", Arr, false),
         ],
         "run" => vec![
             ("type", Str, true),
@@ -101,6 +103,28 @@ fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
             ("checks", OptNum, true),
             ("route", Arr, true),
         ],
+        "comparison" => vec![
+            ("type", Str, true),
+            ("scenario", Str, true),
+            ("metric", Str, true),
+            ("test", Str, true),
+            ("baseline", Str, true),
+            ("planner", Str, true),
+            ("n", UInt, true),
+            ("positive", UInt, true),
+            ("negative", UInt, true),
+            ("zeros", UInt, true),
+            ("baseline_value", OptNum, true),
+            ("planner_value", OptNum, true),
+            ("difference", OptNum, true),
+            ("ci95", OptPoint, true),
+            ("effect_size", OptNum, true),
+            ("statistic", OptNum, true),
+            ("method", Str, true),
+            ("p_value", Num, true),
+            ("p_holm", Num, true),
+            ("significant", Bool, true),
+        ],
         other => panic!("undocumented record type {other:?}"),
     }
 }
@@ -140,13 +164,16 @@ fn type_ok(value: &Value, t: T) -> bool {
         T::OptStats => value.is_null() || stats_ok(value),
         T::Obj => value.is_object(),
         T::Arr => value.is_array(),
-        T::OptPoint => value.is_null() || value.as_array().is_some_and(|a| a.len() == 2),
+        T::OptPoint => {
+            value.is_null() || value.as_array().is_some_and(|a| a.len() == 2 && a.iter().all(Value::is_number))
+        }
+        T::Bool => value.is_boolean(),
     }
 }
 
 /// Checks one JSON Lines record against the documented fields: every
 /// required field present with its type, no undocumented field.
-fn check_record(line: &Value) {
+pub(crate) fn check_record(line: &Value) {
     let object = line.as_object().unwrap_or_else(|| panic!("not an object: {line}"));
     let kind = object.get("type").and_then(Value::as_str).unwrap_or_else(|| panic!("no type: {line}"));
     let mut fields = record_fields(kind);
@@ -177,6 +204,13 @@ fn check_record(line: &Value) {
     if kind == "run" {
         let status = object["status"].as_str().unwrap();
         assert!(["reached", "planner_failed", "collision", "step_limit"].contains(&status));
+    }
+    if kind == "comparison" {
+        let (test, method) = (object["test"].as_str().unwrap(), object["method"].as_str().unwrap());
+        assert!(["wilcoxon", "mcnemar"].contains(&test), "{line}");
+        assert!(["exact", "permutation", "normal", "binomial", "none"].contains(&method), "{line}");
+        let (p, holm) = (object["p_value"].as_f64().unwrap(), object["p_holm"].as_f64().unwrap());
+        assert!(0.0 <= p && p <= holm && holm <= 1.0, "{line}");
     }
 }
 

@@ -1,5 +1,6 @@
 //! End-to-end tests of indoorsim, one binary organised by area.
 mod cli;
+mod compare;
 mod hostile;
 mod maps;
 mod missions;
