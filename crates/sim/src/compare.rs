@@ -4,7 +4,7 @@
 //! 1. **Pair** the runs of the baseline (`--baseline`, default the first
 //!    planner in record order) with those of every other planner by
 //!    (scenario, `run_index`): the same seed, the same mission
-//!    ([`pairing`]).
+//!    (`compare/pairing.rs`).
 //! 2. Per scenario, other planner and metric, one [`Comparison`]:
 //!    * `success`: exact McNemar on the discordant pairs ([`mcnemar`]);
 //!    * a numeric metric: over the pairs where both runs reached the goal
