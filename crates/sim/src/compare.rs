@@ -20,131 +20,31 @@
 //! [`Comparison`] and `docs/json-schema.md`.
 
 pub mod bootstrap;
+mod error;
 pub mod holm;
 pub mod mcnemar;
 mod metric;
 mod pairing;
+mod record;
 pub mod wilcoxon;
 
 use std::path::Path;
 
-use serde::Serialize;
-
+pub use error::CompareError;
 pub use metric::CompareMetric;
 use pairing::{PairSet, pair_runs};
+pub use record::{CompareTest, Comparison, TestMethod};
 
 use crate::jsonl::{Line, push_line};
 use crate::meta::Meta;
 use crate::metrics::RunMetrics;
-use crate::plot::{PlotError, load_runs};
+use crate::plot::load_runs;
 use crate::scenario::fnv1a64;
 use crate::seed::{StreamId, derive_seed, stream_rng};
 use crate::summary::quantile_sorted;
 
 /// The family-wise error rate of `significant` (on the Holm-adjusted p-value).
 pub const ALPHA: f64 = 0.05;
-
-/// Why a comparison cannot be made. Every variant is bad input.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[non_exhaustive]
-pub enum CompareError {
-    /// A results file cannot be read, has a bad line or no run record.
-    #[error(transparent)]
-    Load(#[from] PlotError),
-    /// No run record at all.
-    #[error("no run records to compare")]
-    NoRuns,
-    /// The records hold a single planner.
-    #[error("only one planner in the records ({group}): nothing to compare")]
-    OnlyOneGroup {
-        /// That planner.
-        group: String,
-    },
-    /// The chosen baseline is not among the records' planners.
-    #[error("baseline {baseline:?} is not a planner of the records ({groups})")]
-    UnknownBaseline {
-        /// The name asked for.
-        baseline: String,
-        /// The planners present, comma-separated.
-        groups: String,
-    },
-    /// A metric name that is neither `success` nor a numeric record key.
-    #[error("unknown metric {metric:?} (choices: {choices})")]
-    UnknownMetric {
-        /// The name asked for.
-        metric: String,
-        /// Every valid name, comma-separated.
-        choices: String,
-    },
-    /// An empty metric list.
-    #[error("no metric to compare")]
-    NoMetrics,
-    /// Two runs of one planner with the same scenario and `run_index`.
-    #[error(
-        "scenario {scenario}, planner {group}: run_index {run_index} appears twice (the same results given twice?)"
-    )]
-    DuplicateRun {
-        /// Scenario name.
-        scenario: String,
-        /// Planner.
-        group: String,
-        /// The repeated index.
-        run_index: u64,
-    },
-    /// Two runs to pair whose seeds differ: not the same mission.
-    #[error(
-        "scenario {scenario}, run_index {run_index}: {baseline} has seed {baseline_seed} but {group} has seed {seed} \
-         (benchmarks with different base seeds do not pair)"
-    )]
-    SeedMismatch {
-        /// Scenario name.
-        scenario: String,
-        /// The run index.
-        run_index: u64,
-        /// The baseline planner.
-        baseline: String,
-        /// Its run's seed.
-        baseline_seed: u64,
-        /// The other planner.
-        group: String,
-        /// Its run's seed.
-        seed: u64,
-    },
-    /// A planner none of whose runs has a baseline run to pair with.
-    #[error("planner {group} has no run paired with baseline {baseline} (same scenario and run_index)")]
-    NoPairs {
-        /// The planner without pairs.
-        group: String,
-        /// The baseline.
-        baseline: String,
-    },
-}
-
-/// Which test a comparison ran.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum CompareTest {
-    /// Wilcoxon signed-rank on a numeric metric.
-    Wilcoxon,
-    /// Exact McNemar on success.
-    Mcnemar,
-}
-
-/// How a p-value was computed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum TestMethod {
-    /// Wilcoxon's exact null distribution (no ties, no zeros, n ≤ 50).
-    Exact,
-    /// Exact enumeration of sign flips (ties or zeros, n ≤ 13).
-    Permutation,
-    /// Normal approximation with tie correction, no continuity correction.
-    Normal,
-    /// Exact binomial test (McNemar).
-    Binomial,
-    /// No nonzero difference to test: p = 1.
-    None,
-}
 
 /// What to compare.
 #[derive(Debug, Clone, PartialEq)]
@@ -161,53 +61,6 @@ impl Default for CompareSpec {
     fn default() -> Self {
         Self { baseline: None, metrics: CompareMetric::DEFAULT.to_vec(), seed: 0 }
     }
-}
-
-/// One comparison of a planner with the baseline on one scenario and
-/// metric: the `comparison` JSON line (`docs/json-schema.md`, where every
-/// field is defined) and the Python `compare` dict.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Comparison {
-    /// Scenario name.
-    pub scenario: String,
-    /// `success` or the run record key.
-    pub metric: CompareMetric,
-    /// The test that gave `p_value`.
-    pub test: CompareTest,
-    /// The baseline planner.
-    pub baseline: String,
-    /// The planner compared with it.
-    pub planner: String,
-    /// Pairs used: all pairs for success, else those where both reached the
-    /// goal and both carry the metric.
-    pub n: u64,
-    /// Pairs with `d > 0` (success: only the planner reached the goal).
-    pub positive: u64,
-    /// Pairs with `d < 0` (success: only the baseline reached the goal).
-    pub negative: u64,
-    /// Pairs with `d = 0` (success: both or neither reached it).
-    pub zeros: u64,
-    /// The baseline's median over the pairs (success: its success rate).
-    pub baseline_value: Option<f64>,
-    /// The planner's median over the pairs (success: its success rate).
-    pub planner_value: Option<f64>,
-    /// Median of `d = planner − baseline` (success: difference of the rates).
-    pub difference: Option<f64>,
-    /// 95 % bootstrap interval of the median difference (null for success).
-    pub ci95: Option<[f64; 2]>,
-    /// Matched-pairs rank-biserial correlation in `[−1, 1]` (success:
-    /// `(positive − negative) / (positive + negative)`, its value on 0/1 data).
-    pub effect_size: Option<f64>,
-    /// Wilcoxon's `min(R+, R−)` as scipy reports it (null for success).
-    pub statistic: Option<f64>,
-    /// How `p_value` was computed.
-    pub method: TestMethod,
-    /// Two-sided p-value.
-    pub p_value: f64,
-    /// Holm-adjusted p-value over every comparison of the call.
-    pub p_holm: f64,
-    /// `p_holm < ALPHA` (0.05).
-    pub significant: bool,
 }
 
 /// The comparisons of one call, in output order: per scenario (record
