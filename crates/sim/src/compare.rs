@@ -15,6 +15,11 @@
 //! 3. **Holm–Bonferroni** over every comparison of the call ([`holm`]);
 //!    `significant` means the adjusted p-value is below [`ALPHA`].
 //!
+//! Each interval draws from its own stream, `stream_rng(derive_seed(seed,
+//! Bootstrap, fnv1a64("scenario\0baseline\0planner\0metric")), Bootstrap)`,
+//! so it depends on the seed and on its own pairs only, not on the other
+//! comparisons of the call.
+//!
 //! Edge cases have defined results, never NaN: no pair with a value (`n =
 //! 0`) or no nonzero difference gives `p = 1` and `null` statistics; see
 //! [`Comparison`] and `docs/json-schema.md`.
