@@ -6,4 +6,5 @@ mod maps;
 mod missions;
 mod plot;
 mod render;
+mod report;
 mod util;

@@ -38,6 +38,10 @@ pub(crate) enum Command {
     ///
     /// Example: indoorsim compare results.jsonl --baseline rrt --metric success --metric distance_ratio
     Compare(CompareArgs),
+    /// Write one self-contained HTML report of `bench --json` results: summaries, paired comparisons, charts.
+    ///
+    /// Example: indoorsim report results.jsonl -o report.html --gifs 1
+    Report(ReportArgs),
     /// Plan on a fully known map (no simulation): a planner-only comparison.
     ///
     /// Example: indoorsim plan --map maps/scenario_a.png --start 60.5,200.5 --goal 400.5,480.5 --planner rrt --runs 100
@@ -97,6 +101,11 @@ pub(crate) struct BenchArgs {
     /// Also chart every metric (as `plot --metric all`) into this .png or .svg file.
     #[arg(long, value_name = "FILE")]
     pub(crate) plot: Option<PathBuf>,
+    /// Also write the HTML report (as `indoorsim report`) of the results to this file.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) report: Option<PathBuf>,
+    #[command(flatten)]
+    pub(crate) report_options: ReportOptions,
 }
 
 /// What selects one mission: scenario, planner, seed and parameter overrides.
@@ -179,6 +188,29 @@ pub(crate) struct CompareArgs {
     /// Print JSON Lines (a meta line, then one comparison line each; see docs/json-schema.md) instead of a table.
     #[arg(long)]
     pub(crate) json: bool,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct ReportArgs {
+    /// Results to report: the JSON Lines of `bench --json`; several files are read as one.
+    #[arg(value_name = "RESULTS.jsonl", required = true)]
+    pub(crate) results: Vec<PathBuf>,
+    /// The HTML file to write (whole or not at all).
+    #[arg(short = 'o', long = "out", value_name = "FILE")]
+    pub(crate) out: PathBuf,
+    #[command(flatten)]
+    pub(crate) report: ReportOptions,
+}
+
+/// What a report shows, for `report` and `bench --report`.
+#[derive(Debug, Args)]
+pub(crate) struct ReportOptions {
+    /// Animate the K worst runs of each planner per scenario (re-simulated from their seeds; 0 to 20).
+    #[arg(long, value_name = "K", default_value_t = 0, value_parser = clap::value_parser!(u64).range(0..=20))]
+    pub(crate) gifs: u64,
+    /// The planner the report's comparisons use as baseline (default: the first planner in the records).
+    #[arg(long, value_name = "PLANNER")]
+    pub(crate) baseline: Option<String>,
 }
 
 /// `--metric` of `compare`, checked by the library (the message lists the choices).

@@ -7,6 +7,7 @@ pub(crate) mod plan;
 pub(crate) mod planners;
 pub(crate) mod plot;
 pub(crate) mod render;
+pub(crate) mod report;
 pub(crate) mod run;
 pub(crate) mod scenarios;
 pub(crate) mod shared;

@@ -28,6 +28,7 @@ fn main() -> ExitCode {
         Command::Render(args) => commands::render::run(args),
         Command::Plot(args) => commands::plot::run(args),
         Command::Compare(args) => commands::compare::run(args),
+        Command::Report(args) => commands::report::run(args),
         Command::Plan(args) => commands::plan::run(args),
         Command::Planners(args) => commands::planners::run(args),
         Command::Scenarios(args) => commands::scenarios::run(args),

@@ -5,6 +5,8 @@ use std::sync::atomic::AtomicBool;
 
 use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, PreparedScenario, mission_count, run_bench};
 
+use indoorsim_sim::report::{Replay, ReportInput};
+
 use super::shared::{load_scenario, planner_choices};
 use crate::args::BenchArgs;
 use crate::atomic::OutputFile;
@@ -27,7 +29,7 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     let out = args.out.as_deref().map(OutputFile::create).transpose()?;
     let spec = BenchSpec {
         scenarios: prepared.iter().collect(),
-        planners: planners.into_iter().map(BenchPlanner::Registry).collect(),
+        planners: planners.iter().cloned().map(BenchPlanner::Registry).collect(),
         runs: args.runs,
         base_seed: args.seed,
     };
@@ -54,6 +56,13 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     }
     if let Some((path, format)) = chart {
         super::plot::write_chart(path, &output.summaries, &indoorsim_sim::plot::PlotMetric::ALL, format)?;
+    }
+    if let Some(path) = &args.report {
+        let input = ReportInput::parse(&jsonl, "bench").map_err(anyhow::Error::new)?;
+        // The replays get scenarios of their own (warnings were printed once above).
+        let reload = args.scenarios.iter().map(|s| PreparedScenario::load(s)).collect::<Result<Vec<_>, _>>()?;
+        let mut replay = Replay::new(reload, planners.clone());
+        super::report::write(path, &[input], &args.report_options, Some(&mut replay))?;
     }
     let mut stdout = std::io::stdout().lock();
     if args.json {

@@ -17,6 +17,7 @@ pub mod plan_report;
 pub mod plot;
 pub mod query;
 pub mod render;
+pub mod report;
 pub mod runner;
 pub mod scenario;
 pub mod seed;

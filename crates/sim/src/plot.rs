@@ -9,6 +9,7 @@ mod load;
 
 use std::path::Path;
 
+pub(crate) use chart::{INK, SCENARIO_COLOURS, draw_error, style, tick};
 pub use chart::{chart_size, plot_summaries};
 pub use load::{load_runs, parse_runs};
 

@@ -7,10 +7,10 @@ use std::collections::HashMap;
 use super::CompareError;
 use crate::metrics::RunMetrics;
 
-/// The group a run is compared as. Today that is its planner; when records
-/// carry a parameter-sweep variant, this is the one place that picks it.
+/// The group a run is compared as: its parameter-sweep variant, else its
+/// planner ([`RunMetrics::group`]).
 pub(crate) fn group_key(run: &RunMetrics) -> &str {
-    &run.planner
+    run.group()
 }
 
 /// Two runs of one mission: the baseline's and the other group's.

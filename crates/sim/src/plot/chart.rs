@@ -13,7 +13,7 @@ use crate::font;
 use crate::summary::BenchSummary;
 
 /// Bar colours, one per scenario (cycled).
-const SCENARIO_COLOURS: [RGBColor; 8] = [
+pub(crate) const SCENARIO_COLOURS: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
@@ -25,7 +25,7 @@ const SCENARIO_COLOURS: [RGBColor; 8] = [
 ];
 
 /// Error bars and text.
-const INK: RGBColor = RGBColor(30, 30, 30);
+pub(crate) const INK: RGBColor = RGBColor(30, 30, 30);
 
 /// Size in pixels of a chart of `panels` metrics: 960 × 600 for one, a
 /// grid of 600 × 450 panels (three per row) plus a title band otherwise.
@@ -119,11 +119,11 @@ pub fn plot_summaries(
     }
 }
 
-fn draw_error(err: impl std::fmt::Display) -> PlotError {
+pub(crate) fn draw_error(err: impl std::fmt::Display) -> PlotError {
     PlotError::Draw(err.to_string())
 }
 
-fn style(size_px: f64) -> Result<TextStyle<'static>, PlotError> {
+pub(crate) fn style(size_px: f64) -> Result<TextStyle<'static>, PlotError> {
     Ok(TextStyle::from(font::sans(size_px).map_err(PlotError::Draw)?).color(&INK))
 }
 
@@ -244,7 +244,7 @@ fn panel<DB: DrawingBackend>(
 }
 
 /// A tick label: at most three decimals, trailing zeros dropped.
-fn tick(v: f64) -> String {
+pub(crate) fn tick(v: f64) -> String {
     let text = format!("{v:.3}");
     text.trim_end_matches('0').trim_end_matches('.').to_string()
 }
