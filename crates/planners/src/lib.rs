@@ -25,6 +25,7 @@
 pub mod collision;
 
 mod grow;
+mod informed_rrt_star;
 mod nearest;
 pub mod params;
 mod planner;
@@ -39,6 +40,7 @@ mod steer;
 mod test_support;
 mod tree;
 
+pub use informed_rrt_star::InformedRrtStar;
 pub use params::{ParamDoc, Params, RrtConnectParams, RrtDynamicParams, RrtParams, RrtStarParams};
 pub use planner::{
     Bounds, Budget, MotionLimits, Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, TreeSnapshot,

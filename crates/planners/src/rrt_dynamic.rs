@@ -30,7 +30,7 @@ use crate::collision::TimedChecker;
 use crate::grow::{finish, route_to, tree_planner};
 use crate::params::{Params, RrtDynamicParams};
 use crate::planner::{Plan, PlanError, PlanRequest};
-use crate::rrt_star::{Costs, Neighbours, Star, refine};
+use crate::rrt_star::{Costs, Neighbours, Star, plain_sample, refine};
 use crate::steer::{Checks, Stopwatch};
 use crate::tree::Tree;
 
@@ -259,6 +259,7 @@ impl RrtDynamic {
             &mut self.goal_parents,
             &watch,
             |join, checks, tree, goal_parents| join.costs.extract(checks, tree, goal_parents),
+            plain_sample(req, &self.params),
         )?;
         let route = route_to(&self.tree, last, req.goal);
         Ok(finish(route, &[&self.tree], self.record_tree, iterations, &checks, &watch))

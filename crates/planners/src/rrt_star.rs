@@ -88,6 +88,7 @@ impl RrtStar {
             &mut self.goal_parents,
             &watch,
             |_, _, tree, goal_parents| cheapest_goal_parent(tree, goal_parents, req.goal),
+            plain_sample(req, &self.params),
         )?;
         let route = route_to(&self.tree, last, req.goal);
         Ok(finish(route, &[&self.tree], self.record_tree, iterations, &checks, &watch))
@@ -251,14 +252,25 @@ pub(crate) fn rewire<C: Costs>(
     }
 }
 
+/// RRT*'s sampler for [`refine`]: the goal with probability `goal_bias`,
+/// else uniform in the request's bounds.
+pub(crate) fn plain_sample<'a>(
+    req: &'a PlanRequest<'_>,
+    params: &'a RrtStarParams,
+) -> impl FnMut(&mut dyn rand::Rng, &Tree, &[u32]) -> Point + 'a {
+    move |rng, _, _| sample(rng, &req.bounds, req.goal, params.goal_bias)
+}
+
 /// The goal parent with the cheapest route (cost-to-come + goal edge).
-fn cheapest_goal_parent(tree: &Tree, goal_parents: &[u32], goal: Point) -> Option<usize> {
+pub(crate) fn cheapest_goal_parent(tree: &Tree, goal_parents: &[u32], goal: Point) -> Option<usize> {
     let goal_cost = |&v: &u32| tree.cost(v as usize) + (goal - tree.point(v as usize)).norm();
     goal_parents.iter().min_by(|a, b| goal_cost(a).total_cmp(&goal_cost(b))).map(|&v| v as usize)
 }
 
-/// Steps 1–3 of RRT*'s loop, shared with RRT-Dynamic: try the goal from the
-/// start, then `sample` and [`grow`] until `refine_samples` samples after
+/// Steps 1–3 of RRT*'s loop, shared with RRT-Dynamic and Informed RRT*: try
+/// the goal from the start, then `draw` a sample (RRT*'s [`plain_sample`],
+/// or Informed RRT*'s, which sees the tree and the goal parents found so
+/// far) and [`grow`] until `refine_samples` samples after
 /// the first solution, the sample budget or the time cap; remember every
 /// vertex with a free goal edge. `extract` then picks the goal parent of
 /// the route (`None` drops the solutions and the search goes on while
@@ -274,6 +286,7 @@ pub(crate) fn refine<J: Join>(
     goal_parents: &mut Vec<u32>,
     watch: &Stopwatch,
     mut extract: impl FnMut(&mut J, &mut Checks<'_>, &Tree, &mut Vec<u32>) -> Option<usize>,
+    mut draw: impl FnMut(&mut dyn rand::Rng, &Tree, &[u32]) -> Point,
 ) -> Result<(usize, u64), PlanError> {
     goal_parents.clear();
     let mut first_solution: Option<u64> = None;
@@ -299,7 +312,7 @@ pub(crate) fn refine<J: Join>(
             first_solution = None;
         }
         iterations += 1;
-        let target = sample(rng, &req.bounds, req.goal, params.goal_bias);
+        let target = draw(rng, tree, goal_parents);
         if let Some(v) = grow(tree, checks, join, req, target) {
             if !goal_parents.contains(&(v as u32)) {
                 goal_parents.push(v as u32);
