@@ -27,7 +27,7 @@ use crate::steer::{Checks, Stopwatch, sample_uniform};
 use crate::tree::Tree;
 
 /// Ellipse draws before a sample falls back to uniform in the bounds.
-pub const TRIES: usize = 64;
+pub(crate) const TRIES: usize = 64;
 
 /// The Informed RRT* planner (`informed-rrt-star`). Buffers are kept
 /// between calls.
