@@ -58,6 +58,14 @@ pub trait CollisionChecker: Send + Sync + std::fmt::Debug {
     fn is_free_exact(&self, p: Point) -> bool {
         self.is_free(p)
     }
+
+    /// The inflated cells this checker plans with, for grid planners
+    /// (`a-star`, `theta-star`, `d-star-lite`; see [`GridCells`] for the
+    /// contract). The default offers none: checkers that are not built on
+    /// the inflated grid (parry, the brute-force reference) keep it.
+    fn grid_cells(&self) -> Option<&dyn GridCells> {
+        None
+    }
 }
 
 /// A checker that also knows where tracked moving obstacles will be, for
@@ -72,12 +80,14 @@ pub trait TimedChecker: CollisionChecker {
 
 mod brute_force;
 mod error;
+mod grid_cells;
 mod grid_dda;
 mod map_checker;
 mod movers;
 mod parry;
 
 pub use error::CollisionError;
+pub use grid_cells::{ChangeLog, GridCells, GridRevision};
 pub use grid_dda::GridDda;
 /// The inflation rule of SPEC §12 (re-exported from the core crate).
 pub use indoorsim_core::inflation::inflate_grid;

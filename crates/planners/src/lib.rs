@@ -13,6 +13,9 @@
 //! The RRT variants share one skeleton (`grow.rs`: `extend`, one iteration,
 //! the route and the end of a call); RRT\* adds `choose_parent` and `rewire`
 //! (`rrt_star.rs`), which RRT-Dynamic reuses with arrival times as costs.
+//! The grid planners (`a-star`, `theta-star`, `d-star-lite`) share the
+//! graph, costs and route rule of `grid_search.rs` and read cells only
+//! through the checker's [`collision::GridCells`] view.
 //!
 //! ```
 //! use indoorsim_planners::PlannerConfig;
@@ -22,8 +25,10 @@
 //! assert_eq!(planner.info().params[1].value, "0");
 //! ```
 
+mod a_star;
 pub mod collision;
-
+mod d_star_lite;
+mod grid_search;
 mod grow;
 mod nearest;
 pub mod params;
@@ -37,16 +42,22 @@ mod shortcut;
 mod steer;
 #[cfg(test)]
 mod test_support;
+mod theta_star;
 mod tree;
 
-pub use params::{ParamDoc, Params, RrtConnectParams, RrtDynamicParams, RrtParams, RrtStarParams};
+pub use a_star::AStar;
+pub use d_star_lite::{DStarLite, Repair};
+pub use params::{GridParams, ParamDoc, Params, RrtConnectParams, RrtDynamicParams, RrtParams, RrtStarParams};
 pub use planner::{
     Bounds, Budget, MotionLimits, Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, TreeSnapshot,
     route_length,
 };
-pub use registry::{PlannerConfig, PlannerParams, all_planner_names, by_name, planner_names, variant_names};
+pub use registry::{
+    PlannerConfig, PlannerParams, all_planner_names, by_name, grid_planner_names, planner_names, variant_names,
+};
 pub use rrt::Rrt;
 pub use rrt_connect::RrtConnect;
 pub use rrt_dynamic::RrtDynamic;
 pub use rrt_star::RrtStar;
 pub use shortcut::Shortcut;
+pub use theta_star::ThetaStar;

@@ -334,6 +334,25 @@ impl Params for RrtConnectParams {
     const SPECS: &'static [ParamSpec<Self>] = &[];
 }
 
+/// Parameters of the grid planners (`a-star`, `theta-star`, `d-star-lite`):
+/// none. They search the inflated cells exhaustively (no samples, no goal
+/// bias) and the request's range λ splits their routes. Kept as a type so
+/// every planner has one.
+///
+/// ```
+/// use indoorsim_planners::GridParams;
+/// use indoorsim_planners::params::Params;
+/// assert!(GridParams::default().describe().is_empty());
+/// assert!(GridParams::default().set_text("a-star", "goal_bias", "0.1").is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GridParams {}
+
+impl Params for GridParams {
+    const SPECS: &'static [ParamSpec<Self>] = &[];
+}
+
 /// Parameters of RRT-Dynamic: the RRT* set (its tree is built with RRT*,
 /// costs being arrival times).
 pub type RrtDynamicParams = RrtStarParams;

@@ -317,6 +317,20 @@ pub enum PlanError {
         /// Samples drawn before it.
         samples: u64,
     },
+    /// A grid planner searched every cell it could reach on the inflated
+    /// grid without reaching the goal: no route exists on that grid.
+    #[error("no route on the inflated grid ({expanded} cells expanded)")]
+    NoGridRoute {
+        /// Vertices the search expanded.
+        expanded: u64,
+    },
+    /// A grid planner was handed a checker that offers no grid cells
+    /// ([`crate::collision::CollisionChecker::grid_cells`]).
+    #[error("planner {planner} needs a checker with grid cells (the grid-dda checker); this one offers none")]
+    NoGrid {
+        /// The planner's name.
+        planner: String,
+    },
     /// A request field or planner parameter has a bad value.
     #[error("invalid parameter {name} = {value}: expected {expected}")]
     InvalidParameter {

@@ -8,7 +8,8 @@ use serde::Serialize;
 use crate::params::{ParamDoc, Params};
 use crate::planner::{PlanError, Planner};
 use crate::{
-    Rrt, RrtConnect, RrtConnectParams, RrtDynamic, RrtDynamicParams, RrtParams, RrtStar, RrtStarParams, Shortcut,
+    AStar, DStarLite, GridParams, Rrt, RrtConnect, RrtConnectParams, RrtDynamic, RrtDynamicParams, RrtParams, RrtStar,
+    RrtStarParams, Shortcut, ThetaStar,
 };
 
 /// The algorithm behind a registry name.
@@ -18,6 +19,9 @@ enum Algorithm {
     RrtStar,
     RrtDynamic,
     RrtConnect,
+    AStar,
+    ThetaStar,
+    DStarLite,
 }
 
 /// One registered name: its algorithm, and whether the route is shortcut.
@@ -29,8 +33,8 @@ struct Entry {
 }
 
 /// Every registered name: the source study's four in its order (the
-/// default benchmark set), then the named variants.
-const ENTRIES: [Entry; 7] = [
+/// default benchmark set), then the named variants, then the grid planners.
+const ENTRIES: [Entry; 10] = [
     Entry { name: "rrt", algorithm: Algorithm::Rrt, shortcut: false },
     Entry { name: "rrt-star", algorithm: Algorithm::RrtStar, shortcut: false },
     Entry { name: "rrt-dynamic", algorithm: Algorithm::RrtDynamic, shortcut: false },
@@ -38,10 +42,16 @@ const ENTRIES: [Entry; 7] = [
     Entry { name: "rrt+shortcut", algorithm: Algorithm::Rrt, shortcut: true },
     Entry { name: "rrt-star+shortcut", algorithm: Algorithm::RrtStar, shortcut: true },
     Entry { name: "rrt-connect+shortcut", algorithm: Algorithm::RrtConnect, shortcut: true },
+    Entry { name: "a-star", algorithm: Algorithm::AStar, shortcut: false },
+    Entry { name: "theta-star", algorithm: Algorithm::ThetaStar, shortcut: false },
+    Entry { name: "d-star-lite", algorithm: Algorithm::DStarLite, shortcut: false },
 ];
 
 /// How many of [`ENTRIES`] are the source study's planners.
 const PLANNERS: usize = 4;
+
+/// Where the grid planners start in [`ENTRIES`] (after the variants).
+const GRID: usize = 7;
 
 /// The names of [`ENTRIES`], in order.
 const NAMES: [&str; ENTRIES.len()] = {
@@ -73,14 +83,26 @@ pub fn planner_names() -> &'static [&'static str] {
 /// assert_eq!(indoorsim_planners::variant_names(), ["rrt+shortcut", "rrt-star+shortcut", "rrt-connect+shortcut"]);
 /// ```
 pub fn variant_names() -> &'static [&'static str] {
-    &NAMES[PLANNERS..]
+    &NAMES[PLANNERS..GRID]
 }
 
-/// Every name [`by_name`] accepts: [`planner_names`], then [`variant_names`].
+/// The grid planners [`by_name`] also accepts, which are not benchmarked
+/// unless asked for: they plan on the checker's inflated cells
+/// ([`crate::collision::GridCells`]), the classical baselines of the field.
+///
+/// ```
+/// assert_eq!(indoorsim_planners::grid_planner_names(), ["a-star", "theta-star", "d-star-lite"]);
+/// ```
+pub fn grid_planner_names() -> &'static [&'static str] {
+    &NAMES[GRID..]
+}
+
+/// Every name [`by_name`] accepts: [`planner_names`], [`variant_names`],
+/// then [`grid_planner_names`].
 ///
 /// ```
 /// let names: Vec<_> = indoorsim_planners::all_planner_names().collect();
-/// assert_eq!(names.len(), 7);
+/// assert_eq!(names.len(), 10);
 /// assert!(names.contains(&"rrt-connect+shortcut"));
 /// ```
 pub fn all_planner_names() -> impl Iterator<Item = &'static str> {
@@ -122,6 +144,12 @@ pub enum PlannerParams {
     RrtDynamic(RrtDynamicParams),
     /// RRT-Connect's.
     RrtConnect(RrtConnectParams),
+    /// A*'s (none).
+    AStar(GridParams),
+    /// Theta*'s (none).
+    ThetaStar(GridParams),
+    /// D* Lite's (none).
+    DStarLite(GridParams),
 }
 
 impl PlannerParams {
@@ -131,6 +159,9 @@ impl PlannerParams {
             Algorithm::RrtStar => Self::RrtStar(RrtStarParams::DEFAULT),
             Algorithm::RrtDynamic => Self::RrtDynamic(RrtDynamicParams::DEFAULT),
             Algorithm::RrtConnect => Self::RrtConnect(RrtConnectParams::default()),
+            Algorithm::AStar => Self::AStar(GridParams::default()),
+            Algorithm::ThetaStar => Self::ThetaStar(GridParams::default()),
+            Algorithm::DStarLite => Self::DStarLite(GridParams::default()),
         }
     }
 
@@ -140,6 +171,7 @@ impl PlannerParams {
             Self::Rrt(p) => p.describe(),
             Self::RrtStar(p) | Self::RrtDynamic(p) => p.describe(),
             Self::RrtConnect(p) => p.describe(),
+            Self::AStar(p) | Self::ThetaStar(p) | Self::DStarLite(p) => p.describe(),
         }
     }
 
@@ -148,6 +180,7 @@ impl PlannerParams {
             Self::Rrt(p) => p.set_text(planner, name, text),
             Self::RrtStar(p) | Self::RrtDynamic(p) => p.set_text(planner, name, text),
             Self::RrtConnect(p) => p.set_text(planner, name, text),
+            Self::AStar(p) | Self::ThetaStar(p) | Self::DStarLite(p) => p.set_text(planner, name, text),
         }
     }
 }
@@ -213,13 +246,17 @@ impl PlannerConfig {
     }
 
     /// Sets the goal bias of the planners that have one (every one but
-    /// RRT-Connect, whose goal is a tree root); `InvalidParameter` outside
+    /// RRT-Connect, whose goal is a tree root, and the grid planners, which
+    /// do not sample); `InvalidParameter` outside
     /// `[0, 1]`, unchanged then.
     pub fn set_goal_bias(&mut self, goal_bias: Real) -> Result<(), PlanError> {
         let field = match &mut self.params {
             PlannerParams::Rrt(p) => &mut p.goal_bias,
             PlannerParams::RrtStar(p) | PlannerParams::RrtDynamic(p) => &mut p.goal_bias,
-            PlannerParams::RrtConnect(_) => return Ok(()),
+            PlannerParams::RrtConnect(_)
+            | PlannerParams::AStar(_)
+            | PlannerParams::ThetaStar(_)
+            | PlannerParams::DStarLite(_) => return Ok(()),
         };
         crate::params::ParamKind::Probability.check("goal_bias", crate::params::ParamValue::Real(goal_bias))?;
         *field = goal_bias;
@@ -247,6 +284,9 @@ impl PlannerConfig {
             PlannerParams::RrtStar(p) => Box::new(RrtStar::with_params(p)),
             PlannerParams::RrtDynamic(p) => Box::new(RrtDynamic::with_params(p)),
             PlannerParams::RrtConnect(p) => Box::new(RrtConnect::with_params(p)),
+            PlannerParams::AStar(p) => Box::new(AStar::with_params(p)),
+            PlannerParams::ThetaStar(p) => Box::new(ThetaStar::with_params(p)),
+            PlannerParams::DStarLite(p) => Box::new(DStarLite::with_params(p)),
         };
         if self.shortcut { Box::new(Shortcut::named(inner, self.name)) } else { inner }
     }

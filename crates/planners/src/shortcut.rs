@@ -157,7 +157,7 @@ fn shortcut(
 
 /// The equal pieces `(from, to)` of the segment `a → b`, as few as keep each
 /// at most `range` long; the last one ends exactly at `b`.
-fn pieces(a: Point, b: Point, range: Real) -> impl Iterator<Item = (Point, Point)> {
+pub(crate) fn pieces(a: Point, b: Point, range: Real) -> impl Iterator<Item = (Point, Point)> {
     let n = ((b - a).norm() / range).ceil().max(1.0) as usize;
     let at = move |k: usize| if k == n { b } else { a + (b - a) * (k as Real / n as Real) };
     (1..=n).map(move |k| (at(k - 1), at(k)))

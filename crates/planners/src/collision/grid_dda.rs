@@ -30,8 +30,8 @@
 use indoorsim_core::inflation::inflate_grid;
 use indoorsim_core::{Occupancy, Point, Real};
 
-use crate::collision::CollisionChecker;
 use crate::collision::error::{CollisionError, non_negative};
+use crate::collision::{ChangeLog, CollisionChecker, GridCells, GridRevision};
 
 /// Side of the coarse blocks, cells (a power of two, so scaling is exact;
 /// see the module docs for the choice).
@@ -95,7 +95,7 @@ impl BitPlane {
 /// let robot = GridDda::from_raw(&raw, 1.0).unwrap();
 /// assert!(!robot.segment_free(Point::new(1.5, 3.0), Point::new(4.5, 3.0)));
 /// ```
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct GridDda {
     width: usize,
     height: usize,
@@ -108,6 +108,17 @@ pub struct GridDda {
     /// cells is; row-major and column-major like the fine planes.
     coarse_rows: BitPlane,
     coarse_cols: BitPlane,
+    /// The cells [`GridDda::mark_blocked`] changed, for [`GridCells`].
+    changes: ChangeLog,
+}
+
+impl PartialEq for GridDda {
+    /// The same map and radius (the change log is history, not state).
+    fn eq(&self, other: &Self) -> bool {
+        (self.width, self.height, self.radius) == (other.width, other.height, other.radius)
+            && (&self.rows, &self.cols, &self.coarse_rows, &self.coarse_cols)
+                == (&other.rows, &other.cols, &other.coarse_rows, &other.coarse_cols)
+    }
 }
 
 impl GridDda {
@@ -143,6 +154,7 @@ impl GridDda {
             cols: BitPlane::new(width, height),
             coarse_rows: BitPlane::new(height.div_ceil(BLOCK), width.div_ceil(BLOCK)),
             coarse_cols: BitPlane::new(width.div_ceil(BLOCK), height.div_ceil(BLOCK)),
+            changes: ChangeLog::new(),
         })
     }
 
@@ -181,11 +193,13 @@ impl GridDda {
     /// Incremental update from an inflated view maintained elsewhere: the
     /// cells `(col, row)` of `inflated_cells` became blocked there (the
     /// local map lists them after each sensing step). Cells outside the grid
-    /// are ignored.
+    /// are ignored. Cells that were free are recorded for
+    /// [`GridCells::changes_since`].
     pub fn mark_blocked(&mut self, inflated_cells: &[(usize, usize)]) {
         for &(col, row) in inflated_cells {
-            if col < self.width && row < self.height {
+            if col < self.width && row < self.height && !self.rows.get(row, col) {
                 self.set_cell(col, row, true);
+                self.changes.record(col, row);
             }
         }
     }
@@ -285,9 +299,42 @@ fn blocked(fine: &BitPlane, coarse: &BitPlane, lines: usize, len: usize, a: (Rea
     })
 }
 
+impl GridCells for GridDda {
+    fn width(&self) -> usize {
+        self.width
+    }
+
+    fn height(&self) -> usize {
+        self.height
+    }
+
+    /// The inflated cell, or a centre whose disc leaves the map: then the
+    /// segments between free centres that [`GridCells`] promises are free
+    /// here (they touch only the closed squares of their free cells, and
+    /// the extent is convex).
+    fn cell_blocked(&self, col: usize, row: usize) -> bool {
+        col >= self.width
+            || row >= self.height
+            || self.rows.get(row, col)
+            || !self.inside(Point::new(col as Real + 0.5, row as Real + 0.5))
+    }
+
+    fn revision(&self) -> GridRevision {
+        self.changes.revision()
+    }
+
+    fn changes_since(&self, since: GridRevision, changed: &mut dyn FnMut(usize, usize)) -> bool {
+        self.changes.changes_since(since, 0, changed)
+    }
+}
+
 impl CollisionChecker for GridDda {
     fn is_free(&self, p: Point) -> bool {
         self.segment_free(p, p)
+    }
+
+    fn grid_cells(&self) -> Option<&dyn GridCells> {
+        Some(self)
     }
 
     fn resolution(&self) -> Real {

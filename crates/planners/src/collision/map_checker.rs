@@ -23,7 +23,7 @@ use indoorsim_core::{Occupancy, OccupancyGrid, Point, Real};
 
 use crate::collision::error::CollisionError;
 use crate::collision::{
-    BruteForceChecker, CollisionChecker, GridDda, MoverChecker, ParryChecker, ParryQuery, TrackedMover,
+    BruteForceChecker, CollisionChecker, GridCells, GridDda, MoverChecker, ParryChecker, ParryQuery, TrackedMover,
 };
 
 /// Which static map checker a [`MapChecker`] plans with, selectable by name.
@@ -199,6 +199,15 @@ impl CollisionChecker for StaticMapChecker {
         match &self.planning {
             Planning::Grid { exact, .. } => exact.is_free(p),
             Planning::Parry(parry) => parry.is_free(p),
+        }
+    }
+
+    /// The grid walk's inflated cells (the `grid-dda` kind); the parry kinds
+    /// plan on raw rectangles and offer none.
+    fn grid_cells(&self) -> Option<&dyn GridCells> {
+        match &self.planning {
+            Planning::Grid { grid, .. } => Some(grid),
+            Planning::Parry(_) => None,
         }
     }
 }

@@ -14,7 +14,10 @@
 use indoorsim_core::{MoverShape, MoverState, Point, Real, Vector};
 
 use crate::collision::error::{CollisionError, non_negative};
-use crate::collision::{CollisionChecker, TimedChecker, point_segment_distance};
+use crate::collision::grid_cells::fresh_identity;
+use crate::collision::{
+    CollisionChecker, GridCells, GridRevision, TimedChecker, point_box_distance, point_segment_distance,
+};
 
 /// A moving obstacle as perception reports it: a disc with a constant
 /// velocity, observed at the owning checker's `t_observed`.
@@ -87,6 +90,10 @@ pub struct MoverChecker<C> {
     safety_margin: Real,
     movers: Vec<TrackedMover>,
     t_observed: Real,
+    /// The identity of the current movers in the [`GridCells`] view: 0
+    /// without movers, a fresh one at each [`MoverChecker::set_movers`] with
+    /// movers (grid planners keeping state then start afresh).
+    movers_identity: u64,
 }
 
 /// Checks every mover's fields (finite, radius `>= 0`).
@@ -120,7 +127,8 @@ impl<C: CollisionChecker> MoverChecker<C> {
     ) -> Result<Self, CollisionError> {
         let robot_radius = non_negative("robot_radius", robot_radius)?;
         let safety_margin = non_negative("safety_margin", safety_margin)?;
-        let mut checker = Self { map, robot_radius, safety_margin, movers: Vec::new(), t_observed: 0.0 };
+        let mut checker =
+            Self { map, robot_radius, safety_margin, movers: Vec::new(), t_observed: 0.0, movers_identity: 0 };
         checker.set_movers(movers, t_observed)?;
         Ok(checker)
     }
@@ -133,6 +141,7 @@ impl<C: CollisionChecker> MoverChecker<C> {
         if !t_observed.is_finite() {
             return Err(CollisionError::InvalidParameter { name: "t_observed", value: t_observed, expected: "finite" });
         }
+        self.movers_identity = if movers.is_empty() { 0 } else { fresh_identity() };
         self.movers = movers;
         self.t_observed = t_observed;
         Ok(())
@@ -185,6 +194,60 @@ impl<C: CollisionChecker> CollisionChecker for MoverChecker<C> {
 
     fn is_free_exact(&self, p: Point) -> bool {
         self.map.is_free_exact(p) && self.clear_of_static_movers(p, p)
+    }
+
+    /// The static map's cells, with the cells near a tracked mover blocked
+    /// too when there are movers (see the [`GridCells`] impl).
+    fn grid_cells(&self) -> Option<&dyn GridCells> {
+        let map = self.map.grid_cells()?;
+        if self.movers.is_empty() { Some(map) } else { Some(self) }
+    }
+}
+
+/// The static map's cells plus the movers as static discs: a cell is also
+/// blocked when its closed square comes within robot radius + mover radius
+/// + safety margin of a mover's centre (so segments inside free squares keep
+/// clear of every mover, as [`CollisionChecker::segment_free`] requires).
+/// The revision's identity pairs the map's with the movers' (a new one per
+/// [`MoverChecker::set_movers`]), so keeping search state across a change
+/// of movers is refused. Only used while [`CollisionChecker::grid_cells`]
+/// of the map offers cells.
+impl<C: CollisionChecker> GridCells for MoverChecker<C> {
+    fn width(&self) -> usize {
+        self.map.grid_cells().map_or(0, |g| g.width())
+    }
+
+    fn height(&self) -> usize {
+        self.map.grid_cells().map_or(0, |g| g.height())
+    }
+
+    fn cell_blocked(&self, col: usize, row: usize) -> bool {
+        let Some(map) = self.map.grid_cells() else {
+            return true;
+        };
+        map.cell_blocked(col, row) || {
+            let (min, max) = (Point::new(col as Real, row as Real), Point::new(col as Real + 1.0, row as Real + 1.0));
+            self.movers
+                .iter()
+                .any(|m| point_box_distance(m.center, min, max) <= self.robot_radius + m.radius + self.safety_margin)
+        }
+    }
+
+    fn revision(&self) -> GridRevision {
+        let mut revision =
+            self.map.grid_cells().map_or(GridRevision { identity: (0, 0), changes: 0 }, |g| g.revision());
+        revision.identity.1 = self.movers_identity;
+        revision
+    }
+
+    fn changes_since(&self, since: GridRevision, changed: &mut dyn FnMut(usize, usize)) -> bool {
+        if since.identity.1 != self.movers_identity {
+            return false;
+        }
+        let Some(map) = self.map.grid_cells() else {
+            return false;
+        };
+        map.changes_since(GridRevision { identity: (since.identity.0, map.revision().identity.1), ..since }, changed)
     }
 }
 

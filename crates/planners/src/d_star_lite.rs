@@ -1,0 +1,405 @@
+//! D\* Lite: a search from the goal that is kept between the replans of one
+//! mission and repaired from the cells that changed since the last call
+//! (Koenig & Likhachev 2002, "D\* Lite", the optimised version with the key
+//! modifier `km`; the grid, costs, endpoints and route rule of
+//! `grid_search.rs`, the same as A\*'s).
+//!
+//! Vertices are the cells, the goal `G` (the search's root, `rhs(G) = 0`)
+//! and the start `S` (its successors are the cells it links to; it is no
+//! vertex's successor). `g` is the cost to the goal, `rhs` its one-step
+//! lookahead, `key(s) = [min(g, rhs) + h(s) + km, min(g, rhs)]` with `h` the
+//! octile heuristic toward the start's cell.
+//!
+//! 1. Validate the request and get the cells as A\* does; join the goal and
+//!    the start to the graph.
+//! 2. **Initialise** on the first call, and afresh whenever the goal moved
+//!    or the cells are another grid (another identity: a rebuilt checker,
+//!    a new set of tracked movers) or changed next to the goal: every
+//!    `g = rhs = ∞`, `km = 0`, `rhs(G) = 0`, `G` queued.
+//! 3. Otherwise **repair**: `km += h(s_last, s_start)` (the octile distance
+//!    between the two start cells, plus any drop of the heuristic's offset),
+//!    then for every cell that changed since the last call
+//!    ([`GridCells::changes_since`](crate::collision::GridCells::changes_since))
+//!    and its 8 neighbours — the vertices whose moves can have changed —
+//!    recompute `rhs` from the successors and `update_vertex`.
+//! 4. Re-link the start (`rhs(S)` from its links, `g(S) = ∞`) and
+//!    `compute_shortest_path`: while the top key is below `key(S)` (or
+//!    equal, for a vertex other than `S`), pop `u`: a stale key is updated;
+//!    an overconsistent `u` gets `g = rhs` and its predecessors' `rhs` are
+//!    lowered through it; an underconsistent one gets `g = ∞` and the
+//!    predecessors that relied on it recompute `rhs`. Every vertex of every
+//!    cheapest route then holds its exact cost, so the canonical route is
+//!    A\*'s (`grid_search.rs`).
+//! 5. The route: start, cell centres, goal, split at λ. `rhs(S) = ∞` →
+//!    `NoGridRoute`; the time cap → `TimeLimit` (the kept search is then
+//!    dropped). No sample budget: a call expands each vertex at most twice.
+//!
+//! Statistics: `iterations` = vertices expanded in this call, `tree_size`
+//! = vertices with a finite cost to the goal, `collision_checks` = the
+//! endpoint checks. [`DStarLite::last_repair`] tells how much of the graph a
+//! call touched.
+
+use crate::collision::{GridCells, GridRevision};
+use crate::grid_search::{Endpoint, Graph, INF, Queue, add, canonical_path, grid_of, octile, one_point, route};
+use crate::params::{GridParams, Params};
+use crate::planner::{Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo};
+use crate::steer::{Checks, Stopwatch};
+use indoorsim_core::Point;
+
+/// A D\* Lite key: `[k1, k2]`, compared lexicographically.
+type Key = (u64, u64);
+
+/// What one call did to the kept search (for tests and benchmarks).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Repair {
+    /// Whether the call initialised a fresh search (step 2) rather than
+    /// repairing the kept one (step 3).
+    pub fresh: bool,
+    /// Cells that changed since the previous call (0 on a fresh search).
+    pub changed_cells: usize,
+    /// Vertex expansions (pops that changed `g`).
+    pub expanded: u64,
+    /// Distinct vertices whose `g`, `rhs` or key the call touched.
+    pub touched: usize,
+}
+
+/// The search kept between calls.
+#[derive(Debug)]
+struct Kept {
+    goal: Point,
+    revision: GridRevision,
+    size: (usize, usize),
+    start_cell: (usize, usize),
+    start_offset: u64,
+    km: u64,
+}
+
+/// The D\* Lite planner (`d-star-lite`): one per mission, since it keeps its
+/// search between calls (module docs).
+///
+/// ```
+/// use indoorsim_core::{OccupancyGrid, Point};
+/// use indoorsim_planners::{Bounds, DStarLite, PlanRequest, Planner, collision::GridDda};
+/// use rand::SeedableRng;
+/// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+/// let mut checker = GridDda::new(&OccupancyGrid::new_free(30, 20), 0.0).unwrap();
+/// let goal = Point::new(25.5, 10.5);
+/// let mut planner = DStarLite::default();
+/// let req = PlanRequest::new(&checker, Point::new(2.5, 10.5), goal, Bounds::of_map(30, 20));
+/// assert_eq!(planner.plan(&req, &mut rng).unwrap().route, [req.start, goal]);
+/// assert!(planner.last_repair().fresh);
+/// // A wall appears; the robot moved on: the search is repaired, not redone.
+/// checker.mark_blocked(&(5..15).map(|r| (15, r)).collect::<Vec<_>>());
+/// let req = PlanRequest::new(&checker, Point::new(5.5, 10.5), goal, Bounds::of_map(30, 20));
+/// let plan = planner.plan(&req, &mut rng).unwrap();
+/// assert!(!planner.last_repair().fresh);
+/// assert_eq!(planner.last_repair().changed_cells, 10);
+/// assert!(plan.route.len() > 2);
+/// ```
+#[derive(Debug, Default)]
+pub struct DStarLite {
+    params: GridParams,
+    kept: Option<Kept>,
+    g: Vec<u64>,
+    rhs: Vec<u64>,
+    /// The key each queued vertex is queued with.
+    key: Vec<Key>,
+    queued: Vec<bool>,
+    open: Queue<Key>,
+    /// Vertices with a finite `g`.
+    finite: usize,
+    /// Per-call marks for [`Repair::touched`].
+    touched_in: Vec<u32>,
+    call: u32,
+    repair: Repair,
+    changed: Vec<(usize, usize)>,
+    path: Vec<usize>,
+}
+
+/// The search of one call: the kept arrays with this call's graph and ends.
+struct Search<'p, 'g> {
+    d: &'p mut DStarLite,
+    graph: Graph<'g>,
+    start: Endpoint,
+    goal: Endpoint,
+    km: u64,
+}
+
+impl Search<'_, '_> {
+    fn s(&self) -> usize {
+        self.graph.len()
+    }
+
+    fn t(&self) -> usize {
+        self.graph.len() + 1
+    }
+
+    fn touch(&mut self, v: usize) {
+        if self.d.touched_in[v] != self.d.call {
+            self.d.touched_in[v] = self.d.call;
+            self.d.repair.touched += 1;
+        }
+    }
+
+    fn heuristic(&self, v: usize) -> u64 {
+        if v >= self.s() { 0 } else { self.start.heuristic(&self.graph, v) }
+    }
+
+    fn calculate_key(&self, v: usize) -> Key {
+        let m = self.d.g[v].min(self.d.rhs[v]);
+        (add(add(m, self.heuristic(v)), self.km), m)
+    }
+
+    fn update_vertex(&mut self, v: usize) {
+        self.touch(v);
+        if self.d.g[v] != self.d.rhs[v] {
+            let key = self.calculate_key(v);
+            if !(self.d.queued[v] && self.d.key[v] == key) {
+                self.d.key[v] = key;
+                self.d.queued[v] = true;
+                self.d.open.push(key, v);
+            }
+        } else {
+            self.d.queued[v] = false;
+        }
+    }
+
+    /// `min over successors s' of c(v, s') + g(s')` (`v` not the goal).
+    fn lookahead(&self, v: usize) -> u64 {
+        let g = &self.d.g;
+        if v == self.s() {
+            return self.start.links.iter().map(|&(n, c)| add(c, g[n])).min().unwrap_or(INF);
+        }
+        if !self.graph.is_free(v) {
+            return INF;
+        }
+        let mut best = self.goal.link_cost(v).unwrap_or(INF);
+        self.graph.for_each_move(v, |n, c| best = best.min(add(c, g[n])));
+        best
+    }
+
+    /// Calls `f(pred, c(pred, u))` for every predecessor of `u`.
+    fn predecessors(&self, u: usize, mut f: impl FnMut(usize, u64)) {
+        if u == self.t() {
+            self.goal.links.iter().for_each(|&(n, c)| f(n, c));
+        } else if u < self.s() && self.graph.is_free(u) {
+            self.graph.for_each_move(u, &mut f);
+            if let Some(c) = self.start.link_cost(u) {
+                f(self.s(), c);
+            }
+        }
+    }
+
+    /// The smallest live queue entry (stale ones are dropped).
+    fn top(&mut self) -> Option<(Key, usize)> {
+        while let Some((key, v)) = self.d.open.peek() {
+            if self.d.queued[v] && self.d.key[v] == key {
+                return Some((key, v));
+            }
+            self.d.open.pop();
+        }
+        None
+    }
+
+    fn set_g(&mut self, v: usize, value: u64) {
+        let was = self.d.g[v] < INF;
+        self.d.g[v] = value;
+        match (was, value < INF) {
+            (false, true) => self.d.finite += 1,
+            (true, false) => self.d.finite -= 1,
+            _ => {}
+        }
+    }
+
+    /// Step 4 (module docs).
+    fn compute_shortest_path(&mut self, req: &PlanRequest<'_>, watch: &Stopwatch) -> Result<(), PlanError> {
+        let s = self.s();
+        let mut preds: Vec<(usize, u64)> = Vec::with_capacity(9);
+        while let Some((k_old, u)) = self.top() {
+            let key_s = self.calculate_key(s);
+            if !(k_old < key_s || (k_old == key_s && u != s)) {
+                break;
+            }
+            if watch.out_of_time(&req.budget, self.d.repair.expanded) {
+                return Err(Stopwatch::time_limit(&req.budget, self.d.repair.expanded));
+            }
+            let k_new = self.calculate_key(u);
+            if k_old < k_new {
+                self.d.key[u] = k_new;
+                self.d.open.push(k_new, u);
+                continue;
+            }
+            self.d.repair.expanded += 1;
+            self.touch(u);
+            preds.clear();
+            self.predecessors(u, |p, c| preds.push((p, c)));
+            if self.d.g[u] > self.d.rhs[u] {
+                let g_u = self.d.rhs[u];
+                self.set_g(u, g_u);
+                self.d.queued[u] = false;
+                for &(p, c) in &preds {
+                    if p != self.t() {
+                        self.d.rhs[p] = self.d.rhs[p].min(add(c, g_u));
+                        self.update_vertex(p);
+                    }
+                }
+            } else {
+                let g_old = self.d.g[u];
+                self.set_g(u, INF);
+                for &(p, c) in &preds {
+                    if p != self.t() && self.d.rhs[p] == add(c, g_old) {
+                        self.d.rhs[p] = self.lookahead(p);
+                    }
+                    self.update_vertex(p);
+                }
+                self.update_vertex(u);
+            }
+        }
+        Ok(())
+    }
+}
+
+impl DStarLite {
+    /// D\* Lite with its (empty) parameter set.
+    pub fn with_params(params: GridParams) -> Self {
+        Self { params, ..Self::default() }
+    }
+
+    /// Its parameters.
+    pub fn params(&self) -> &GridParams {
+        &self.params
+    }
+
+    /// What the last call did: fresh or repaired, cells changed, vertices
+    /// expanded and touched.
+    pub fn last_repair(&self) -> Repair {
+        self.repair
+    }
+
+    /// Step 2: every vertex unknown, the goal queued.
+    fn initialise(&mut self, n: usize) {
+        let total = n + 2;
+        for v in [&mut self.g, &mut self.rhs] {
+            v.clear();
+            v.resize(total, INF);
+        }
+        self.key.clear();
+        self.key.resize(total, (INF, INF));
+        self.queued.clear();
+        self.queued.resize(total, false);
+        self.touched_in.clear();
+        self.touched_in.resize(total, 0);
+        self.open.clear();
+        self.finite = 0;
+    }
+
+    fn search(&mut self, req: &PlanRequest<'_>) -> Result<Plan, PlanError> {
+        let watch = Stopwatch::start();
+        let mut checks = Checks::for_request(req)?;
+        let cells = grid_of(self, req)?;
+        let graph = Graph::new(cells);
+        if req.start == req.goal {
+            self.repair = Repair::default();
+            return Ok(one_point(req, &checks, &watch));
+        }
+        let goal = Endpoint::new(&graph, &mut checks, req.goal);
+        let start = Endpoint::new(&graph, &mut checks, req.start);
+        let revision = cells.revision();
+        let fresh = !self.collect_changes(cells, req.goal, (graph.width, graph.height), goal.cell);
+        self.call = self.call.wrapping_add(1).max(1);
+        let km = match (&self.kept, fresh) {
+            (Some(kept), false) => {
+                add(kept.km, add(octile(kept.start_cell, start.cell), start.offset.saturating_sub(kept.start_offset)))
+            }
+            _ => {
+                self.initialise(graph.len());
+                0
+            }
+        };
+        self.kept = None;
+        self.repair = Repair { fresh, changed_cells: if fresh { 0 } else { self.changed.len() }, ..Repair::default() };
+        let changed = std::mem::take(&mut self.changed);
+        let (start_cell, start_offset) = (start.cell, start.offset);
+        let mut search = Search { d: self, graph, start, goal, km };
+        let (s, t) = (search.s(), search.t());
+        if fresh {
+            search.d.rhs[t] = 0;
+            search.update_vertex(t);
+        }
+        for &(col, row) in &changed {
+            for (dc, dr) in (-1i64..=1).flat_map(|dc| (-1i64..=1).map(move |dr| (dc, dr))) {
+                let (c, r) = (col as i64 + dc, row as i64 + dr);
+                if c >= 0 && r >= 0 && (c as usize) < graph.width && (r as usize) < graph.height {
+                    let v = graph.index(c as usize, r as usize);
+                    search.d.rhs[v] = search.lookahead(v);
+                    search.update_vertex(v);
+                }
+            }
+        }
+        search.d.changed = changed;
+        search.set_g(s, INF);
+        search.d.rhs[s] = search.lookahead(s);
+        search.update_vertex(s);
+        search.compute_shortest_path(req, &watch)?;
+        let Search { start, goal, .. } = search;
+        let expanded = self.repair.expanded;
+        self.kept =
+            Some(Kept { goal: req.goal, revision, size: (graph.width, graph.height), start_cell, start_offset, km });
+        if self.rhs[s] >= INF {
+            return Err(PlanError::NoGridRoute { expanded });
+        }
+        let g = &self.g;
+        canonical_path(&graph, &start, &goal, |v| g[v], &mut self.path).ok_or(PlanError::NoGridRoute { expanded })?;
+        let route = route(req.start, self.path.iter().map(|&v| graph.centre(v)), req.goal, req.range);
+        let stats = PlanStats {
+            iterations: expanded,
+            tree_size: self.finite,
+            collision_checks: checks.count,
+            time_s: watch.elapsed_s(),
+        };
+        Ok(Plan { route, stats, tree: None })
+    }
+
+    /// Fills `self.changed` with the cells changed since the kept search and
+    /// returns whether that search can be repaired (step 2's conditions).
+    fn collect_changes(
+        &mut self,
+        cells: &dyn GridCells,
+        goal: Point,
+        size: (usize, usize),
+        goal_cell: (usize, usize),
+    ) -> bool {
+        self.changed.clear();
+        let Some(kept) = &self.kept else {
+            return false;
+        };
+        if kept.goal != goal || kept.size != size {
+            return false;
+        }
+        let changed = &mut self.changed;
+        if !cells.changes_since(kept.revision, &mut |c, r| changed.push((c, r))) {
+            return false;
+        }
+        !changed.iter().any(|&(c, r)| c.abs_diff(goal_cell.0) <= 1 && r.abs_diff(goal_cell.1) <= 1)
+    }
+}
+
+impl Planner for DStarLite {
+    fn name(&self) -> &'static str {
+        "d-star-lite"
+    }
+
+    fn info(&self) -> PlannerInfo {
+        PlannerInfo {
+            name: "d-star-lite",
+            summary: "D* Lite over the inflated cells: the search from the goal is kept between replans and \
+                      repaired from the changed cells only; A*'s route rule",
+            reference: "S. Koenig, M. Likhachev, D* Lite, AAAI 2002",
+            params: self.params.describe(),
+        }
+    }
+
+    fn plan(&mut self, req: &PlanRequest<'_>, _rng: &mut dyn rand::Rng) -> Result<Plan, PlanError> {
+        self.search(req)
+    }
+}

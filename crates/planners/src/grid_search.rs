@@ -1,0 +1,402 @@
+//! The steps the grid planners (`a-star`, `theta-star`, `d-star-lite`) share:
+//! the 8-connected graph over the free cells of a [`GridCells`] view, exact
+//! integer move costs, the octile heuristic, how the continuous start and
+//! goal join the graph, the canonical route out of a cost-to-goal field, and
+//! the route rule (start point, cell centres with collinear points dropped,
+//! goal point, then every edge split into equal pieces of at most λ).
+//!
+//! **Graph.** Vertices are cells; a move joins a cell to one of its 8
+//! neighbours when both are free and, for a diagonal move, both side cells
+//! are free too (no corner cutting). Under the [`GridCells`] contract every
+//! move's segment between the cell centres is free on the checker.
+//!
+//! **Costs** are integers, lengths in units of 2⁻³² cells (a straight move
+//! is 2³², a diagonal one √2·2³² rounded), so sums are exact and equal-cost
+//! paths tie exactly: A\* and D\* Lite then pick the same route among equal
+//! optima (see [`canonical_path`]). Rounding changes a path's cost by at most
+//! 2⁻³³ cells per move.
+//!
+//! **Endpoints.** The start and the goal join the graph through the cell
+//! that contains them (the last row or column for a point on the map's far
+//! edge), by a checked segment to its centre. When that cell is blocked —
+//! the start inside a freshly inflated margin (SPEC §12; the segment out of
+//! the start is then checked with the exact footprint) or a goal whose
+//! cell centre lies too near the map's edge — they join instead every free
+//! 8-neighbour whose centre they reach by a free segment.
+
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+use indoorsim_core::{Point, Real};
+
+use crate::collision::GridCells;
+use crate::planner::{Plan, PlanError, PlanRequest, PlanStats, Planner};
+use crate::shortcut::pieces;
+use crate::steer::{Checks, Stopwatch};
+
+/// One cell of length in cost units (2³²).
+pub(crate) const STRAIGHT: u64 = 1 << 32;
+/// A diagonal move, √2 cells in cost units, rounded.
+pub(crate) const DIAGONAL: u64 = 6_074_001_000;
+/// "Unreachable": larger than any path cost, small enough that adding a
+/// move never overflows.
+pub(crate) const INF: u64 = u64::MAX / 4;
+
+/// The 8 moves `(dc, dr)`, straight ones first: the fixed order in which
+/// neighbours are visited and equal-cost ties are broken.
+const MOVES: [(i64, i64); 8] = [(1, 0), (0, 1), (-1, 0), (0, -1), (1, 1), (-1, 1), (-1, -1), (1, -1)];
+
+/// A length in cells as a cost, rounded to the nearest unit.
+pub(crate) fn cost_of(length: Real) -> u64 {
+    (length * STRAIGHT as Real).round() as u64
+}
+
+/// `a + b`, saturating at [`INF`].
+pub(crate) fn add(a: u64, b: u64) -> u64 {
+    a.saturating_add(b).min(INF)
+}
+
+/// The octile distance between cells `a` and `b`: the cost of the cheapest
+/// 8-connected path without obstacles (so it never overestimates).
+pub(crate) fn octile(a: (usize, usize), b: (usize, usize)) -> u64 {
+    let (dc, dr) = (a.0.abs_diff(b.0) as u64, a.1.abs_diff(b.1) as u64);
+    let (long, short) = (dc.max(dr), dc.min(dr));
+    STRAIGHT * (long - short) + DIAGONAL * short
+}
+
+/// The asking planner's [`PlanError::NoGrid`] unless the request's checker
+/// offers a non-empty [`GridCells`] view.
+pub(crate) fn grid_of<'a>(planner: &dyn Planner, req: &PlanRequest<'a>) -> Result<&'a dyn GridCells, PlanError> {
+    req.checker
+        .grid_cells()
+        .filter(|g| g.width() > 0 && g.height() > 0)
+        .ok_or_else(|| PlanError::NoGrid { planner: planner.name().into() })
+}
+
+/// The graph over a [`GridCells`] view (module docs); cell `(col, row)` is
+/// vertex `row · width + col`.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Graph<'a> {
+    cells: &'a dyn GridCells,
+    /// Columns.
+    pub(crate) width: usize,
+    /// Rows.
+    pub(crate) height: usize,
+}
+
+impl<'a> Graph<'a> {
+    /// The graph of `cells`.
+    pub(crate) fn new(cells: &'a dyn GridCells) -> Self {
+        Self { cells, width: cells.width(), height: cells.height() }
+    }
+
+    /// Number of cell vertices.
+    pub(crate) fn len(&self) -> usize {
+        self.width * self.height
+    }
+
+    /// The vertex of cell `(col, row)`.
+    pub(crate) fn index(&self, col: usize, row: usize) -> usize {
+        row * self.width + col
+    }
+
+    /// The cell `(col, row)` of vertex `v`.
+    pub(crate) fn cell(&self, v: usize) -> (usize, usize) {
+        (v % self.width, v / self.width)
+    }
+
+    /// The centre of vertex `v`'s cell, cells.
+    pub(crate) fn centre(&self, v: usize) -> Point {
+        let (c, r) = self.cell(v);
+        Point::new(c as Real + 0.5, r as Real + 0.5)
+    }
+
+    /// Whether cell `(col, row)` (possibly off the grid) is free.
+    fn free(&self, col: i64, row: i64) -> bool {
+        col >= 0
+            && row >= 0
+            && (col as usize) < self.width
+            && (row as usize) < self.height
+            && !self.cells.cell_blocked(col as usize, row as usize)
+    }
+
+    /// Whether vertex `v`'s cell is free.
+    pub(crate) fn is_free(&self, v: usize) -> bool {
+        let (c, r) = self.cell(v);
+        !self.cells.cell_blocked(c, r)
+    }
+
+    /// Calls `f(neighbour, cost)` for every move out of the free vertex `v`,
+    /// in [`MOVES`] order.
+    #[inline]
+    pub(crate) fn for_each_move(&self, v: usize, mut f: impl FnMut(usize, u64)) {
+        let (c, r) = self.cell(v);
+        let (c, r) = (c as i64, r as i64);
+        let mut straight = [false; 4];
+        for (k, &(dc, dr)) in MOVES.iter().enumerate() {
+            let (nc, nr) = (c + dc, r + dr);
+            let ok = if k < 4 {
+                straight[k] = self.free(nc, nr);
+                straight[k]
+            } else {
+                // Diagonal k joins the straight moves on its two sides.
+                let sides = match k {
+                    4 => straight[0] && straight[1],
+                    5 => straight[1] && straight[2],
+                    6 => straight[2] && straight[3],
+                    _ => straight[3] && straight[0],
+                };
+                sides && self.free(nc, nr)
+            };
+            if ok {
+                f(self.index(nc as usize, nr as usize), if k < 4 { STRAIGHT } else { DIAGONAL });
+            }
+        }
+    }
+}
+
+/// How a continuous start or goal joins the graph (module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Endpoint {
+    /// The point, cells.
+    pub(crate) point: Point,
+    /// The cell containing it.
+    pub(crate) cell: (usize, usize),
+    /// The vertices it joins with the cost of the segment to each, in
+    /// [`MOVES`] order after its own cell.
+    pub(crate) links: Vec<(usize, u64)>,
+    /// Subtracted from the octile heuristic toward this endpoint: a diagonal
+    /// move when it joins its neighbours rather than its own cell, so the
+    /// heuristic still never overestimates.
+    pub(crate) offset: u64,
+}
+
+impl Endpoint {
+    /// How `point` joins `graph`, each segment checked by `checks` (the
+    /// start's with the exact footprint when only that one is free there).
+    pub(crate) fn new(graph: &Graph<'_>, checks: &mut Checks<'_>, point: Point) -> Self {
+        let col = (point.x.max(0.0) as usize).min(graph.width - 1);
+        let row = (point.y.max(0.0) as usize).min(graph.height - 1);
+        let own = graph.index(col, row);
+        let mut links = Vec::with_capacity(8);
+        let mut join = |v: usize, links: &mut Vec<(usize, u64)>| {
+            let centre = graph.centre(v);
+            if checks.segment(point, centre) {
+                links.push((v, cost_of((centre - point).norm())));
+            }
+        };
+        if graph.is_free(own) {
+            join(own, &mut links);
+        }
+        if !links.is_empty() {
+            return Self { point, cell: (col, row), links, offset: 0 };
+        }
+        for &(dc, dr) in &MOVES {
+            let (c, r) = (col as i64 + dc, row as i64 + dr);
+            if graph.free(c, r) {
+                join(graph.index(c as usize, r as usize), &mut links);
+            }
+        }
+        Self { point, cell: (col, row), links, offset: DIAGONAL }
+    }
+
+    /// The octile heuristic from vertex `v` to this endpoint, lowered by
+    /// [`Endpoint::offset`]: consistent with every move and link cost.
+    pub(crate) fn heuristic(&self, graph: &Graph<'_>, v: usize) -> u64 {
+        octile(graph.cell(v), self.cell).saturating_sub(self.offset)
+    }
+
+    /// The cost of the link from vertex `v`, if `v` is linked.
+    pub(crate) fn link_cost(&self, v: usize) -> Option<u64> {
+        self.links.iter().find(|&&(u, _)| u == v).map(|&(_, c)| c)
+    }
+}
+
+/// The route out of a cost-to-goal field `g` (exact on every vertex of
+/// every cheapest path, an upper bound elsewhere): from the start, the
+/// cheapest link, then from each vertex the cheapest of its goal link and
+/// its moves, the goal link first and then [`MOVES`] order among equal
+/// costs. Two planners with such fields get the same vertices. `None` when
+/// the field leads nowhere (no finite link, or a step that does not descend).
+pub(crate) fn canonical_path(
+    graph: &Graph<'_>,
+    start: &Endpoint,
+    goal: &Endpoint,
+    g: impl Fn(usize) -> u64,
+    path: &mut Vec<usize>,
+) -> Option<()> {
+    path.clear();
+    let (mut current, mut best) = start
+        .links
+        .iter()
+        .map(|&(v, c)| (v, add(c, g(v))))
+        .fold((usize::MAX, INF), |acc, x| if x.1 < acc.1 { x } else { acc });
+    if best >= INF {
+        return None;
+    }
+    for _ in 0..=graph.len() {
+        path.push(current);
+        let here = g(current);
+        if goal.link_cost(current).is_some_and(|c| c == here) {
+            return Some(());
+        }
+        best = INF;
+        let mut next = usize::MAX;
+        graph.for_each_move(current, |n, c| {
+            let via = add(c, g(n));
+            if via < best {
+                (best, next) = (via, n);
+            }
+        });
+        if let Some(c) = goal.link_cost(current)
+            && c <= best
+        {
+            return Some(());
+        }
+        if next == usize::MAX || g(next) >= here {
+            return None;
+        }
+        current = next;
+    }
+    None
+}
+
+/// The route rule (module docs): `start`, the given points (cell centres or
+/// any-angle vertices), `goal`; repeated points removed, interior points
+/// collinear with their neighbours dropped; then each edge split into equal
+/// pieces of at most `range`.
+pub(crate) fn route(start: Point, via: impl IntoIterator<Item = Point>, goal: Point, range: Real) -> Vec<Point> {
+    let mut corners: Vec<Point> = Vec::with_capacity(64);
+    for p in std::iter::once(start).chain(via).chain(std::iter::once(goal)) {
+        if corners.last() == Some(&p) {
+            continue;
+        }
+        if corners.len() >= 2 {
+            let (a, b) = (corners[corners.len() - 2], corners[corners.len() - 1]);
+            let (u, w) = (b - a, p - b);
+            if u.x * w.y - u.y * w.x == 0.0 && u.dot(&w) > 0.0 {
+                corners.pop();
+            }
+        }
+        corners.push(p);
+    }
+    let mut out = Vec::with_capacity(corners.len() * 2);
+    out.push(start);
+    for w in corners.windows(2) {
+        out.extend(pieces(w[0], w[1], range).map(|(_, b)| b));
+    }
+    out
+}
+
+/// The plan of a request whose start is its goal: the one-point route
+/// `[start]` (as every planner returns), after the request's checks.
+pub(crate) fn one_point(req: &PlanRequest<'_>, checks: &Checks<'_>, watch: &Stopwatch) -> Plan {
+    let stats = PlanStats { iterations: 0, tree_size: 0, collision_checks: checks.count, time_s: watch.elapsed_s() };
+    Plan { route: vec![req.start], stats, tree: None }
+}
+
+/// A min-priority queue of `(key, vertex)` with lazy deletion: callers
+/// push a vertex again when its key improves and skip stale entries when
+/// they pop (the entry's key no longer the vertex's). Keys tie by vertex.
+#[derive(Debug, Default)]
+pub(crate) struct Queue<K: Ord> {
+    heap: BinaryHeap<Reverse<(K, u32)>>,
+}
+
+impl<K: Ord + Copy> Queue<K> {
+    /// Empties the queue, keeping its memory.
+    pub(crate) fn clear(&mut self) {
+        self.heap.clear();
+    }
+
+    /// Adds `v` with `key`.
+    pub(crate) fn push(&mut self, key: K, v: usize) {
+        self.heap.push(Reverse((key, v as u32)));
+    }
+
+    /// The smallest entry, without removing it.
+    pub(crate) fn peek(&self) -> Option<(K, usize)> {
+        self.heap.peek().map(|&Reverse((k, v))| (k, v as usize))
+    }
+
+    /// Removes and returns the smallest entry.
+    pub(crate) fn pop(&mut self) -> Option<(K, usize)> {
+        self.heap.pop().map(|Reverse((k, v))| (k, v as usize))
+    }
+}
+
+/// Per-vertex values valid for one search only, reset in O(1) by a stamp
+/// (no per-call clearing of map-sized arrays).
+#[derive(Debug, Default)]
+pub(crate) struct Stamped<T: Copy> {
+    values: Vec<T>,
+    stamps: Vec<u32>,
+    stamp: u32,
+    unset: Option<T>,
+}
+
+impl<T: Copy> Stamped<T> {
+    /// Starts a new search over `n` vertices where every value reads `unset`.
+    pub(crate) fn reset(&mut self, n: usize, unset: T) {
+        if self.values.len() != n || self.stamp == u32::MAX {
+            self.values = vec![unset; n];
+            self.stamps = vec![0; n];
+            self.stamp = 0;
+        }
+        self.stamp += 1;
+        self.unset = Some(unset);
+    }
+
+    /// The value of `v` in this search.
+    #[inline]
+    pub(crate) fn get(&self, v: usize) -> T {
+        if self.stamps[v] == self.stamp { self.values[v] } else { self.unset.expect("reset before use") }
+    }
+
+    /// Whether `v` was set in this search.
+    #[inline]
+    pub(crate) fn is_set(&self, v: usize) -> bool {
+        self.stamps[v] == self.stamp
+    }
+
+    /// Sets the value of `v`.
+    #[inline]
+    pub(crate) fn set(&mut self, v: usize, value: T) {
+        self.stamps[v] = self.stamp;
+        self.values[v] = value;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn diagonal_cost_is_root_two_rounded() {
+        assert_eq!(DIAGONAL, cost_of(std::f64::consts::SQRT_2));
+        assert_eq!(octile((0, 0), (3, 1)), 2 * STRAIGHT + DIAGONAL);
+    }
+
+    #[test]
+    fn route_drops_repeats_and_collinear_centres_and_splits_at_range() {
+        let s = Point::new(0.5, 0.5);
+        let via = [Point::new(0.5, 0.5), Point::new(1.5, 0.5), Point::new(2.5, 0.5), Point::new(3.5, 1.5)];
+        let r = route(s, via, Point::new(3.7, 1.5), 100.0);
+        assert_eq!(r, [s, Point::new(2.5, 0.5), Point::new(3.5, 1.5), Point::new(3.7, 1.5)]);
+        let split = route(s, [], Point::new(10.5, 0.5), 4.0);
+        assert_eq!(split.len(), 4);
+        assert!(split.windows(2).all(|w| (w[1] - w[0]).norm() <= 4.0));
+        assert_eq!(route(s, [s], s, 1.0), [s]);
+    }
+
+    #[test]
+    fn stamped_values_reset_without_clearing() {
+        let mut v = Stamped::default();
+        v.reset(3, INF);
+        v.set(1, 5);
+        assert_eq!((v.get(0), v.get(1)), (INF, 5));
+        v.reset(3, INF);
+        assert_eq!(v.get(1), INF);
+        assert!(!v.is_set(1));
+    }
+}
