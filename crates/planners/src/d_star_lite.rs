@@ -14,7 +14,8 @@
 //!    the start to the graph.
 //! 2. **Initialise** on the first call, and afresh whenever the goal moved
 //!    or the cells are another grid (another identity: a rebuilt checker,
-//!    a new set of tracked movers) or changed next to the goal: every
+//!    a new set of tracked movers) or changed where the goal's links read
+//!    them (within one cell of the goal's link ring): every
 //!    `g = rhs = ∞`, `km = 0`, `rhs(G) = 0`, `G` queued.
 //! 3. Otherwise **repair**: `km += h(s_last, s_start)` (the octile distance
 //!    between the two start cells, plus any drop of the heuristic's offset),
@@ -40,7 +41,9 @@
 //! call touched.
 
 use crate::collision::{GridCells, GridRevision};
-use crate::grid_search::{Endpoint, Graph, INF, Queue, add, canonical_path, grid_of, octile, one_point, route};
+use crate::grid_search::{
+    DIAGONAL, Endpoint, Graph, INF, Queue, add, canonical_path, grid_of, octile, one_point, route,
+};
 use crate::params::{GridParams, Params};
 use crate::planner::{Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo};
 use crate::steer::{Checks, Stopwatch};
@@ -305,7 +308,9 @@ impl DStarLite {
         let goal = Endpoint::new(&graph, &mut checks, req.goal);
         let start = Endpoint::new(&graph, &mut checks, req.start);
         let revision = cells.revision();
-        let fresh = !self.collect_changes(cells, req.goal, (graph.width, graph.height), goal.cell);
+        // The goal's links read the cells up to one beyond their ring.
+        let reach = (goal.offset / DIAGONAL) as usize + 1;
+        let fresh = !self.collect_changes(cells, req.goal, (graph.width, graph.height), goal.cell, reach);
         self.call = self.call.wrapping_add(1).max(1);
         let km = match (&self.kept, fresh) {
             (Some(kept), false) => {
@@ -368,6 +373,7 @@ impl DStarLite {
         goal: Point,
         size: (usize, usize),
         goal_cell: (usize, usize),
+        reach: usize,
     ) -> bool {
         self.changed.clear();
         let Some(kept) = &self.kept else {
@@ -380,7 +386,7 @@ impl DStarLite {
         if !cells.changes_since(kept.revision, &mut |c, r| changed.push((c, r))) {
             return false;
         }
-        !changed.iter().any(|&(c, r)| c.abs_diff(goal_cell.0) <= 1 && r.abs_diff(goal_cell.1) <= 1)
+        !changed.iter().any(|&(c, r)| c.abs_diff(goal_cell.0) <= reach && r.abs_diff(goal_cell.1) <= reach)
     }
 }
 

@@ -21,8 +21,9 @@
 //! edge), by a checked segment to its centre. When that cell is blocked —
 //! the start inside a freshly inflated margin (SPEC §12; the segment out of
 //! the start is then checked with the exact footprint) or a goal whose
-//! cell centre lies too near the map's edge — they join instead every free
-//! 8-neighbour whose centre they reach by a free segment.
+//! cell centre lies too near the map's edge — they join instead the free
+//! cells of the nearest ring around their cell (Chebyshev distance 1, 2, …
+//! up to [`LINK_RINGS`]) whose centres they reach by a free segment.
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -45,6 +46,11 @@ pub(crate) const INF: u64 = u64::MAX / 4;
 /// The 8 moves `(dc, dr)`, straight ones first: the fixed order in which
 /// neighbours are visited and equal-cost ties are broken.
 const MOVES: [(i64, i64); 8] = [(1, 0), (0, 1), (-1, 0), (0, -1), (1, 1), (-1, 1), (-1, -1), (1, -1)];
+
+/// How far (Chebyshev rings of cells) an endpoint whose own cell is blocked
+/// looks for free cells to join: beyond the deepest inflation margin a scan
+/// can lay over a standing robot for the radii the scenarios allow here.
+const LINK_RINGS: usize = 8;
 
 /// A length in cells as a cost, rounded to the nearest unit.
 pub(crate) fn cost_of(length: Real) -> u64 {
@@ -162,11 +168,11 @@ pub(crate) struct Endpoint {
     pub(crate) point: Point,
     /// The cell containing it.
     pub(crate) cell: (usize, usize),
-    /// The vertices it joins with the cost of the segment to each, in
-    /// [`MOVES`] order after its own cell.
+    /// The vertices it joins with the cost of the segment to each: its own
+    /// cell, or the cells of one ring in row-major order.
     pub(crate) links: Vec<(usize, u64)>,
-    /// Subtracted from the octile heuristic toward this endpoint: a diagonal
-    /// move when it joins its neighbours rather than its own cell, so the
+    /// Subtracted from the octile heuristic toward this endpoint: `k`
+    /// diagonal moves when it joins ring `k` rather than its own cell, so the
     /// heuristic still never overestimates.
     pub(crate) offset: u64,
 }
@@ -191,13 +197,19 @@ impl Endpoint {
         if !links.is_empty() {
             return Self { point, cell: (col, row), links, offset: 0 };
         }
-        for &(dc, dr) in &MOVES {
-            let (c, r) = (col as i64 + dc, row as i64 + dr);
-            if graph.free(c, r) {
-                join(graph.index(c as usize, r as usize), &mut links);
+        for ring in 1..=LINK_RINGS {
+            let k = ring as i64;
+            for (dc, dr) in (-k..=k).flat_map(|dr| (-k..=k).map(move |dc| (dc, dr))) {
+                let (c, r) = (col as i64 + dc, row as i64 + dr);
+                if dc.abs().max(dr.abs()) == k && graph.free(c, r) {
+                    join(graph.index(c as usize, r as usize), &mut links);
+                }
+            }
+            if !links.is_empty() {
+                return Self { point, cell: (col, row), links, offset: DIAGONAL * ring as u64 };
             }
         }
-        Self { point, cell: (col, row), links, offset: DIAGONAL }
+        Self { point, cell: (col, row), links, offset: 0 }
     }
 
     /// The octile heuristic from vertex `v` to this endpoint, lowered by

@@ -7,11 +7,15 @@ mod support {
     pub(crate) mod grid_checker;
 }
 
+mod grid {
+    mod planners;
+}
+
 use indoorsim_core::{OccupancyGrid, Point, Real};
 use indoorsim_planners::collision::{BruteForceChecker, CheckerKind, CollisionChecker, MapChecker, inflate_grid};
 use indoorsim_planners::{
-    Bounds, Plan, PlanError, PlanRequest, Planner, RrtStar, RrtStarParams, all_planner_names, by_name, planner_names,
-    route_length, variant_names,
+    Bounds, Plan, PlanError, PlanRequest, Planner, RrtStar, RrtStarParams, all_planner_names, by_name,
+    grid_planner_names, planner_names, route_length, variant_names,
 };
 use proptest::prelude::*;
 use rand::SeedableRng;
@@ -241,6 +245,11 @@ fn same_seed_gives_the_identical_route_for_every_planner() {
         reused.plan(&req, &mut rng(7)).unwrap(); // buffers reused from another call
         let b = reused.plan(&req, &mut rng(42)).unwrap();
         assert_eq!(a.route, b.route, "{name}");
+        if name == "d-star-lite" {
+            // It keeps its search: the same request again repairs nothing.
+            assert_eq!(b.stats.iterations, 0);
+            continue;
+        }
         assert_eq!((a.stats.iterations, a.stats.tree_size), (b.stats.iterations, b.stats.tree_size), "{name}");
         assert_eq!(a.stats.collision_checks, b.stats.collision_checks, "{name}");
     }
@@ -269,6 +278,9 @@ impl CollisionChecker for MarginChecker {
     }
     fn segment_free_exact(&self, a: Point, b: Point) -> bool {
         self.exact.segment_free(a, b)
+    }
+    fn grid_cells(&self) -> Option<&dyn indoorsim_planners::collision::GridCells> {
+        self.inflated.grid_cells()
     }
 }
 
@@ -358,8 +370,11 @@ fn issue_13_time_cap_stops_every_planner_with_a_typed_error() {
         let mut req = sealed_request(&checker, u64::MAX);
         req.budget.max_time_s = Some(0.05);
         let err = by_name(name).unwrap().plan(&req, &mut rng(3)).unwrap_err();
+        // A grid search may empty its open list before the cap.
+        let exhausted = grid_planner_names().contains(&name) && matches!(err, PlanError::NoGridRoute { .. });
         assert!(
-            matches!(err, PlanError::TimeLimit { max_time_s, samples } if max_time_s == 0.05 && samples > 0),
+            exhausted
+                || matches!(err, PlanError::TimeLimit { max_time_s, samples } if max_time_s == 0.05 && samples > 0),
             "{name}: {err:?}"
         );
     }

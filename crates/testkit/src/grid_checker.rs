@@ -6,15 +6,22 @@
 //! planners crate's own fast checkers live in its `collision/`.
 
 use indoorsim_core::{Occupancy, OccupancyGrid, Point, Real};
-use indoorsim_planners::collision::{BruteForceChecker, CollisionChecker};
+use indoorsim_planners::collision::{
+    BruteForceChecker, ChangeLog, CollisionChecker, GridCells, GridRevision, inflate_grid,
+};
 
-/// Exact disc-footprint checker over a grid, with a summed-area table.
+/// Exact disc-footprint checker over a grid, with a summed-area table, and
+/// the grid's inflated cells for grid planners.
 #[derive(Debug, Clone)]
 pub struct GridChecker {
     exact: BruteForceChecker,
     /// `(width + 1) × (height + 1)` prefix counts of blocked cells.
     sat: Vec<u32>,
     radius: Real,
+    /// The grid inflated by the radius (SPEC §12), for [`GridCells`].
+    inflated: OccupancyGrid,
+    /// Never written: the grid does not change; it gives the identity.
+    changes: ChangeLog,
 }
 
 impl GridChecker {
@@ -29,7 +36,8 @@ impl GridChecker {
                         - sat[r * (w + 1) + c];
             }
         }
-        Self { exact: BruteForceChecker::new(grid.clone(), radius), sat, radius }
+        let inflated = inflate_grid(grid, radius);
+        Self { exact: BruteForceChecker::new(grid.clone(), radius), sat, radius, inflated, changes: ChangeLog::new() }
     }
 
     /// Blocked cells in columns `c0..=c1`, rows `r0..=r1`.
@@ -52,11 +60,16 @@ impl GridChecker {
         self.count(col0, row0, col1, row1) == 0 || self.exact.segment_free(a, b)
     }
 
-    fn capsule_free(&self, a: Point, b: Point) -> bool {
+    /// Whether the disc at `p` stays inside the map.
+    fn capsule_inside(&self, p: Point) -> bool {
         let r = self.radius;
         let (w, h) = (self.exact.grid().width() as Real, self.exact.grid().height() as Real);
+        p.x - r >= 0.0 && p.y - r >= 0.0 && p.x + r <= w && p.y + r <= h
+    }
+
+    fn capsule_free(&self, a: Point, b: Point) -> bool {
         let finite = a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite();
-        if !finite || a.x.min(b.x) - r < 0.0 || a.y.min(b.y) - r < 0.0 || a.x.max(b.x) + r > w || a.y.max(b.y) + r > h {
+        if !finite || !self.capsule_inside(a) || !self.capsule_inside(b) {
             return false;
         }
         let pieces = ((b - a).norm() / 4.0).ceil().max(1.0) as usize;
@@ -83,5 +96,38 @@ impl CollisionChecker for GridChecker {
 
     fn segment_free(&self, a: Point, b: Point) -> bool {
         self.capsule_free(a, b)
+    }
+
+    fn grid_cells(&self) -> Option<&dyn GridCells> {
+        Some(self)
+    }
+}
+
+/// The inflated cells: a square at distance `>= r` from every occupied
+/// one keeps the exact disc free on the segments the [`GridCells`]
+/// contract names (they run through the interior of free squares).
+impl GridCells for GridChecker {
+    fn width(&self) -> usize {
+        self.inflated.width()
+    }
+
+    fn height(&self) -> usize {
+        self.inflated.height()
+    }
+
+    fn cell_blocked(&self, col: usize, row: usize) -> bool {
+        let centre = Point::new(col as Real + 0.5, row as Real + 0.5);
+        col >= self.width()
+            || row >= self.height()
+            || self.inflated.is_blocked(col, row)
+            || !self.capsule_inside(centre)
+    }
+
+    fn revision(&self) -> GridRevision {
+        self.changes.revision()
+    }
+
+    fn changes_since(&self, since: GridRevision, changed: &mut dyn FnMut(usize, usize)) -> bool {
+        self.changes.changes_since(since, 0, changed)
     }
 }
