@@ -205,8 +205,8 @@ impl<C: CollisionChecker> CollisionChecker for MoverChecker<C> {
 }
 
 /// The static map's cells plus the movers as static discs: a cell is also
-/// blocked when its closed square comes within robot radius + mover radius
-/// + safety margin of a mover's centre (so segments inside free squares keep
+/// blocked when its closed square comes within the sum of the robot radius,
+/// the mover's radius and the safety margin of a mover's centre (so segments inside free squares keep
 /// clear of every mover, as [`CollisionChecker::segment_free`] requires).
 /// The revision's identity pairs the map's with the movers' (a new one per
 /// [`MoverChecker::set_movers`]), so keeping search state across a change
