@@ -186,3 +186,44 @@ fn real_map_scenarios_every_planner_reaches_the_goal_over_30_seeds() {
         }
     }
 }
+
+/// Issue 16: the grid planners reach the goal without collision on A and
+/// B (their searches draw nothing from the seed, so a few runs stand for
+/// the 100 of the release bench the README reports), with the same records
+/// on 1 and 2 threads; D\* Lite's missions on A are A\*'s, control point for
+/// control point (it repairs the kept search to A\*'s canonical route).
+#[test]
+fn grid_planners_reach_the_goal_on_a_and_b_and_d_star_lite_drives_a_star_s_routes() {
+    use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, run_bench};
+    let (a, b) = (PreparedScenario::load("A").unwrap(), PreparedScenario::load("B").unwrap());
+    let planners = indoorsim_planners::grid_planner_names();
+    let spec = BenchSpec {
+        scenarios: vec![&a, &b],
+        planners: planners.iter().map(|n| BenchPlanner::Registry(PlannerChoice::named(*n))).collect(),
+        runs: 3,
+        base_seed: 0,
+    };
+    let one = run_bench(&spec, &BenchOptions::new(1)).unwrap();
+    let two = run_bench(&spec, &BenchOptions::new(2)).unwrap();
+    let mask = |mut r: RunMetrics| {
+        r.planning_time_s = 0.0;
+        r.map_update_time_s = 0.0;
+        r.wall_time_s = 0.0;
+        r
+    };
+    let masked = |runs: &[RunMetrics]| runs.iter().cloned().map(mask).collect::<Vec<_>>();
+    assert_eq!(masked(&one.output.runs), masked(&two.output.runs));
+    for r in &one.output.runs {
+        assert_eq!(r.status, RunStatus::Reached, "{} {} run {}: {r:?}", r.scenario, r.planner, r.run_index);
+        assert_eq!(r.collisions, 0);
+        assert!(r.optimality_ratio.expect("A and B have an optimal path") >= 1.0 - 1e-9);
+    }
+    let on_a = |planner: &'static str| {
+        one.output.runs.iter().filter(move |r| r.scenario == "A" && r.planner == planner).cloned()
+    };
+    for (astar, dstar) in on_a("a-star").zip(on_a("d-star-lite")) {
+        assert!(astar.plans > 1, "A needs replans");
+        let same = |r: &RunMetrics| (r.plans, r.control_points, r.distance, r.rotation_rad, r.mission_time_s);
+        assert_eq!(same(&astar), same(&dstar), "run {}", astar.run_index);
+    }
+}

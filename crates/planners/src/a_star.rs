@@ -51,9 +51,10 @@ use crate::steer::{Checks, Stopwatch};
 pub struct AStar {
     params: GridParams,
     /// Cost to the goal per vertex (the start is vertex `width · height`).
+    /// No closed set: with a consistent heuristic an expanded vertex's cost
+    /// is final, so no relaxation lowers it and its one queue entry whose
+    /// key matches is popped once.
     g: Stamped<u64>,
-    /// Whether a vertex was expanded.
-    closed: Stamped<bool>,
     open: Queue<(u64, u64)>,
     path: Vec<usize>,
 }
@@ -80,7 +81,6 @@ impl AStar {
         let start = Endpoint::new(&graph, &mut checks, req.start);
         let s = graph.len();
         self.g.reset(s + 1, INF);
-        self.closed.reset(s + 1, false);
         self.open.clear();
         let (mut expanded, mut reached) = (0u64, 0usize);
         let heuristic = |v: usize| if v == s { 0 } else { start.heuristic(&graph, v) };
@@ -91,7 +91,7 @@ impl AStar {
             let Some(((_, cost), v)) = self.open.pop() else {
                 return Err(PlanError::NoGridRoute { expanded });
             };
-            if self.closed.get(v) || cost != self.g.get(v) {
+            if cost != self.g.get(v) {
                 continue;
             }
             if v == s {
@@ -100,16 +100,13 @@ impl AStar {
             if watch.out_of_time(&req.budget, expanded) {
                 return Err(Stopwatch::time_limit(&req.budget, expanded));
             }
-            self.closed.set(v, true);
             expanded += 1;
             if let Some(c) = start.link_cost(v) {
                 relax(&mut self.g, &mut self.open, s, add(cost, c), 0, &mut reached);
             }
-            let (g, open, closed) = (&mut self.g, &mut self.open, &self.closed);
-            graph.for_each_move(v, |n, c| {
-                if !closed.get(n) {
-                    relax(g, open, n, add(cost, c), heuristic(n), &mut reached);
-                }
+            let (g, open) = (&mut self.g, &mut self.open);
+            graph.for_each_move_at(v, |n, c, cell| {
+                relax(g, open, n, add(cost, c), start.heuristic_at(cell), &mut reached);
             });
         }
         let g = &self.g;

@@ -87,7 +87,7 @@ mod movers;
 mod parry;
 
 pub use error::CollisionError;
-pub use grid_cells::{ChangeLog, GridCells, GridRevision};
+pub use grid_cells::{BlockedBits, ChangeLog, GridCells, GridRevision};
 pub use grid_dda::GridDda;
 /// The inflation rule of SPEC §12 (re-exported from the core crate).
 pub use indoorsim_core::inflation::inflate_grid;

@@ -325,7 +325,7 @@ impl DStarLite {
         self.repair = Repair { fresh, changed_cells: if fresh { 0 } else { self.changed.len() }, ..Repair::default() };
         let changed = std::mem::take(&mut self.changed);
         let (start_cell, start_offset) = (start.cell, start.offset);
-        let mut search = Search { d: self, graph, start, goal, km };
+        let mut search = Search { d: self, graph: graph.clone(), start, goal, km };
         let (s, t) = (search.s(), search.t());
         if fresh {
             search.d.rhs[t] = 0;

@@ -30,7 +30,7 @@ use std::collections::BinaryHeap;
 
 use indoorsim_core::{Point, Real};
 
-use crate::collision::GridCells;
+use crate::collision::{BlockedBits, GridCells};
 use crate::planner::{Plan, PlanError, PlanRequest, PlanStats, Planner};
 use crate::shortcut::pieces;
 use crate::steer::{Checks, Stopwatch};
@@ -81,9 +81,11 @@ pub(crate) fn grid_of<'a>(planner: &dyn Planner, req: &PlanRequest<'a>) -> Resul
 
 /// The graph over a [`GridCells`] view (module docs); cell `(col, row)` is
 /// vertex `row · width + col`.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub(crate) struct Graph<'a> {
     cells: &'a dyn GridCells,
+    /// The cells as bits, when the view offers them (no call per cell).
+    bits: Option<BlockedBits<'a>>,
     /// Columns.
     pub(crate) width: usize,
     /// Rows.
@@ -93,7 +95,7 @@ pub(crate) struct Graph<'a> {
 impl<'a> Graph<'a> {
     /// The graph of `cells`.
     pub(crate) fn new(cells: &'a dyn GridCells) -> Self {
-        Self { cells, width: cells.width(), height: cells.height() }
+        Self { cells, bits: cells.blocked_bits(), width: cells.width(), height: cells.height() }
     }
 
     /// Number of cell vertices.
@@ -118,24 +120,34 @@ impl<'a> Graph<'a> {
     }
 
     /// Whether cell `(col, row)` (possibly off the grid) is free.
+    #[inline]
     fn free(&self, col: i64, row: i64) -> bool {
-        col >= 0
-            && row >= 0
-            && (col as usize) < self.width
-            && (row as usize) < self.height
-            && !self.cells.cell_blocked(col as usize, row as usize)
+        col >= 0 && row >= 0 && (col as usize) < self.width && (row as usize) < self.height && {
+            let (c, r) = (col as usize, row as usize);
+            match &self.bits {
+                Some(bits) => !bits.is_blocked(c, r),
+                None => !self.cells.cell_blocked(c, r),
+            }
+        }
     }
 
     /// Whether vertex `v`'s cell is free.
     pub(crate) fn is_free(&self, v: usize) -> bool {
         let (c, r) = self.cell(v);
-        !self.cells.cell_blocked(c, r)
+        self.free(c as i64, r as i64)
     }
 
     /// Calls `f(neighbour, cost)` for every move out of the free vertex `v`,
     /// in [`MOVES`] order.
     #[inline]
     pub(crate) fn for_each_move(&self, v: usize, mut f: impl FnMut(usize, u64)) {
+        self.for_each_move_at(v, |n, cost, _| f(n, cost));
+    }
+
+    /// [`Graph::for_each_move`] that also passes the neighbour's cell (no
+    /// division to recover it).
+    #[inline]
+    pub(crate) fn for_each_move_at(&self, v: usize, mut f: impl FnMut(usize, u64, (usize, usize))) {
         let (c, r) = self.cell(v);
         let (c, r) = (c as i64, r as i64);
         let mut straight = [false; 4];
@@ -155,7 +167,8 @@ impl<'a> Graph<'a> {
                 sides && self.free(nc, nr)
             };
             if ok {
-                f(self.index(nc as usize, nr as usize), if k < 4 { STRAIGHT } else { DIAGONAL });
+                let (nc, nr) = (nc as usize, nr as usize);
+                f(self.index(nc, nr), if k < 4 { STRAIGHT } else { DIAGONAL }, (nc, nr));
             }
         }
     }
@@ -215,7 +228,13 @@ impl Endpoint {
     /// The octile heuristic from vertex `v` to this endpoint, lowered by
     /// [`Endpoint::offset`]: consistent with every move and link cost.
     pub(crate) fn heuristic(&self, graph: &Graph<'_>, v: usize) -> u64 {
-        octile(graph.cell(v), self.cell).saturating_sub(self.offset)
+        self.heuristic_at(graph.cell(v))
+    }
+
+    /// [`Endpoint::heuristic`] from cell `(col, row)`.
+    #[inline]
+    pub(crate) fn heuristic_at(&self, cell: (usize, usize)) -> u64 {
+        octile(cell, self.cell).saturating_sub(self.offset)
     }
 
     /// The cost of the link from vertex `v`, if `v` is linked.
@@ -338,11 +357,11 @@ impl<K: Ord + Copy> Queue<K> {
 }
 
 /// Per-vertex values valid for one search only, reset in O(1) by a stamp
-/// (no per-call clearing of map-sized arrays).
+/// (no per-call clearing of map-sized arrays); a value and its stamp share
+/// one slot, so a read is one memory access.
 #[derive(Debug, Default)]
 pub(crate) struct Stamped<T: Copy> {
-    values: Vec<T>,
-    stamps: Vec<u32>,
+    slots: Vec<(u32, T)>,
     stamp: u32,
     unset: Option<T>,
 }
@@ -350,9 +369,8 @@ pub(crate) struct Stamped<T: Copy> {
 impl<T: Copy> Stamped<T> {
     /// Starts a new search over `n` vertices where every value reads `unset`.
     pub(crate) fn reset(&mut self, n: usize, unset: T) {
-        if self.values.len() != n || self.stamp == u32::MAX {
-            self.values = vec![unset; n];
-            self.stamps = vec![0; n];
+        if self.slots.len() != n || self.stamp == u32::MAX {
+            self.slots = vec![(0, unset); n];
             self.stamp = 0;
         }
         self.stamp += 1;
@@ -362,20 +380,20 @@ impl<T: Copy> Stamped<T> {
     /// The value of `v` in this search.
     #[inline]
     pub(crate) fn get(&self, v: usize) -> T {
-        if self.stamps[v] == self.stamp { self.values[v] } else { self.unset.expect("reset before use") }
+        let (stamp, value) = self.slots[v];
+        if stamp == self.stamp { value } else { self.unset.expect("reset before use") }
     }
 
     /// Whether `v` was set in this search.
     #[inline]
     pub(crate) fn is_set(&self, v: usize) -> bool {
-        self.stamps[v] == self.stamp
+        self.slots[v].0 == self.stamp
     }
 
     /// Sets the value of `v`.
     #[inline]
     pub(crate) fn set(&mut self, v: usize, value: T) {
-        self.stamps[v] = self.stamp;
-        self.values[v] = value;
+        self.slots[v] = (self.stamp, value);
     }
 }
 

@@ -58,11 +58,43 @@ pub trait GridCells: Send + Sync + std::fmt::Debug {
     /// The current revision.
     fn revision(&self) -> GridRevision;
 
+    /// The same answers as [`GridCells::cell_blocked`] in a form a search
+    /// can read without a call per cell, when the implementation keeps one
+    /// (the grid walk's bit plane). Default: none.
+    fn blocked_bits(&self) -> Option<BlockedBits<'_>> {
+        None
+    }
+
     /// Calls `changed(col, row)` for every cell whose state changed after
     /// revision `since` (a cell may be listed more than once) and returns
     /// `true`; returns `false`, calling nothing, when `since` is of another
     /// identity or from the future.
     fn changes_since(&self, since: GridRevision, changed: &mut dyn FnMut(usize, usize)) -> bool;
+}
+
+/// Blocked cells as bits (see [`GridCells::blocked_bits`]): cell
+/// `(col, row)` is blocked when bit `col % 64` of
+/// `words[row * words_per_row + col / 64]` is set or it lies outside
+/// `cols × rows` (the cells whose centre keeps the footprint on the map).
+#[derive(Debug, Clone)]
+pub struct BlockedBits<'a> {
+    /// Row-major words, `words_per_row` per row.
+    pub words: &'a [u64],
+    /// Words per row.
+    pub words_per_row: usize,
+    /// The columns whose centres keep the footprint on the map.
+    pub cols: std::ops::Range<usize>,
+    /// The rows whose centres keep the footprint on the map.
+    pub rows: std::ops::Range<usize>,
+}
+
+impl BlockedBits<'_> {
+    /// Whether cell `(col, row)` is blocked.
+    #[inline]
+    pub fn is_blocked(&self, col: usize, row: usize) -> bool {
+        !(self.cols.contains(&col) && self.rows.contains(&row))
+            || self.words[row * self.words_per_row + (col >> 6)] >> (col & 63) & 1 == 1
+    }
 }
 
 /// A fresh grid identity, different from every other one in the process.

@@ -31,7 +31,7 @@ use indoorsim_core::inflation::inflate_grid;
 use indoorsim_core::{Occupancy, Point, Real};
 
 use crate::collision::error::{CollisionError, non_negative};
-use crate::collision::{ChangeLog, CollisionChecker, GridCells, GridRevision};
+use crate::collision::{BlockedBits, ChangeLog, CollisionChecker, GridCells, GridRevision};
 
 /// Side of the coarse blocks, cells (a power of two, so scaling is exact;
 /// see the module docs for the choice).
@@ -323,6 +323,23 @@ impl GridCells for GridDda {
         self.changes.revision()
     }
 
+    /// The row-major plane, with the extent rule as the column and row
+    /// ranges whose centres [`GridDda::inside`] accepts (it is separable).
+    fn blocked_bits(&self) -> Option<BlockedBits<'_>> {
+        let r = self.radius;
+        // `inside`'s test on one axis, at the centre of cell `i`.
+        let span = |n: usize| {
+            let ok = |i: usize| {
+                let x = i as Real + 0.5;
+                x - r >= 0.0 && x + r <= n as Real
+            };
+            let lo = (0..n).find(|&i| ok(i)).unwrap_or(n);
+            lo..(lo..n).rev().find(|&i| ok(i)).map_or(lo, |hi| hi + 1)
+        };
+        let (cols, rows) = (span(self.width), span(self.height));
+        Some(BlockedBits { words: &self.rows.words, words_per_row: self.rows.words_per_line, cols, rows })
+    }
+
     fn changes_since(&self, since: GridRevision, changed: &mut dyn FnMut(usize, usize)) -> bool {
         self.changes.changes_since(since, 0, changed)
     }
@@ -416,6 +433,26 @@ mod tests {
         incremental.mark_blocked(&newly_inflated);
         incremental.mark_blocked(&[(99, 0)]);
         assert_eq!(incremental, GridDda::from_raw(&raw, 1.0).unwrap());
+    }
+
+    #[test]
+    fn blocked_bits_answer_as_cell_blocked_and_logged_changes_are_new_cells() {
+        for radius in [0.0, 0.5, 1.0, 2.5] {
+            let mut checker = GridDda::from_raw(&grid(), radius).unwrap();
+            let mark = checker.revision();
+            checker.mark_blocked(&[(0, 0), (0, 0), (5, 3), (40, 1)]);
+            let bits = checker.blocked_bits().unwrap();
+            for (c, r) in (0..8).flat_map(|c| (0..6).map(move |r| (c, r))) {
+                assert_eq!(bits.is_blocked(c, r), checker.cell_blocked(c, r), "r {radius} cell ({c}, {r})");
+            }
+            let mut changed = Vec::new();
+            assert!(checker.changes_since(mark, &mut |c, r| changed.push((c, r))));
+            let fresh: Vec<_> = [(0, 0), (5, 3)]
+                .into_iter()
+                .filter(|&(c, r)| !inflate_grid(&grid(), radius).is_blocked(c, r))
+                .collect();
+            assert_eq!(changed, fresh, "r {radius}");
+        }
     }
 
     #[test]
