@@ -336,8 +336,12 @@ impl DStarLite {
                 let (c, r) = (col as i64 + dc, row as i64 + dr);
                 if c >= 0 && r >= 0 && (c as usize) < graph.width && (r as usize) < graph.height {
                     let v = graph.index(c as usize, r as usize);
-                    search.d.rhs[v] = search.lookahead(v);
-                    search.update_vertex(v);
+                    // The grid is already in its new state, so one
+                    // recomputation per vertex covers all its changed moves.
+                    if search.d.touched_in[v] != search.d.call {
+                        search.d.rhs[v] = search.lookahead(v);
+                        search.update_vertex(v);
+                    }
                 }
             }
         }

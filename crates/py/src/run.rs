@@ -275,7 +275,8 @@ pub(crate) fn run(
 
 /// The planner names ``run``, ``bench`` and ``plan`` accept: the source
 /// study's four (the default ``bench`` set), then named variants such as
-/// ``rrt+shortcut`` (the inner planner's route, shortcut).
+/// ``rrt+shortcut`` (the inner planner's route, shortcut), then the grid
+/// planners ``a-star``, ``theta-star`` and ``d-star-lite``.
 #[pyfunction]
 pub(crate) fn planners() -> Vec<&'static str> {
     indoorsim_sim::all_planner_names().collect()

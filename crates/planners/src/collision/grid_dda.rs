@@ -324,7 +324,7 @@ impl GridCells for GridDda {
     }
 
     /// The row-major plane, with the extent rule as the column and row
-    /// ranges whose centres [`GridDda::inside`] accepts (it is separable).
+    /// ranges whose centres keep the disc on the map (the test is separable).
     fn blocked_bits(&self) -> Option<BlockedBits<'_>> {
         let r = self.radius;
         // `inside`'s test on one axis, at the centre of cell `i`.

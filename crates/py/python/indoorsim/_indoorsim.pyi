@@ -220,7 +220,7 @@ def run(
     """Run one mission; ``params`` overrides a built-in planner's parameters."""
 
 def planners() -> list[str]:
-    """Planner names: the source study's four (the default ``bench`` set), then ``rrt+shortcut`` etc."""
+    """Planner names: the study's four (the default ``bench`` set), ``rrt+shortcut`` etc., ``a-star`` etc."""
 
 def bench(
     scenarios: Scenario | str | Iterable[Scenario | str],
