@@ -68,7 +68,8 @@ pub(crate) struct BenchArgs {
     /// Missions per planner and scenario (1 to 100000).
     #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..))]
     pub(crate) runs: u64,
-    /// Planners, comma-separated, or `all` (the four of the source study; variants such as rrt+shortcut by name).
+    /// Planners, comma-separated, or `all` (the four of the source study; variants such as rrt+shortcut and the
+    /// grid planners a-star, theta-star, d-star-lite by name).
     #[arg(long, default_value = "all", value_delimiter = ',')]
     pub(crate) planner: Vec<String>,
     /// Base seed; run i uses run_seed(seed, i).
