@@ -62,8 +62,11 @@ pub struct Repair {
     pub changed_cells: usize,
     /// Vertex expansions (pops that changed `g`).
     pub expanded: u64,
-    /// Distinct vertices whose `g`, `rhs` or key the call touched.
+    /// Distinct vertices whose `g` or `rhs` the call recomputed or expanded.
     pub touched: usize,
+    /// Queue entries whose key the start's move (`km`) made stale, popped
+    /// and queued again with their new key without other work.
+    pub rekeyed: u64,
 }
 
 /// The search kept between calls.
@@ -230,6 +233,7 @@ impl Search<'_, '_> {
             if k_old < k_new {
                 self.d.key[u] = k_new;
                 self.d.open.push(k_new, u);
+                self.d.repair.rekeyed += 1;
                 continue;
             }
             self.d.repair.expanded += 1;
