@@ -90,7 +90,8 @@ fn bench_grid_planners(c: &mut Criterion) {
             |(sensing, mut planner, at)| {
                 let plan = planner.plan(&PlanRequest::new(&sensing.checker, at, GOAL, bounds), &mut rng());
                 assert!(!planner.last_repair().fresh);
-                (plan.expect("replan"), sensing)
+                // Returned, so their memory is freed outside the timing.
+                (plan.expect("replan"), sensing, planner)
             },
             BatchSize::LargeInput,
         )
