@@ -310,7 +310,6 @@ fn d_star_lite_repairs_a_local_change_touching_few_vertices() {
             repair.touched,
             fresh.touched
         );
-        eprintln!("{what}: repair {repair:?}, fresh {fresh:?}");
         // The same request again: nothing changed, nothing to expand.
         planner.plan(&req, &mut rng()).unwrap();
         assert_eq!(planner.last_repair().expanded, 0);
