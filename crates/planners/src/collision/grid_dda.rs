@@ -30,8 +30,8 @@
 use indoorsim_core::inflation::inflate_grid;
 use indoorsim_core::{Occupancy, Point, Real};
 
-use crate::collision::CollisionChecker;
 use crate::collision::error::{CollisionError, non_negative};
+use crate::collision::{BlockedBits, ChangeLog, CollisionChecker, GridCells, GridRevision};
 
 /// Side of the coarse blocks, cells (a power of two, so scaling is exact;
 /// see the module docs for the choice).
@@ -95,7 +95,7 @@ impl BitPlane {
 /// let robot = GridDda::from_raw(&raw, 1.0).unwrap();
 /// assert!(!robot.segment_free(Point::new(1.5, 3.0), Point::new(4.5, 3.0)));
 /// ```
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct GridDda {
     width: usize,
     height: usize,
@@ -108,6 +108,17 @@ pub struct GridDda {
     /// cells is; row-major and column-major like the fine planes.
     coarse_rows: BitPlane,
     coarse_cols: BitPlane,
+    /// The cells [`GridDda::mark_blocked`] changed, for [`GridCells`].
+    changes: ChangeLog,
+}
+
+impl PartialEq for GridDda {
+    /// The same map and radius (the change log is history, not state).
+    fn eq(&self, other: &Self) -> bool {
+        (self.width, self.height, self.radius) == (other.width, other.height, other.radius)
+            && (&self.rows, &self.cols, &self.coarse_rows, &self.coarse_cols)
+                == (&other.rows, &other.cols, &other.coarse_rows, &other.coarse_cols)
+    }
 }
 
 impl GridDda {
@@ -143,6 +154,7 @@ impl GridDda {
             cols: BitPlane::new(width, height),
             coarse_rows: BitPlane::new(height.div_ceil(BLOCK), width.div_ceil(BLOCK)),
             coarse_cols: BitPlane::new(width.div_ceil(BLOCK), height.div_ceil(BLOCK)),
+            changes: ChangeLog::new(),
         })
     }
 
@@ -181,11 +193,13 @@ impl GridDda {
     /// Incremental update from an inflated view maintained elsewhere: the
     /// cells `(col, row)` of `inflated_cells` became blocked there (the
     /// local map lists them after each sensing step). Cells outside the grid
-    /// are ignored.
+    /// are ignored. Cells that were free are recorded for
+    /// [`GridCells::changes_since`].
     pub fn mark_blocked(&mut self, inflated_cells: &[(usize, usize)]) {
         for &(col, row) in inflated_cells {
-            if col < self.width && row < self.height {
+            if col < self.width && row < self.height && !self.rows.get(row, col) {
                 self.set_cell(col, row, true);
+                self.changes.record(col, row);
             }
         }
     }
@@ -285,9 +299,59 @@ fn blocked(fine: &BitPlane, coarse: &BitPlane, lines: usize, len: usize, a: (Rea
     })
 }
 
+impl GridCells for GridDda {
+    fn width(&self) -> usize {
+        self.width
+    }
+
+    fn height(&self) -> usize {
+        self.height
+    }
+
+    /// The inflated cell, or a centre whose disc leaves the map: then the
+    /// segments between free centres that [`GridCells`] promises are free
+    /// here (they touch only the closed squares of their free cells, and
+    /// the extent is convex).
+    fn cell_blocked(&self, col: usize, row: usize) -> bool {
+        col >= self.width
+            || row >= self.height
+            || self.rows.get(row, col)
+            || !self.inside(Point::new(col as Real + 0.5, row as Real + 0.5))
+    }
+
+    fn revision(&self) -> GridRevision {
+        self.changes.revision()
+    }
+
+    /// The row-major plane, with the extent rule as the column and row
+    /// ranges whose centres keep the disc on the map (the test is separable).
+    fn blocked_bits(&self) -> Option<BlockedBits<'_>> {
+        let r = self.radius;
+        // `inside`'s test on one axis, at the centre of cell `i`.
+        let span = |n: usize| {
+            let ok = |i: usize| {
+                let x = i as Real + 0.5;
+                x - r >= 0.0 && x + r <= n as Real
+            };
+            let lo = (0..n).find(|&i| ok(i)).unwrap_or(n);
+            lo..(lo..n).rev().find(|&i| ok(i)).map_or(lo, |hi| hi + 1)
+        };
+        let (cols, rows) = (span(self.width), span(self.height));
+        Some(BlockedBits { words: &self.rows.words, words_per_row: self.rows.words_per_line, cols, rows })
+    }
+
+    fn changes_since(&self, since: GridRevision, changed: &mut dyn FnMut(usize, usize)) -> bool {
+        self.changes.changes_since(since, 0, changed)
+    }
+}
+
 impl CollisionChecker for GridDda {
     fn is_free(&self, p: Point) -> bool {
         self.segment_free(p, p)
+    }
+
+    fn grid_cells(&self) -> Option<&dyn GridCells> {
+        Some(self)
     }
 
     fn resolution(&self) -> Real {
@@ -369,6 +433,26 @@ mod tests {
         incremental.mark_blocked(&newly_inflated);
         incremental.mark_blocked(&[(99, 0)]);
         assert_eq!(incremental, GridDda::from_raw(&raw, 1.0).unwrap());
+    }
+
+    #[test]
+    fn blocked_bits_answer_as_cell_blocked_and_logged_changes_are_new_cells() {
+        for radius in [0.0, 0.5, 1.0, 2.5] {
+            let mut checker = GridDda::from_raw(&grid(), radius).unwrap();
+            let mark = checker.revision();
+            checker.mark_blocked(&[(0, 0), (0, 0), (5, 3), (40, 1)]);
+            let bits = checker.blocked_bits().unwrap();
+            for (c, r) in (0..8).flat_map(|c| (0..6).map(move |r| (c, r))) {
+                assert_eq!(bits.is_blocked(c, r), checker.cell_blocked(c, r), "r {radius} cell ({c}, {r})");
+            }
+            let mut changed = Vec::new();
+            assert!(checker.changes_since(mark, &mut |c, r| changed.push((c, r))));
+            let fresh: Vec<_> = [(0, 0), (5, 3)]
+                .into_iter()
+                .filter(|&(c, r)| !inflate_grid(&grid(), radius).is_blocked(c, r))
+                .collect();
+            assert_eq!(changed, fresh, "r {radius}");
+        }
     }
 
     #[test]
