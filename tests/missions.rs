@@ -227,3 +227,47 @@ fn grid_planners_reach_the_goal_on_a_and_b_and_d_star_lite_drives_a_star_s_route
         assert_eq!(same(&astar), same(&dstar), "run {}", astar.run_index);
     }
 }
+
+/// Issue 16: Informed RRT\* reaches the goal without collision on A and B,
+/// with the same records on 1 and 2 threads, and drives shorter than RRT\*
+/// on the same seeds (on average: it refines where shorter routes can be).
+#[test]
+fn informed_rrt_star_reaches_the_goal_on_a_and_b_and_drives_shorter_than_rrt_star() {
+    use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, run_bench};
+    let (a, b) = (PreparedScenario::load("A").unwrap(), PreparedScenario::load("B").unwrap());
+    let spec = BenchSpec {
+        scenarios: vec![&a, &b],
+        planners: ["rrt-star", "informed-rrt-star"].map(|n| BenchPlanner::Registry(PlannerChoice::named(n))).into(),
+        runs: 8,
+        base_seed: 3,
+    };
+    let one = run_bench(&spec, &BenchOptions::new(1)).unwrap();
+    let two = run_bench(&spec, &BenchOptions::new(2)).unwrap();
+    let outcome = |runs: &[RunMetrics]| {
+        runs.iter().map(|r| (r.status, r.plans, r.control_points, r.distance.to_bits())).collect::<Vec<_>>()
+    };
+    assert_eq!(outcome(&one.output.runs), outcome(&two.output.runs));
+    for r in &one.output.runs {
+        assert_eq!(
+            (r.status, r.collisions),
+            (RunStatus::Reached, 0),
+            "{} {} run {}",
+            r.scenario,
+            r.planner,
+            r.run_index
+        );
+    }
+    for scenario in ["A", "B"] {
+        let mean = |planner: &str| {
+            let d: Vec<f64> = one
+                .output
+                .runs
+                .iter()
+                .filter(|r| r.scenario == scenario && r.planner == planner)
+                .map(|r| r.distance)
+                .collect();
+            d.iter().sum::<f64>() / d.len() as f64
+        };
+        assert!(mean("informed-rrt-star") < mean("rrt-star"), "scenario {scenario}");
+    }
+}

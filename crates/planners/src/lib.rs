@@ -55,7 +55,8 @@ pub use planner::{
     route_length,
 };
 pub use registry::{
-    PlannerConfig, PlannerParams, all_planner_names, by_name, grid_planner_names, planner_names, variant_names,
+    PlannerConfig, PlannerParams, all_planner_names, by_name, grid_planner_names, informed_planner_names,
+    planner_names, variant_names,
 };
 pub use rrt::Rrt;
 pub use rrt_connect::RrtConnect;

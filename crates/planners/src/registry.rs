@@ -8,8 +8,8 @@ use serde::Serialize;
 use crate::params::{ParamDoc, Params};
 use crate::planner::{PlanError, Planner};
 use crate::{
-    AStar, DStarLite, GridParams, Rrt, RrtConnect, RrtConnectParams, RrtDynamic, RrtDynamicParams, RrtParams, RrtStar,
-    RrtStarParams, Shortcut, ThetaStar,
+    AStar, DStarLite, GridParams, InformedRrtStar, Rrt, RrtConnect, RrtConnectParams, RrtDynamic, RrtDynamicParams,
+    RrtParams, RrtStar, RrtStarParams, Shortcut, ThetaStar,
 };
 
 /// The algorithm behind a registry name.
@@ -22,6 +22,7 @@ enum Algorithm {
     AStar,
     ThetaStar,
     DStarLite,
+    InformedRrtStar,
 }
 
 /// One registered name: its algorithm, and whether the route is shortcut.
@@ -33,8 +34,9 @@ struct Entry {
 }
 
 /// Every registered name: the source study's four in its order (the
-/// default benchmark set), then the named variants, then the grid planners.
-const ENTRIES: [Entry; 10] = [
+/// default benchmark set), then the named variants, the grid planners and
+/// the informed sampling planners.
+const ENTRIES: [Entry; 11] = [
     Entry { name: "rrt", algorithm: Algorithm::Rrt, shortcut: false },
     Entry { name: "rrt-star", algorithm: Algorithm::RrtStar, shortcut: false },
     Entry { name: "rrt-dynamic", algorithm: Algorithm::RrtDynamic, shortcut: false },
@@ -45,6 +47,7 @@ const ENTRIES: [Entry; 10] = [
     Entry { name: "a-star", algorithm: Algorithm::AStar, shortcut: false },
     Entry { name: "theta-star", algorithm: Algorithm::ThetaStar, shortcut: false },
     Entry { name: "d-star-lite", algorithm: Algorithm::DStarLite, shortcut: false },
+    Entry { name: "informed-rrt-star", algorithm: Algorithm::InformedRrtStar, shortcut: false },
 ];
 
 /// How many of [`ENTRIES`] are the source study's planners.
@@ -52,6 +55,9 @@ const PLANNERS: usize = 4;
 
 /// Where the grid planners start in [`ENTRIES`] (after the variants).
 const GRID: usize = 7;
+
+/// Where the informed sampling planners start in [`ENTRIES`] (after the grid planners).
+const INFORMED: usize = 10;
 
 /// The names of [`ENTRIES`], in order.
 const NAMES: [&str; ENTRIES.len()] = {
@@ -94,15 +100,26 @@ pub fn variant_names() -> &'static [&'static str] {
 /// assert_eq!(indoorsim_planners::grid_planner_names(), ["a-star", "theta-star", "d-star-lite"]);
 /// ```
 pub fn grid_planner_names() -> &'static [&'static str] {
-    &NAMES[GRID..]
+    &NAMES[GRID..INFORMED]
+}
+
+/// The informed sampling planners [`by_name`] also accepts, not benchmarked
+/// unless asked for: RRT* refinements that sample only where a shorter
+/// route can be, the sampling state of the art the field compares with.
+///
+/// ```
+/// assert_eq!(indoorsim_planners::informed_planner_names(), ["informed-rrt-star"]);
+/// ```
+pub fn informed_planner_names() -> &'static [&'static str] {
+    &NAMES[INFORMED..]
 }
 
 /// Every name [`by_name`] accepts: [`planner_names`], [`variant_names`],
-/// then [`grid_planner_names`].
+/// [`grid_planner_names`], then [`informed_planner_names`].
 ///
 /// ```
 /// let names: Vec<_> = indoorsim_planners::all_planner_names().collect();
-/// assert_eq!(names.len(), 10);
+/// assert_eq!(names.len(), 11);
 /// assert!(names.contains(&"rrt-connect+shortcut"));
 /// ```
 pub fn all_planner_names() -> impl Iterator<Item = &'static str> {
@@ -150,6 +167,8 @@ pub enum PlannerParams {
     ThetaStar(GridParams),
     /// D* Lite's (none).
     DStarLite(GridParams),
+    /// Informed RRT*'s (RRT*'s).
+    InformedRrtStar(RrtStarParams),
 }
 
 impl PlannerParams {
@@ -162,6 +181,7 @@ impl PlannerParams {
             Algorithm::AStar => Self::AStar(GridParams::default()),
             Algorithm::ThetaStar => Self::ThetaStar(GridParams::default()),
             Algorithm::DStarLite => Self::DStarLite(GridParams::default()),
+            Algorithm::InformedRrtStar => Self::InformedRrtStar(RrtStarParams::DEFAULT),
         }
     }
 
@@ -169,7 +189,7 @@ impl PlannerParams {
     pub fn describe(&self) -> Vec<ParamDoc> {
         match self {
             Self::Rrt(p) => p.describe(),
-            Self::RrtStar(p) | Self::RrtDynamic(p) => p.describe(),
+            Self::RrtStar(p) | Self::RrtDynamic(p) | Self::InformedRrtStar(p) => p.describe(),
             Self::RrtConnect(p) => p.describe(),
             Self::AStar(p) | Self::ThetaStar(p) | Self::DStarLite(p) => p.describe(),
         }
@@ -178,7 +198,7 @@ impl PlannerParams {
     fn set_text(&mut self, planner: &str, name: &str, text: &str) -> Result<(), PlanError> {
         match self {
             Self::Rrt(p) => p.set_text(planner, name, text),
-            Self::RrtStar(p) | Self::RrtDynamic(p) => p.set_text(planner, name, text),
+            Self::RrtStar(p) | Self::RrtDynamic(p) | Self::InformedRrtStar(p) => p.set_text(planner, name, text),
             Self::RrtConnect(p) => p.set_text(planner, name, text),
             Self::AStar(p) | Self::ThetaStar(p) | Self::DStarLite(p) => p.set_text(planner, name, text),
         }
@@ -252,7 +272,9 @@ impl PlannerConfig {
     pub fn set_goal_bias(&mut self, goal_bias: Real) -> Result<(), PlanError> {
         let field = match &mut self.params {
             PlannerParams::Rrt(p) => &mut p.goal_bias,
-            PlannerParams::RrtStar(p) | PlannerParams::RrtDynamic(p) => &mut p.goal_bias,
+            PlannerParams::RrtStar(p) | PlannerParams::RrtDynamic(p) | PlannerParams::InformedRrtStar(p) => {
+                &mut p.goal_bias
+            }
             PlannerParams::RrtConnect(_)
             | PlannerParams::AStar(_)
             | PlannerParams::ThetaStar(_)
@@ -264,9 +286,11 @@ impl PlannerConfig {
     }
 
     /// Sets the refinement samples of the planners that refine after their
-    /// first solution (RRT*, RRT-Dynamic and RRT*'s variant).
+    /// first solution (RRT*, RRT-Dynamic, Informed RRT* and RRT*'s variant).
     pub fn set_refine_samples(&mut self, refine_samples: u64) {
-        if let PlannerParams::RrtStar(p) | PlannerParams::RrtDynamic(p) = &mut self.params {
+        if let PlannerParams::RrtStar(p) | PlannerParams::RrtDynamic(p) | PlannerParams::InformedRrtStar(p) =
+            &mut self.params
+        {
             p.refine_samples = refine_samples;
         }
     }
@@ -287,6 +311,7 @@ impl PlannerConfig {
             PlannerParams::AStar(p) => Box::new(AStar::with_params(p)),
             PlannerParams::ThetaStar(p) => Box::new(ThetaStar::with_params(p)),
             PlannerParams::DStarLite(p) => Box::new(DStarLite::with_params(p)),
+            PlannerParams::InformedRrtStar(p) => Box::new(InformedRrtStar::with_params(p)),
         };
         if self.shortcut { Box::new(Shortcut::named(inner, self.name)) } else { inner }
     }

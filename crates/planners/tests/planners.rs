@@ -15,7 +15,7 @@ use indoorsim_core::{OccupancyGrid, Point, Real};
 use indoorsim_planners::collision::{BruteForceChecker, CheckerKind, CollisionChecker, MapChecker, inflate_grid};
 use indoorsim_planners::{
     Bounds, Plan, PlanError, PlanRequest, Planner, RrtStar, RrtStarParams, all_planner_names, by_name,
-    grid_planner_names, planner_names, route_length, variant_names,
+    grid_planner_names, informed_planner_names, planner_names, route_length, variant_names,
 };
 use proptest::prelude::*;
 use rand::SeedableRng;
@@ -74,14 +74,17 @@ proptest! {
     fn every_route_is_free_on_the_map_it_was_planned_on(
         cols in 2usize..4, rows in 1usize..3, room in 16usize..36, door in 3usize..6,
         map_seed in 0u64..1000, seed in 0u64..1000,
-        radius_index in 0usize..3, planner_index in 0usize..7, range in 8.0..60.0f64,
+        radius_index in 0usize..3, planner_index in 0usize..8, range in 8.0..60.0f64,
     ) {
         let radius = [0.0, 0.5, 1.0][radius_index];
         let grid = rooms(cols, rows, room, door, map_seed);
         let checker = GridChecker::new(&grid, radius);
         let reference = BruteForceChecker::new(grid.clone(), radius);
         let req = corner_to_corner(&checker, &grid, cols, rows, room, range);
-        let name = all_planner_names().nth(planner_index).unwrap();
+        // The sampling planners: the source study's, their variants, the informed ones.
+        let sampling: Vec<&str> =
+            planner_names().iter().chain(variant_names()).chain(informed_planner_names()).copied().collect();
+        let name = sampling[planner_index];
         let plan = by_name(name).unwrap().plan(&req, &mut rng(seed)).unwrap();
         assert_route_valid(&plan, &req, &reference);
         prop_assert!(plan.stats.iterations <= req.budget.max_samples);

@@ -135,7 +135,7 @@ def test_bench_records_are_ordered_and_summarize() -> None:
 
 def test_grid_planners_are_listed_and_benchmarked_by_name() -> None:
     names = indoorsim.planners()
-    assert names[-3:] == ["a-star", "theta-star", "d-star-lite"]
+    assert names[-4:] == ["a-star", "theta-star", "d-star-lite", "informed-rrt-star"]
     records = indoorsim.bench("B", ["a-star", "d-star-lite"], runs=1, seed=1)
     assert [r["planner"] for r in records] == ["a-star", "d-star-lite"]
     assert all(r["status"] == "reached" and r["collisions"] == 0 for r in records)
