@@ -335,6 +335,14 @@ pub enum PlanError {
         /// The unknown parameter name.
         name: String,
     },
+    /// A planner written outside the workspace (a Python planner) found no
+    /// route and said why; the mission ends `planner_failed`, as for a
+    /// built-in planner's failure.
+    #[error("{message}")]
+    NoRoute {
+        /// The planner's own message.
+        message: String,
+    },
     /// A planner name the registry does not know.
     #[error("unknown planner {name} (known: {known})")]
     UnknownPlanner {

@@ -6,8 +6,8 @@
 //! was wrong" from "the planner gave up".
 
 use indoorsim_sim::{MapError, QueryError, SimError};
-use pyo3::PyErr;
-use pyo3::exceptions::{PyFileNotFoundError, PyRuntimeError, PyValueError};
+use pyo3::exceptions::{PyFileNotFoundError, PyRuntimeError, PyUserWarning, PyValueError};
+use pyo3::prelude::*;
 
 pyo3::create_exception!(
     indoorsim,
@@ -17,6 +17,26 @@ pyo3::create_exception!(
      Raised by planning and mission calls; it is a RuntimeError because the input was \
      valid but the search did not succeed."
 );
+
+pyo3::create_exception!(
+    indoorsim,
+    ScenarioWarning,
+    PyUserWarning,
+    "A scenario runs, but not as safely as it may look (e.g. a point robot, or planner.range + \
+     robot.radius beyond what 1-degree beams resolve): collisions are possible.\n\n\
+     Issued with warnings.warn when a scenario is made or changed; the CLI prints the same text."
+);
+
+/// Issues each of `scenario`'s warnings as a Python `ScenarioWarning`
+/// (through `warnings.warn`, so filters apply; an "error" filter raises).
+pub(crate) fn warn_scenario(py: Python<'_>, scenario: &indoorsim_sim::Scenario) -> PyResult<()> {
+    let category = py.get_type::<ScenarioWarning>();
+    for warning in scenario.warnings() {
+        let message = std::ffi::CString::new(warning.to_string()).unwrap_or_default();
+        PyErr::warn(py, &category, &message, 1)?;
+    }
+    Ok(())
+}
 
 /// Converts a map error into the Python exception a caller expects: every
 /// variant known today describes bad input, so it becomes `ValueError` with

@@ -13,9 +13,11 @@
 //! never links libpython. Its behaviour is tested from Python
 //! (`crates/py/tests`, run by `scripts/test-all`).
 
+mod convert;
 mod errors;
 mod map;
 mod pyplanner;
+mod records;
 mod run;
 mod scenario;
 
@@ -25,13 +27,15 @@ mod _indoorsim {
     use pyo3::prelude::*;
 
     #[pymodule_export]
-    use crate::errors::PlanningError;
+    use crate::errors::{PlanningError, ScenarioWarning};
     #[pymodule_export]
-    use crate::map::{Map, load_map};
+    use crate::map::{_map_from_pickle, Map, load_map};
+    #[pymodule_export]
+    use crate::records::{load_jsonl, save_jsonl};
     #[pymodule_export]
     use crate::run::{RunResult, bench, plan, planners, run, sense, summarize};
     #[pymodule_export]
-    use crate::scenario::{PyScenario, load_scenario, scenario, scenarios};
+    use crate::scenario::{_scenario_from_pickle, PyScenario, load_scenario, scenario, scenarios};
 
     /// Adds the attributes that are not classes or functions.
     #[pymodule_init]

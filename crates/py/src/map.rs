@@ -11,7 +11,7 @@ use numpy::ndarray::{Array2, ArrayView2};
 use numpy::{PyArray2, PyArrayDescrMethods, PyArrayMethods, PyReadonlyArray2, PyUntypedArray, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyBytes, PyDict, PyTuple};
 
 use crate::errors::map_error_to_py;
 
@@ -148,6 +148,16 @@ impl Map {
         Ok(dict)
     }
 
+    /// Pickles as the cell bytes, the shape and the metric reference (one
+    /// copy of the cells each way: about a millisecond for 800 × 600).
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let rebuild = py.import("indoorsim._indoorsim")?.getattr("_map_from_pickle")?;
+        let cells = PyBytes::new(py, self.grid.cells());
+        let args =
+            (cells, self.grid.width(), self.grid.height(), self.resolution(), self.origin()).into_pyobject(py)?;
+        Ok((rebuild, args))
+    }
+
     /// ``Map(width=…, height=…, free=…, occupied=…, unknown=…)``, plus the
     /// resolution and origin when the map has them.
     fn __repr__(&self) -> String {
@@ -244,4 +254,29 @@ fn cells_from_array(cells: &Bound<'_, PyAny>) -> PyResult<(usize, usize, Vec<u8>
 pub(crate) fn load_map(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Map> {
     let grid = py.detach(|| indoorsim_sim::load_map(&path)).map_err(crate::errors::load_error_to_py)?;
     Ok(Map::from_grid(grid))
+}
+
+/// Rebuilds a pickled map (see `Map.__reduce__`): row-major cell bytes of a
+/// `width × height` grid and its optional metric reference, checked as
+/// `Map.from_numpy` checks them.
+#[pyfunction]
+#[pyo3(signature = (cells, width, height, resolution, origin))]
+pub(crate) fn _map_from_pickle(
+    cells: &[u8],
+    width: usize,
+    height: usize,
+    resolution: Option<f64>,
+    origin: Option<(f64, f64, f64)>,
+) -> PyResult<Map> {
+    let georef = georef_from_args(resolution, origin)?;
+    if let Some(value) = cells.iter().find(|&&v| v > CellState::Unknown as u8) {
+        return Err(PyValueError::new_err(format!("pickled map cell value {value} is not 0, 1 or 2")));
+    }
+    let grid = OccupancyGrid::from_cells(width, height, cells.to_vec()).map_err(map_error_to_py)?;
+    Ok(Map {
+        grid: match georef {
+            Some(georef) => grid.with_georef(georef),
+            None => grid,
+        },
+    })
 }

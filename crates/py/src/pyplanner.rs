@@ -8,7 +8,9 @@
 //! planners see). The route it returns is validated: an `(N, 2)` array of
 //! finite floats with N ≥ 2 that starts at the start and ends at the goal;
 //! edges longer than λ are split evenly; every edge is checked with the
-//! request's checker. A failure is stored as a Python exception in the
+//! request's checker. A `PlanningError` the planner raises itself ends the
+//! mission `planner_failed`, as a built-in planner's failure does. Any other
+//! failure is stored as a Python exception in the
 //! shared [`ErrorSlot`] (the planner's own exception with its traceback, a
 //! `ValueError` for a malformed route, [`PlanningError`] for a route that
 //! crosses the map) and reported to the mission as a [`PlanError`]; the
@@ -243,6 +245,11 @@ impl Planner for PyPlanner {
         });
         let route = match result {
             Ok(route) => route,
+            // The planner's own PlanningError is a failure to plan, as a built-in's is.
+            Err(err) if Python::attach(|py| err.is_instance_of::<PlanningError>(py)) => {
+                let message = Python::attach(|py| err.value(py).to_string());
+                return Err(PlanError::NoRoute { message: format!("python planner: {message}") });
+            }
             Err(err) => return Err(self.fail(err, "exception")),
         };
         let route = match validate_route(route, req) {

@@ -12,7 +12,7 @@ use std::time::Duration;
 use indoorsim_sim::sensor::{RangeSensor, Scan, SensorModel};
 use indoorsim_sim::{
     BenchOptions, BenchPlanner, BenchSpec, BuildPlanner, MissionEvent, MissionObserver, Occupancy, PlanQuery,
-    PlannerChoice, Point, Pose, Real, RunMetrics, SimError, run_bench,
+    PlannerChoice, Point, Pose, Real, SimError, TraceDocument, TraceObserver, check_inside, run_bench,
 };
 use numpy::ndarray::{Array1, Array2};
 use numpy::{PyArray1, PyArray2};
@@ -20,9 +20,11 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyList};
 
+use crate::convert::{self, type_name};
 use crate::errors::{PlanningError, query_error_to_py, sim_error_to_py};
 use crate::map::Map;
 use crate::pyplanner::{ErrorSlot, PyPlanner, check_planner_object, planner_object_name};
+use crate::records::{make_records, runs_from_py};
 use crate::scenario::{Prepared, PyScenario};
 
 /// A planner argument: a registry name or a Python object.
@@ -75,11 +77,6 @@ impl PlannerArg {
     }
 }
 
-/// The name of a Python value's type, for messages.
-fn type_name(value: &Bound<'_, PyAny>) -> String {
-    value.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into())
-}
-
 /// Converts a dict of planner parameter overrides (``{"refine_samples":
 /// 0}``) into the `(name, value)` text pairs of [`PlannerChoice::params`],
 /// in the dict's order. Values are ints, floats or strings (the text the
@@ -111,18 +108,22 @@ fn param_pairs(what: &str, params: &Bound<'_, PyAny>) -> PyResult<Vec<(String, S
     Ok(pairs)
 }
 
-/// Collects what `RunResult` exposes beyond the record.
+/// Collects what `RunResult` exposes beyond the record; with `trace`, also
+/// the CLI's `--trace` document (sim's [`TraceObserver`]).
 #[derive(Default)]
 struct Recorder {
-    trace: bool,
+    trace: Option<TraceObserver>,
     poses: Vec<[Real; 3]>,
     routes: Vec<Vec<Point>>,
 }
 
 impl MissionObserver for Recorder {
     fn on_event(&mut self, event: &MissionEvent<'_>) {
+        if let Some(trace) = &mut self.trace {
+            trace.on_event(event);
+        }
         match event {
-            MissionEvent::Moved { segment } if self.trace => {
+            MissionEvent::Moved { segment } if self.trace.is_some() => {
                 let pose = segment.end_pose();
                 self.poses.push([pose.x, pose.y, pose.theta]);
             }
@@ -167,6 +168,11 @@ pub struct RunResult {
     /// ``bool[H, W]`` (``[row, col]``): the cells the robot sensed occupied (not inflated).
     #[pyo3(get)]
     local_map: Py<PyAny>,
+    /// The mission's trace, the document ``indoorsim run --trace`` writes
+    /// (inputs, record, timed poses, routes with their times, sensing poses,
+    /// outcome; ``docs/json-schema.md``) as a dict; ``None`` unless ``trace=True``.
+    #[pyo3(get)]
+    trace: Option<Py<PyAny>>,
 }
 
 #[pymethods]
@@ -229,10 +235,11 @@ pub(crate) fn run(
     py: Python<'_>,
     scenario: &Bound<'_, PyAny>,
     planner: Option<&Bound<'_, PyAny>>,
-    seed: u64,
+    seed: i128,
     trace: bool,
     params: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<RunResult> {
+    let seed = convert::seed(seed)?;
     let prepared = scenario_arg(py, scenario)?;
     let errors: ErrorSlot = Arc::default();
     let mut planner = match planner {
@@ -242,7 +249,7 @@ pub(crate) fn run(
     if let Some(params) = params {
         with_params("params", &mut planner, params)?;
     }
-    let mut recorder = Recorder { trace, ..Recorder::default() };
+    let mut recorder = Recorder { trace: trace.then(TraceObserver::new), ..Recorder::default() };
     let outcome = py.detach(|| {
         let built = planner.build(Some(&prepared), seed)?;
         prepared.prepared.run_planner(built, planner.name(), 0, seed, &mut recorder)
@@ -251,6 +258,14 @@ pub(crate) fn run(
         return Err(err);
     }
     let (record, local) = outcome.map_err(sim_error_to_py)?;
+    let document = recorder
+        .trace
+        .take()
+        .map(|observer| TraceDocument::new(&prepared.prepared, record.clone(), observer.into_trace()).to_json());
+    let trace_dict = match document {
+        Some(text) => Some(py.import("json")?.call_method1("loads", (text,))?.unbind()),
+        None => None,
+    };
     let start = prepared.prepared.scenario().start;
     let trajectory = trace.then(|| {
         let mut flat = vec![start.x, start.y, 0.0];
@@ -270,6 +285,7 @@ pub(crate) fn run(
         trajectory,
         routes: routes.into_any().unbind(),
         local_map: PyArray2::from_owned_array(py, local_map).into_any().unbind(),
+        trace: trace_dict,
     })
 }
 
@@ -285,65 +301,43 @@ pub(crate) fn planners() -> Vec<&'static str> {
 /// ``threads`` threads (``None`` or 0: one per core, as the CLI's
 /// ``--threads 0``) and returns the run records
 /// in the order of ``indoorsim bench --json`` (scenario, planner, run),
-/// run ``i`` seeded ``run_seed(seed, i)``. ``pandas.DataFrame(records)``
-/// turns them into a table.
+/// run ``i`` seeded ``run_seed(seed, i)``, as ``indoorsim.Records``: a list
+/// of dicts (``pandas.DataFrame(records)`` turns it into a table) with the
+/// meta line as ``.meta`` and the summaries as ``.summaries``.
 ///
-/// ``scenarios`` holds ``Scenario`` objects or built-in names; ``planners``
-/// holds registry names or Python planner objects (``None``: the source
-/// study's four built-in planners, not the variants such as
-/// ``rrt+shortcut``). Runs without the GIL; Ctrl-C (``KeyboardInterrupt``) stops the
-/// benchmark after the missions under way, and the first exception of a
-/// Python planner stops it and is raised.
+/// ``scenarios`` is a ``Scenario``, a built-in name, or an iterable of
+/// them; ``planners`` a registry name, a Python planner object, or an
+/// iterable of them (``None``: the source study's four built-in planners,
+/// not the variants such as ``rrt+shortcut``). Runs without the GIL. A
+/// Python planner that raises ``PlanningError`` ends its mission
+/// ``planner_failed``; any other exception of a Python planner stops the
+/// benchmark and is raised. Ctrl-C stops it after the missions under way
+/// and raises ``KeyboardInterrupt`` whose ``records`` attribute holds the
+/// finished runs (``Records``, in order).
 ///
 /// ``params`` maps a built-in planner's name to its overrides, e.g.
 /// ``{"rrt-star": {"refine_samples": 0}}`` (the per-planner dicts are those
 /// of ``run(..., params=...)``); a name that is not among ``planners`` or
 /// names a Python planner, and an unknown parameter or bad value, raise
-/// ``ValueError`` before any mission starts.
+/// ``ValueError`` before any mission starts. A negative ``runs``, ``seed``
+/// or ``threads`` raises ``ValueError`` naming the range.
 #[pyfunction]
 #[pyo3(signature = (scenarios, planners = None, runs = 100, seed = 0, threads = None, params = None))]
 pub(crate) fn bench(
     py: Python<'_>,
     scenarios: &Bound<'_, PyAny>,
     planners: Option<&Bound<'_, PyAny>>,
-    runs: u64,
-    seed: u64,
-    threads: Option<usize>,
+    runs: i128,
+    seed: i128,
+    threads: Option<i128>,
     params: Option<&Bound<'_, PyAny>>,
-) -> PyResult<Py<PyList>> {
-    let scenario_values: Vec<Bound<'_, PyAny>> = if scenarios.extract::<String>().is_ok() {
-        vec![scenarios.clone()]
-    } else {
-        scenarios.try_iter()?.collect::<PyResult<_>>()?
-    };
-    let prepared: Vec<Arc<Prepared>> = scenario_values.iter().map(|s| scenario_arg(py, s)).collect::<PyResult<_>>()?;
+) -> PyResult<Py<PyAny>> {
+    let (runs, seed, threads) = (convert::runs(runs)?, convert::seed(seed)?, convert::threads(threads)?);
+    let prepared = scenario_list(py, scenarios)?;
     let errors: ErrorSlot = Arc::default();
-    let mut planners: Vec<PlannerArg> = match planners {
-        None => indoorsim_sim::planner_names().iter().map(|n| PlannerArg::Named(PlannerChoice::named(*n))).collect(),
-        Some(p) if p.extract::<String>().is_ok() => vec![PlannerArg::extract(p, &errors)?],
-        Some(p) => p.try_iter()?.map(|item| PlannerArg::extract(&item?, &errors)).collect::<PyResult<_>>()?,
-    };
+    let mut planners = planner_list(planners, &errors)?;
     if let Some(params) = params {
-        let by_planner = params.cast::<PyDict>().map_err(|_| {
-            PyTypeError::new_err(format!("params must be a dict of planner name to dict, got {}", type_name(params)))
-        })?;
-        for (name, overrides) in by_planner.iter() {
-            let name: String = name
-                .extract()
-                .map_err(|_| PyTypeError::new_err(format!("params keys must be str, got {}", type_name(&name))))?;
-            let mut matched = false;
-            for planner in planners.iter_mut().filter(|p| p.name() == name) {
-                with_params(&format!("params[{name:?}]"), planner, &overrides)?;
-                matched = true;
-            }
-            if !matched {
-                let names: Vec<&str> = planners.iter().map(PlannerArg::name).collect();
-                return Err(PyValueError::new_err(format!(
-                    "params names planner {name:?}, which is not benchmarked (planners: {})",
-                    names.join(", ")
-                )));
-            }
-        }
+        apply_bench_params(&mut planners, params)?;
     }
     let spec = BenchSpec {
         scenarios: prepared.iter().map(|p| &p.prepared).collect(),
@@ -351,7 +345,7 @@ pub(crate) fn bench(
         runs,
         base_seed: seed,
     };
-    let options = BenchOptions::new(threads.unwrap_or(0)).with_cancel(errors.stop_flag());
+    let options = BenchOptions::new(threads).with_cancel(errors.stop_flag());
     let mut interrupt = None;
     let result = std::thread::scope(|scope| {
         let worker = scope.spawn(|| run_bench(&spec, &options));
@@ -366,22 +360,83 @@ pub(crate) fn bench(
         }
         py.detach(|| worker.join())
     });
+    let report = match result {
+        Ok(report) => report,
+        Err(panic) => std::panic::resume_unwind(panic),
+    };
     if let Some(err) = interrupt {
+        if let Ok(report) = &report {
+            let finished = make_records(py, &report.meta, &report.output.runs, Some(&report.output.summaries))?;
+            err.value(py).setattr("records", finished)?;
+        }
         return Err(err);
     }
     if let Some(err) = errors.take() {
         return Err(err);
     }
-    let report = match result {
-        Ok(result) => result.map_err(sim_error_to_py)?,
-        Err(panic) => std::panic::resume_unwind(panic),
-    };
-    let output = report.output;
-    let list = PyList::empty(py);
-    for record in &output.runs {
-        list.append(to_py_json(py, record)?)?;
+    let report = report.map_err(sim_error_to_py)?;
+    make_records(py, &report.meta, &report.output.runs, Some(&report.output.summaries))
+}
+
+/// The scenarios of a `bench` call: one ``Scenario`` or name, or an iterable of them.
+fn scenario_list(py: Python<'_>, scenarios: &Bound<'_, PyAny>) -> PyResult<Vec<Arc<Prepared>>> {
+    if scenarios.extract::<String>().is_ok() || scenarios.cast::<PyScenario>().is_ok() {
+        return Ok(vec![scenario_arg(py, scenarios)?]);
     }
-    Ok(list.unbind())
+    let iter = scenarios.try_iter().map_err(|_| {
+        PyTypeError::new_err(format!(
+            "scenarios must be a Scenario, a built-in name or an iterable of them, got {}",
+            type_name(scenarios)
+        ))
+    })?;
+    iter.map(|s| scenario_arg(py, &s?)).collect()
+}
+
+/// The planners of a `bench` call: ``None`` (the source study's four), one
+/// name or Python planner, or an iterable of them.
+fn planner_list(planners: Option<&Bound<'_, PyAny>>, errors: &ErrorSlot) -> PyResult<Vec<PlannerArg>> {
+    match planners {
+        None => {
+            Ok(indoorsim_sim::planner_names().iter().map(|n| PlannerArg::Named(PlannerChoice::named(*n))).collect())
+        }
+        Some(p) if p.extract::<String>().is_ok() || p.hasattr("plan").unwrap_or(false) => {
+            Ok(vec![PlannerArg::extract(p, errors)?])
+        }
+        Some(p) => {
+            let iter = p.try_iter().map_err(|_| {
+                PyTypeError::new_err(format!(
+                    "planners must be a planner name, a planner object or an iterable of them, got {}",
+                    type_name(p)
+                ))
+            })?;
+            iter.map(|item| PlannerArg::extract(&item?, errors)).collect()
+        }
+    }
+}
+
+/// Applies `bench`'s ``params`` (planner name → overrides) to `planners`.
+fn apply_bench_params(planners: &mut [PlannerArg], params: &Bound<'_, PyAny>) -> PyResult<()> {
+    let by_planner = params.cast::<PyDict>().map_err(|_| {
+        PyTypeError::new_err(format!("params must be a dict of planner name to dict, got {}", type_name(params)))
+    })?;
+    for (name, overrides) in by_planner.iter() {
+        let name: String = name
+            .extract()
+            .map_err(|_| PyTypeError::new_err(format!("params keys must be str, got {}", type_name(&name))))?;
+        let mut matched = false;
+        for planner in planners.iter_mut().filter(|p| p.name() == name) {
+            with_params(&format!("params[{name:?}]"), planner, &overrides)?;
+            matched = true;
+        }
+        if !matched {
+            let names: Vec<&str> = planners.iter().map(PlannerArg::name).collect();
+            return Err(PyValueError::new_err(format!(
+                "params names planner {name:?}, which is not benchmarked (planners: {})",
+                names.join(", ")
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Summarises run records (dicts as returned by ``bench`` or
@@ -392,14 +447,7 @@ pub(crate) fn bench(
 /// Raises ``ValueError`` for a record that is not a valid run record.
 #[pyfunction]
 pub(crate) fn summarize(py: Python<'_>, records: &Bound<'_, PyAny>) -> PyResult<Py<PyList>> {
-    let json = py.import("json")?;
-    let mut runs = Vec::new();
-    for (i, record) in records.try_iter()?.enumerate() {
-        let text: String = json.call_method1("dumps", (record?,))?.extract()?;
-        let run: RunMetrics = serde_json::from_str(&text)
-            .map_err(|err| PyValueError::new_err(format!("records[{i}] is not a run record: {err}")))?;
-        runs.push(run);
-    }
+    let runs = runs_from_py(py, records)?;
     let summaries = indoorsim_sim::summarize(&runs);
     let list = PyList::empty(py);
     for summary in &summaries {
@@ -425,19 +473,20 @@ pub(crate) fn summarize(py: Python<'_>, records: &Bound<'_, PyAny>) -> PyResult<
 pub(crate) fn plan<'py>(
     py: Python<'py>,
     map: &Map,
-    start: (Real, Real),
-    goal: (Real, Real),
+    start: &Bound<'py, PyAny>,
+    goal: &Bound<'py, PyAny>,
     planner: Option<&Bound<'py, PyAny>>,
-    seed: u64,
+    seed: i128,
     radius: Real,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyDict>)> {
+    let (start, goal) = (convert::point("start", start)?, convert::point("goal", goal)?);
+    let seed = convert::seed(seed)?;
     let errors: ErrorSlot = Arc::default();
     let planner = match planner {
         Some(p) => PlannerArg::extract(p, &errors)?,
         None => PlannerArg::Named(PlannerChoice::named("rrt-connect")),
     };
     let grid = map.grid();
-    let (start, goal) = (Point::new(start.0, start.1), Point::new(goal.0, goal.1));
     let outcome = py.detach(|| {
         let query = PlanQuery::new(grid, start, goal, radius).map_err(query_error_to_py)?;
         let mut built = planner.build(None, seed).map_err(sim_error_to_py)?;
@@ -460,7 +509,7 @@ pub(crate) fn plan<'py>(
 }
 
 /// One 360-reading sweep of the range sensor on ``map`` (unknown cells
-/// block) from ``pose`` = ``(x, y, θ)`` (cells, radians): reading ``i``
+/// block) from ``pose`` = ``(x, y, θ)`` (cells, radians; ``ValueError`` off the map): reading ``i``
 /// looks along ``θ + (i + 1)°`` (reading 359 straight ahead). Returns ``float64[360]`` distances, cells,
 /// ``max_range`` where nothing was hit. ``model`` is ``"beams"`` (exact
 /// rays) or ``"bins"`` (cells binned by bearing).
@@ -469,17 +518,18 @@ pub(crate) fn plan<'py>(
 pub(crate) fn sense<'py>(
     py: Python<'py>,
     map: &Map,
-    pose: (Real, Real, Real),
+    pose: &Bound<'py, PyAny>,
     max_range: Real,
     model: &str,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let model = SensorModel::from_name(model)
         .ok_or_else(|| PyValueError::new_err(format!("model must be \"beams\" or \"bins\", got {model:?}")))?;
-    let (x, y, theta) = pose;
+    let [x, y, theta] = convert::pose("pose", pose)?;
     if !(x.is_finite() && y.is_finite() && theta.is_finite()) {
         return Err(PyValueError::new_err(format!("pose must be finite, got ({x}, {y}, {theta})")));
     }
     let grid = map.grid();
+    check_inside(grid, "pose", Point::new(x, y)).map_err(query_error_to_py)?;
     let distances = py.detach(|| {
         let sensor = RangeSensor::new(grid, max_range, model)?;
         let mut scan = Scan::new();

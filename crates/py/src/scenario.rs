@@ -11,11 +11,13 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use indoorsim_sim::{OccupancyGrid, Point, PreparedScenario, Real, SensorModel, SimError, builtin_scenarios};
+use indoorsim_sim::{OccupancyGrid, PreparedScenario, Real, SensorModel, SimError, builtin_scenarios};
 use pyo3::exceptions::{PyFileNotFoundError, PyValueError};
 use pyo3::prelude::*;
+use pyo3::types::PyTuple;
 
-use crate::errors::sim_error_to_py;
+use crate::convert;
+use crate::errors::{sim_error_to_py, warn_scenario};
 use crate::map::Map;
 
 /// What a mission needs besides the planner: the prepared scenario (world,
@@ -37,7 +39,7 @@ impl Prepared {
 /// parameters, resolved (cells, cells/s, rad/s, seconds) and checked against
 /// its map.
 ///
-/// ``start``, ``goal``, ``robot_radius``, ``robot_speed``,
+/// ``name``, ``map``, ``start``, ``goal``, ``robot_radius``, ``robot_speed``,
 /// ``robot_angular_speed``, ``sensor_range``, ``sensor_model``,
 /// ``planner_range``, ``goal_bias``, ``max_samples`` and ``refine_samples``
 /// can be replaced; the scenario is then re-checked and re-prepared
@@ -54,15 +56,41 @@ impl PyScenario {
         self.inner.prepared.scenario()
     }
 
+    /// Prepares `scenario` on `grid` and issues its warnings.
+    pub(crate) fn prepare(py: Python<'_>, scenario: indoorsim_sim::Scenario, grid: OccupancyGrid) -> PyResult<Self> {
+        let prepared = py.detach(|| Prepared::new(scenario, grid)).map_err(sim_error_to_py)?;
+        warn_scenario(py, prepared.prepared.scenario())?;
+        Ok(Self { inner: Arc::new(prepared) })
+    }
+
     /// Re-prepares a modified copy of the resolved scenario on the same map;
     /// sim checks the new value (its range, and start and goal on the map),
-    /// and the `ValueError` names the Python `attribute` first.
-    fn rebuild(&mut self, attribute: &str, edit: impl FnOnce(&mut indoorsim_sim::Scenario)) -> PyResult<()> {
+    /// and the `ValueError` names the Python `attribute` first. The new
+    /// scenario's warnings are issued.
+    fn rebuild(
+        &mut self,
+        py: Python<'_>,
+        attribute: &str,
+        edit: impl FnOnce(&mut indoorsim_sim::Scenario),
+    ) -> PyResult<()> {
+        let grid = self.inner.prepared.world().grid().clone();
+        self.rebuild_on(py, attribute, grid, edit)
+    }
+
+    /// [`PyScenario::rebuild`] on another map.
+    fn rebuild_on(
+        &mut self,
+        py: Python<'_>,
+        attribute: &str,
+        grid: OccupancyGrid,
+        edit: impl FnOnce(&mut indoorsim_sim::Scenario),
+    ) -> PyResult<()> {
         let mut scenario = self.scenario().clone();
         edit(&mut scenario);
-        let grid = self.inner.prepared.world().grid().clone();
-        let prepared =
-            Prepared::new(scenario, grid).map_err(|err| PyValueError::new_err(format!("{attribute}: {err}")))?;
+        let prepared = py
+            .detach(|| Prepared::new(scenario, grid))
+            .map_err(|err| PyValueError::new_err(format!("{attribute}: {err}")))?;
+        warn_scenario(py, prepared.prepared.scenario())?;
         self.inner = Arc::new(prepared);
         Ok(())
     }
@@ -74,12 +102,63 @@ fn count(attribute: &str, value: i64) -> PyResult<u64> {
         .map_err(|_| PyValueError::new_err(format!("{attribute} must be a non-negative integer, got {value}")))
 }
 
+/// Rebuilds a pickled scenario (see `Scenario.__reduce__`): the canonical
+/// TOML, the file label, the map path and the map.
+#[pyfunction]
+pub(crate) fn _scenario_from_pickle(
+    py: Python<'_>,
+    canonical: &str,
+    file: &str,
+    map_path: std::path::PathBuf,
+    map: &Map,
+) -> PyResult<PyScenario> {
+    let grid = map.grid().clone();
+    let resolution = grid.georef().map(|g| g.resolution);
+    let scenario = indoorsim_sim::Scenario::from_canonical(canonical, file, &map_path, resolution)
+        .map_err(|err| sim_error_to_py(err.into()))?;
+    let prepared = py.detach(|| Prepared::new(scenario, grid)).map_err(sim_error_to_py)?;
+    Ok(PyScenario { inner: Arc::new(prepared) })
+}
+
 #[pymethods]
 impl PyScenario {
-    /// Short name (``"A"``, or the file stem).
+    /// A scenario on ``map`` from ``start`` to ``goal`` (cells, any
+    /// length-2 sequence), named ``name``, for a robot of ``robot_radius``
+    /// cells (0, the default, warns: a point robot can collide), with every
+    /// other value at its default (``scenarios --show``); change them
+    /// through the attributes.
+    ///
+    /// Raises ``ValueError`` for a start or goal outside the map or blocked,
+    /// or a bad name.
+    #[new]
+    #[pyo3(signature = (map, start, goal, *, name = "scenario", robot_radius = 0.0))]
+    fn new(
+        py: Python<'_>,
+        map: &Map,
+        start: &Bound<'_, PyAny>,
+        goal: &Bound<'_, PyAny>,
+        name: &str,
+        robot_radius: Real,
+    ) -> PyResult<Self> {
+        let (start, goal) = (convert::point("start", start)?, convert::point("goal", goal)?);
+        let grid = map.grid().clone();
+        let mut scenario = indoorsim_sim::Scenario::on_map(name, start, goal, grid.georef().map(|g| g.resolution))
+            .map_err(|err| sim_error_to_py(err.into()))?;
+        scenario.robot.radius = robot_radius;
+        Self::prepare(py, scenario, grid)
+    }
+
+    /// Short name (``"A"``, or the file stem): the ``scenario`` of records
+    /// and summaries, so variants of one scenario are told apart by it.
     #[getter]
-    fn name(&self) -> String {
+    fn get_name(&self) -> String {
         self.scenario().name.clone()
+    }
+
+    /// Renames the scenario (non-empty, one line).
+    #[setter]
+    fn set_name(&mut self, py: Python<'_>, name: String) -> PyResult<()> {
+        self.rebuild(py, "name", |s| s.name = name)
     }
 
     /// One-line description.
@@ -97,8 +176,9 @@ impl PyScenario {
 
     /// Replaces the start (cells) and re-checks it against the map.
     #[setter]
-    fn set_start(&mut self, start: (Real, Real)) -> PyResult<()> {
-        self.rebuild("start", |s| s.start = Point::new(start.0, start.1))
+    fn set_start(&mut self, py: Python<'_>, start: &Bound<'_, PyAny>) -> PyResult<()> {
+        let start = convert::point("start", start)?;
+        self.rebuild(py, "start", |s| s.start = start)
     }
 
     /// Goal position ``(x, y)``, cells.
@@ -110,8 +190,9 @@ impl PyScenario {
 
     /// Replaces the goal (cells) and re-checks it against the map.
     #[setter]
-    fn set_goal(&mut self, goal: (Real, Real)) -> PyResult<()> {
-        self.rebuild("goal", |s| s.goal = Point::new(goal.0, goal.1))
+    fn set_goal(&mut self, py: Python<'_>, goal: &Bound<'_, PyAny>) -> PyResult<()> {
+        let goal = convert::point("goal", goal)?;
+        self.rebuild(py, "goal", |s| s.goal = goal)
     }
 
     /// Goal tolerance, cells.
@@ -129,8 +210,8 @@ impl PyScenario {
     /// Replaces the robot radius (cells, finite, >= 0) and re-checks start
     /// and goal with the new footprint.
     #[setter]
-    fn set_robot_radius(&mut self, radius: Real) -> PyResult<()> {
-        self.rebuild("robot_radius", |s| s.robot.radius = radius)
+    fn set_robot_radius(&mut self, py: Python<'_>, radius: Real) -> PyResult<()> {
+        self.rebuild(py, "robot_radius", |s| s.robot.radius = radius)
     }
 
     /// Robot linear speed, cells/s.
@@ -141,8 +222,8 @@ impl PyScenario {
 
     /// Replaces the linear speed (cells/s; its range as in ``scenarios --show``).
     #[setter]
-    fn set_robot_speed(&mut self, speed: Real) -> PyResult<()> {
-        self.rebuild("robot_speed", |s| s.robot.speed = speed)
+    fn set_robot_speed(&mut self, py: Python<'_>, speed: Real) -> PyResult<()> {
+        self.rebuild(py, "robot_speed", |s| s.robot.speed = speed)
     }
 
     /// Robot angular speed turning in place, rad/s.
@@ -153,8 +234,8 @@ impl PyScenario {
 
     /// Replaces the angular speed (rad/s; its range as in ``scenarios --show``).
     #[setter]
-    fn set_robot_angular_speed(&mut self, angular_speed: Real) -> PyResult<()> {
-        self.rebuild("robot_angular_speed", |s| s.robot.angular_speed = angular_speed)
+    fn set_robot_angular_speed(&mut self, py: Python<'_>, angular_speed: Real) -> PyResult<()> {
+        self.rebuild(py, "robot_angular_speed", |s| s.robot.angular_speed = angular_speed)
     }
 
     /// Sensor maximum range, cells.
@@ -165,8 +246,8 @@ impl PyScenario {
 
     /// Replaces the sensor maximum range (cells; its range as in ``scenarios --show``).
     #[setter]
-    fn set_sensor_range(&mut self, range: Real) -> PyResult<()> {
-        self.rebuild("sensor_range", |s| s.sensor.max_range = range)
+    fn set_sensor_range(&mut self, py: Python<'_>, range: Real) -> PyResult<()> {
+        self.rebuild(py, "sensor_range", |s| s.sensor.max_range = range)
     }
 
     /// Sensor model, ``"beams"`` or ``"bins"``.
@@ -177,11 +258,11 @@ impl PyScenario {
 
     /// Replaces the sensor model (``"beams"`` or ``"bins"``).
     #[setter]
-    fn set_sensor_model(&mut self, model: &str) -> PyResult<()> {
+    fn set_sensor_model(&mut self, py: Python<'_>, model: &str) -> PyResult<()> {
         let model = SensorModel::from_name(model).ok_or_else(|| {
             PyValueError::new_err(format!("sensor_model must be \"beams\" or \"bins\", got {model:?}"))
         })?;
-        self.rebuild("sensor_model", |s| s.sensor.model = model)
+        self.rebuild(py, "sensor_model", |s| s.sensor.model = model)
     }
 
     /// Planner edge length λ, cells.
@@ -192,8 +273,8 @@ impl PyScenario {
 
     /// Replaces the planner edge length λ (cells; its range as in ``scenarios --show``).
     #[setter]
-    fn set_planner_range(&mut self, range: Real) -> PyResult<()> {
-        self.rebuild("planner_range", |s| s.planner.range = range)
+    fn set_planner_range(&mut self, py: Python<'_>, range: Real) -> PyResult<()> {
+        self.rebuild(py, "planner_range", |s| s.planner.range = range)
     }
 
     /// Planner goal bias, a probability.
@@ -204,8 +285,8 @@ impl PyScenario {
 
     /// Replaces the goal bias (a probability in ``[0, 1]``).
     #[setter]
-    fn set_goal_bias(&mut self, bias: Real) -> PyResult<()> {
-        self.rebuild("goal_bias", |s| s.planner.goal_bias = bias)
+    fn set_goal_bias(&mut self, py: Python<'_>, bias: Real) -> PyResult<()> {
+        self.rebuild(py, "goal_bias", |s| s.planner.goal_bias = bias)
     }
 
     /// Sample budget per planner call.
@@ -216,9 +297,9 @@ impl PyScenario {
 
     /// Replaces the sample budget per planner call (an integer >= 1).
     #[setter]
-    fn set_max_samples(&mut self, samples: i64) -> PyResult<()> {
+    fn set_max_samples(&mut self, py: Python<'_>, samples: i64) -> PyResult<()> {
         let samples = count("max_samples", samples)?;
-        self.rebuild("max_samples", |s| s.planner.max_samples = samples)
+        self.rebuild(py, "max_samples", |s| s.planner.max_samples = samples)
     }
 
     /// Refinement samples after the first solution (RRT*, RRT-Dynamic).
@@ -229,9 +310,9 @@ impl PyScenario {
 
     /// Replaces the refinement samples after the first solution (an integer >= 0).
     #[setter]
-    fn set_refine_samples(&mut self, samples: i64) -> PyResult<()> {
+    fn set_refine_samples(&mut self, py: Python<'_>, samples: i64) -> PyResult<()> {
         let samples = count("refine_samples", samples)?;
-        self.rebuild("refine_samples", |s| s.planner.refine_samples = samples)
+        self.rebuild(py, "refine_samples", |s| s.planner.refine_samples = samples)
     }
 
     /// Number of moving obstacles.
@@ -242,8 +323,15 @@ impl PyScenario {
 
     /// The scenario's map (a copy of the ground truth).
     #[getter]
-    fn map(&self) -> Map {
+    fn get_map(&self) -> Map {
         Map::from_grid(self.inner.prepared.world().grid().clone())
+    }
+
+    /// Replaces the map; start, goal and movers are re-checked on it.
+    #[setter]
+    fn set_map(&mut self, py: Python<'_>, map: PyRef<'_, Map>) -> PyResult<()> {
+        let grid = map.grid().clone();
+        self.rebuild_on(py, "map", grid, |_| {})
     }
 
     /// Length of the optimal any-angle path on the inflated global map,
@@ -253,9 +341,20 @@ impl PyScenario {
         self.inner.prepared.optimal_length()
     }
 
-    /// The resolved scenario as TOML with every default filled in.
+    /// The resolved scenario as TOML with every default filled in; its
+    /// ``map`` loads back from any directory (a built-in's embedded map as
+    /// ``builtin:NAME``, a file's map by absolute path). A scenario made on
+    /// a map in memory names no map file.
     fn to_toml(&self) -> String {
-        self.scenario().to_toml()
+        self.scenario().to_portable_toml()
+    }
+
+    /// Pickles as the canonical TOML, file label, map path and map.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let s = self.scenario();
+        let rebuild = py.import("indoorsim._indoorsim")?.getattr("_scenario_from_pickle")?;
+        let args = (s.canonical_toml(), s.file.clone(), s.map_path.clone(), self.get_map()).into_pyobject(py)?;
+        Ok((rebuild, args))
     }
 
     /// ``Scenario(name=…, start=(…), goal=(…), robot_radius=…)``.
@@ -284,6 +383,7 @@ fn from_file(path: &Path) -> Result<Prepared, SimError> {
 #[pyfunction]
 pub(crate) fn scenario(py: Python<'_>, name: &str) -> PyResult<PyScenario> {
     let prepared = py.detach(|| builtin(name)).map_err(sim_error_to_py)?;
+    warn_scenario(py, prepared.prepared.scenario())?;
     Ok(PyScenario { inner: Arc::new(prepared) })
 }
 
@@ -297,6 +397,7 @@ pub(crate) fn load_scenario(py: Python<'_>, path: std::path::PathBuf) -> PyResul
         return Err(PyFileNotFoundError::new_err(format!("scenario {}: no such file", path.display())));
     }
     let prepared = py.detach(|| from_file(&path)).map_err(sim_error_to_py)?;
+    warn_scenario(py, prepared.prepared.scenario())?;
     Ok(PyScenario { inner: Arc::new(prepared) })
 }
 

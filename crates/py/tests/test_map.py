@@ -198,7 +198,11 @@ def test_package_exports() -> None:
     assert set(indoorsim.__all__) == {
         "Map",
         "PlanningError",
+        "Records",
         "RunResult",
+        "ScenarioWarning",
+        "load_jsonl",
+        "save_jsonl",
         "Scenario",
         "__version__",
         "bench",

@@ -15,7 +15,7 @@ use indoorsim_planners::{Planner, PlannerConfig};
 use crate::bench::{BenchOptions, BenchOutput, make_jobs, run_jobs};
 use crate::error::SimError;
 use crate::jsonl::{Line, push_line};
-use crate::meta::Meta;
+use crate::meta::{Meta, PlannerMeta, ShardMeta};
 use crate::observer::NoObserver;
 use crate::runner::{PlannerChoice, PreparedScenario};
 
@@ -53,6 +53,15 @@ impl BenchPlanner<'_> {
             Self::Registry(choice) => &choice.name,
             Self::Custom { name, .. } => name,
         }
+    }
+
+    /// The planner as a shard's meta line names it: its name and overrides.
+    fn meta(&self) -> PlannerMeta {
+        let params = match self {
+            Self::Registry(choice) => choice.params.iter().map(|(k, v)| [k.clone(), v.clone()]).collect(),
+            Self::Custom { .. } => Vec::new(),
+        };
+        PlannerMeta { name: self.name().to_string(), params }
     }
 
     /// What builds this planner's missions on `scenario`: a registry
@@ -126,6 +135,54 @@ impl BenchReport {
     }
 }
 
+/// One shard of a benchmark (`bench --shard K/N`, SPEC §13): the runs with
+/// `run_index % count == index`, for every scenario and planner, so `count`
+/// machines share one benchmark and `indoorsim merge` joins their outputs.
+///
+/// ```
+/// use indoorsim_sim::Shard;
+/// let shard: Shard = "1/3".parse().unwrap();
+/// assert_eq!((shard.index, shard.count), (1, 3));
+/// assert!(shard.contains(4) && !shard.contains(3));
+/// assert!("3/3".parse::<Shard>().is_err() && "1".parse::<Shard>().is_err() && "0/0".parse::<Shard>().is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    /// This shard, `0 … count − 1`.
+    pub index: u64,
+    /// How many shards the benchmark is cut into (≥ 1).
+    pub count: u64,
+}
+
+impl Shard {
+    /// Shard `index` of `count`; `index < count` is required.
+    pub fn new(index: u64, count: u64) -> Result<Self, SimError> {
+        if index < count {
+            Ok(Self { index, count })
+        } else {
+            Err(SimError::InvalidShard { value: format!("{index}/{count}") })
+        }
+    }
+
+    /// Whether run `run_index` belongs to this shard.
+    pub fn contains(&self, run_index: u64) -> bool {
+        run_index % self.count == self.index
+    }
+}
+
+impl std::str::FromStr for Shard {
+    type Err = SimError;
+
+    /// `K/N`, e.g. `0/3`.
+    fn from_str(text: &str) -> Result<Self, SimError> {
+        let invalid = || SimError::InvalidShard { value: text.to_string() };
+        let (index, count) = text.split_once('/').ok_or_else(invalid)?;
+        let index = index.trim().parse().map_err(|_| invalid())?;
+        let count = count.trim().parse().map_err(|_| invalid())?;
+        Self::new(index, count).map_err(|_| invalid())
+    }
+}
+
 /// The number of missions `spec` asks for.
 pub fn mission_count(spec: &BenchSpec<'_>) -> u64 {
     spec.scenarios.len() as u64 * spec.planners.len() as u64 * spec.runs
@@ -150,6 +207,32 @@ pub fn mission_count(spec: &BenchSpec<'_>) -> u64 {
 /// assert_eq!(report.meta.threads, 1);
 /// ```
 pub fn run_bench(spec: &BenchSpec<'_>, options: &BenchOptions<'_>) -> Result<BenchReport, SimError> {
+    run_bench_shard(spec, None, options)
+}
+
+/// [`run_bench`] of the runs of `shard` only (all runs for `None`): the
+/// records keep their run indices and seeds, and the meta line records the
+/// shard with the whole benchmark's runs count and planners, so
+/// [`crate::merge_shards`] can check that shards belong together.
+///
+/// ```
+/// use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, PlannerChoice, PreparedScenario, Shard, run_bench_shard};
+/// let b = PreparedScenario::load("B").unwrap();
+/// let spec = BenchSpec {
+///     scenarios: vec![&b],
+///     planners: vec![BenchPlanner::Registry(PlannerChoice::named("rrt-connect"))],
+///     runs: 5,
+///     base_seed: 0,
+/// };
+/// let report = run_bench_shard(&spec, Some(Shard::new(1, 2).unwrap()), &BenchOptions::new(1)).unwrap();
+/// assert_eq!(report.output.runs.iter().map(|r| r.run_index).collect::<Vec<_>>(), [1, 3]);
+/// assert_eq!(report.meta.shard.unwrap().runs, 5);
+/// ```
+pub fn run_bench_shard(
+    spec: &BenchSpec<'_>,
+    shard: Option<Shard>,
+    options: &BenchOptions<'_>,
+) -> Result<BenchReport, SimError> {
     check_runs(spec.runs)?;
     let mut names = HashSet::new();
     for scenario in &spec.scenarios {
@@ -167,13 +250,25 @@ pub fn run_bench(spec: &BenchSpec<'_>, options: &BenchOptions<'_>) -> Result<Ben
         .collect::<Result<Vec<_>, _>>()?;
     let scenario_names: Vec<&str> = spec.scenarios.iter().map(|s| s.scenario().name.as_str()).collect();
     let planner_names: Vec<&str> = spec.planners.iter().map(BenchPlanner::name).collect();
-    let jobs = make_jobs(&scenario_names, &planner_names, spec.runs, spec.base_seed);
+    let mut jobs = make_jobs(&scenario_names, &planner_names, spec.runs, spec.base_seed);
+    if let Some(shard) = shard {
+        jobs.retain(|job| shard.contains(job.run_index));
+        for (index, job) in jobs.iter_mut().enumerate() {
+            job.index = index;
+        }
+    }
     let output = run_jobs(&jobs, options, |job| {
         let scenario = spec.scenarios[job.scenario_index];
         let built = configs[job.scenario_index][job.planner_index].build(job.seed)?;
         Ok(scenario.run_planner(built, &job.planner, job.run_index, job.seed, &mut NoObserver)?.0)
     })?;
-    let meta = Meta::for_scenarios(spec.scenarios.iter().copied(), spec.base_seed, output.threads);
+    let mut meta = Meta::for_scenarios(spec.scenarios.iter().copied(), spec.base_seed, output.threads);
+    meta.shard = shard.map(|shard| ShardMeta {
+        index: shard.index,
+        count: shard.count,
+        runs: spec.runs,
+        planners: spec.planners.iter().map(BenchPlanner::meta).collect(),
+    });
     Ok(BenchReport { meta, output })
 }
 

@@ -190,6 +190,12 @@ pub enum SimError {
         /// The cap, [`crate::benchmark::MAX_RUNS`].
         max: u64,
     },
+    /// A shard that is not `K/N` with `0 <= K < N`.
+    #[error("shard {value}: expected K/N with 0 <= K < N, e.g. 0/3")]
+    InvalidShard {
+        /// The shard as given.
+        value: String,
+    },
     /// A picture could not be drawn or encoded (a bad scale is bad input).
     #[error(transparent)]
     Render(#[from] crate::render::RenderError),

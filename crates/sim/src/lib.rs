@@ -1,11 +1,13 @@
 //! The mission loop, scenarios, metrics and the benchmark runner of indoorsim.
 
 pub mod bench;
+pub mod bench_file;
 pub mod benchmark;
 pub mod error;
 mod font;
 pub mod jsonl;
 pub mod map_info;
+pub mod merge;
 pub mod meta;
 pub mod metrics;
 pub mod mission;
@@ -23,7 +25,10 @@ pub mod summary;
 pub mod trace;
 
 pub use bench::{BenchOptions, BenchOutput, Job, Progress, ProgressFn, make_jobs, run_jobs};
-pub use benchmark::{BenchPlanner, BenchReport, BenchSpec, BuildPlanner, MAX_RUNS, mission_count, run_bench};
+pub use bench_file::{BenchFile, RecordsError};
+pub use benchmark::{
+    BenchPlanner, BenchReport, BenchSpec, BuildPlanner, MAX_RUNS, Shard, mission_count, run_bench, run_bench_shard,
+};
 pub use error::{ScenarioError, SimError};
 /// World-model types the faces (CLI, Python) use, so that they depend on sim alone.
 pub use indoorsim_core::{
@@ -37,22 +42,23 @@ pub use indoorsim_planners::{
 };
 pub use jsonl::{Line, push_line};
 pub use map_info::MapInfo;
-pub use meta::{MapMeta, Meta, MetaSubject, ScenarioMeta};
+pub use merge::merge_shards;
+pub use meta::{MapMeta, Meta, MetaSubject, PlannerMeta, ScenarioMeta, ShardMeta};
 pub use metrics::{CollisionKind, RunMetrics, RunStatus};
 pub use mission::{Mission, MissionConfig, MissionState, MissionTally, Outcome};
 pub use observer::{MissionEvent, MissionObserver, NoObserver};
 pub use optimal::{OptimalError, OptimalPath, VisibilityGraph, optimal_path, optimal_path_length};
 pub use plan_report::{PlanRecord, PlanReport, PlanSpec, PlanSummary, plan_report};
-pub use query::{PlanOutcome, PlanQuery, QueryError};
+pub use query::{PlanOutcome, PlanQuery, QueryError, check_inside};
 pub use render::{
     Beams, Caption, MissionPicture, MissionScene, PictureFormat, RenderError, RenderObserver, render_mission,
     render_mission_picture, render_picture,
 };
 pub use runner::{PlannerChoice, PreparedScenario};
 pub use scenario::{
-    BEAM_RESOLVED_RANGE, BuiltinScenario, DEFAULTS, LimitsSpec, MoverShapeKind, MoverSpec, PlannerSpec, RobotSpec,
-    Scenario, ScenarioDefaults, ScenarioFile, ScenarioRegistry, ScenarioWarning, SensorSpec, builtin_scenarios,
-    fnv1a64,
+    BEAM_RESOLVED_RANGE, BUILTIN_MAP_PREFIX, BuiltinScenario, DEFAULTS, LimitsSpec, MoverShapeKind, MoverSpec,
+    PlannerSpec, RobotSpec, Scenario, ScenarioDefaults, ScenarioFile, ScenarioRegistry, ScenarioWarning, SensorSpec,
+    builtin_scenarios, fnv1a64,
 };
 pub use seed::{StreamId, derive_seed, run_seed, stream_rng};
 pub use summary::{BenchSummary, MetricStats, summarize};

@@ -6,25 +6,30 @@
 //! of a benchmark or a mission, or the map and query of `plan`.
 
 use indoorsim_core::{Occupancy, Point, Real};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::runner::PreparedScenario;
 
-/// The meta line's fields, in output order.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// The meta line's fields, in output order. It reads back from JSON
+/// (`load_jsonl`, `indoorsim merge`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Meta {
     /// The simulator's version (the workspace version).
-    pub version: &'static str,
+    pub version: String,
     /// The git commit the build came from, when it was built in a checkout.
-    pub git_commit: Option<&'static str>,
+    pub git_commit: Option<String>,
     /// What the records are about.
     #[serde(flatten)]
     pub subject: MetaSubject,
     /// The base seed: run `i` uses `run_seed(base_seed, i)`.
     pub base_seed: u64,
+    /// Which shard of a benchmark the records are (`bench --shard K/N`);
+    /// absent for an unsharded run.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<ShardMeta>,
     /// How often each query was repeated (`plan` only; the fastest repeat's
     /// time is kept).
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub repeats: Option<u64>,
     /// Worker threads that ran the missions.
     pub threads: usize,
@@ -33,7 +38,7 @@ pub struct Meta {
 }
 
 /// What a JSON Lines output describes.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum MetaSubject {
     /// Missions on these scenarios (`bench`, `run`).
@@ -55,7 +60,7 @@ pub enum MetaSubject {
 }
 
 /// A scenario as the meta line identifies it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ScenarioMeta {
     /// Scenario name (the records' `scenario`).
     pub name: String,
@@ -81,8 +86,33 @@ impl ScenarioMeta {
     }
 }
 
+/// The part of a sharded benchmark a file holds: the runs with
+/// `run_index % count == index` of `runs` runs of `planners` (SPEC §13
+/// "Sweeps, shards, clusters"). `indoorsim merge` checks that the shards
+/// of one benchmark agree on everything but `index`.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ShardMeta {
+    /// This shard, `0 … count − 1`.
+    pub index: u64,
+    /// How many shards the benchmark was cut into.
+    pub count: u64,
+    /// Runs per (scenario, planner) of the whole benchmark.
+    pub runs: u64,
+    /// The planners benchmarked, in record order, with their parameter overrides.
+    pub planners: Vec<PlannerMeta>,
+}
+
+/// A benchmarked planner as a shard's meta line names it.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct PlannerMeta {
+    /// The name the records carry.
+    pub name: String,
+    /// Its parameter overrides `[key, value]`, in order (the text of `--param`).
+    pub params: Vec<[String; 2]>,
+}
+
 /// A map as the meta line of `plan` identifies it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MapMeta {
     /// The map file as given.
     pub file: String,
@@ -120,10 +150,11 @@ impl Meta {
 
     fn new(subject: MetaSubject, base_seed: u64, repeats: Option<u64>, threads: usize) -> Self {
         Self {
-            version: env!("CARGO_PKG_VERSION"),
-            git_commit: option_env!("INDOORSIM_GIT_COMMIT"),
+            version: env!("CARGO_PKG_VERSION").to_string(),
+            git_commit: option_env!("INDOORSIM_GIT_COMMIT").map(str::to_string),
             subject,
             base_seed,
+            shard: None,
             repeats,
             threads,
             cpu: cpu_model(),

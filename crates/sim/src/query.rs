@@ -95,6 +95,25 @@ pub struct PlanQuery {
     goal: Point,
 }
 
+/// Checks that the point `p` (cells) named `field` lies on `grid`:
+/// [`QueryError::Outside`] otherwise (Python's `sense` uses it for its pose).
+///
+/// ```
+/// use indoorsim_core::{OccupancyGrid, Point};
+/// use indoorsim_sim::query::check_inside;
+/// let grid = OccupancyGrid::from_ascii("....\n....").unwrap();
+/// assert!(check_inside(&grid, "pose", Point::new(3.5, 1.5)).is_ok());
+/// let err = check_inside(&grid, "pose", Point::new(-5.0, 1.5)).unwrap_err();
+/// assert_eq!(err.to_string(), "pose (-5, 1.5) is outside the 4x2 map");
+/// ```
+pub fn check_inside(grid: &OccupancyGrid, field: &'static str, p: Point) -> Result<(), QueryError> {
+    if grid.contains_point(p) {
+        Ok(())
+    } else {
+        Err(QueryError::Outside { field, x: p.x, y: p.y, width: grid.width(), height: grid.height() })
+    }
+}
+
 impl PlanQuery {
     /// Validates `start` and `goal` (cells) against `grid` for a disc robot of
     /// `radius` cells and builds the checker on the whole map.
@@ -124,9 +143,7 @@ impl PlanQuery {
                     expected: "finite coordinates".into(),
                 });
             }
-            if !grid.contains_point(p) {
-                return Err(QueryError::Outside { field, x: p.x, y: p.y, width: grid.width(), height: grid.height() });
-            }
+            check_inside(grid, field, p)?;
             if footprint_blocked(grid, p, radius) {
                 return Err(QueryError::Blocked { field, x: p.x, y: p.y, radius });
             }

@@ -17,7 +17,7 @@ use crate::metrics::RunMetrics;
 use crate::mission::{Mission, MissionConfig};
 use crate::observer::MissionObserver;
 use crate::optimal::optimal_path_length;
-use crate::scenario::{PlannerSpec, Scenario, ScenarioFile, builtin_scenarios};
+use crate::scenario::{BUILTIN_MAP_PREFIX, PlannerSpec, Scenario, ScenarioFile, builtin_scenarios};
 use crate::seed::{StreamId, stream_rng};
 
 /// A planner by name plus `KEY=VALUE` parameter overrides (applied after
@@ -89,10 +89,18 @@ impl PreparedScenario {
     }
 
     /// Prepares the scenario file at `path` on its map (the map path is
-    /// relative to the file).
+    /// relative to the file; `builtin:NAME` is the embedded map of the
+    /// built-in scenario `NAME`, see [`crate::Scenario::to_portable_toml`]).
     pub fn load_file(path: &Path) -> Result<Self, SimError> {
         let file = ScenarioFile::load(path)?;
-        let grid = indoorsim_core::load(file.map_path())?;
+        let grid = match file.config().map.get_ref().strip_prefix(BUILTIN_MAP_PREFIX) {
+            Some(name) => {
+                let builtin = builtin_scenarios().get(name)?;
+                let label = format!("{BUILTIN_MAP_PREFIX}{}/{}", builtin.name(), builtin.map_file());
+                decode_image_bytes(builtin.map_bytes(), label, &LoadOptions::default())?
+            }
+            None => indoorsim_core::load(file.map_path())?,
+        };
         let scenario = file.resolve(grid.georef().map(|g| g.resolution))?;
         Self::new(scenario, grid)
     }
@@ -101,7 +109,7 @@ impl PreparedScenario {
     pub fn load_builtin(name: &str) -> Result<Self, SimError> {
         let builtin = builtin_scenarios().get(name)?;
         let file = builtin.parse()?;
-        let label = format!("builtin:{}/{}", builtin.name(), builtin.map_file());
+        let label = format!("{BUILTIN_MAP_PREFIX}{}/{}", builtin.name(), builtin.map_file());
         let grid = decode_image_bytes(builtin.map_bytes(), label, &LoadOptions::default())?;
         let scenario = file.resolve(grid.georef().map(|g| g.resolution))?;
         Self::new(scenario, grid)

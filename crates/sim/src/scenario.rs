@@ -102,6 +102,16 @@ pub use render::fnv1a64;
 
 use crate::error::ScenarioError;
 
+/// The `map` value that names a built-in scenario's embedded map
+/// (`map = "builtin:A"`), and the file label of a built-in scenario.
+pub const BUILTIN_MAP_PREFIX: &str = "builtin:";
+
+/// The file label prefix of a scenario made on a map in memory ([`Scenario::on_map`]).
+const MEMORY_PREFIX: &str = "memory:";
+
+/// The `map` value of a scenario made on a map in memory: it names no file.
+const MEMORY_MAP: &str = "<map in memory>";
+
 /// The footprint kind of a mover as written in a scenario file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -394,6 +404,72 @@ impl Scenario {
     /// resolving without a resolution gives the same values.
     pub fn to_toml(&self) -> String {
         render::render(self, true)
+    }
+
+    /// [`Scenario::to_toml`] whose `map` key loads back from any directory:
+    /// a built-in's map as `builtin:NAME` (the embedded map), a file's map
+    /// as an absolute path. A scenario made on a map from memory
+    /// ([`Scenario::on_map`]) keeps its label, which names no file.
+    ///
+    /// ```
+    /// use indoorsim_sim::PreparedScenario;
+    /// let a = PreparedScenario::load("A").unwrap();
+    /// assert!(a.scenario().to_portable_toml().contains("map = \"builtin:A\""));
+    /// ```
+    pub fn to_portable_toml(&self) -> String {
+        let map = match self.file.strip_prefix(BUILTIN_MAP_PREFIX) {
+            Some(name) => format!("{BUILTIN_MAP_PREFIX}{name}"),
+            None if self.file.starts_with(MEMORY_PREFIX) => self.map.clone(),
+            None => std::path::absolute(&self.map_path).unwrap_or_else(|_| self.map_path.clone()).display().to_string(),
+        };
+        render::render_with_map(self, &map, true)
+    }
+
+    /// A scenario named `name` from `start` to `goal` (cells) on a map held
+    /// in memory (`map_resolution`: its metres per cell, if any), every other
+    /// value from [`DEFAULTS`]; its file label is `memory:NAME`. Prepare it
+    /// on the map with [`crate::PreparedScenario::new`], which checks the
+    /// placement.
+    ///
+    /// ```
+    /// use indoorsim_sim::{Point, Scenario};
+    /// let s = Scenario::on_map("door", Point::new(1.5, 1.5), Point::new(8.5, 1.5), None).unwrap();
+    /// assert_eq!((s.name.as_str(), s.file.as_str(), s.robot.speed), ("door", "memory:door", 20.0));
+    /// assert!(Scenario::on_map("", Point::new(1.5, 1.5), Point::new(8.5, 1.5), None).is_err());
+    /// ```
+    pub fn on_map(name: &str, start: Point, goal: Point, map_resolution: Option<Real>) -> Result<Self, ScenarioError> {
+        let text = format!(
+            "name = {}\nmap = {}\nstart = {}\ngoal = {}\n",
+            render::string(name),
+            render::string(MEMORY_MAP),
+            render::point(start),
+            render::point(goal)
+        );
+        let file = ScenarioFile::parse_with(&text, format!("{MEMORY_PREFIX}{name}"), None, name.to_string())?;
+        file.resolve(map_resolution)
+    }
+
+    /// The scenario whose [`Scenario::canonical_toml`] is `text`, labelled
+    /// `file` with its map at `map_path` (how a scenario crosses a process
+    /// boundary: the same values, hence the same [`Scenario::hash`]).
+    ///
+    /// ```
+    /// use indoorsim_sim::{PreparedScenario, Scenario};
+    /// let b = PreparedScenario::load("B").unwrap();
+    /// let s = b.scenario();
+    /// let back = Scenario::from_canonical(&s.canonical_toml(), &s.file, &s.map_path, None).unwrap();
+    /// assert_eq!((back.hash(), &back.file, &back.map_path), (s.hash(), &s.file, &s.map_path));
+    /// ```
+    pub fn from_canonical(
+        text: &str,
+        file: &str,
+        map_path: &Path,
+        map_resolution: Option<Real>,
+    ) -> Result<Self, ScenarioError> {
+        let parsed = ScenarioFile::parse_with(text, file.to_string(), None, String::new())?;
+        let mut scenario = parsed.resolve(map_resolution)?;
+        scenario.map_path = map_path.to_path_buf();
+        Ok(scenario)
     }
 
     /// The canonical rendering: [`Scenario::to_toml`] without comments. Its

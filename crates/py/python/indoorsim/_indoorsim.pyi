@@ -1,24 +1,31 @@
 """Type stubs of the native module ``indoorsim._indoorsim`` (checked by mypy.stubtest)."""
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from os import PathLike
 from typing import Any, Protocol, TypeAlias, final
 
 import numpy as np
 import numpy.typing as npt
 
+from indoorsim._records import Records
+
 __all__ = [
     "Map",
     "PlanningError",
     "RunResult",
     "Scenario",
+    "ScenarioWarning",
     "__version__",
+    "_map_from_pickle",
+    "_scenario_from_pickle",
     "bench",
+    "load_jsonl",
     "load_map",
     "load_scenario",
     "plan",
     "planners",
     "run",
+    "save_jsonl",
     "scenario",
     "scenarios",
     "sense",
@@ -30,6 +37,11 @@ __version__: str
 
 class PlanningError(RuntimeError):
     """A planner failed to find a route (budget exhausted, start or goal blocked, ...)."""
+
+class ScenarioWarning(UserWarning):
+    """A scenario runs, but collisions are possible (a point robot, a planner range beyond the beams)."""
+
+_Point: TypeAlias = Sequence[float] | npt.NDArray[np.float64]
 
 @final
 class Map:
@@ -103,9 +115,15 @@ class Scenario:
     attribute for a bad value).
     """
 
+    def __new__(
+        cls, map: Map, start: _Point, goal: _Point, *, name: str = "scenario", robot_radius: float = 0.0
+    ) -> Scenario:
+        """A scenario on ``map`` from ``start`` to ``goal`` with every other value at its default."""
     @property
     def name(self) -> str:
-        """Short name."""
+        """Short name (the ``scenario`` of records)."""
+    @name.setter
+    def name(self, value: str) -> None: ...
     @property
     def description(self) -> str:
         """One-line description."""
@@ -113,12 +131,12 @@ class Scenario:
     def start(self) -> tuple[float, float]:
         """Start ``(x, y)``, cells."""
     @start.setter
-    def start(self, value: tuple[float, float]) -> None: ...
+    def start(self, value: _Point) -> None: ...
     @property
     def goal(self) -> tuple[float, float]:
         """Goal ``(x, y)``, cells."""
     @goal.setter
-    def goal(self, value: tuple[float, float]) -> None: ...
+    def goal(self, value: _Point) -> None: ...
     @property
     def goal_tolerance(self) -> float:
         """Goal tolerance, cells."""
@@ -173,11 +191,13 @@ class Scenario:
     @property
     def map(self) -> Map:
         """The scenario's map (a copy)."""
+    @map.setter
+    def map(self, value: Map) -> None: ...
     @property
     def optimal_length(self) -> float | None:
         """Optimal any-angle path length, cells, or ``None``."""
     def to_toml(self) -> str:
-        """The resolved scenario as TOML."""
+        """The resolved scenario as TOML; its ``map`` loads back from any directory."""
 
 def scenario(name: str) -> Scenario:
     """A built-in scenario by name."""
@@ -207,6 +227,9 @@ class RunResult:
     @property
     def local_map(self) -> npt.NDArray[np.bool_]:
         """``bool[H, W]``: cells sensed occupied."""
+    @property
+    def trace(self) -> dict[str, Any] | None:
+        """The ``indoorsim run --trace`` document when ``trace=True``."""
 
 _ParamValue: TypeAlias = int | float | str
 
@@ -229,7 +252,7 @@ def bench(
     seed: int = 0,
     threads: int | None = None,
     params: dict[str, dict[str, _ParamValue]] | None = None,
-) -> list[dict[str, Any]]:
+) -> Records:
     """Run a benchmark (``threads`` None or 0: one per core); returns run records.
 
     ``params`` maps a built-in planner's name to its parameter overrides.
@@ -240,8 +263,8 @@ def summarize(records: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
 
 def plan(
     map: Map,
-    start: tuple[float, float],
-    goal: tuple[float, float],
+    start: _Point,
+    goal: _Point,
     planner: _Planner | None = None,
     seed: int = 0,
     radius: float = 0.0,
@@ -252,6 +275,19 @@ def plan(
     """
 
 def sense(
-    map: Map, pose: tuple[float, float, float], max_range: float, model: str = "beams"
+    map: Map, pose: Sequence[float] | npt.NDArray[np.float64], max_range: float, model: str = "beams"
 ) -> npt.NDArray[np.float64]:
     """One 360-reading sweep; ``max_range`` where nothing was hit."""
+
+def save_jsonl(
+    path: str | PathLike[str], records: Iterable[dict[str, Any]], meta: dict[str, Any] | None = None
+) -> None:
+    """Write records as ``indoorsim bench --json`` does (meta line, runs, summaries)."""
+
+def load_jsonl(path: str | PathLike[str]) -> Records:
+    """Read benchmark JSON Lines (CLI or ``save_jsonl`` output)."""
+
+def _map_from_pickle(
+    cells: bytes, width: int, height: int, resolution: float | None, origin: tuple[float, float, float] | None
+) -> Map: ...
+def _scenario_from_pickle(canonical: str, file: str, map_path: str | PathLike[str], map: Map) -> Scenario: ...

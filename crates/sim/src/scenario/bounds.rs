@@ -130,6 +130,9 @@ impl super::Scenario {
     /// let text = "map = \"m.png\"\nstart = [1.5, 1.5]\ngoal = [8.5, 1.5]\n";
     /// let mut scenario = ScenarioFile::parse(text, "m.toml").unwrap().resolve(None).unwrap();
     /// assert!(scenario.check_bounds().is_ok());
+    /// scenario.name = "two\nlines".into();
+    /// assert!(scenario.check_bounds().unwrap_err().to_string().contains("name must be one line"));
+    /// scenario.name = "m".into();
     /// scenario.robot.speed = -1.0;
     /// assert_eq!(
     ///     scenario.check_bounds().unwrap_err().to_string(),
@@ -154,6 +157,17 @@ impl super::Scenario {
             ("limits.max_steps", Some(limits.max_steps as Real)),
             ("limits.max_time_s", Some(limits.max_time_s)),
         ];
+        for (field, text, non_empty) in [("name", &self.name, true), ("description", &self.description, false)] {
+            if let Some(expected) = super::resolve::text_problem(text, non_empty) {
+                return Err(ScenarioError::Invalid {
+                    file: self.file.clone(),
+                    line: None,
+                    field: field.to_string(),
+                    expected: expected.to_string(),
+                    value: format!("{text:?}"),
+                });
+            }
+        }
         for (key, value) in values {
             let (Some(value), Some(bound)) = (value, bound_of(key)) else { continue };
             if !bound.accepts(value) {

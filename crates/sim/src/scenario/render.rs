@@ -29,7 +29,7 @@ fn float(v: Real) -> String {
 }
 
 /// A TOML basic string with the required escapes.
-fn string(s: &str) -> String {
+pub(super) fn string(s: &str) -> String {
     let mut out = String::with_capacity(s.len() + 2);
     out.push('"');
     for ch in s.chars() {
@@ -49,7 +49,7 @@ fn string(s: &str) -> String {
     out
 }
 
-fn point(p: Point) -> String {
+pub(super) fn point(p: Point) -> String {
     format!("[{}, {}]", float(p.x), float(p.y))
 }
 
@@ -87,13 +87,18 @@ impl Out {
 
 /// See [`Scenario::to_toml`] (`comments = true`) and [`Scenario::canonical_toml`].
 pub(super) fn render(s: &Scenario, comments: bool) -> String {
+    render_with_map(s, &s.map, comments)
+}
+
+/// [`render`] with `map` as the `map` key's value.
+pub(super) fn render_with_map(s: &Scenario, map: &str, comments: bool) -> String {
     let mut o = Out { text: String::new(), comments, table: String::new() };
     if comments {
         o.text.push_str("# indoorsim scenario, every default filled in (units: cells, cells/s, rad/s, seconds)\n");
     }
     o.line("name", string(&s.name), "short name");
     o.line("description", string(&s.description), "one line");
-    o.line("map", string(&s.map), "relative to this file");
+    o.line("map", string(map), "relative to this file");
     o.line("start", point(s.start), "x (column), y (row), cells");
     o.line("goal", point(s.goal), "x (column), y (row), cells");
     o.line("goal_tolerance", float(s.goal_tolerance), "cells");

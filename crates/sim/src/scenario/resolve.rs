@@ -160,13 +160,10 @@ impl Ctx<'_> {
     /// A one-line text; `name`s must also be non-empty.
     fn text(&self, field: &str, value: &Spanned<String>, non_empty: bool) -> Result<String, ScenarioError> {
         let s = value.get_ref();
-        if non_empty && s.trim().is_empty() {
-            return Err(self.invalid(value.span(), field, "a non-empty string", format!("{s:?}")));
+        match text_problem(s, non_empty) {
+            Some(expected) => Err(self.invalid(value.span(), field, expected, format!("{s:?}"))),
+            None => Ok(s.clone()),
         }
-        if s.chars().any(char::is_control) {
-            return Err(self.invalid(value.span(), field, "one line without control characters", format!("{s:?}")));
-        }
-        Ok(s.clone())
     }
 
     fn mover(&self, index: usize, spanned: &Spanned<MoverConfig>) -> Result<MoverSpec, ScenarioError> {
@@ -337,6 +334,18 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         movers,
         lines,
     })
+}
+
+/// What a text value (`name`, `description`) should be, when `s` is not
+/// that: non-empty (when `non_empty`) and one line without control characters.
+pub(super) fn text_problem(s: &str, non_empty: bool) -> Option<&'static str> {
+    if non_empty && s.trim().is_empty() {
+        Some("a non-empty string")
+    } else if s.chars().any(char::is_control) {
+        Some("one line without control characters")
+    } else {
+        None
+    }
 }
 
 #[cfg(test)]
