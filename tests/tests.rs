@@ -5,4 +5,5 @@ mod maps;
 mod missions;
 mod plot;
 mod render;
+mod shards;
 mod util;

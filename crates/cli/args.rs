@@ -45,6 +45,10 @@ pub(crate) enum Command {
     ///
     /// Example: indoorsim scenarios --show A
     Scenarios(ShowArgs),
+    /// Join the JSON Lines of `bench --shard K/N` for every K into one unsharded run's output.
+    ///
+    /// Example: indoorsim merge shard0.jsonl shard1.jsonl shard2.jsonl -o results.jsonl
+    Merge(MergeArgs),
     /// Inspect or convert a map file.
     ///
     /// Example: indoorsim map info tests/data/real/nav2_depot/depot.yaml
@@ -88,6 +92,20 @@ pub(crate) struct BenchArgs {
     /// Also chart every metric (as `plot --metric all`) into this .png or .svg file.
     #[arg(long, value_name = "FILE")]
     pub(crate) plot: Option<PathBuf>,
+    /// Run only shard K of N: the runs with run_index % N == K (e.g. 0/3); the meta line records
+    /// the shard, and `indoorsim merge` joins the N outputs.
+    #[arg(long, value_name = "K/N")]
+    pub(crate) shard: Option<String>,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct MergeArgs {
+    /// The shards: `bench --shard K/N --json` outputs, one per K, in any order.
+    #[arg(value_name = "SHARD.jsonl", required = true)]
+    pub(crate) shards: Vec<PathBuf>,
+    /// Write the merged JSON Lines to this file (written whole or not at all) instead of stdout.
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    pub(crate) output: Option<PathBuf>,
 }
 
 /// What selects one mission: scenario, planner, seed and parameter overrides.

@@ -2,6 +2,7 @@
 
 pub(crate) mod bench;
 pub(crate) mod map;
+pub(crate) mod merge;
 pub(crate) mod plan;
 pub(crate) mod planners;
 pub(crate) mod plot;

@@ -30,6 +30,7 @@ fn main() -> ExitCode {
         Command::Plan(args) => commands::plan::run(args),
         Command::Planners(args) => commands::planners::run(args),
         Command::Scenarios(args) => commands::scenarios::run(args),
+        Command::Merge(args) => commands::merge::run(args),
         Command::Map(command) => commands::map::run(command),
     };
     match result {

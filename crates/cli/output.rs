@@ -28,6 +28,7 @@ pub(crate) fn exit_code(err: &anyhow::Error) -> u8 {
             || cause.downcast_ref::<SimError>().is_some_and(SimError::is_bad_input)
             || cause.is::<indoorsim_sim::ScenarioError>()
             || cause.is::<indoorsim_sim::MapError>()
+            || cause.is::<indoorsim_sim::RecordsError>()
             || cause.is::<indoorsim_sim::CoreError>()
             || cause.is::<indoorsim_sim::PlanError>()
             || cause.downcast_ref::<QueryError>().is_some_and(|e| !matches!(e, QueryError::Sim(s) if !s.is_bad_input()))

@@ -3,7 +3,7 @@
 use std::io::Write;
 use std::sync::atomic::AtomicBool;
 
-use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, PreparedScenario, mission_count, run_bench};
+use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, PreparedScenario, Shard, mission_count, run_bench_shard};
 
 use super::shared::{load_scenario, planner_choices};
 use crate::args::BenchArgs;
@@ -18,6 +18,7 @@ static CANCEL: AtomicBool = AtomicBool::new(false);
 pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     crate::signals::cancel_on_interrupt(&CANCEL);
     let planners = planner_choices(&args.planner, &args.params.params)?;
+    let shard = args.shard.as_deref().map(str::parse::<Shard>).transpose()?;
     // Check the chart's file name before any mission runs.
     let chart = args.plot.as_deref().map(|path| super::plot::chart_format(path).map(|f| (path, f))).transpose()?;
     let prepared: Vec<PreparedScenario> = args.scenarios.iter().map(|s| load_scenario(s)).collect::<Result<_, _>>()?;
@@ -29,7 +30,11 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
         runs: args.runs,
         base_seed: args.seed,
     };
-    let total = mission_count(&spec);
+    let total = match shard {
+        // Runs K, K + N, … below `runs`.
+        Some(s) => mission_count(&spec) / spec.runs * (spec.runs.saturating_sub(s.index)).div_ceil(s.count),
+        None => mission_count(&spec),
+    };
     let progress = indicatif::ProgressBar::new(total);
     progress.set_style(
         indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} missions {elapsed_precise} (eta {eta})")
@@ -38,7 +43,7 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     let tick = |_: indoorsim_sim::Progress| progress.inc(1);
     let threads = args.threads.map_or(0, |t| t as usize);
     let options = BenchOptions::new(threads).with_progress(&tick).with_cancel(&CANCEL);
-    let report = run_bench(&spec, &options)?;
+    let report = run_bench_shard(&spec, shard, &options)?;
     progress.finish_and_clear();
     let output = &report.output;
     if output.cancelled {

@@ -70,9 +70,9 @@ def test_issue_18_1_bench_takes_one_scenario_or_one_planner_object() -> None:
 def test_issue_18_2_points_are_any_length_2_sequence_or_array() -> None:
     b = indoorsim.scenario("B")
     start = b.start
-    b.start = [start[0], start[1]]  # type: ignore[assignment]
+    b.start = [start[0], start[1]]
     assert b.start == start
-    b.goal = np.array(b.goal)  # type: ignore[assignment]
+    b.goal = np.array(b.goal)
     m = indoorsim.scenario("B").map
     route, _ = indoorsim.plan(m, np.array(start), [b.goal[0], b.goal[1]], seed=1)  # type: ignore[arg-type]
     assert route.shape[1] == 2
@@ -91,7 +91,7 @@ def test_issue_18_2_points_are_any_length_2_sequence_or_array() -> None:
         ({"seed": 2**64}, r"seed must be an integer in \[0, 2\*\*64 - 1\]"),
     ],
 )
-def test_issue_18_3_negative_counts_are_value_errors(kwargs: dict[str, int], pattern: str) -> None:
+def test_issue_18_3_negative_counts_are_value_errors(kwargs: dict[str, Any], pattern: str) -> None:
     with pytest.raises(ValueError, match=pattern):
         indoorsim.bench("B", planners="rrt", **kwargs)
 
@@ -139,6 +139,7 @@ def test_issue_18_5_scenario_names_are_writable_and_recorded() -> None:
     records = indoorsim.bench([a, variant], planners="rrt-connect", runs=2, threads=1)
     assert [r["scenario"] for r in records] == ["A", "A", "A-r2", "A-r2"]
     assert [s["scenario"] for s in indoorsim.summarize(records)] == ["A", "A-r2"]
+    assert records.meta is not None
     assert [s["name"] for s in records.meta["scenarios"]] == ["A", "A-r2"]
     with pytest.raises(ValueError, match="name"):
         variant.name = ""
