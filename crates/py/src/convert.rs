@@ -2,7 +2,7 @@
 //! sequence or 1-d array, and counts and seeds as Python ints whose range
 //! errors are `ValueError`s naming the argument (not `OverflowError`).
 
-use indoorsim_sim::{MAX_RUNS, Point, Real};
+use indoorsim_sim::{MAX_RUNS, Point, Real, Shard};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
@@ -82,4 +82,11 @@ pub(crate) fn threads(value: Option<i128>) -> PyResult<usize> {
         None => Ok(0),
         Some(v) => Ok(int_in("threads", v, 0, usize::MAX as u64, ">= 0")? as usize),
     }
+}
+
+/// A shard `(k, n)`: ints with `0 <= k < n`.
+pub(crate) fn shard((index, count): (i128, i128)) -> PyResult<Shard> {
+    let invalid = || PyValueError::new_err(format!("shard must be (k, n) with 0 <= k < n, got ({index}, {count})"));
+    let (index, count) = (u64::try_from(index).map_err(|_| invalid())?, u64::try_from(count).map_err(|_| invalid())?);
+    Shard::new(index, count).map_err(|_| invalid())
 }

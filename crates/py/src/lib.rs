@@ -31,7 +31,7 @@ mod _indoorsim {
     #[pymodule_export]
     use crate::map::{_map_from_pickle, Map, load_map};
     #[pymodule_export]
-    use crate::records::{load_jsonl, save_jsonl};
+    use crate::records::{load_jsonl, merge, save_jsonl};
     #[pymodule_export]
     use crate::run::{RunResult, bench, plan, planners, run, sense, summarize};
     #[pymodule_export]

@@ -7,7 +7,7 @@
 //! Python's `json` on the other), so keys, key order and float digits are
 //! the CLI's.
 
-use indoorsim_sim::{BenchFile, BenchSummary, Meta, RunMetrics};
+use indoorsim_sim::{BenchFile, BenchSummary, Meta, RunMetrics, merge_shards};
 use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyList;
@@ -104,4 +104,29 @@ pub(crate) fn load_jsonl(py: Python<'_>, path: std::path::PathBuf) -> PyResult<P
     }
     let file = py.detach(|| BenchFile::load(&path)).map_err(|err| PyValueError::new_err(err.to_string()))?;
     make_records(py, &file.meta, &file.runs, Some(&file.summaries))
+}
+
+/// Joins the ``Records`` of every shard ``(k, n)`` of one benchmark
+/// (``bench(..., shard=(k, n))`` or ``load_jsonl`` of ``bench --shard``
+/// output), in any order, into the records of the unsharded benchmark: its
+/// run order, one meta line, summaries recomputed (``indoorsim merge``).
+///
+/// Raises ``ValueError`` naming the meta field when the shards are not parts
+/// of one benchmark, or naming a missing shard or run.
+#[pyfunction]
+pub(crate) fn merge(py: Python<'_>, shards: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+    let mut files = Vec::new();
+    for (i, shard) in shards.try_iter()?.enumerate() {
+        let shard = shard?;
+        let name = format!("shards[{i}]");
+        let meta = match shard.getattr("meta") {
+            Ok(meta) if !meta.is_none() => meta,
+            _ => return Err(PyValueError::new_err(format!("{name} has no meta line (not Records of bench)"))),
+        };
+        let meta: Meta = from_py(py, &meta, &format!("{name}.meta is not a meta line"))?;
+        let runs = runs_from_py(py, &shard)?;
+        files.push((name, BenchFile { meta, runs, summaries: Vec::new() }));
+    }
+    let merged = py.detach(|| merge_shards(&files)).map_err(|err| PyValueError::new_err(err.to_string()))?;
+    make_records(py, &merged.meta, &merged.runs, Some(&merged.summaries))
 }

@@ -6,13 +6,14 @@
 //! are exactly those of `indoorsim bench --json` ([`RunMetrics::KEYS`]).
 
 use std::sync::Arc;
-use std::sync::atomic::Ordering;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Duration;
 
 use indoorsim_sim::sensor::{RangeSensor, Scan, SensorModel};
 use indoorsim_sim::{
     BenchOptions, BenchPlanner, BenchSpec, BuildPlanner, MissionEvent, MissionObserver, Occupancy, PlanQuery,
-    PlannerChoice, Point, Pose, Real, SimError, TraceDocument, TraceObserver, check_inside, run_bench,
+    PlannerChoice, Point, Pose, Real, SimError, TraceDocument, TraceObserver, check_inside, mission_count,
+    run_bench_shard,
 };
 use numpy::ndarray::{Array1, Array2};
 use numpy::{PyArray1, PyArray2};
@@ -321,8 +322,14 @@ pub(crate) fn planners() -> Vec<&'static str> {
 /// names a Python planner, and an unknown parameter or bad value, raise
 /// ``ValueError`` before any mission starts. A negative ``runs``, ``seed``
 /// or ``threads`` raises ``ValueError`` naming the range.
+///
+/// ``shard=(k, n)`` runs only the runs with ``run_index % n == k`` (the
+/// CLI's ``--shard k/n``; ``merge`` joins the shards). ``progress`` is
+/// called as ``progress(done, total)`` on the calling thread as missions
+/// finish (an exception it raises stops the benchmark and propagates).
 #[pyfunction]
-#[pyo3(signature = (scenarios, planners = None, runs = 100, seed = 0, threads = None, params = None))]
+#[pyo3(signature = (scenarios, planners = None, runs = 100, seed = 0, threads = None, params = None, shard = None, progress = None))]
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn bench(
     py: Python<'_>,
     scenarios: &Bound<'_, PyAny>,
@@ -331,8 +338,12 @@ pub(crate) fn bench(
     seed: i128,
     threads: Option<i128>,
     params: Option<&Bound<'_, PyAny>>,
+    shard: Option<(i128, i128)>,
+    progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Py<PyAny>> {
     let (runs, seed, threads) = (convert::runs(runs)?, convert::seed(seed)?, convert::threads(threads)?);
+    let shard = shard.map(convert::shard).transpose()?;
+    let progress = progress.filter(|p| !p.is_none());
     let prepared = scenario_list(py, scenarios)?;
     let errors: ErrorSlot = Arc::default();
     let mut planners = planner_list(planners, &errors)?;
@@ -345,11 +356,36 @@ pub(crate) fn bench(
         runs,
         base_seed: seed,
     };
-    let options = BenchOptions::new(threads).with_cancel(errors.stop_flag());
+    let done = AtomicUsize::new(0);
+    let tick = |_: indoorsim_sim::Progress| {
+        done.fetch_add(1, Ordering::Relaxed);
+    };
+    let options = BenchOptions::new(threads).with_cancel(errors.stop_flag()).with_progress(&tick);
+    let total = match shard {
+        Some(s) => mission_count(&spec) / runs.max(1) * runs.saturating_sub(s.index).div_ceil(s.count),
+        None => mission_count(&spec),
+    };
     let mut interrupt = None;
+    let mut reported = None;
     let result = std::thread::scope(|scope| {
-        let worker = scope.spawn(|| run_bench(&spec, &options));
-        while !worker.is_finished() {
+        let worker = scope.spawn(|| run_bench_shard(&spec, shard, &options));
+        loop {
+            let finished = worker.is_finished();
+            if let Some(callback) = progress
+                && interrupt.is_none()
+            {
+                let now = done.load(Ordering::Relaxed);
+                if reported != Some(now)
+                    && let Err(err) = callback.call1((now, total))
+                {
+                    errors.stop_flag().store(true, Ordering::Relaxed);
+                    interrupt = Some(err);
+                }
+                reported = Some(now);
+            }
+            if finished {
+                break;
+            }
             py.detach(|| std::thread::sleep(Duration::from_millis(20)));
             if interrupt.is_none()
                 && let Err(err) = py.check_signals()

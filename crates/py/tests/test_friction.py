@@ -74,12 +74,12 @@ def test_issue_18_2_points_are_any_length_2_sequence_or_array() -> None:
     assert b.start == start
     b.goal = np.array(b.goal)
     m = indoorsim.scenario("B").map
-    route, _ = indoorsim.plan(m, np.array(start), [b.goal[0], b.goal[1]], seed=1)  # type: ignore[arg-type]
+    route, _ = indoorsim.plan(m, np.array(start), [b.goal[0], b.goal[1]], seed=1)
     assert route.shape[1] == 2
     with pytest.raises(ValueError, match="start must be a point"):
-        b.start = [1.0, 2.0, 3.0]  # type: ignore[assignment]
+        b.start = [1.0, 2.0, 3.0]
     with pytest.raises(ValueError, match="goal must be a point"):
-        indoorsim.plan(m, start, np.zeros((2, 2)), seed=1)  # type: ignore[arg-type]
+        indoorsim.plan(m, start, np.zeros((2, 2)), seed=1)
 
 
 @pytest.mark.parametrize(
@@ -276,7 +276,7 @@ def test_issue_18_10_maps_and_scenarios_pickle() -> None:
 
 def test_issue_18_11_the_readme_documents_the_api() -> None:
     text = (REPO / "crates" / "py" / "README.md").read_text()
-    for name in ["run(", "bench(", "plan(", "sense(", "def plan(self", "save_jsonl(", "pickle"]:
+    for name in ["run(", "bench(", "plan(", "sense(", "def plan(self", "save_jsonl(", "pickle", "executor="]:
         assert name in text, name
     assert "## Python" in (REPO / "README.md").read_text()
 

@@ -54,7 +54,7 @@ def test_from_numpy_copies_the_input(room: npt.NDArray[np.uint8]) -> None:
 def test_cells_is_a_zero_copy_view_owned_by_the_map(room: npt.NDArray[np.uint8]) -> None:
     m = Map.from_numpy(room)
     first, second = m.cells, m.cells
-    assert first.base is m
+    assert first.base is m  # type: ignore[comparison-overlap]
     assert np.shares_memory(first, second)
     assert first.ctypes.data == second.ctypes.data
     assert first.strides == (room.shape[1], 1)
@@ -142,7 +142,7 @@ def test_map_is_immutable(room: npt.NDArray[np.uint8]) -> None:
     with pytest.raises(AttributeError):
         m.cells = room  # type: ignore[misc]
     with pytest.raises(TypeError):
-        Map()  # type: ignore[call-arg]
+        Map()
 
 
 @pytest.mark.parametrize(
@@ -202,6 +202,7 @@ def test_package_exports() -> None:
         "RunResult",
         "ScenarioWarning",
         "load_jsonl",
+        "merge",
         "save_jsonl",
         "Scenario",
         "__version__",

@@ -337,7 +337,7 @@ def test_run_params_override_the_scenario_planner_values() -> None:
     with pytest.raises(ValueError, match="built-in planners only"):
         indoorsim.run("B", planner=StraightLine(), params={"goal_bias": 0.1})
     with pytest.raises(TypeError, match="goal_bias"):
-        indoorsim.run("B", planner="rrt", params={"goal_bias": [0.1]})
+        indoorsim.run("B", planner="rrt", params={"goal_bias": [0.1]})  # type: ignore[dict-item]
 
 
 def test_bench_params_apply_per_planner() -> None:

@@ -15,6 +15,7 @@ method returning a sequence of ``(x, y)`` points from ``start`` to ``goal``;
 blocked). Pass it as ``planner=`` to ``run``, ``bench`` or ``plan``.
 """
 
+from indoorsim._bench import bench
 from indoorsim._indoorsim import (
     Map,
     PlanningError,
@@ -22,10 +23,10 @@ from indoorsim._indoorsim import (
     Scenario,
     ScenarioWarning,
     __version__,
-    bench,
     load_jsonl,
     load_map,
     load_scenario,
+    merge,
     plan,
     planners,
     run,
@@ -49,6 +50,7 @@ __all__ = [
     "load_jsonl",
     "load_map",
     "load_scenario",
+    "merge",
     "plan",
     "planners",
     "run",

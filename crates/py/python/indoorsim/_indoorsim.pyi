@@ -1,6 +1,6 @@
 """Type stubs of the native module ``indoorsim._indoorsim`` (checked by mypy.stubtest)."""
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from os import PathLike
 from typing import Any, Protocol, TypeAlias, final
 
@@ -22,6 +22,7 @@ __all__ = [
     "load_jsonl",
     "load_map",
     "load_scenario",
+    "merge",
     "plan",
     "planners",
     "run",
@@ -252,11 +253,18 @@ def bench(
     seed: int = 0,
     threads: int | None = None,
     params: dict[str, dict[str, _ParamValue]] | None = None,
+    shard: tuple[int, int] | None = None,
+    progress: Callable[[int, int], object] | None = None,
 ) -> Records:
     """Run a benchmark (``threads`` None or 0: one per core); returns run records.
 
-    ``params`` maps a built-in planner's name to its parameter overrides.
+    ``params`` maps a built-in planner's name to its parameter overrides;
+    ``shard=(k, n)`` runs the runs with ``run_index % n == k``; ``progress(done, total)``
+    is called as missions finish.
     """
+
+def merge(shards: Iterable[Records]) -> Records:
+    """Join the records of every shard of one benchmark into the unsharded run's records."""
 
 def summarize(records: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
     """Summaries per (scenario, planner)."""
