@@ -16,6 +16,7 @@
 mod convert;
 mod errors;
 mod map;
+mod picture;
 mod pyplanner;
 mod records;
 mod run;
@@ -30,6 +31,8 @@ mod _indoorsim {
     use crate::errors::{PlanningError, ScenarioWarning};
     #[pymodule_export]
     use crate::map::{_map_from_pickle, Map, load_map};
+    #[pymodule_export]
+    use crate::picture::{plot, render};
     #[pymodule_export]
     use crate::records::{load_jsonl, merge, save_jsonl};
     #[pymodule_export]

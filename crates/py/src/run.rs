@@ -186,7 +186,7 @@ impl RunResult {
 }
 
 /// Resolves a scenario argument: a ``Scenario`` or a built-in name.
-fn scenario_arg(py: Python<'_>, value: &Bound<'_, PyAny>) -> PyResult<Arc<Prepared>> {
+pub(crate) fn scenario_arg(py: Python<'_>, value: &Bound<'_, PyAny>) -> PyResult<Arc<Prepared>> {
     if let Ok(s) = value.cast::<PyScenario>() {
         return Ok(s.borrow().inner.clone());
     }
@@ -212,6 +212,16 @@ fn with_params(what: &str, planner: &mut PlannerArg, params: &Bound<'_, PyAny>) 
             "{what}: parameters apply to built-in planners only, not to the python planner {name:?}"
         ))),
     }
+}
+
+/// The registry planner `name` with the overrides `params` (a dict, as
+/// ``run``'s ``params``).
+pub(crate) fn named_planner(name: &str, params: Option<&Bound<'_, PyAny>>) -> PyResult<PlannerChoice> {
+    let mut choice = PlannerChoice::named(name);
+    if let Some(params) = params.filter(|p| !p.is_none()) {
+        choice.params = param_pairs("params", params)?;
+    }
+    Ok(choice)
 }
 
 /// Runs one mission of ``scenario`` (a ``Scenario`` or a built-in name) with

@@ -3,14 +3,19 @@
 from __future__ import annotations
 
 import multiprocessing
+import subprocess
 from concurrent.futures import Executor, Future, ProcessPoolExecutor
+from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 
 import indoorsim
 
 TIME_KEYS = {"planning_time_s", "map_update_time_s", "wall_time_s"}
+REPO = Path(__file__).resolve().parents[3]
+CLI = ["cargo", "run", "--quiet", "--"]
 PLANNERS = ["rrt", "rrt-connect"]
 
 
@@ -130,3 +135,68 @@ def test_progress_true_draws_a_tqdm_bar(capsys: pytest.CaptureFixture[str]) -> N
     records = indoorsim.bench("B", "rrt", runs=3, threads=1, progress=True)
     assert len(records) == 3
     assert "3/3" in capsys.readouterr().err
+
+
+def test_to_pandas_and_summary_frame(local: indoorsim.Records) -> None:
+    pd = pytest.importorskip("pandas")
+    frame = indoorsim.to_pandas(local)
+    assert isinstance(frame, pd.DataFrame)
+    assert list(frame.columns[:5]) == ["scenario", "planner", "run_index", "seed", "status"]
+    assert len(frame) == len(local)
+    assert frame["seed"].tolist() == [r["seed"] for r in local]
+    summary = indoorsim.summary_frame(local.summaries)
+    assert list(summary.columns[:4]) == ["scenario", "planner", "runs", "success_rate"]
+    assert len(summary) == 4
+    assert summary.loc[0, "plans_mean"] == local.summaries[0]["plans"]["mean"]
+    assert "distance_ratio_ci95" in summary.columns
+    means = (
+        frame[frame["status"] == "reached"].groupby(["scenario", "planner"], sort=False)["distance"].mean()
+    )
+    assert means.tolist() == pytest.approx(summary["distance_mean"].tolist())
+
+
+def test_render_and_plot_share_the_cli_drawing(tmp_path: Path) -> None:
+    png = indoorsim.render("B", planner="rrt", seed=1, scale=0.5)
+    assert png.startswith(b"\x89PNG")
+    rgb = indoorsim.render("B", planner="rrt", seed=1, scale=0.5, format="array")
+    assert rgb.dtype == np.uint8
+    assert rgb.ndim == 3
+    assert rgb.shape[2] == 3
+    assert rgb.shape[1] == 400  # 800 cells x 0.5; the caption and legend go below the map
+    gif = indoorsim.render("B", planner="rrt", seed=1, scale=0.25, format="gif", every=5)
+    assert gif.startswith(b"GIF8")
+    cli = tmp_path / "b.png"
+    out = subprocess.run(
+        [
+            *CLI,
+            "render",
+            "--scenario",
+            "B",
+            "--planner",
+            "rrt",
+            "--seed",
+            "1",
+            "--scale",
+            "0.5",
+            "-o",
+            str(cli),
+        ],
+        cwd=REPO,
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode == 0, out.stderr
+    assert cli.read_bytes() == png
+    records = indoorsim.bench("B", ["rrt", "rrt-connect"], runs=3, threads=1)
+    chart = indoorsim.plot(records)
+    assert chart.startswith(b"\x89PNG")
+    assert indoorsim.plot(records, metric="plans", format="svg").startswith(b"<svg")
+    path = tmp_path / "b.jsonl"
+    indoorsim.save_jsonl(path, records)
+    plotted = subprocess.run([*CLI, "plot", path, "-o", tmp_path / "c.png"], cwd=REPO, capture_output=True)
+    assert plotted.returncode == 0
+    assert (tmp_path / "c.png").read_bytes() == chart
+    with pytest.raises(ValueError, match="metric must be one of"):
+        indoorsim.plot(records, metric="seed")
+    with pytest.raises(ValueError, match="format must be"):
+        indoorsim.render("B", format="jpeg")  # type: ignore[call-overload]

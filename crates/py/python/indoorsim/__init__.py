@@ -29,6 +29,8 @@ from indoorsim._indoorsim import (
     merge,
     plan,
     planners,
+    plot,
+    render,
     run,
     save_jsonl,
     scenario,
@@ -37,6 +39,7 @@ from indoorsim._indoorsim import (
     summarize,
 )
 from indoorsim._records import Records
+from indoorsim.analysis import summary_frame, to_pandas
 
 __all__ = [
     "Map",
@@ -53,10 +56,14 @@ __all__ = [
     "merge",
     "plan",
     "planners",
+    "plot",
+    "render",
     "run",
     "save_jsonl",
     "scenario",
     "scenarios",
     "sense",
     "summarize",
+    "summary_frame",
+    "to_pandas",
 ]

@@ -2,7 +2,7 @@
 
 from collections.abc import Callable, Iterable, Sequence
 from os import PathLike
-from typing import Any, Protocol, TypeAlias, final
+from typing import Any, Literal, Protocol, TypeAlias, final, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -25,6 +25,8 @@ __all__ = [
     "merge",
     "plan",
     "planners",
+    "plot",
+    "render",
     "run",
     "save_jsonl",
     "scenario",
@@ -299,3 +301,32 @@ def _map_from_pickle(
     cells: bytes, width: int, height: int, resolution: float | None, origin: tuple[float, float, float] | None
 ) -> Map: ...
 def _scenario_from_pickle(canonical: str, file: str, map_path: str | PathLike[str], map: Map) -> Scenario: ...
+@overload
+def render(
+    scenario: Scenario | str,
+    planner: str = "rrt",
+    seed: int = 0,
+    format: Literal["png", "gif"] = "png",
+    scale: float = 1.0,
+    every: int = 1,
+    params: dict[str, _ParamValue] | None = None,
+) -> bytes:
+    """Draw one mission as PNG or GIF bytes (``indoorsim render``)."""
+
+@overload
+def render(
+    scenario: Scenario | str,
+    planner: str = "rrt",
+    seed: int = 0,
+    *,
+    format: Literal["array"],
+    scale: float = 1.0,
+    every: int = 1,
+    params: dict[str, _ParamValue] | None = None,
+) -> npt.NDArray[np.uint8]:
+    """Draw one mission's final state as a ``uint8[H, W, 3]`` RGB array."""
+
+def plot(
+    records: Iterable[dict[str, Any]], metric: str = "all", format: Literal["png", "svg"] = "png"
+) -> bytes:
+    """Bar charts of run records as ``indoorsim plot`` draws them (PNG or SVG bytes)."""

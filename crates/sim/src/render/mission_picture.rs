@@ -37,6 +37,24 @@ pub struct MissionPicture {
     pub description: String,
 }
 
+impl MissionPicture {
+    /// The picture's pixels as `(width, height, RGB bytes row by row)`: a
+    /// PNG decoded, a GIF's first frame (for arrays, e.g. Python's numpy).
+    ///
+    /// ```
+    /// use indoorsim_sim::{PictureFormat, PlannerChoice, PreparedScenario, render_mission_picture};
+    /// let mut b = PreparedScenario::load("B").unwrap();
+    /// let picture = render_mission_picture(&mut b, &PlannerChoice::named("rrt"), 1, PictureFormat::Png, 0.25).unwrap();
+    /// let (width, height, rgb) = picture.to_rgb().unwrap();
+    /// assert_eq!(rgb.len(), width as usize * height as usize * 3);
+    /// assert!(picture.description.starts_with(&format!("{width} × {height}")));
+    /// ```
+    pub fn to_rgb(&self) -> Result<(u32, u32, Vec<u8>), RenderError> {
+        let image = image::load_from_memory(&self.bytes).map_err(|err| RenderError::Png(err.to_string()))?.to_rgb8();
+        Ok((image.width(), image.height(), image.into_raw()))
+    }
+}
+
 /// Runs one mission of `prepared` with `choice` and `seed` (as run 0) and
 /// draws it in `format`, `scale` pixels per cell. The scale is checked
 /// before the mission runs. Trees are recorded for the picture, which
