@@ -4,18 +4,19 @@
 
 use std::path::Path;
 
+use indoorsim_sim::exact_json::parse_exact;
 use serde_json::Value;
 
 use crate::util::{assert_bad_input, run, scratch, stderr, stdout};
 
 const TIME_KEYS: [&str; 3] = ["planning_time_s", "map_update_time_s", "wall_time_s"];
 
-/// Every line with the wall-clock fields masked, in run and summary records
-/// and in the summaries' nested statistics alike.
+/// Every line, numbers read exactly (so a one-ulp drift fails), with the
+/// wall-clock fields masked.
 fn masked(text: &str) -> Vec<Value> {
     text.lines()
         .map(|line| {
-            let mut value: Value = serde_json::from_str(line).unwrap_or_else(|e| panic!("{line}: {e}"));
+            let mut value = parse_exact(line).unwrap_or_else(|e| panic!("{line}: {e}"));
             for (key, v) in value.as_object_mut().unwrap().iter_mut() {
                 if TIME_KEYS.contains(&key.as_str()) {
                     *v = Value::String("<masked>".into());

@@ -3,7 +3,9 @@
 use std::io::Write;
 use std::sync::atomic::AtomicBool;
 
-use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, PreparedScenario, Shard, mission_count, run_bench_shard};
+use indoorsim_sim::{
+    BenchOptions, BenchPlanner, BenchSpec, PreparedScenario, Shard, run_bench_shard, shard_mission_count,
+};
 
 use super::shared::{load_scenario, planner_choices};
 use crate::args::BenchArgs;
@@ -30,11 +32,7 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
         runs: args.runs,
         base_seed: args.seed,
     };
-    let total = match shard {
-        // Runs K, K + N, … below `runs`.
-        Some(s) => mission_count(&spec) / spec.runs * (spec.runs.saturating_sub(s.index)).div_ceil(s.count),
-        None => mission_count(&spec),
-    };
+    let total = shard_mission_count(&spec, shard);
     let progress = indicatif::ProgressBar::new(total);
     progress.set_style(
         indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} missions {elapsed_precise} (eta {eta})")

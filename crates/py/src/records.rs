@@ -7,6 +7,7 @@
 //! Python's `json` on the other), so keys, key order and float digits are
 //! the CLI's.
 
+use indoorsim_sim::exact_json::parse_exact;
 use indoorsim_sim::{BenchFile, BenchSummary, Meta, RunMetrics, merge_shards};
 use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
 use pyo3::prelude::*;
@@ -23,7 +24,9 @@ fn to_py<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound
 /// Parses a Python value (dumped by Python's `json`) as `T`; `what` names it in messages.
 fn from_py<T: serde::de::DeserializeOwned>(py: Python<'_>, value: &Bound<'_, PyAny>, what: &str) -> PyResult<T> {
     let text: String = py.import("json")?.call_method1("dumps", (value,))?.extract()?;
-    serde_json::from_str(&text).map_err(|err| PyValueError::new_err(format!("{what}: {err}")))
+    // Exact numbers (Python writes the shortest round-trip form): records keep every bit.
+    let value = parse_exact(&text).map_err(|err| PyValueError::new_err(format!("{what}: {err}")))?;
+    serde_json::from_value(value).map_err(|err| PyValueError::new_err(format!("{what}: {err}")))
 }
 
 /// The run records among `records` (dicts as `bench` returns them).

@@ -12,8 +12,8 @@ use std::time::Duration;
 use indoorsim_sim::sensor::{RangeSensor, Scan, SensorModel};
 use indoorsim_sim::{
     BenchOptions, BenchPlanner, BenchSpec, BuildPlanner, MissionEvent, MissionObserver, Occupancy, PlanQuery,
-    PlannerChoice, Point, Pose, Real, SimError, TraceDocument, TraceObserver, check_inside, mission_count,
-    run_bench_shard,
+    PlannerChoice, Point, Pose, Real, SimError, TraceDocument, TraceObserver, check_inside, run_bench_shard,
+    shard_mission_count,
 };
 use numpy::ndarray::{Array1, Array2};
 use numpy::{PyArray1, PyArray2};
@@ -371,10 +371,7 @@ pub(crate) fn bench(
         done.fetch_add(1, Ordering::Relaxed);
     };
     let options = BenchOptions::new(threads).with_cancel(errors.stop_flag()).with_progress(&tick);
-    let total = match shard {
-        Some(s) => mission_count(&spec) / runs.max(1) * runs.saturating_sub(s.index).div_ceil(s.count),
-        None => mission_count(&spec),
-    };
+    let total = shard_mission_count(&spec, shard);
     let mut interrupt = None;
     let mut reported = None;
     let result = std::thread::scope(|scope| {

@@ -331,7 +331,7 @@ impl PyScenario {
     #[setter]
     fn set_map(&mut self, py: Python<'_>, map: PyRef<'_, Map>) -> PyResult<()> {
         let grid = map.grid().clone();
-        self.rebuild_on(py, "map", grid, |_| {})
+        self.rebuild_on(py, "map", grid, indoorsim_sim::Scenario::use_memory_map)
     }
 
     /// Length of the optimal any-angle path on the inflated global map,

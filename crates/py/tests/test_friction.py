@@ -120,6 +120,10 @@ def test_issue_18_4_scenario_from_python_and_self_contained_toml(tmp_path: Path)
     assert sc.optimal_length is None
     with pytest.raises(ValueError, match="map"):
         sc.map = indoorsim.Map.from_numpy(np.ones((40, 60), dtype=np.uint8))
+    # A built-in on another map no longer claims the built-in's map.
+    moved = indoorsim.scenario("B")
+    moved.map = indoorsim.Map.from_numpy(moved.map.cells.copy())
+    assert "builtin:" not in moved.to_toml()
     # A built-in's TOML loads back anywhere, with the same values and hash.
     a = indoorsim.scenario("A")
     path = tmp_path / "elsewhere" / "a.toml"

@@ -10,11 +10,24 @@
 //! assert!(text.starts_with(r#"{"type":"meta","#));
 //! assert_eq!(BenchFile::parse(&text, "x.jsonl").unwrap().to_jsonl(), text);
 //! ```
+//!
+//! Numbers read back exactly ([`crate::exact_json`]): parsing and writing
+//! again gives the same bytes.
+//!
+//! ```
+//! use indoorsim_sim::{BenchFile, BenchOptions, BenchPlanner, BenchSpec, PlannerChoice, PreparedScenario, run_bench};
+//! let b = PreparedScenario::load("B").unwrap();
+//! let planners = vec![BenchPlanner::Registry(PlannerChoice::named("rrt"))];
+//! let spec = BenchSpec { scenarios: vec![&b], planners, runs: 3, base_seed: 7 };
+//! let text = run_bench(&spec, &BenchOptions::new(1)).unwrap().to_jsonl();
+//! assert_eq!(BenchFile::parse(&text, "b.jsonl").unwrap().to_jsonl(), text);
+//! ```
 
 use std::path::Path;
 
 use indoorsim_core::input::{MAX_RECORDS_BYTES, read_text_file};
 
+use crate::exact_json::parse_exact;
 use crate::jsonl::{Line, push_line};
 use crate::meta::Meta;
 use crate::metrics::RunMetrics;
@@ -150,7 +163,8 @@ impl BenchFile {
                 continue;
             }
             let bad = |message: String| RecordsError::BadLine { file: file.to_string(), line: i + 1, message };
-            let value: serde_json::Value = serde_json::from_str(line).map_err(|err| bad(err.to_string()))?;
+            // Exact numbers: a file read and written again keeps every bit.
+            let value = parse_exact(line).map_err(|err| bad(err.to_string()))?;
             let kind = value.get("type").and_then(serde_json::Value::as_str).unwrap_or_default().to_string();
             match (kind.as_str(), meta.is_some()) {
                 ("meta", false) => {

@@ -188,6 +188,23 @@ pub fn mission_count(spec: &BenchSpec<'_>) -> u64 {
     spec.scenarios.len() as u64 * spec.planners.len() as u64 * spec.runs
 }
 
+/// The number of missions of `spec` that `shard` runs (all for `None`):
+/// the run indices `K, K + N, …` below `runs`, for every scenario and planner.
+///
+/// ```
+/// use indoorsim_sim::{BenchPlanner, BenchSpec, PlannerChoice, Shard, shard_mission_count};
+/// let planners = vec![BenchPlanner::Registry(PlannerChoice::named("rrt"))];
+/// let spec = BenchSpec { scenarios: vec![], planners, runs: 10, base_seed: 0 };
+/// assert_eq!(shard_mission_count(&spec, Some(Shard::new(1, 3).unwrap())), 0);
+/// ```
+pub fn shard_mission_count(spec: &BenchSpec<'_>, shard: Option<Shard>) -> u64 {
+    let runs = match shard {
+        Some(s) => spec.runs.saturating_sub(s.index).div_ceil(s.count),
+        None => spec.runs,
+    };
+    spec.scenarios.len() as u64 * spec.planners.len() as u64 * runs
+}
+
 /// Runs the benchmark of `spec` with `options` (threads, progress,
 /// cancellation). The records are in scenario, planner, run order and
 /// identical for any thread count. The first failing mission (a caller's

@@ -4,6 +4,7 @@ pub mod bench;
 pub mod bench_file;
 pub mod benchmark;
 pub mod error;
+pub mod exact_json;
 mod font;
 pub mod jsonl;
 pub mod map_info;
@@ -28,6 +29,7 @@ pub use bench::{BenchOptions, BenchOutput, Job, Progress, ProgressFn, make_jobs,
 pub use bench_file::{BenchFile, RecordsError};
 pub use benchmark::{
     BenchPlanner, BenchReport, BenchSpec, BuildPlanner, MAX_RUNS, Shard, mission_count, run_bench, run_bench_shard,
+    shard_mission_count,
 };
 pub use error::{ScenarioError, SimError};
 /// World-model types the faces (CLI, Python) use, so that they depend on sim alone.

@@ -449,6 +449,24 @@ impl Scenario {
         file.resolve(map_resolution)
     }
 
+    /// Marks the scenario's map as one held in memory, as after its map was
+    /// replaced by another (Python's `Scenario.map = ...`): the file label
+    /// becomes `memory:NAME` and the `map` key names no file, so neither
+    /// [`Scenario::to_portable_toml`] nor the hash claim the old map.
+    ///
+    /// ```
+    /// use indoorsim_sim::PreparedScenario;
+    /// let mut a = PreparedScenario::load("A").unwrap().scenario().clone();
+    /// a.use_memory_map();
+    /// assert_eq!(a.file, "memory:A");
+    /// assert!(!a.to_portable_toml().contains("builtin:"));
+    /// ```
+    pub fn use_memory_map(&mut self) {
+        self.file = format!("{MEMORY_PREFIX}{}", self.name);
+        self.map = MEMORY_MAP.to_string();
+        self.map_path = PathBuf::from(MEMORY_MAP);
+    }
+
     /// The scenario whose [`Scenario::canonical_toml`] is `text`, labelled
     /// `file` with its map at `map_path` (how a scenario crosses a process
     /// boundary: the same values, hence the same [`Scenario::hash`]).
