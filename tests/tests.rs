@@ -7,4 +7,5 @@ mod missions;
 mod plot;
 mod render;
 mod report;
+mod shards;
 mod util;

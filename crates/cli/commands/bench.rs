@@ -3,7 +3,9 @@
 use std::io::Write;
 use std::sync::atomic::AtomicBool;
 
-use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, PreparedScenario, mission_count, run_bench};
+use indoorsim_sim::{
+    BenchOptions, BenchPlanner, BenchSpec, PreparedScenario, Shard, run_bench_shard, shard_mission_count,
+};
 
 use indoorsim_sim::report::{Replay, ReportInput};
 
@@ -20,6 +22,7 @@ static CANCEL: AtomicBool = AtomicBool::new(false);
 pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     crate::signals::cancel_on_interrupt(&CANCEL);
     let planners = planner_choices(&args.planner, &args.params.params)?;
+    let shard = args.shard.as_deref().map(str::parse::<Shard>).transpose()?;
     // Check the chart's file name before any mission runs.
     let chart = args.plot.as_deref().map(|path| super::plot::chart_format(path).map(|f| (path, f))).transpose()?;
     let mut prepared: Vec<PreparedScenario> =
@@ -33,7 +36,7 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
         runs: args.runs,
         base_seed: args.seed,
     };
-    let total = mission_count(&spec);
+    let total = shard_mission_count(&spec, shard);
     let progress = indicatif::ProgressBar::new(total);
     progress.set_style(
         indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} missions {elapsed_precise} (eta {eta})")
@@ -42,7 +45,7 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     let tick = |_: indoorsim_sim::Progress| progress.inc(1);
     let threads = args.threads.map_or(0, |t| t as usize);
     let options = BenchOptions::new(threads).with_progress(&tick).with_cancel(&CANCEL);
-    let report = run_bench(&spec, &options)?;
+    let report = run_bench_shard(&spec, shard, &options)?;
     progress.finish_and_clear();
     let output = &report.output;
     if output.cancelled {

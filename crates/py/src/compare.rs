@@ -5,7 +5,8 @@ use indoorsim_sim::compare::{CompareMetric, CompareSpec, compare_runs};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-use crate::run::{run_records, to_py_json};
+use crate::records::runs_from_py;
+use crate::run::to_py_json;
 
 /// Paired significance tests of run records (dicts as returned by
 /// ``bench``), as ``indoorsim compare --json``: the runs of ``baseline``
@@ -31,7 +32,7 @@ pub(crate) fn compare(
     metrics: Option<Vec<String>>,
     seed: u64,
 ) -> PyResult<Py<PyAny>> {
-    let runs = run_records(py, records)?;
+    let runs = runs_from_py(py, records)?;
     let metrics = match metrics {
         None => CompareMetric::DEFAULT.to_vec(),
         Some(keys) => keys

@@ -14,9 +14,12 @@
 //! (`crates/py/tests`, run by `scripts/test-all`).
 
 mod compare;
+mod convert;
 mod errors;
 mod map;
+mod picture;
 mod pyplanner;
+mod records;
 mod run;
 mod scenario;
 
@@ -28,13 +31,17 @@ mod _indoorsim {
     #[pymodule_export]
     use crate::compare::compare;
     #[pymodule_export]
-    use crate::errors::PlanningError;
+    use crate::errors::{PlanningError, ScenarioWarning};
     #[pymodule_export]
-    use crate::map::{Map, load_map};
+    use crate::map::{_map_from_pickle, Map, load_map};
+    #[pymodule_export]
+    use crate::picture::{plot, render};
+    #[pymodule_export]
+    use crate::records::{load_jsonl, merge, save_jsonl};
     #[pymodule_export]
     use crate::run::{RunResult, bench, plan, planners, run, sense, summarize};
     #[pymodule_export]
-    use crate::scenario::{PyScenario, load_scenario, scenario, scenarios};
+    use crate::scenario::{_scenario_from_pickle, PyScenario, load_scenario, scenario, scenarios};
 
     /// Adds the attributes that are not classes or functions.
     #[pymodule_init]

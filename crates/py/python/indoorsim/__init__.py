@@ -15,40 +15,57 @@ method returning a sequence of ``(x, y)`` points from ``start`` to ``goal``;
 blocked). Pass it as ``planner=`` to ``run``, ``bench`` or ``plan``.
 """
 
+from indoorsim._bench import bench
 from indoorsim._indoorsim import (
     Map,
     PlanningError,
     RunResult,
     Scenario,
+    ScenarioWarning,
     __version__,
-    bench,
     compare,
+    load_jsonl,
     load_map,
     load_scenario,
+    merge,
     plan,
     planners,
+    plot,
+    render,
     run,
+    save_jsonl,
     scenario,
     scenarios,
     sense,
     summarize,
 )
+from indoorsim._records import Records
+from indoorsim.analysis import summary_frame, to_pandas
 
 __all__ = [
     "Map",
     "PlanningError",
+    "Records",
     "RunResult",
     "Scenario",
+    "ScenarioWarning",
     "__version__",
     "bench",
     "compare",
+    "load_jsonl",
     "load_map",
     "load_scenario",
+    "merge",
     "plan",
     "planners",
+    "plot",
+    "render",
     "run",
+    "save_jsonl",
     "scenario",
     "scenarios",
     "sense",
     "summarize",
+    "summary_frame",
+    "to_pandas",
 ]

@@ -97,8 +97,8 @@ mod tests {
         run.plans = 3;
         for key in choices {
             let metric = CompareMetric::from_key(key).unwrap();
-            let optional =
-                ["optimality_ratio", "distance_m", "clearance_min", "clearance_mean", "path_irregularity"].contains(&key);
+            let optional = ["optimality_ratio", "distance_m", "clearance_min", "clearance_mean", "path_irregularity"]
+                .contains(&key);
             assert_eq!(metric.value(&run).is_some(), !optional, "{key}");
         }
         assert_eq!(CompareMetric::from_key("plans").unwrap().value(&run), Some(3.0));
