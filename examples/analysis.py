@@ -1,4 +1,4 @@
-"""A benchmark analysed in Python, notebook style: bench -> DataFrame -> summary -> charts.
+"""A benchmark analysed in Python, notebook style: bench -> DataFrame -> compare -> charts.
 
 Run from the repository root after ``pip install ./crates/py pandas``:
 
@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+
+import pandas as pd
 
 import indoorsim
 
@@ -49,8 +51,12 @@ def main() -> None:
     print(summary[columns].round(3).to_string(index=False))
     summary.to_csv(out / "summary.csv", index=False)
 
-    # %% Paired comparison of the planners: COMPARE GOES HERE.
-    # (The lead adds `indoorsim.compare(records, baseline="rrt")` at this spot once it is merged.)
+    # %% Paired comparisons with RRT*: same seed, same mission; Holm-adjusted over the whole call.
+    paired = indoorsim.compare(records, baseline="rrt-star", metrics=["success", "distance_ratio"])
+    comparisons = pd.DataFrame(paired)
+    shown = ["scenario", "metric", "planner", "n", "difference", "effect_size", "p_holm", "significant"]
+    print(comparisons[shown].round(4).to_string(index=False))
+    comparisons.to_csv(out / "comparisons.csv", index=False)
 
     # %% Charts and one mission, drawn by the same code as `indoorsim plot` and `indoorsim render`.
     (out / "chart.png").write_bytes(indoorsim.plot(records, metric="all"))
@@ -58,7 +64,7 @@ def main() -> None:
     scenario = wide if worst["scenario"] == wide.name else a
     picture = indoorsim.render(scenario, planner=str(worst["planner"]), seed=int(worst["seed"]), scale=1.0)
     (out / "worst_run.png").write_bytes(picture)
-    print(f"wrote {out}/results.jsonl, summary.csv, chart.png and worst_run.png")
+    print(f"wrote {out}/results.jsonl, summary.csv, comparisons.csv, chart.png and worst_run.png")
 
 
 if __name__ == "__main__":

@@ -56,6 +56,7 @@ fn report_opens_in_headless_chromium_with_one_row_per_planner_and_scenario() {
     let text = std::fs::read_to_string(&html).unwrap();
     assert!(!text.contains("http:") && !text.contains("https:") && !text.contains("<script"), "no external URL");
     assert_eq!(text.matches("data:image/gif;base64,").count(), 6, "one worst run per planner and scenario");
+    assert_eq!(text.matches("<details><summary>Scenario parameters").count(), 2, "the built-ins' parameters");
     let Some(browser) = chromium() else { return };
     let (dom, log) = headless(browser, &html, &["--dump-dom"]);
     for scenario in ["A", "B"] {
@@ -106,6 +107,7 @@ fn bench_report_writes_the_report_of_its_own_results() {
         assert!(text.contains(&format!("<tr><td>{label}</td>")), "{label}");
     }
     assert!(text.contains("<th>SPL</th>") && text.contains("clearance min"));
+    assert!(text.contains("<h3>Planner parameters</h3>") && text.contains("goal_bias = 0.5"), "the sweep's overrides");
     assert_eq!(text.matches("data:image/gif;base64,").count(), 3, "sweep variants replay with their params");
 }
 

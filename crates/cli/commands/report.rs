@@ -9,8 +9,9 @@ use crate::output::{bad_input, write_atomically};
 pub(crate) fn run(args: ReportArgs) -> anyhow::Result<()> {
     let inputs =
         args.results.iter().map(|path| ReportInput::load(path)).collect::<Result<Vec<_>, _>>().map_err(input_error)?;
-    let mut replay = (args.report.gifs > 0).then(|| Replay::from_inputs(&inputs));
-    write(&args.out, &inputs, &args.report, replay.as_mut())
+    // The scenarios and overrides the results name: shown as parameters, and replayed for --gifs.
+    let mut replay = Replay::from_inputs(&inputs);
+    write(&args.out, &inputs, &args.report, Some(&mut replay))
 }
 
 /// Builds the report of `inputs` and writes it to `out` whole.

@@ -10,8 +10,8 @@ from typing import Any
 
 import numpy as np
 import pytest
-from scipy import stats
-from statsmodels.stats.multitest import multipletests
+from scipy import stats  # type: ignore[import-untyped]
+from statsmodels.stats.multitest import multipletests  # type: ignore[import-untyped]
 
 import indoorsim
 
@@ -68,7 +68,7 @@ def records_of(
 def pair_sets() -> list[tuple[str, np.ndarray, np.ndarray]]:
     """(label, baseline, planner) value sets: distinct values, ties, zeros, n = 5 … 200."""
     rng = np.random.default_rng(17)
-    sets = []
+    sets: list[tuple[str, np.ndarray, np.ndarray]] = []
     for n in (5, 8, 12, 20, 33, 50, 51, 80, 200):
         x = rng.normal(10.0, 2.0, n)
         sets.append((f"distinct n={n}", x, x + rng.normal(0.4, 1.0, n)))
@@ -237,4 +237,4 @@ def test_compare_bad_input_is_value_error(template: dict[str, Any]) -> None:
     with pytest.raises(ValueError, match="no metric"):
         indoorsim.compare(records, metrics=[])
     with pytest.raises(TypeError):
-        indoorsim.compare(records, metrics="plans")  # type: ignore[arg-type]
+        indoorsim.compare(records, metrics="plans")

@@ -94,8 +94,9 @@ pub struct ReportSpec {
     pub gifs: usize,
 }
 
-/// The report of `inputs` as one HTML document. `replay` draws the
-/// animations of the worst runs (needed only when `spec.gifs > 0`).
+/// The report of `inputs` as one HTML document. `replay` knows the
+/// scenarios and planner overrides (shown as the parameters) and draws the
+/// animations of the worst runs (when `spec.gifs > 0`).
 pub fn build_report(
     inputs: &[ReportInput],
     spec: &ReportSpec,
@@ -121,6 +122,9 @@ pub fn build_report(
     }
     let mut html = page::Page::new(inputs, spec, &baseline);
     let mut replay = replay;
+    if let Some(replay) = replay.as_deref() {
+        html.overrides(&replay.overrides());
+    }
     for scenario in scenarios {
         let own: Vec<&RunMetrics> = runs.iter().filter(|r| r.scenario == scenario).collect();
         let own_summaries: Vec<_> = summaries.iter().filter(|s| s.scenario == scenario).cloned().collect();
@@ -129,12 +133,14 @@ pub fn build_report(
         let bars =
             crate::plot::plot_summaries(&own_summaries, &crate::plot::PlotMetric::ALL, crate::plot::ChartFormat::Svg)
                 .map_err(|err| ReportError::Draw(err.to_string()))?;
-        let animations = match (spec.gifs, replay.as_deref_mut()) {
+        let animations: Vec<_> = match (spec.gifs, replay.as_deref_mut()) {
             (0, _) | (_, None) => Vec::new(),
             (k, Some(replay)) => worst_runs(&own, k).into_iter().map(|run| (run, replay.gif(run))).collect(),
         };
+        let parameters = replay.as_deref().and_then(|r| r.scenario_toml(scenario));
         html.scenario(
             scenario,
+            parameters.as_deref(),
             &own_summaries,
             &own_comparisons,
             &String::from_utf8_lossy(&bars),

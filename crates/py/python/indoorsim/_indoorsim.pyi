@@ -247,7 +247,7 @@ def run(
     """Run one mission; ``params`` overrides a built-in planner's parameters."""
 
 def planners() -> list[str]:
-    """Planner names: the study's four (the default ``bench`` set), ``rrt+shortcut`` etc., ``a-star`` etc., ``informed-rrt-star``."""
+    """Planner names: the study's four (the default ``bench`` set), variants, grid and informed planners."""
 
 def bench(
     scenarios: Scenario | str | Iterable[Scenario | str],

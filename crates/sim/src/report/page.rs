@@ -165,10 +165,27 @@ impl Page {
         }
     }
 
-    /// One scenario's section.
+    /// The planners' parameter overrides, when any.
+    pub(super) fn overrides(&mut self, overrides: &[(String, Vec<(String, String)>)]) {
+        if overrides.is_empty() {
+            return;
+        }
+        self.html.push_str(
+            "<h3>Planner parameters</h3>\n<table class=\"meta\"><tr><th>planner</th><th>overrides</th></tr>\n",
+        );
+        for (planner, params) in overrides {
+            let text: Vec<String> = params.iter().map(|(k, v)| format!("{k} = {v}")).collect();
+            let _ = writeln!(self.html, "<tr><td>{}</td><td>{}</td></tr>", escape(planner), escape(&text.join(", ")));
+        }
+        self.html.push_str("</table>\n");
+    }
+
+    /// One scenario's section; `parameters` is its effective TOML.
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn scenario(
         &mut self,
         scenario: &str,
+        parameters: Option<&str>,
         summaries: &[BenchSummary],
         comparisons: &[&Comparison],
         bars_svg: &str,
@@ -177,6 +194,13 @@ impl Page {
     ) {
         let html = &mut self.html;
         let _ = writeln!(html, "<h2 id=\"scenario-{0}\">Scenario {0}</h2>", escape(scenario));
+        if let Some(toml) = parameters {
+            let _ = writeln!(
+                html,
+                "<details><summary>Scenario parameters (every default filled in)</summary><pre>{}</pre></details>",
+                escape(toml)
+            );
+        }
         Self::summary_table(html, scenario, summaries);
         Self::comparison_table(html, comparisons);
         let _ = writeln!(

@@ -112,6 +112,23 @@ impl Replay {
         Self { scenarios, names, choices }
     }
 
+    /// The effective parameters of scenario `name` (its canonical TOML),
+    /// when it loaded.
+    pub fn scenario_toml(&self, name: &str) -> Option<String> {
+        let index = self.names.iter().position(|n| n == name)?;
+        self.scenarios[index].as_ref().ok().map(|s| s.scenario().to_toml())
+    }
+
+    /// The planner choices that carry parameter overrides, as
+    /// `(group, [(key, value)])`.
+    pub fn overrides(&self) -> Vec<(String, Vec<(String, String)>)> {
+        self.choices
+            .iter()
+            .filter(|c| !c.params.is_empty())
+            .map(|c| (c.variant.clone().unwrap_or_else(|| c.name.clone()), c.params.clone()))
+            .collect()
+    }
+
     /// The GIF of `run` replayed, or why there is none.
     pub fn gif(&mut self, run: &RunMetrics) -> Result<Vec<u8>, String> {
         let index = self.names.iter().position(|n| *n == run.scenario).ok_or("its scenario is not in the meta line")?;
