@@ -309,3 +309,11 @@ fn issue_13_a_fast_robot_reaches_the_goal() {
     let said = assert_ok(&["run", "--scenario", &scenario, "--planner", "rrt-connect", "--json"]);
     assert!(said.contains("\"status\":\"reached\""), "{said}");
 }
+
+#[test]
+fn issue_13_thread_counts_beyond_the_cap_are_refused_before_any_thread_starts() {
+    assert_bad_input(
+        &["bench", "--scenario", "B", "--runs", "1", "--threads", "100000000"],
+        &["threads 100000000", "1024"],
+    );
+}

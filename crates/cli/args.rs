@@ -89,7 +89,7 @@ pub(crate) struct BenchArgs {
     /// Base seed; run i uses run_seed(seed, i).
     #[arg(long, default_value_t = 0)]
     pub(crate) seed: u64,
-    /// Worker threads (default: all cores).
+    /// Worker threads, 1 to 1024 (default: all cores).
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     pub(crate) threads: Option<u64>,
     /// Also measure the path metrics: clearance_min, clearance_mean, path_irregularity per run, spl per summary.

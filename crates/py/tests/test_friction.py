@@ -89,6 +89,7 @@ def test_issue_18_2_points_are_any_length_2_sequence_or_array() -> None:
         ({"seed": -1}, r"seed must be an integer in \[0, 2\*\*64 - 1\], got -1"),
         ({"threads": -1}, r"threads must be an integer >= 0, got -1"),
         ({"seed": 2**64}, r"seed must be an integer in \[0, 2\*\*64 - 1\]"),
+        ({"threads": 100_000_000, "runs": 1}, r"threads 100000000: at most 1024 worker threads"),
     ],
 )
 def test_issue_18_3_negative_counts_are_value_errors(kwargs: dict[str, Any], pattern: str) -> None:

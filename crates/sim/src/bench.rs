@@ -93,6 +93,11 @@ pub struct Progress {
     pub job_index: usize,
 }
 
+/// The most worker threads a benchmark may ask for: more than any machine
+/// this runs on has cores, few enough that asking never exhausts memory
+/// (a mistyped `--threads 100000000` would spawn them all).
+pub const MAX_THREADS: usize = 1024;
+
 /// A progress callback; called from worker threads, so it must be `Sync`.
 pub type ProgressFn<'a> = dyn Fn(Progress) + Sync + 'a;
 
@@ -165,6 +170,9 @@ pub fn run_jobs<F>(jobs: &[Job], options: &BenchOptions<'_>, run: F) -> Result<B
 where
     F: Fn(&Job) -> Result<RunMetrics, SimError> + Sync,
 {
+    if options.threads > MAX_THREADS {
+        return Err(SimError::TooManyThreads { threads: options.threads, max: MAX_THREADS });
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(options.threads)
         .build()
@@ -274,6 +282,19 @@ mod tests {
             text.push('\n');
         }
         text
+    }
+
+    #[test]
+    fn run_jobs_refuses_more_threads_than_the_cap_before_any_work() {
+        let jobs = make_jobs(&["A"], &["rrt"], 2, 0);
+        let ran = AtomicUsize::new(0);
+        let err = run_jobs(&jobs, &BenchOptions::new(MAX_THREADS + 1), |job| {
+            ran.fetch_add(1, Ordering::Relaxed);
+            ok_mission(job)
+        })
+        .unwrap_err();
+        assert_eq!(err, SimError::TooManyThreads { threads: MAX_THREADS + 1, max: MAX_THREADS });
+        assert_eq!(ran.load(Ordering::Relaxed), 0);
     }
 
     #[test]

@@ -182,6 +182,14 @@ pub enum SimError {
         /// The shared name.
         name: String,
     },
+    /// More worker threads than [`crate::bench::MAX_THREADS`].
+    #[error("threads {threads}: at most {max} worker threads")]
+    TooManyThreads {
+        /// The count asked for.
+        threads: usize,
+        /// The cap.
+        max: usize,
+    },
     /// A runs count outside `1..=max`.
     #[error("runs {runs}: must be between 1 and {max} per planner and scenario (split larger studies by base seed)")]
     TooManyRuns {
