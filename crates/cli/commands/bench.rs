@@ -60,13 +60,6 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     if let Some((path, format)) = chart {
         super::plot::write_chart(path, &output.summaries, &indoorsim_sim::plot::PlotMetric::ALL, format)?;
     }
-    if let Some(path) = &args.report {
-        let input = ReportInput::parse(&jsonl, "bench").map_err(anyhow::Error::new)?;
-        // The replays get scenarios of their own (warnings were printed once above).
-        let reload = args.scenarios.iter().map(|s| PreparedScenario::load(s)).collect::<Result<Vec<_>, _>>()?;
-        let mut replay = Replay::new(reload, planners.clone());
-        super::report::write(path, &[input], &args.report_options, Some(&mut replay))?;
-    }
     let mut stdout = std::io::stdout().lock();
     if args.json {
         stdout.write_all(jsonl.as_bytes())?;
@@ -111,6 +104,13 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
         }
     }
     stdout.flush()?;
+    if let Some(path) = &args.report {
+        // The records as they are in memory, and the bench's own scenarios and planners for the replays.
+        let meta = serde_json::to_value(&report.meta)?;
+        let input = ReportInput { file: "bench".into(), meta: Some(meta), runs: report.output.runs };
+        let mut replay = Replay::new(prepared, planners);
+        super::report::write(path, &[input], &args.report_options, Some(&mut replay))?;
+    }
     Ok(())
 }
 

@@ -9,7 +9,7 @@ mod load;
 
 use std::path::Path;
 
-pub(crate) use chart::{INK, SCENARIO_COLOURS, draw_error, style, tick};
+pub(crate) use chart::{INK, SCENARIO_COLOURS, draw_error, planner_chart, style};
 pub use chart::{chart_size, plot_summaries};
 pub use load::{load_runs, parse_runs};
 

@@ -3,10 +3,12 @@
 use std::io::Cursor;
 
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::{
     BitMapBackend, ChartBuilder, Color, DrawingArea, DrawingBackend, IntoDrawingArea, PathElement, RGBColor, Rectangle,
     SVGBackend, SeriesLabelPosition, TextStyle,
 };
+use plotters::prelude::{Cartesian2d, ChartContext};
 
 use super::{Bar, ChartFormat, PlotError, PlotMetric};
 use crate::font;
@@ -175,35 +177,7 @@ fn panel<DB: DrawingBackend>(
         _ if highest > 0.0 && highest.is_finite() => highest * 1.2,
         _ => 1.0,
     };
-    let n = planners.len() as f64;
-    let mut chart = ChartBuilder::on(area)
-        .caption(title, style(20.0)?)
-        .margin(12)
-        .x_label_area_size(42)
-        .y_label_area_size(64)
-        .build_cartesian_2d(-0.5..n - 0.5, 0.0..top)
-        .map_err(draw_error)?;
-    let label = |v: &f64| {
-        let i = v.round();
-        if (v - i).abs() < 1e-6 && i >= 0.0 {
-            planners.get(i as usize).map_or_else(String::new, |p| p.to_string())
-        } else {
-            String::new()
-        }
-    };
-    chart
-        .configure_mesh()
-        .disable_x_mesh()
-        .light_line_style(RGBColor(255, 255, 255))
-        .x_labels(planners.len())
-        .x_desc("planner")
-        .y_desc(metric.axis_label())
-        .x_label_formatter(&label)
-        .y_label_formatter(&|v: &f64| tick(*v))
-        .label_style(style(14.0)?)
-        .axis_desc_style(style(15.0)?)
-        .draw()
-        .map_err(draw_error)?;
+    let mut chart = planner_chart(area, planners, title, metric.axis_label(), 0.0..top)?;
     let slot = 0.8 / scenarios.len() as f64;
     for (si, scenario) in scenarios.iter().enumerate() {
         let colour = SCENARIO_COLOURS[si % SCENARIO_COLOURS.len()];
@@ -241,6 +215,48 @@ fn panel<DB: DrawingBackend>(
         .draw()
         .map_err(draw_error)?;
     Ok(())
+}
+
+/// A chart with one slot per planner along x (labelled with its name at
+/// `0, 1, …`) and `y` along y, its caption, axes and mesh drawn: the bar
+/// charts' and the report's box plots' common frame.
+pub(crate) fn planner_chart<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    planners: &[&str],
+    title: &str,
+    axis_label: &str,
+    y: std::ops::Range<f64>,
+) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>, PlotError> {
+    let n = planners.len() as f64;
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, style(20.0)?)
+        .margin(12)
+        .x_label_area_size(42)
+        .y_label_area_size(64)
+        .build_cartesian_2d(-0.5..n - 0.5, y)
+        .map_err(draw_error)?;
+    let label = |v: &f64| {
+        let i = v.round();
+        if (v - i).abs() < 1e-6 && i >= 0.0 {
+            planners.get(i as usize).map_or_else(String::new, |p| p.to_string())
+        } else {
+            String::new()
+        }
+    };
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .light_line_style(RGBColor(255, 255, 255))
+        .x_labels(planners.len())
+        .x_desc("planner")
+        .y_desc(axis_label)
+        .x_label_formatter(&label)
+        .y_label_formatter(&|v: &f64| tick(*v))
+        .label_style(style(14.0)?)
+        .axis_desc_style(style(15.0)?)
+        .draw()
+        .map_err(draw_error)?;
+    Ok(chart)
 }
 
 /// A tick label: at most three decimals, trailing zeros dropped.

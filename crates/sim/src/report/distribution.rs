@@ -9,12 +9,11 @@
 
 use plotters::coord::Shift;
 use plotters::prelude::{
-    ChartBuilder, Circle, Color, DrawingArea, DrawingBackend, IntoDrawingArea, PathElement, RGBColor, Rectangle,
-    SVGBackend,
+    Circle, Color, DrawingArea, DrawingBackend, IntoDrawingArea, PathElement, RGBColor, Rectangle, SVGBackend,
 };
 
 use crate::metrics::RunMetrics;
-use crate::plot::{INK, PlotError, SCENARIO_COLOURS, draw_error, style, tick};
+use crate::plot::{INK, PlotError, SCENARIO_COLOURS, draw_error, planner_chart, style};
 use crate::summary::quantile_sorted;
 
 /// The panels: record key, title, axis label, scale factor.
@@ -130,35 +129,7 @@ fn panel<DB: DrawingBackend>(
     } else {
         (0.0, 1.0)
     };
-    let n = names.len() as f64;
-    let mut chart = ChartBuilder::on(area)
-        .caption(title, style(20.0)?)
-        .margin(12)
-        .x_label_area_size(42)
-        .y_label_area_size(64)
-        .build_cartesian_2d(-0.5..n - 0.5, lo..hi)
-        .map_err(draw_error)?;
-    let label = |v: &f64| {
-        let i = v.round();
-        if (v - i).abs() < 1e-6 && i >= 0.0 {
-            names.get(i as usize).map_or_else(String::new, |p| p.to_string())
-        } else {
-            String::new()
-        }
-    };
-    chart
-        .configure_mesh()
-        .disable_x_mesh()
-        .light_line_style(RGBColor(255, 255, 255))
-        .x_labels(names.len())
-        .x_desc("planner")
-        .y_desc(axis)
-        .x_label_formatter(&label)
-        .y_label_formatter(&|v: &f64| tick(*v))
-        .label_style(style(14.0)?)
-        .axis_desc_style(style(15.0)?)
-        .draw()
-        .map_err(draw_error)?;
+    let mut chart = planner_chart(area, names, title, axis, lo..hi)?;
     for (i, b) in boxes.iter().enumerate() {
         let Some(b) = b else { continue };
         let x = i as f64;
