@@ -734,7 +734,7 @@ fn map_info_and_convert() {
 }
 
 #[test]
-fn ctrl_c_stops_a_bench() {
+fn ctrl_c_stops_a_bench_whose_streamed_records_stand() {
     let dir = scratch("cli/ctrl_c");
     let out_file = dir.join("bench.jsonl");
     let child = bin()
@@ -751,7 +751,13 @@ fn ctrl_c_stops_a_bench() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "stderr: {err}");
     assert!(err.contains("interrupted"), "stderr: {err}");
-    assert!(out.stdout.is_empty(), "nothing on stdout after Ctrl-C");
+    // The records streamed before the interrupt stand: whole lines, the meta
+    // line first, then the first runs in order, no summaries.
+    let lines: Vec<serde_json::Value> =
+        stdout(&out).lines().map(|l| serde_json::from_str(l).expect("whole JSON lines")).collect();
+    assert_eq!(lines.first().map(|l| l["type"].clone()), Some("meta".into()), "stderr: {err}");
+    let runs: Vec<u64> = lines[1..].iter().map(|l| l["run_index"].as_u64().expect("run records only")).collect();
+    assert_eq!(runs, (0..runs.len() as u64).collect::<Vec<_>>(), "a prefix of the runs");
     assert!(!out_file.exists(), "no partial --out file");
 }
 
@@ -804,10 +810,16 @@ fn plot_metric_names_are_record_keys() {
 }
 
 #[test]
-fn bench_with_a_hundred_million_runs_is_bad_input_at_once() {
+fn run_counts_beyond_what_a_call_can_hold_are_bad_input_at_once() {
+    // A streamed bench takes up to 1e9 runs (its records are not kept); the
+    // calls that keep every record (`plan`, `bench --report`) take 1e5.
     assert_bad_input(
-        &["bench", "--scenario", "B", "--runs", "100000000"],
-        "runs 100000000: must be between 1 and 100000",
+        &["bench", "--scenario", "B", "--runs", "1000000001"],
+        "runs 1000000001: must be between 1 and 1000000000",
+    );
+    assert_bad_input(
+        &["bench", "--scenario", "B", "--runs", "100001", "--report", "r.html"],
+        "--report: runs 100001: must be between 1 and 100000",
     );
     assert_bad_input(
         &["plan", "--map", &repo("maps/scenario_b.png"), "--start", "1,1", "--goal", "2,2", "--runs", "100001"],

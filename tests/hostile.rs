@@ -317,3 +317,42 @@ fn issue_13_thread_counts_beyond_the_cap_are_refused_before_any_thread_starts() 
         &["threads 100000000", "1024"],
     );
 }
+
+#[test]
+fn issue_13_a_hundred_million_runs_stream_at_once_and_ctrl_c_ends_them_cleanly() {
+    let work = scratch("stream-1e8");
+    let (mut command, out, err) = limited(&work, &["bench", "--scenario", "B", "--runs", "100000000", "--json"]);
+    let mut child = command.spawn().unwrap();
+    let started = Instant::now();
+    // Records arrive while the benchmark runs: no job list, no waiting for the end.
+    while std::fs::read_to_string(&out).unwrap().lines().count() < 20 {
+        assert!(started.elapsed() < HANG_GUARD, "no records within {HANG_GUARD:?}");
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the bench ended early: {}",
+            std::fs::read_to_string(&err).unwrap()
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    assert!(Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap().success());
+    let stopped = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        assert!(stopped.elapsed() < HANG_GUARD, "Ctrl-C did not end the bench");
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let err = std::fs::read_to_string(&err).unwrap();
+    assert_eq!(status.code(), Some(1), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err:?}");
+    assert!(err.contains("interrupted") && err.contains("of 400000000 missions done"), "{err}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.ends_with('\n'), "whole lines only");
+    let mut lines = text.lines();
+    assert!(lines.next().unwrap().starts_with(r#"{"type":"meta""#));
+    for (i, line) in lines.enumerate() {
+        let record: serde_json::Value = serde_json::from_str(line).unwrap();
+        assert_eq!((record["type"].as_str(), record["run_index"].as_u64()), (Some("run"), Some(i as u64)));
+    }
+}

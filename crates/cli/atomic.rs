@@ -17,7 +17,7 @@
 //! Ctrl-C (SIGINT) or SIGTERM removes it before the process exits.
 
 use std::fs::{File, OpenOptions};
-use std::io::Write;
+use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use crate::output::bad_input;
@@ -33,7 +33,7 @@ const MAX_LINKS: usize = 40;
 pub(crate) struct OutputFile {
     /// The path as given, for messages.
     shown: PathBuf,
-    file: Option<File>,
+    file: Option<BufWriter<File>>,
     /// `(temporary, final)` when staged; `None` when written straight.
     staged: Option<(PathBuf, PathBuf)>,
 }
@@ -86,7 +86,7 @@ impl OutputFile {
         match resolve(path)? {
             Target::Direct(target) => {
                 let file = OpenOptions::new().write(true).open(&target).map_err(|err| cannot_write(path, err))?;
-                Ok(Self { shown: path.to_path_buf(), file: Some(file), staged: None })
+                Ok(Self { shown: path.to_path_buf(), file: Some(BufWriter::new(file)), staged: None })
             }
             Target::Replace(target) => {
                 let dir = target.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
@@ -96,7 +96,11 @@ impl OutputFile {
                 let tmp = dir.join(format!(".{}.tmp-{}", name.to_string_lossy(), std::process::id()));
                 signals::track_temp_file(&tmp);
                 match File::create(&tmp) {
-                    Ok(file) => Ok(Self { shown: path.to_path_buf(), file: Some(file), staged: Some((tmp, target)) }),
+                    Ok(file) => Ok(Self {
+                        shown: path.to_path_buf(),
+                        file: Some(BufWriter::new(file)),
+                        staged: Some((tmp, target)),
+                    }),
                     Err(err) => {
                         signals::untrack_temp_file(&tmp);
                         Err(cannot_write(path, err))
@@ -106,7 +110,7 @@ impl OutputFile {
         }
     }
 
-    /// Appends `bytes`.
+    /// Appends `bytes` (buffered; [`OutputFile::commit`] flushes).
     pub(crate) fn write_all(&mut self, bytes: &[u8]) -> anyhow::Result<()> {
         let file = self.file.as_mut().expect("an output file is open until it is committed");
         file.write_all(bytes).map_err(|err| cannot_write(&self.shown, err))
@@ -115,12 +119,12 @@ impl OutputFile {
     /// Finishes the file: syncs and renames a staged file into place, or
     /// flushes a direct one.
     pub(crate) fn commit(mut self) -> anyhow::Result<()> {
-        let file = self.file.take().expect("an output file is committed once");
-        let result = match &self.staged {
-            Some((tmp, target)) => file.sync_all().and_then(|()| std::fs::rename(tmp, target)),
-            None => (&file).flush(),
-        };
-        drop(file);
+        let buffered = self.file.take().expect("an output file is committed once");
+        let result =
+            buffered.into_inner().map_err(std::io::IntoInnerError::into_error).and_then(|file| match &self.staged {
+                Some((tmp, target)) => file.sync_all().and_then(|()| std::fs::rename(tmp, target)),
+                None => Ok(()),
+            });
         if result.is_ok()
             && let Some((tmp, _)) = self.staged.take()
         {

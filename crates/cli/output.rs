@@ -42,9 +42,9 @@ pub(crate) fn is_broken_pipe(err: &anyhow::Error) -> bool {
         .any(|cause| cause.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe))
 }
 
-/// The error and its causes on one line, control characters escaped as
-/// Rust writes them (`\0`, `\u{1b}`) so no raw NUL or escape sequence
-/// reaches the terminal.
+/// The error and its causes on one line, through [`indoorsim_sim::one_line`]
+/// (the same text Python raises), so no raw NUL or escape sequence reaches
+/// the terminal.
 pub(crate) fn one_line(err: &anyhow::Error) -> String {
     let mut parts: Vec<String> = Vec::new();
     for cause in err.chain() {
@@ -53,8 +53,7 @@ pub(crate) fn one_line(err: &anyhow::Error) -> String {
             parts.push(text);
         }
     }
-    let text = parts.join(": ").replace('\n', " ");
-    text.chars().map(|c| if c.is_control() { c.escape_debug().to_string() } else { c.to_string() }).collect()
+    indoorsim_sim::one_line(&parts.join(": "))
 }
 
 /// Writes `text` to `path` whole or not at all ([`crate::atomic`]).

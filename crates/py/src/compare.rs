@@ -2,8 +2,9 @@
 //! `indoorsim compare` ([`indoorsim_sim::compare`]) over run records.
 
 use indoorsim_sim::compare::{CompareMetric, CompareSpec, compare_runs};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+
+use crate::errors::value_error;
 
 use crate::records::runs_from_py;
 use crate::run::to_py_json;
@@ -38,12 +39,10 @@ pub(crate) fn compare(
         Some(keys) => keys
             .iter()
             .enumerate()
-            .map(|(i, key)| {
-                CompareMetric::from_key(key).map_err(|err| PyValueError::new_err(format!("metrics[{i}]: {err}")))
-            })
+            .map(|(i, key)| CompareMetric::from_key(key).map_err(|err| value_error(format!("metrics[{i}]: {err}"))))
             .collect::<PyResult<_>>()?,
     };
     let spec = CompareSpec { baseline, metrics, seed };
-    let report = py.detach(|| compare_runs(&runs, &spec)).map_err(|err| PyValueError::new_err(err.to_string()))?;
+    let report = py.detach(|| compare_runs(&runs, &spec)).map_err(|err| value_error(err.to_string()))?;
     Ok(to_py_json(py, &report.comparisons)?.unbind())
 }

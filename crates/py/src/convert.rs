@@ -3,8 +3,9 @@
 //! errors are `ValueError`s naming the argument (not `OverflowError`).
 
 use indoorsim_sim::{MAX_RUNS, Point, Real, Shard};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+
+use crate::errors::value_error;
 
 /// The name of a Python value's type, for messages.
 pub(crate) fn type_name(value: &Bound<'_, PyAny>) -> String {
@@ -15,7 +16,7 @@ pub(crate) fn type_name(value: &Bound<'_, PyAny>) -> String {
 /// of `N` numbers; `what` names the argument and `shape` what it is in
 /// messages (`"a point (x, y)"`).
 fn numbers<const N: usize>(what: &str, shape: &str, value: &Bound<'_, PyAny>) -> PyResult<[Real; N]> {
-    let wrong = || PyValueError::new_err(format!("{what} must be {shape} of {N} numbers, got {}", describe(value)));
+    let wrong = || value_error(format!("{what} must be {shape} of {N} numbers, got {}", describe(value)));
     if value.is_instance_of::<pyo3::types::PyString>() {
         return Err(wrong());
     }
@@ -61,7 +62,7 @@ pub(crate) fn pose(what: &str, value: &Bound<'_, PyAny>) -> PyResult<[Real; 3]> 
 fn int_in(what: &str, value: i128, min: u64, max: u64, range: &str) -> PyResult<u64> {
     match u64::try_from(value) {
         Ok(v) if (min..=max).contains(&v) => Ok(v),
-        _ => Err(PyValueError::new_err(format!("{what} must be an integer {range}, got {value}"))),
+        _ => Err(value_error(format!("{what} must be an integer {range}, got {value}"))),
     }
 }
 
@@ -86,7 +87,7 @@ pub(crate) fn threads(value: Option<i128>) -> PyResult<usize> {
 
 /// A shard `(k, n)`: ints with `0 <= k < n`.
 pub(crate) fn shard((index, count): (i128, i128)) -> PyResult<Shard> {
-    let invalid = || PyValueError::new_err(format!("shard must be (k, n) with 0 <= k < n, got ({index}, {count})"));
+    let invalid = || value_error(format!("shard must be (k, n) with 0 <= k < n, got ({index}, {count})"));
     let (index, count) = (u64::try_from(index).map_err(|_| invalid())?, u64::try_from(count).map_err(|_| invalid())?);
     Shard::new(index, count).map_err(|_| invalid())
 }

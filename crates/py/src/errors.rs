@@ -5,7 +5,9 @@
 //! [`PlanningError`], a `RuntimeError` subclass, so callers can tell "my input
 //! was wrong" from "the planner gave up".
 
-use indoorsim_sim::{MapError, QueryError, SimError};
+use std::fmt::Display;
+
+use indoorsim_sim::{MapError, QueryError, SimError, one_line};
 use pyo3::exceptions::{PyFileNotFoundError, PyRuntimeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 
@@ -27,6 +29,18 @@ pyo3::create_exception!(
      Issued with warnings.warn when a scenario is made or changed; the CLI prints the same text."
 );
 
+/// A `ValueError` with `message` on one line, control characters escaped
+/// ([`one_line`], the CLI's text too): messages echo file names, keys and
+/// values the user gave.
+pub(crate) fn value_error(message: impl Display) -> PyErr {
+    PyValueError::new_err(one_line(&message.to_string()))
+}
+
+/// A `FileNotFoundError` with `message` through [`one_line`].
+pub(crate) fn file_not_found(message: impl Display) -> PyErr {
+    PyFileNotFoundError::new_err(one_line(&message.to_string()))
+}
+
 /// Issues each of `scenario`'s warnings as a Python `ScenarioWarning`
 /// (through `warnings.warn`, so filters apply; an "error" filter raises).
 pub(crate) fn warn_scenario(py: Python<'_>, scenario: &indoorsim_sim::Scenario) -> PyResult<()> {
@@ -42,7 +56,7 @@ pub(crate) fn warn_scenario(py: Python<'_>, scenario: &indoorsim_sim::Scenario) 
 /// variant known today describes bad input, so it becomes `ValueError` with
 /// the error's one-line message (which names the file, field or value).
 pub(crate) fn map_error_to_py(err: MapError) -> PyErr {
-    PyValueError::new_err(err.to_string())
+    value_error(err.to_string())
 }
 
 /// Converts a simulator error into a Python exception with the CLI's
@@ -51,9 +65,9 @@ pub(crate) fn map_error_to_py(err: MapError) -> PyErr {
 /// `ValueError`, a failing thread pool raises `RuntimeError`.
 pub(crate) fn sim_error_to_py(err: SimError) -> PyErr {
     match err {
-        SimError::Map(MapError::NotFound { .. }) => PyFileNotFoundError::new_err(err.to_string()),
-        other if !other.is_bad_input() => PyRuntimeError::new_err(other.to_string()),
-        other => PyValueError::new_err(other.to_string()),
+        SimError::Map(MapError::NotFound { .. }) => file_not_found(err.to_string()),
+        other if !other.is_bad_input() => PyRuntimeError::new_err(one_line(&other.to_string())),
+        other => value_error(other.to_string()),
     }
 }
 
@@ -63,7 +77,7 @@ pub(crate) fn sim_error_to_py(err: SimError) -> PyErr {
 pub(crate) fn query_error_to_py(err: QueryError) -> PyErr {
     match err {
         QueryError::Sim(sim) => sim_error_to_py(sim),
-        other => PyValueError::new_err(other.to_string()),
+        other => value_error(other.to_string()),
     }
 }
 
@@ -71,7 +85,7 @@ pub(crate) fn query_error_to_py(err: QueryError) -> PyErr {
 /// `ValueError` with the loader's message otherwise.
 pub(crate) fn load_error_to_py(err: MapError) -> PyErr {
     match err {
-        MapError::NotFound { .. } => PyFileNotFoundError::new_err(err.to_string()),
-        other => PyValueError::new_err(other.to_string()),
+        MapError::NotFound { .. } => file_not_found(err.to_string()),
+        other => value_error(other.to_string()),
     }
 }

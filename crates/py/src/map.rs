@@ -9,11 +9,11 @@
 use indoorsim_sim::{CellState, GeoReference, Occupancy, OccupancyGrid, Real};
 use numpy::ndarray::{Array2, ArrayView2};
 use numpy::{PyArray2, PyArrayDescrMethods, PyArrayMethods, PyReadonlyArray2, PyUntypedArray, PyUntypedArrayMethods};
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyTuple};
 
-use crate::errors::map_error_to_py;
+use crate::errors::{map_error_to_py, value_error};
 
 /// A 2-d occupancy grid: one `u8` per cell, row-major `H × W`, indexed
 /// `[row, col]`, with values 0 free, 1 occupied, 2 unknown.
@@ -85,7 +85,7 @@ impl Map {
     fn cells<'py>(slf: Bound<'py, Self>) -> PyResult<Bound<'py, PyArray2<u8>>> {
         let map = slf.get();
         let view = ArrayView2::from_shape((map.grid.height(), map.grid.width()), map.grid.cells())
-            .map_err(|err| PyValueError::new_err(format!("map cells do not fit the map's shape: {err}")))?;
+            .map_err(|err| value_error(format!("map cells do not fit the map's shape: {err}")))?;
         // SAFETY: the class is frozen and no method mutates `grid`, so its cell
         // buffer is never written or reallocated while `slf` is alive, and the
         // view holds a reference to `slf` as its base object.
@@ -101,7 +101,7 @@ impl Map {
     fn blocked<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<bool>>> {
         let blocked: Vec<bool> = self.grid.cells().iter().map(|&v| v != CellState::Free as u8).collect();
         let array = Array2::from_shape_vec((self.grid.height(), self.grid.width()), blocked)
-            .map_err(|err| PyValueError::new_err(format!("map cells do not fit the map's shape: {err}")))?;
+            .map_err(|err| value_error(format!("map cells do not fit the map's shape: {err}")))?;
         Ok(PyArray2::from_owned_array(py, array))
     }
 
@@ -191,17 +191,17 @@ fn py_float(value: f64) -> String {
 fn georef_from_args(resolution: Option<f64>, origin: Option<(f64, f64, f64)>) -> PyResult<Option<GeoReference>> {
     let Some(resolution) = resolution else {
         return match origin {
-            Some(_) => Err(PyValueError::new_err("origin needs a resolution (metres per cell)")),
+            Some(_) => Err(value_error("origin needs a resolution (metres per cell)")),
             None => Ok(None),
         };
     };
     if !(resolution.is_finite() && resolution > 0.0) {
-        return Err(PyValueError::new_err(format!("resolution must be > 0 and finite, got {resolution}")));
+        return Err(value_error(format!("resolution must be > 0 and finite, got {resolution}")));
     }
     let (origin_x, origin_y, origin_yaw) = origin.unwrap_or((0.0, 0.0, 0.0));
     for (name, value) in [("origin x", origin_x), ("origin y", origin_y), ("origin yaw", origin_yaw)] {
         if !value.is_finite() {
-            return Err(PyValueError::new_err(format!("{name} must be finite, got {value}")));
+            return Err(value_error(format!("{name} must be finite, got {value}")));
         }
     }
     Ok(Some(GeoReference { resolution, origin_x, origin_y, origin_yaw }))
@@ -216,7 +216,7 @@ fn cells_from_array(cells: &Bound<'_, PyAny>) -> PyResult<(usize, usize, Vec<u8>
         PyTypeError::new_err(format!("cells must be a numpy.ndarray, got {type_name}"))
     })?;
     if array.ndim() != 2 {
-        return Err(PyValueError::new_err(format!(
+        return Err(value_error(format!(
             "cells must be a 2-d array indexed [row, col], got {} dimensions (shape {:?})",
             array.ndim(),
             array.shape()
@@ -224,7 +224,7 @@ fn cells_from_array(cells: &Bound<'_, PyAny>) -> PyResult<(usize, usize, Vec<u8>
     }
     let (height, width) = (array.shape()[0], array.shape()[1]);
     if height == 0 || width == 0 {
-        return Err(PyValueError::new_err(format!("cells must not be empty, got shape ({height}, {width})")));
+        return Err(value_error(format!("cells must not be empty, got shape ({height}, {width})")));
     }
     let dtype = array.dtype();
     let values = if dtype.is_equiv_to(&numpy::dtype::<bool>(py)) {
@@ -234,13 +234,13 @@ fn cells_from_array(cells: &Bound<'_, PyAny>) -> PyResult<(usize, usize, Vec<u8>
         let typed: PyReadonlyArray2<'_, u8> = array.extract()?;
         let view = typed.as_array();
         if let Some(((row, col), &value)) = view.indexed_iter().find(|(_, v)| **v > CellState::Unknown as u8) {
-            return Err(PyValueError::new_err(format!(
+            return Err(value_error(format!(
                 "cells[{row}, {col}] is {value}; uint8 cells must be 0 (free), 1 (occupied) or 2 (unknown)"
             )));
         }
         view.iter().copied().collect()
     } else {
-        return Err(PyValueError::new_err(format!("cells must have dtype bool or uint8, got {dtype}")));
+        return Err(value_error(format!("cells must have dtype bool or uint8, got {dtype}")));
     };
     Ok((width, height, values))
 }
@@ -270,7 +270,7 @@ pub(crate) fn _map_from_pickle(
 ) -> PyResult<Map> {
     let georef = georef_from_args(resolution, origin)?;
     if let Some(value) = cells.iter().find(|&&v| v > CellState::Unknown as u8) {
-        return Err(PyValueError::new_err(format!("pickled map cell value {value} is not 0, 1 or 2")));
+        return Err(value_error(format!("pickled map cell value {value} is not 0, 1 or 2")));
     }
     let grid = OccupancyGrid::from_cells(width, height, cells.to_vec()).map_err(map_error_to_py)?;
     Ok(Map {

@@ -6,11 +6,11 @@ use indoorsim_sim::plot::{ChartFormat, PlotMetric, plot_summaries};
 use indoorsim_sim::{PictureFormat, PreparedScenario, Real, render_mission_picture};
 use numpy::PyArray3;
 use numpy::ndarray::Array3;
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 
-use crate::errors::sim_error_to_py;
+use crate::errors::{sim_error_to_py, value_error};
 use crate::records::runs_from_py;
 use crate::run::{named_planner, scenario_arg};
 
@@ -42,7 +42,7 @@ pub(crate) fn render(
         "png" | "array" => PictureFormat::Png,
         "gif" => PictureFormat::Gif { every },
         other => {
-            return Err(PyValueError::new_err(format!("format must be \"png\", \"gif\" or \"array\", got {other:?}")));
+            return Err(value_error(format!("format must be \"png\", \"gif\" or \"array\", got {other:?}")));
         }
     };
     let prepared = scenario_arg(py, scenario)?;
@@ -76,16 +76,16 @@ pub(crate) fn render(
 #[pyo3(signature = (records, metric = "all", format = "png"))]
 pub(crate) fn plot(py: Python<'_>, records: &Bound<'_, PyAny>, metric: &str, format: &str) -> PyResult<Py<PyBytes>> {
     let metrics = PlotMetric::select(metric).ok_or_else(|| {
-        PyValueError::new_err(format!("metric must be one of {}, got {metric:?}", PlotMetric::CHOICES.join(", ")))
+        value_error(format!("metric must be one of {}, got {metric:?}", PlotMetric::CHOICES.join(", ")))
     })?;
     let format = match format {
         "png" => ChartFormat::Png,
         "svg" => ChartFormat::Svg,
-        other => return Err(PyValueError::new_err(format!("format must be \"png\" or \"svg\", got {other:?}"))),
+        other => return Err(value_error(format!("format must be \"png\" or \"svg\", got {other:?}"))),
     };
     let runs = runs_from_py(py, records)?;
     let bytes = py
         .detach(|| plot_summaries(&indoorsim_sim::summarize(&runs), &metrics, format))
-        .map_err(|err| PyValueError::new_err(err.to_string()))?;
+        .map_err(|err| value_error(err.to_string()))?;
     Ok(PyBytes::new(py, &bytes).unbind())
 }

@@ -25,11 +25,11 @@ use indoorsim_sim::{
 };
 use numpy::ndarray::Array2;
 use numpy::{PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArray, PyUntypedArrayMethods};
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::errors::PlanningError;
+use crate::errors::{PlanningError, value_error};
 
 /// Where a Python planner leaves the exception of a failed call (the first
 /// one wins), and the flag that then stops a benchmark (Ctrl-C sets it
@@ -141,13 +141,14 @@ fn route_from_py(value: &Bound<'_, PyAny>) -> PyResult<Vec<Point>> {
     let py = value.py();
     let kwargs = PyDict::new(py);
     kwargs.set_item("dtype", "float64")?;
-    let array = py.import("numpy")?.call_method("asarray", (value,), Some(&kwargs)).map_err(|err| {
-        PyValueError::new_err(format!("python planner route must be a sequence of (x, y) points: {err}"))
-    })?;
+    let array = py
+        .import("numpy")?
+        .call_method("asarray", (value,), Some(&kwargs))
+        .map_err(|err| value_error(format!("python planner route must be a sequence of (x, y) points: {err}")))?;
     let untyped = array.cast::<PyUntypedArray>()?;
     let shape = untyped.shape().to_vec();
     if shape.len() != 2 || shape[1] != 2 || shape[0] < 2 {
-        return Err(PyValueError::new_err(format!(
+        return Err(value_error(format!(
             "python planner route must have shape (N, 2) with N >= 2, got shape {shape:?}"
         )));
     }
@@ -157,7 +158,7 @@ fn route_from_py(value: &Bound<'_, PyAny>) -> PyResult<Vec<Point>> {
     for (i, row) in view.rows().into_iter().enumerate() {
         let (x, y) = (row[0], row[1]);
         if !(x.is_finite() && y.is_finite()) {
-            return Err(PyValueError::new_err(format!("python planner route point {i} is not finite: ({x}, {y})")));
+            return Err(value_error(format!("python planner route point {i} is not finite: ({x}, {y})")));
         }
         points.push(Point::new(x, y));
     }
@@ -169,13 +170,13 @@ fn route_from_py(value: &Bound<'_, PyAny>) -> PyResult<Vec<Point>> {
 fn validate_route(mut route: Vec<Point>, req: &PlanRequest<'_>) -> PyResult<Vec<Point>> {
     let (first, last) = (route[0], route[route.len() - 1]);
     if (first - req.start).norm() > ENDPOINT_TOLERANCE {
-        return Err(PyValueError::new_err(format!(
+        return Err(value_error(format!(
             "python planner route must start at the start ({}, {}), got ({}, {})",
             req.start.x, req.start.y, first.x, first.y
         )));
     }
     if (last - req.goal).norm() > ENDPOINT_TOLERANCE {
-        return Err(PyValueError::new_err(format!(
+        return Err(value_error(format!(
             "python planner route must end at the goal ({}, {}), got ({}, {})",
             req.goal.x, req.goal.y, last.x, last.y
         )));
@@ -235,7 +236,7 @@ impl Planner for PyPlanner {
         let cells = rasterise(req.checker, width, height);
         let result = Python::attach(|py| -> PyResult<Vec<Point>> {
             let grid = Array2::from_shape_vec((height, width), cells)
-                .map_err(|err| PyValueError::new_err(format!("local map does not fit its shape: {err}")))?;
+                .map_err(|err| value_error(format!("local map does not fit its shape: {err}")))?;
             let local_map = PyArray2::from_owned_array(py, grid);
             local_map.readwrite().make_nonwriteable();
             let start = (req.start.x, req.start.y);

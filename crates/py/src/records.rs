@@ -9,15 +9,16 @@
 
 use indoorsim_sim::exact_json::parse_exact;
 use indoorsim_sim::{BenchFile, BenchSummary, Meta, RunMetrics, merge_shards};
-use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
+use pyo3::exceptions::PyOSError;
 use pyo3::prelude::*;
 use pyo3::types::PyList;
+
+use crate::errors::{file_not_found, value_error};
 
 /// Serialises `value` with serde_json and parses it with Python's `json`,
 /// keeping the field order.
 fn to_py<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
-    let text =
-        serde_json::to_string(value).map_err(|err| PyValueError::new_err(format!("cannot serialise record: {err}")))?;
+    let text = serde_json::to_string(value).map_err(|err| value_error(format!("cannot serialise record: {err}")))?;
     py.import("json")?.call_method1("loads", (text,))
 }
 
@@ -25,8 +26,8 @@ fn to_py<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound
 fn from_py<T: serde::de::DeserializeOwned>(py: Python<'_>, value: &Bound<'_, PyAny>, what: &str) -> PyResult<T> {
     let text: String = py.import("json")?.call_method1("dumps", (value,))?.extract()?;
     // Exact numbers (Python writes the shortest round-trip form): records keep every bit.
-    let value = parse_exact(&text).map_err(|err| PyValueError::new_err(format!("{what}: {err}")))?;
-    serde_json::from_value(value).map_err(|err| PyValueError::new_err(format!("{what}: {err}")))
+    let value = parse_exact(&text).map_err(|err| value_error(format!("{what}: {err}")))?;
+    serde_json::from_value(value).map_err(|err| value_error(format!("{what}: {err}")))
 }
 
 /// The run records among `records` (dicts as `bench` returns them).
@@ -82,7 +83,7 @@ pub(crate) fn save_jsonl(
         _ => match records.getattr("meta") {
             Ok(meta) if !meta.is_none() => meta,
             _ => {
-                return Err(PyValueError::new_err(
+                return Err(value_error(
                     "records have no meta line: pass meta= (the records of bench() and load_jsonl() carry one)",
                 ));
             }
@@ -103,9 +104,9 @@ pub(crate) fn save_jsonl(
 #[pyfunction]
 pub(crate) fn load_jsonl(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Py<PyAny>> {
     if !path.exists() {
-        return Err(PyFileNotFoundError::new_err(format!("{}: no such file", path.display())));
+        return Err(file_not_found(format!("{}: no such file", path.display())));
     }
-    let file = py.detach(|| BenchFile::load(&path)).map_err(|err| PyValueError::new_err(err.to_string()))?;
+    let file = py.detach(|| BenchFile::load(&path)).map_err(|err| value_error(err.to_string()))?;
     make_records(py, &file.meta, &file.runs, Some(&file.summaries))
 }
 
@@ -124,12 +125,12 @@ pub(crate) fn merge(py: Python<'_>, shards: &Bound<'_, PyAny>) -> PyResult<Py<Py
         let name = format!("shards[{i}]");
         let meta = match shard.getattr("meta") {
             Ok(meta) if !meta.is_none() => meta,
-            _ => return Err(PyValueError::new_err(format!("{name} has no meta line (not Records of bench)"))),
+            _ => return Err(value_error(format!("{name} has no meta line (not Records of bench)"))),
         };
         let meta: Meta = from_py(py, &meta, &format!("{name}.meta is not a meta line"))?;
         let runs = runs_from_py(py, &shard)?;
         files.push((name, BenchFile { meta, runs, summaries: Vec::new() }));
     }
-    let merged = py.detach(|| merge_shards(&files)).map_err(|err| PyValueError::new_err(err.to_string()))?;
+    let merged = py.detach(|| merge_shards(&files)).map_err(|err| value_error(err.to_string()))?;
     make_records(py, &merged.meta, &merged.runs, Some(&merged.summaries))
 }

@@ -17,12 +17,12 @@ use indoorsim_sim::{
 };
 use numpy::ndarray::{Array1, Array2};
 use numpy::{PyArray1, PyArray2};
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyList};
 
 use crate::convert::{self, type_name};
-use crate::errors::{PlanningError, query_error_to_py, sim_error_to_py};
+use crate::errors::{PlanningError, query_error_to_py, sim_error_to_py, value_error};
 use crate::map::Map;
 use crate::pyplanner::{ErrorSlot, PyPlanner, check_planner_object, planner_object_name};
 use crate::records::{make_records, runs_from_py};
@@ -137,8 +137,7 @@ impl MissionObserver for Recorder {
 /// Serialises `value` with serde_json and parses it with Python's `json`,
 /// keeping the field order.
 pub(crate) fn to_py_json<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
-    let text =
-        serde_json::to_string(value).map_err(|err| PyValueError::new_err(format!("cannot serialise record: {err}")))?;
+    let text = serde_json::to_string(value).map_err(|err| value_error(format!("cannot serialise record: {err}")))?;
     py.import("json")?.call_method1("loads", (text,))
 }
 
@@ -208,7 +207,7 @@ fn with_params(what: &str, planner: &mut PlannerArg, params: &Bound<'_, PyAny>) 
             choice.params = param_pairs(what, params)?;
             Ok(())
         }
-        PlannerArg::Python { name, .. } => Err(PyValueError::new_err(format!(
+        PlannerArg::Python { name, .. } => Err(value_error(format!(
             "{what}: parameters apply to built-in planners only, not to the python planner {name:?}"
         ))),
     }
@@ -289,7 +288,7 @@ pub(crate) fn run(
     let raw = local.raw();
     let known: Vec<bool> = raw.cells().iter().map(|&v| v != 0).collect();
     let local_map = Array2::from_shape_vec((raw.height(), raw.width()), known)
-        .map_err(|err| PyValueError::new_err(format!("local map does not fit its shape: {err}")))?;
+        .map_err(|err| value_error(format!("local map does not fit its shape: {err}")))?;
     Ok(RunResult {
         metrics: to_py_json(py, &record)?.unbind(),
         status: record.status.as_str().to_string(),
@@ -474,7 +473,7 @@ fn apply_bench_params(planners: &mut [PlannerArg], params: &Bound<'_, PyAny>) ->
         }
         if !matched {
             let names: Vec<&str> = planners.iter().map(PlannerArg::name).collect();
-            return Err(PyValueError::new_err(format!(
+            return Err(value_error(format!(
                 "params names planner {name:?}, which is not benchmarked (planners: {})",
                 names.join(", ")
             )));
@@ -567,10 +566,10 @@ pub(crate) fn sense<'py>(
     model: &str,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let model = SensorModel::from_name(model)
-        .ok_or_else(|| PyValueError::new_err(format!("model must be \"beams\" or \"bins\", got {model:?}")))?;
+        .ok_or_else(|| value_error(format!("model must be \"beams\" or \"bins\", got {model:?}")))?;
     let [x, y, theta] = convert::pose("pose", pose)?;
     if !(x.is_finite() && y.is_finite() && theta.is_finite()) {
-        return Err(PyValueError::new_err(format!("pose must be finite, got ({x}, {y}, {theta})")));
+        return Err(value_error(format!("pose must be finite, got ({x}, {y}, {theta})")));
     }
     let grid = map.grid();
     check_inside(grid, "pose", Point::new(x, y)).map_err(query_error_to_py)?;
@@ -582,6 +581,6 @@ pub(crate) fn sense<'py>(
             scan.readings().iter().map(|r| r.map_or(max_range, |hit| hit.distance)).collect::<Vec<f64>>(),
         )
     });
-    let distances = distances.map_err(|err| PyValueError::new_err(err.to_string()))?;
+    let distances = distances.map_err(|err| value_error(err.to_string()))?;
     Ok(PyArray1::from_owned_array(py, Array1::from(distances)))
 }

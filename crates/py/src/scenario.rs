@@ -12,12 +12,11 @@ use std::path::Path;
 use std::sync::Arc;
 
 use indoorsim_sim::{OccupancyGrid, PreparedScenario, Real, SensorModel, SimError, builtin_scenarios};
-use pyo3::exceptions::{PyFileNotFoundError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::convert;
-use crate::errors::{sim_error_to_py, warn_scenario};
+use crate::errors::{file_not_found, sim_error_to_py, value_error, warn_scenario};
 use crate::map::Map;
 
 /// What a mission needs besides the planner: the prepared scenario (world,
@@ -87,9 +86,8 @@ impl PyScenario {
     ) -> PyResult<()> {
         let mut scenario = self.scenario().clone();
         edit(&mut scenario);
-        let prepared = py
-            .detach(|| Prepared::new(scenario, grid))
-            .map_err(|err| PyValueError::new_err(format!("{attribute}: {err}")))?;
+        let prepared =
+            py.detach(|| Prepared::new(scenario, grid)).map_err(|err| value_error(format!("{attribute}: {err}")))?;
         warn_scenario(py, prepared.prepared.scenario())?;
         self.inner = Arc::new(prepared);
         Ok(())
@@ -98,8 +96,7 @@ impl PyScenario {
 
 /// A Python int as a count; a negative one is a `ValueError` naming `attribute`.
 fn count(attribute: &str, value: i64) -> PyResult<u64> {
-    u64::try_from(value)
-        .map_err(|_| PyValueError::new_err(format!("{attribute} must be a non-negative integer, got {value}")))
+    u64::try_from(value).map_err(|_| value_error(format!("{attribute} must be a non-negative integer, got {value}")))
 }
 
 /// Rebuilds a pickled scenario (see `Scenario.__reduce__`): the canonical
@@ -259,9 +256,8 @@ impl PyScenario {
     /// Replaces the sensor model (``"beams"`` or ``"bins"``).
     #[setter]
     fn set_sensor_model(&mut self, py: Python<'_>, model: &str) -> PyResult<()> {
-        let model = SensorModel::from_name(model).ok_or_else(|| {
-            PyValueError::new_err(format!("sensor_model must be \"beams\" or \"bins\", got {model:?}"))
-        })?;
+        let model = SensorModel::from_name(model)
+            .ok_or_else(|| value_error(format!("sensor_model must be \"beams\" or \"bins\", got {model:?}")))?;
         self.rebuild(py, "sensor_model", |s| s.sensor.model = model)
     }
 
@@ -394,7 +390,7 @@ pub(crate) fn scenario(py: Python<'_>, name: &str) -> PyResult<PyScenario> {
 #[pyfunction]
 pub(crate) fn load_scenario(py: Python<'_>, path: std::path::PathBuf) -> PyResult<PyScenario> {
     if !path.exists() {
-        return Err(PyFileNotFoundError::new_err(format!("scenario {}: no such file", path.display())));
+        return Err(file_not_found(format!("scenario {}: no such file", path.display())));
     }
     let prepared = py.detach(|| from_file(&path)).map_err(sim_error_to_py)?;
     warn_scenario(py, prepared.prepared.scenario())?;

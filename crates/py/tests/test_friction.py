@@ -295,3 +295,23 @@ def test_issue_18_12_points_off_the_map_are_outside() -> None:
         b.goal = (900.0, 30.5)
     with pytest.raises(ValueError, match=r"pose \(-5, 30\.5\) is outside the 800x600 map"):
         indoorsim.sense(m, (-5.0, 30.5, 0.0), 10.0)
+
+
+def test_issue_13_messages_escape_control_characters(tmp_path: Path) -> None:
+    # A NUL and an escape sequence in a file name the map's yaml gives come
+    # back escaped, as the CLI prints them: the message stays one printable line.
+    yaml = tmp_path / "nul.yaml"
+    yaml.write_text(
+        'image: "a\\0b\\u001b[31m.pgm"\nresolution: 0.05\norigin: [0, 0, 0]\n'
+        "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.25\n"
+    )
+    with pytest.raises((ValueError, FileNotFoundError)) as raised:
+        indoorsim.load_map(yaml)
+    message = str(raised.value)
+    assert "a\\0b\\u{1b}[31m.pgm" in message, message
+    assert not any(ord(c) < 0x20 or 0x7F <= ord(c) < 0xA0 for c in message), repr(message)
+    cli = subprocess.run(
+        [*CLI, "map", "info", str(yaml)], cwd=REPO, capture_output=True, text=True, check=False
+    )
+    assert cli.returncode == 2
+    assert message in cli.stderr

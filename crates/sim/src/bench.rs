@@ -29,7 +29,7 @@ use rayon::prelude::*;
 use crate::error::SimError;
 use crate::metrics::RunMetrics;
 use crate::seed::run_seed;
-use crate::summary::{BenchSummary, summarize};
+use crate::summary::{BenchSummary, SummaryBuilder};
 
 /// One benchmark run to perform: which scenario, which planner, which run.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -63,23 +63,117 @@ pub struct Job {
 /// assert_eq!(jobs[3].seed, run_seed(7, 1));
 /// ```
 pub fn make_jobs<S: AsRef<str>, P: AsRef<str>>(scenarios: &[S], planners: &[P], runs: u64, base_seed: u64) -> Vec<Job> {
-    let mut jobs = Vec::new();
-    for (si, scenario) in scenarios.iter().enumerate() {
-        for (pi, planner) in planners.iter().enumerate() {
-            for run_index in 0..runs {
-                jobs.push(Job {
-                    index: jobs.len(),
-                    scenario_index: si,
-                    scenario: scenario.as_ref().to_string(),
-                    planner_index: pi,
-                    planner: planner.as_ref().to_string(),
-                    run_index,
-                    seed: run_seed(base_seed, run_index),
-                });
-            }
+    let list = JobList::new(scenarios, planners, RunIndices::all(runs), base_seed);
+    (0..list.len()).map(|i| list.job(i)).collect()
+}
+
+/// Which run indices of each (scenario, planner) a benchmark runs: `count`
+/// of them, `first`, `first + step`, … (all runs: first 0, step 1; shard
+/// K/N: first K, step N).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RunIndices {
+    /// The first run index.
+    pub first: u64,
+    /// The distance between consecutive run indices (at least 1).
+    pub step: u64,
+    /// How many run indices.
+    pub count: u64,
+}
+
+impl RunIndices {
+    /// Run indices `0 … runs − 1`.
+    pub fn all(runs: u64) -> Self {
+        Self { first: 0, step: 1, count: runs }
+    }
+
+    /// The run indices `i < runs` with `i % count == index` (a shard).
+    pub fn shard(runs: u64, index: u64, count: u64) -> Self {
+        let count = count.max(1);
+        let n = if index < runs { (runs - index).div_ceil(count) } else { 0 };
+        Self { first: index, step: count, count: n }
+    }
+}
+
+/// Something that lists jobs by position, so a benchmark of 10⁸ runs never
+/// holds its job list: a slice of [`Job`]s or a [`JobList`].
+pub trait JobSource: Sync {
+    /// How many jobs.
+    fn len(&self) -> usize;
+    /// Whether there are no jobs.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// Job `index` (`index < len()`), its [`Job::index`] set to `index`.
+    fn job(&self, index: usize) -> Job;
+}
+
+impl JobSource for [Job] {
+    fn len(&self) -> usize {
+        <[Job]>::len(self)
+    }
+
+    fn job(&self, index: usize) -> Job {
+        Job { index, ..self[index].clone() }
+    }
+}
+
+/// The jobs of a benchmark computed from their position, in
+/// [`make_jobs`]' order (scenario-major, then planner, then run).
+///
+/// ```
+/// use indoorsim_sim::{JobList, JobSource, RunIndices, make_jobs};
+/// let list = JobList::new(&["A", "B"], &["rrt", "rrt-star"], RunIndices::all(3), 5);
+/// let all = make_jobs(&["A", "B"], &["rrt", "rrt-star"], 3, 5);
+/// assert_eq!((0..list.len()).map(|i| list.job(i)).collect::<Vec<_>>(), all);
+/// let shard = JobList::new(&["A"], &["rrt"], RunIndices::shard(5, 1, 2), 5);
+/// assert_eq!((0..shard.len()).map(|i| shard.job(i).run_index).collect::<Vec<_>>(), [1, 3]);
+/// ```
+#[derive(Debug, Clone)]
+pub struct JobList {
+    scenarios: Vec<String>,
+    planners: Vec<String>,
+    runs: RunIndices,
+    base_seed: u64,
+}
+
+impl JobList {
+    /// The jobs of `scenarios` × `planners` × the run indices `runs`.
+    pub fn new<S: AsRef<str>, P: AsRef<str>>(
+        scenarios: &[S],
+        planners: &[P],
+        runs: RunIndices,
+        base_seed: u64,
+    ) -> Self {
+        Self {
+            scenarios: scenarios.iter().map(|s| s.as_ref().to_string()).collect(),
+            planners: planners.iter().map(|p| p.as_ref().to_string()).collect(),
+            runs: RunIndices { step: runs.step.max(1), ..runs },
+            base_seed,
         }
     }
-    jobs
+}
+
+impl JobSource for JobList {
+    fn len(&self) -> usize {
+        let groups = (self.scenarios.len() * self.planners.len()) as u64;
+        usize::try_from(groups.saturating_mul(self.runs.count)).unwrap_or(usize::MAX)
+    }
+
+    fn job(&self, index: usize) -> Job {
+        let per_group = self.runs.count as usize;
+        let (group, nth) = (index / per_group, index % per_group);
+        let (scenario_index, planner_index) = (group / self.planners.len(), group % self.planners.len());
+        let run_index = self.runs.first + nth as u64 * self.runs.step;
+        Job {
+            index,
+            scenario_index,
+            scenario: self.scenarios[scenario_index].clone(),
+            planner_index,
+            planner: self.planners[planner_index].clone(),
+            run_index,
+            seed: run_seed(self.base_seed, run_index),
+        }
+    }
 }
 
 /// Progress of a benchmark, reported after each finished job.
@@ -145,9 +239,10 @@ impl<'a> BenchOptions<'a> {
 /// What a benchmark produced.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BenchOutput {
-    /// The records of the finished jobs, in job order (all of them unless cancelled).
+    /// The records in job order: all of them, or a prefix when cancelled.
     pub runs: Vec<RunMetrics>,
-    /// Indices of the jobs that were skipped because of cancellation, ascending.
+    /// Indices of the jobs without a record because of cancellation (not
+    /// started, or finished after the first job that was not), ascending.
     pub skipped: Vec<usize>,
     /// Whether the cancellation flag stopped the benchmark before every job ran.
     pub cancelled: bool,
@@ -170,45 +265,134 @@ pub fn run_jobs<F>(jobs: &[Job], options: &BenchOptions<'_>, run: F) -> Result<B
 where
     F: Fn(&Job) -> Result<RunMetrics, SimError> + Sync,
 {
-    if options.threads > MAX_THREADS {
-        return Err(SimError::TooManyThreads { threads: options.threads, max: MAX_THREADS });
-    }
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(options.threads)
-        .build()
-        .map_err(|e| SimError::ThreadPool { threads: options.threads, message: e.to_string() })?;
-    let done = AtomicUsize::new(0);
-    let failed = AtomicBool::new(false);
-    let total = jobs.len();
-    let results: Vec<Option<Result<RunMetrics, SimError>>> = pool.install(|| {
-        jobs.par_iter()
-            .with_max_len(1)
-            .map(|job| {
-                if failed.load(Ordering::Relaxed) || options.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-                    return None;
-                }
-                let result = run(job);
-                if result.is_err() {
-                    failed.store(true, Ordering::Relaxed);
-                }
-                let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
-                if let Some(progress) = options.progress {
-                    progress(Progress { done: finished, total, job_index: job.index });
-                }
-                Some(result)
-            })
-            .collect()
-    });
-    let mut runs = Vec::with_capacity(results.len());
+    let pool = JobPool::new(options.threads)?;
+    let mut runs = Vec::new();
     let mut skipped = Vec::new();
-    for (i, result) in results.into_iter().enumerate() {
-        match result {
-            Some(record) => runs.push(record?),
-            None => skipped.push(i),
+    let end = pool.stream(jobs, options, run, |job, record| {
+        skipped.extend(runs.len() + skipped.len()..job.index);
+        runs.push(record);
+        Ok(())
+    })?;
+    skipped.extend(runs.len() + skipped.len()..jobs.len());
+    Ok(BenchOutput { cancelled: end.cancelled, runs, skipped, summaries: end.summaries, threads: pool.threads() })
+}
+
+/// How many jobs one round of a streamed benchmark hands the pool: enough
+/// that threads rarely wait at a round's end, few enough that the records
+/// of a round are small and reach the sink soon.
+const ROUND_JOBS: usize = 256;
+
+/// The end of a streamed benchmark.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StreamEnd {
+    /// Jobs that ran (their records went to the sink).
+    pub done: usize,
+    /// Whether the cancellation flag stopped the benchmark before every job ran.
+    pub cancelled: bool,
+    /// One summary per (scenario, planner) over the finished runs, in job order.
+    pub summaries: Vec<BenchSummary>,
+}
+
+/// A thread pool for benchmark jobs.
+#[derive(Debug)]
+pub struct JobPool {
+    pool: rayon::ThreadPool,
+}
+
+impl JobPool {
+    /// A pool of `threads` workers (0 = one per core, `RAYON_NUM_THREADS`
+    /// honoured); more than [`MAX_THREADS`] is refused.
+    pub fn new(threads: usize) -> Result<Self, SimError> {
+        if threads > MAX_THREADS {
+            return Err(SimError::TooManyThreads { threads, max: MAX_THREADS });
         }
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .map_err(|e| SimError::ThreadPool { threads, message: e.to_string() })?;
+        Ok(Self { pool })
     }
-    let summaries = summarize(&runs);
-    Ok(BenchOutput { cancelled: !skipped.is_empty(), runs, skipped, summaries, threads: pool.current_num_threads() })
+
+    /// Worker threads the pool runs.
+    pub fn threads(&self) -> usize {
+        self.pool.current_num_threads()
+    }
+
+    /// Runs every job of `jobs` with `run` and hands each record to `sink`
+    /// in job order as soon as the jobs before it are done, so the records
+    /// are identical for any thread count and a long benchmark's first
+    /// records arrive at once. Jobs go to the pool in rounds of a few hundred;
+    /// nothing proportional to the number of jobs is held apart from the
+    /// summaries' metric values.
+    ///
+    /// Cancellation skips the jobs not yet started, and the records after
+    /// the first skipped job are dropped too: the sink gets a prefix of the
+    /// benchmark's records, whatever the thread count.
+    ///
+    /// The first job that fails stops the benchmark (jobs not yet started
+    /// are skipped; the earliest failed job's error is returned, after the
+    /// records before it went to the sink); a sink error stops it likewise.
+    /// A panic inside `run` propagates to the caller.
+    pub fn stream<J, F, S>(
+        &self,
+        jobs: &J,
+        options: &BenchOptions<'_>,
+        run: F,
+        mut sink: S,
+    ) -> Result<StreamEnd, SimError>
+    where
+        J: JobSource + ?Sized,
+        F: Fn(&Job) -> Result<RunMetrics, SimError> + Sync,
+        S: FnMut(&Job, RunMetrics) -> Result<(), SimError>,
+    {
+        let done = AtomicUsize::new(0);
+        let failed = AtomicBool::new(false);
+        let total = jobs.len();
+        let mut summaries = SummaryBuilder::default();
+        let mut finished = 0;
+        let mut cancelled = false;
+        for start in (0..total).step_by(ROUND_JOBS) {
+            let round: Vec<(Job, Option<Result<RunMetrics, SimError>>)> = self.pool.install(|| {
+                (start..total.min(start + ROUND_JOBS))
+                    .into_par_iter()
+                    .with_max_len(1)
+                    .map(|index| {
+                        let job = jobs.job(index);
+                        if failed.load(Ordering::Relaxed) || options.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                            return (job, None);
+                        }
+                        let result = run(&job);
+                        if result.is_err() {
+                            failed.store(true, Ordering::Relaxed);
+                        }
+                        let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
+                        if let Some(progress) = options.progress {
+                            progress(Progress { done: finished, total, job_index: job.index });
+                        }
+                        (job, Some(result))
+                    })
+                    .collect()
+            });
+            for (job, result) in round {
+                match result {
+                    // After the first skipped job nothing more reaches the
+                    // sink, so what it got is a prefix of the whole output.
+                    Some(_) if cancelled => {}
+                    Some(record) => {
+                        let record = record?;
+                        summaries.push(&record);
+                        finished += 1;
+                        sink(&job, record)?;
+                    }
+                    None => cancelled = true,
+                }
+            }
+            if cancelled {
+                break;
+            }
+        }
+        Ok(StreamEnd { done: finished, cancelled, summaries: summaries.finish() })
+    }
 }
 
 #[cfg(test)]
@@ -381,8 +565,73 @@ mod tests {
             s
         };
         assert_eq!(indices, sorted, "records stay in job order");
+        assert_eq!(indices, (0..indices.len() as u64).collect::<Vec<_>>(), "the records are a prefix");
         indices.extend(two.skipped.iter().map(|&i| i as u64));
         indices.sort_unstable();
         assert_eq!(indices, (0..50).collect::<Vec<_>>(), "every job is either run or skipped");
+    }
+
+    #[test]
+    fn streaming_over_many_rounds_gives_run_jobs_records_in_order() {
+        let list = JobList::new(&["A", "B"], &["rrt", "rrt-star"], RunIndices::all(3 * ROUND_JOBS as u64 / 4 + 7), 11);
+        let jobs: Vec<Job> = (0..list.len()).map(|i| list.job(i)).collect();
+        let collected = run_jobs(&jobs, &BenchOptions::new(1), ok_mission).unwrap();
+        for threads in [1, 2] {
+            let pool = JobPool::new(threads).unwrap();
+            let mut streamed = Vec::new();
+            let end = pool
+                .stream(&list, &BenchOptions::new(threads), ok_mission, |job, record| {
+                    assert_eq!(job.index, streamed.len(), "in job order");
+                    streamed.push(record);
+                    Ok(())
+                })
+                .unwrap();
+            assert_eq!(streamed, collected.runs);
+            assert_eq!((end.done, end.cancelled, &end.summaries), (jobs.len(), false, &collected.summaries));
+        }
+    }
+
+    #[test]
+    fn a_sink_error_stops_the_stream_with_that_error() {
+        let list = JobList::new(&["A"], &["rrt"], RunIndices::all(3 * ROUND_JOBS as u64), 1);
+        let pool = JobPool::new(2).unwrap();
+        let ran = AtomicUsize::new(0);
+        let run = |job: &Job| {
+            ran.fetch_add(1, Ordering::Relaxed);
+            ok_mission(job)
+        };
+        let mut taken = 0;
+        let err = pool
+            .stream(&list, &BenchOptions::new(2), run, |_, _| {
+                taken += 1;
+                if taken == 5 { Err(SimError::SinkStopped) } else { Ok(()) }
+            })
+            .unwrap_err();
+        assert_eq!((err, taken), (SimError::SinkStopped, 5));
+        assert_eq!(ran.load(Ordering::Relaxed), ROUND_JOBS, "no round starts after the sink stopped");
+    }
+
+    #[test]
+    fn job_lists_of_shards_partition_the_whole_list() {
+        for runs in 0..12u64 {
+            let all = make_jobs(&["A", "B"], &["rrt", "rrt-star", "rrt-connect"], runs, 3);
+            for count in 1..5u64 {
+                let mut union: Vec<Job> = (0..count)
+                    .flat_map(|index| {
+                        let list = JobList::new(
+                            &["A", "B"],
+                            &["rrt", "rrt-star", "rrt-connect"],
+                            RunIndices::shard(runs, index, count),
+                            3,
+                        );
+                        (0..list.len()).map(move |i| list.job(i)).collect::<Vec<_>>()
+                    })
+                    .map(|job| Job { index: 0, ..job })
+                    .collect();
+                union.sort_by_key(|j| (j.scenario_index, j.planner_index, j.run_index));
+                let expected: Vec<Job> = all.iter().map(|j| Job { index: 0, ..j.clone() }).collect();
+                assert_eq!(union, expected, "runs {runs}, {count} shards");
+            }
+        }
     }
 }

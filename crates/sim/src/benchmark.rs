@@ -12,21 +12,29 @@ use std::collections::HashSet;
 
 use indoorsim_planners::{Planner, PlannerConfig};
 
-use crate::bench::{BenchOptions, BenchOutput, make_jobs, run_jobs};
+use crate::bench::{BenchOptions, BenchOutput, Job, JobList, JobPool, RunIndices};
 use crate::error::SimError;
 use crate::jsonl::{Line, push_line};
 use crate::meta::{Meta, PlannerMeta, ShardMeta};
+use crate::metrics::RunMetrics;
 use crate::observer::NoObserver;
 use crate::runner::{PlannerChoice, PreparedScenario};
+use crate::summary::BenchSummary;
 
-/// The most runs per (scenario, planner) one benchmark or `plan` call takes:
-/// every record is kept in memory for the summaries (about 0.5 KB each), so
-/// larger studies run as several calls with other base seeds.
+/// The most runs per (scenario, planner) a call that keeps its records in
+/// memory takes ([`run_bench`], `plan`, Python's `bench`: about 0.5 KB a
+/// record); larger studies stream ([`stream_bench`]) or run as several calls
+/// with other base seeds.
 pub const MAX_RUNS: u64 = 100_000;
 
-/// Checks a runs count against [`MAX_RUNS`].
-pub(crate) fn check_runs(runs: u64) -> Result<(), SimError> {
-    if (1..=MAX_RUNS).contains(&runs) { Ok(()) } else { Err(SimError::TooManyRuns { runs, max: MAX_RUNS }) }
+/// The most runs per (scenario, planner) a streamed benchmark
+/// ([`stream_bench`], the CLI's `bench`) takes: its records are written as
+/// they come, and only the summaries' metric values stay in memory.
+pub const MAX_STREAMED_RUNS: u64 = 1_000_000_000;
+
+/// Checks a runs count against `max` ([`MAX_RUNS`] or [`MAX_STREAMED_RUNS`]).
+pub(crate) fn check_runs(runs: u64, max: u64) -> Result<(), SimError> {
+    if (1..=max).contains(&runs) { Ok(()) } else { Err(SimError::TooManyRuns { runs, max }) }
 }
 
 /// Builds a caller's planner for the mission with the given seed.
@@ -251,7 +259,84 @@ pub fn run_bench_shard(
     shard: Option<Shard>,
     options: &BenchOptions<'_>,
 ) -> Result<BenchReport, SimError> {
-    check_runs(spec.runs)?;
+    check_runs(spec.runs, MAX_RUNS)?;
+    let (mut runs, mut skipped) = (Vec::new(), Vec::new());
+    let mut meta = None;
+    let end = stream_bench(spec, shard, options, |line| {
+        match line {
+            Streamed::Meta(m) => meta = Some(m.clone()),
+            Streamed::Run { job, record } => {
+                skipped.extend(runs.len() + skipped.len()..job);
+                runs.push(record);
+            }
+        }
+        Ok(())
+    })?;
+    skipped.extend(runs.len() + skipped.len()..shard_mission_count(spec, shard) as usize);
+    let output =
+        BenchOutput { cancelled: end.cancelled, skipped, runs, summaries: end.summaries, threads: end.threads };
+    Ok(BenchReport { meta: meta.expect("the meta line comes first"), output })
+}
+
+/// What [`stream_bench`] hands its sink: the meta line first, then every
+/// run record in order.
+#[derive(Debug)]
+#[allow(clippy::large_enum_variant, reason = "one value per record, consumed at once; a box would allocate per record")]
+pub enum Streamed<'a> {
+    /// The meta line (known before any mission runs).
+    Meta(&'a Meta),
+    /// One mission's record.
+    Run {
+        /// The mission's position in the benchmark's job order.
+        job: usize,
+        /// Its record.
+        record: RunMetrics,
+    },
+}
+
+/// The end of a [`stream_bench`]: summaries over the runs that finished.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StreamedBench {
+    /// Missions that ran.
+    pub done: usize,
+    /// Whether cancellation stopped the benchmark early.
+    pub cancelled: bool,
+    /// One summary per (scenario, group) over the finished runs.
+    pub summaries: Vec<BenchSummary>,
+    /// Worker threads the pool ran.
+    pub threads: usize,
+}
+
+/// [`run_bench_shard`] that hands the meta line and each record to `sink`
+/// as soon as it is known (in job order) instead of keeping them, so a
+/// benchmark of up to [`MAX_STREAMED_RUNS`] runs starts writing at once and
+/// holds only the summaries' metric values (about 140 bytes per successful
+/// run). Records and summaries are those [`run_bench_shard`] gives.
+///
+/// ```
+/// use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, PlannerChoice, PreparedScenario, Streamed, stream_bench};
+/// let b = PreparedScenario::load("B").unwrap();
+/// let planners = vec![BenchPlanner::Registry(PlannerChoice::named("rrt-connect"))];
+/// let spec = BenchSpec { scenarios: vec![&b], planners, runs: 3, base_seed: 0 };
+/// let mut seen = Vec::new();
+/// let end = stream_bench(&spec, None, &BenchOptions::new(1), |line| {
+///     seen.push(match line { Streamed::Meta(_) => u64::MAX, Streamed::Run { record, .. } => record.run_index });
+///     Ok(())
+/// })
+/// .unwrap();
+/// assert_eq!(seen, [u64::MAX, 0, 1, 2]);
+/// assert_eq!((end.done, end.summaries[0].runs), (3, 3));
+/// ```
+pub fn stream_bench<S>(
+    spec: &BenchSpec<'_>,
+    shard: Option<Shard>,
+    options: &BenchOptions<'_>,
+    mut sink: S,
+) -> Result<StreamedBench, SimError>
+where
+    S: FnMut(Streamed<'_>) -> Result<(), SimError>,
+{
+    check_runs(spec.runs, MAX_STREAMED_RUNS)?;
     let mut names = HashSet::new();
     for scenario in &spec.scenarios {
         let name = &scenario.scenario().name;
@@ -268,14 +353,21 @@ pub fn run_bench_shard(
         .collect::<Result<Vec<_>, _>>()?;
     let scenario_names: Vec<&str> = spec.scenarios.iter().map(|s| s.scenario().name.as_str()).collect();
     let planner_names: Vec<&str> = spec.planners.iter().map(BenchPlanner::name).collect();
-    let mut jobs = make_jobs(&scenario_names, &planner_names, spec.runs, spec.base_seed);
-    if let Some(shard) = shard {
-        jobs.retain(|job| shard.contains(job.run_index));
-        for (index, job) in jobs.iter_mut().enumerate() {
-            job.index = index;
-        }
-    }
-    let output = run_jobs(&jobs, options, |job| {
+    let indices = match shard {
+        Some(shard) => RunIndices::shard(spec.runs, shard.index, shard.count),
+        None => RunIndices::all(spec.runs),
+    };
+    let jobs = JobList::new(&scenario_names, &planner_names, indices, spec.base_seed);
+    let pool = JobPool::new(options.threads)?;
+    let mut meta = Meta::for_scenarios(spec.scenarios.iter().copied(), spec.base_seed, pool.threads());
+    meta.shard = shard.map(|shard| ShardMeta {
+        index: shard.index,
+        count: shard.count,
+        runs: spec.runs,
+        planners: spec.planners.iter().map(BenchPlanner::meta).collect(),
+    });
+    sink(Streamed::Meta(&meta))?;
+    let run = |job: &Job| {
         let scenario = spec.scenarios[job.scenario_index];
         let resolved = &configs[job.scenario_index][job.planner_index];
         let built = resolved.build(job.seed)?;
@@ -289,15 +381,9 @@ pub fn run_bench_shard(
             record.params = Some(effective_params(config));
         }
         Ok(record)
-    })?;
-    let mut meta = Meta::for_scenarios(spec.scenarios.iter().copied(), spec.base_seed, output.threads);
-    meta.shard = shard.map(|shard| ShardMeta {
-        index: shard.index,
-        count: shard.count,
-        runs: spec.runs,
-        planners: spec.planners.iter().map(BenchPlanner::meta).collect(),
-    });
-    Ok(BenchReport { meta, output })
+    };
+    let end = pool.stream(&jobs, options, run, |job, record| sink(Streamed::Run { job: job.index, record }))?;
+    Ok(StreamedBench { done: end.done, cancelled: end.cancelled, summaries: end.summaries, threads: pool.threads() })
 }
 
 /// Every parameter of `config` with its effective value, as JSON (numbers
@@ -346,6 +432,45 @@ mod tests {
                 SimError::TooManyRuns { runs, max: MAX_RUNS }
             );
         }
+    }
+
+    #[test]
+    fn streamed_runs_beyond_their_cap_are_refused_before_the_meta_line() {
+        let b = PreparedScenario::load("B").unwrap();
+        for runs in [0, MAX_STREAMED_RUNS + 1, u64::MAX] {
+            let spec = BenchSpec { scenarios: vec![&b], planners: registry(&["rrt"]), runs, base_seed: 0 };
+            let err = stream_bench(&spec, None, &BenchOptions::new(1), |_| panic!("nothing streams")).unwrap_err();
+            assert_eq!(err, SimError::TooManyRuns { runs, max: MAX_STREAMED_RUNS });
+        }
+    }
+
+    #[test]
+    fn a_streamed_shard_gives_the_records_and_summaries_of_run_bench_shard() {
+        let b = PreparedScenario::load("B").unwrap();
+        let spec =
+            BenchSpec { scenarios: vec![&b], planners: registry(&["rrt", "rrt-connect"]), runs: 7, base_seed: 9 };
+        let shard = Some(Shard::new(1, 3).unwrap());
+        let kept = run_bench_shard(&spec, shard, &BenchOptions::new(2)).unwrap();
+        let mut lines = Vec::new();
+        let end = stream_bench(&spec, shard, &BenchOptions::new(1), |line| {
+            lines.push(match line {
+                Streamed::Meta(meta) => Line::Meta(meta).to_json(),
+                Streamed::Run { record, .. } => Line::Run(&record).to_json(),
+            });
+            Ok(())
+        })
+        .unwrap();
+        lines.extend(end.summaries.iter().map(|s| Line::Summary(s).to_json()));
+        let untimed = |text: &str| {
+            let mut value: serde_json::Value = serde_json::from_str(text).unwrap();
+            for key in ["threads", "planning_time_s", "map_update_time_s", "wall_time_s"] {
+                value.as_object_mut().unwrap().remove(key);
+            }
+            value
+        };
+        let expected: Vec<_> = kept.to_jsonl().lines().map(untimed).collect();
+        assert_eq!(lines.iter().map(|l| untimed(l)).collect::<Vec<_>>(), expected);
+        assert_eq!((end.done, end.cancelled), (kept.output.runs.len(), false));
     }
 
     #[test]

@@ -207,6 +207,10 @@ pub enum SimError {
     /// A picture could not be drawn or encoded (a bad scale is bad input).
     #[error(transparent)]
     Render(#[from] crate::render::RenderError),
+    /// A streamed benchmark's sink refused a record (the caller keeps why,
+    /// e.g. a closed output).
+    #[error("the benchmark's output stopped taking records")]
+    SinkStopped,
     /// The benchmark's thread pool could not be started.
     #[error("cannot start a pool of {threads} threads: {message}")]
     ThreadPool {
@@ -224,7 +228,7 @@ impl SimError {
     pub fn is_bad_input(&self) -> bool {
         use crate::render::RenderError;
         match self {
-            Self::ThreadPool { .. } | Self::NonDeterministic { .. } => false,
+            Self::ThreadPool { .. } | Self::NonDeterministic { .. } | Self::SinkStopped => false,
             Self::Render(err) => matches!(err, RenderError::BadScale(_) | RenderError::BadSize { .. }),
             _ => true,
         }

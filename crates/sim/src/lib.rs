@@ -10,6 +10,7 @@ mod font;
 pub mod jsonl;
 pub mod map_info;
 pub mod merge;
+pub mod message;
 pub mod meta;
 pub mod metrics;
 pub mod mission;
@@ -28,11 +29,14 @@ pub mod selection;
 pub mod summary;
 pub mod trace;
 
-pub use bench::{BenchOptions, BenchOutput, Job, Progress, ProgressFn, make_jobs, run_jobs};
+pub use bench::{
+    BenchOptions, BenchOutput, Job, JobList, JobPool, JobSource, Progress, ProgressFn, RunIndices, StreamEnd,
+    make_jobs, run_jobs,
+};
 pub use bench_file::{BenchFile, RecordsError};
 pub use benchmark::{
-    BenchPlanner, BenchReport, BenchSpec, BuildPlanner, MAX_RUNS, Shard, mission_count, run_bench, run_bench_shard,
-    shard_mission_count,
+    BenchPlanner, BenchReport, BenchSpec, BuildPlanner, MAX_RUNS, MAX_STREAMED_RUNS, Shard, Streamed, StreamedBench,
+    mission_count, run_bench, run_bench_shard, shard_mission_count, stream_bench,
 };
 pub use error::{ScenarioError, SimError};
 /// World-model types the faces (CLI, Python) use, so that they depend on sim alone.
@@ -48,6 +52,7 @@ pub use indoorsim_planners::{
 pub use jsonl::{Line, push_line};
 pub use map_info::MapInfo;
 pub use merge::merge_shards;
+pub use message::one_line;
 pub use meta::{MapMeta, Meta, MetaSubject, PlannerMeta, ScenarioMeta, ShardMeta};
 pub use metrics::{CollisionKind, RunMetrics, RunStatus};
 pub use mission::{Mission, MissionConfig, MissionState, MissionTally, Outcome};
@@ -68,5 +73,5 @@ pub use scenario::{
     builtin_scenarios, fnv1a64,
 };
 pub use seed::{StreamId, derive_seed, run_seed, stream_rng};
-pub use summary::{BenchSummary, MetricStats, summarize};
+pub use summary::{BenchSummary, MetricStats, SummaryBuilder, summarize};
 pub use trace::{TimedPose, Trace, TraceDocument, TraceObserver, TracedOutcome, TracedRoute, trace_mission};

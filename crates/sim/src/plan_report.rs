@@ -130,7 +130,7 @@ impl PlanReport {
 /// assert_eq!(report.summaries[0].success_rate, 1.0);
 /// ```
 pub fn plan_report(spec: &PlanSpec<'_>) -> Result<PlanReport, QueryError> {
-    check_runs(spec.runs)?;
+    check_runs(spec.runs, crate::benchmark::MAX_RUNS)?;
     let configs = spec.planners.iter().map(PlannerChoice::config).collect::<Result<Vec<_>, _>>()?;
     let query = PlanQuery::new(spec.grid, spec.start, spec.goal, spec.radius)?;
     let repeats = spec.repeats.max(1);

@@ -186,58 +186,11 @@ impl BenchSummary {
         planner: impl Into<String>,
         runs: impl IntoIterator<Item = &'a RunMetrics>,
     ) -> Self {
-        let runs: Vec<&RunMetrics> = runs.into_iter().collect();
-        let successes = runs.iter().filter(|r| r.status.is_success()).count();
-        let success_rate = if runs.is_empty() { 0.0 } else { successes as f64 / runs.len() as f64 };
-        let any_metric_map = runs.iter().any(|r| r.distance_m.is_some());
-        let any_path_metrics = runs.iter().any(|r| r.clearance_min.is_some());
-        let mut columns: Vec<Vec<f64>> = vec![Vec::new(); 17];
-        for run in runs.iter().filter(|r| r.status.is_success()) {
-            for (column, (_, value)) in columns.iter_mut().zip(run.numeric_metrics()) {
-                if let Some(v) = value {
-                    column.push(v);
-                }
-            }
+        let mut tally = GroupTally::new(scenario.into(), planner.into());
+        for run in runs {
+            tally.push(run);
         }
-        let mut stats = columns.iter().map(|c| MetricStats::from_samples(c));
-        let mut next = || stats.next().flatten();
-        Self {
-            scenario: scenario.into(),
-            planner: planner.into(),
-            variant: runs.first().and_then(|r| r.variant.clone()),
-            runs: runs.len() as u64,
-            success_rate,
-            plans: next(),
-            control_points: next(),
-            distance_ratio: next(),
-            planning_time_s: next(),
-            collisions: next(),
-            distance: next(),
-            optimality_ratio: next(),
-            mission_time_s: next(),
-            rotation_rad: next(),
-            tree_size: next(),
-            sensor_updates: next(),
-            map_update_time_s: next(),
-            wall_time_s: next(),
-            distance_m: {
-                let d = next();
-                any_metric_map.then_some(d)
-            },
-            clearance_min: {
-                let d = next();
-                any_path_metrics.then_some(d)
-            },
-            clearance_mean: {
-                let d = next();
-                any_path_metrics.then_some(d)
-            },
-            path_irregularity: {
-                let d = next();
-                any_path_metrics.then_some(d)
-            },
-            spl: if any_path_metrics { spl(&runs) } else { None },
-        }
+        tally.finish()
     }
 
     /// What the group is shown as: the sweep variant's label, else the
@@ -287,17 +240,146 @@ impl BenchSummary {
     }
 }
 
-/// Success weighted by path length over `runs` (module docs); `None` for no
-/// runs or when a successful run lacks its optimality ratio.
-fn spl(runs: &[&RunMetrics]) -> Option<f64> {
-    if runs.is_empty() {
-        return None;
+/// What one (scenario, group) summary needs, gathered run by run: counts,
+/// flags and the metric values of the successful runs (about 17 numbers a
+/// run; the records themselves are not kept, so a streamed benchmark holds
+/// only these).
+#[derive(Debug, Clone)]
+struct GroupTally {
+    scenario: String,
+    planner: String,
+    variant: Option<String>,
+    runs: u64,
+    successes: u64,
+    any_metric_map: bool,
+    any_path_metrics: bool,
+    /// One column per [`RunMetrics::numeric_metrics`] entry, successful runs only.
+    columns: Vec<Vec<f64>>,
+    /// Σ 1 / max(optimality, 1) over the successful runs so far; `None` once
+    /// one of them did not know its optimum.
+    spl_sum: Option<f64>,
+}
+
+impl GroupTally {
+    fn new(scenario: String, planner: String) -> Self {
+        Self {
+            scenario,
+            planner,
+            variant: None,
+            runs: 0,
+            successes: 0,
+            any_metric_map: false,
+            any_path_metrics: false,
+            columns: Vec::new(),
+            spl_sum: Some(0.0),
+        }
     }
-    let mut sum = 0.0;
-    for run in runs.iter().filter(|r| r.status.is_success()) {
-        sum += 1.0 / run.optimality_ratio?.max(1.0);
+
+    fn push(&mut self, run: &RunMetrics) {
+        if self.runs == 0 {
+            self.variant = run.variant.clone();
+        }
+        self.runs += 1;
+        self.any_metric_map |= run.distance_m.is_some();
+        self.any_path_metrics |= run.clearance_min.is_some();
+        if !run.status.is_success() {
+            return;
+        }
+        self.successes += 1;
+        let metrics = run.numeric_metrics();
+        self.columns.resize(metrics.len(), Vec::new());
+        for (column, (_, value)) in self.columns.iter_mut().zip(metrics) {
+            if let Some(v) = value {
+                column.push(v);
+            }
+        }
+        self.spl_sum = match (self.spl_sum, run.optimality_ratio) {
+            (Some(sum), Some(ratio)) => Some(sum + 1.0 / ratio.max(1.0)),
+            _ => None,
+        };
     }
-    Some(sum / runs.len() as f64)
+
+    fn finish(self) -> BenchSummary {
+        let success_rate = if self.runs == 0 { 0.0 } else { self.successes as f64 / self.runs as f64 };
+        let mut stats = self.columns.iter().map(|c| MetricStats::from_samples(c));
+        let mut next = || stats.next().flatten();
+        let (metric_map, path_metrics) = (self.any_metric_map, self.any_path_metrics);
+        BenchSummary {
+            scenario: self.scenario,
+            planner: self.planner,
+            variant: self.variant,
+            runs: self.runs,
+            success_rate,
+            plans: next(),
+            control_points: next(),
+            distance_ratio: next(),
+            planning_time_s: next(),
+            collisions: next(),
+            distance: next(),
+            optimality_ratio: next(),
+            mission_time_s: next(),
+            rotation_rad: next(),
+            tree_size: next(),
+            sensor_updates: next(),
+            map_update_time_s: next(),
+            wall_time_s: next(),
+            distance_m: {
+                let d = next();
+                metric_map.then_some(d)
+            },
+            clearance_min: {
+                let d = next();
+                path_metrics.then_some(d)
+            },
+            clearance_mean: {
+                let d = next();
+                path_metrics.then_some(d)
+            },
+            path_irregularity: {
+                let d = next();
+                path_metrics.then_some(d)
+            },
+            spl: if path_metrics && self.runs > 0 { self.spl_sum.map(|sum| sum / self.runs as f64) } else { None },
+        }
+    }
+}
+
+/// Summaries built one record at a time, for benchmarks whose records are
+/// streamed out rather than kept: groups by (scenario,
+/// [`RunMetrics::group`]) in order of first appearance, like [`summarize`]
+/// (which is this over a slice), with the same bits.
+///
+/// ```
+/// use indoorsim_sim::{RunMetrics, SummaryBuilder, summarize};
+/// let runs = vec![RunMetrics::new("A", "rrt", 0, 1), RunMetrics::new("A", "rrt-star", 0, 1)];
+/// let mut builder = SummaryBuilder::default();
+/// runs.iter().for_each(|r| builder.push(r));
+/// assert_eq!(builder.finish(), summarize(&runs));
+/// ```
+#[derive(Debug, Clone, Default)]
+pub struct SummaryBuilder {
+    groups: Vec<((String, String), GroupTally)>,
+}
+
+impl SummaryBuilder {
+    /// Adds one run record to its group.
+    pub fn push(&mut self, run: &RunMetrics) {
+        let key = (run.scenario.as_str(), run.group());
+        let tally = match self.groups.iter().position(|((s, g), _)| (s.as_str(), g.as_str()) == key) {
+            Some(i) => &mut self.groups[i].1,
+            None => {
+                let tally = GroupTally::new(run.scenario.clone(), run.planner.clone());
+                self.groups.push(((run.scenario.clone(), run.group().to_string()), tally));
+                &mut self.groups.last_mut().expect("just pushed").1
+            }
+        };
+        tally.push(run);
+    }
+
+    /// One summary per group, in order of first appearance.
+    pub fn finish(self) -> Vec<BenchSummary> {
+        self.groups.into_iter().map(|(_, tally)| tally.finish()).collect()
+    }
 }
 
 /// Groups `runs` by (scenario, [`RunMetrics::group`]: the sweep variant or
@@ -316,21 +398,11 @@ fn spl(runs: &[&RunMetrics]) -> Option<f64> {
 /// assert_eq!((s[0].planner.as_str(), s[0].runs), ("rrt", 2));
 /// ```
 pub fn summarize(runs: &[RunMetrics]) -> Vec<BenchSummary> {
-    let mut groups: Vec<((&str, &str), Vec<&RunMetrics>)> = Vec::new();
+    let mut builder = SummaryBuilder::default();
     for run in runs {
-        let key = (run.scenario.as_str(), run.group());
-        match groups.iter_mut().find(|(k, _)| *k == key) {
-            Some((_, members)) => members.push(run),
-            None => groups.push((key, vec![run])),
-        }
+        builder.push(run);
     }
-    groups
-        .into_iter()
-        .map(|((scenario, _), members)| {
-            let planner = members[0].planner.clone();
-            BenchSummary::from_runs(scenario, planner, members)
-        })
-        .collect()
+    builder.finish()
 }
 
 #[cfg(test)]
