@@ -319,6 +319,13 @@ fn issue_13_thread_counts_beyond_the_cap_are_refused_before_any_thread_starts() 
 }
 
 #[test]
+fn issue_13_plan_repeats_beyond_the_cap_are_refused_before_any_planning() {
+    let map = repo("maps/scenario_b.png");
+    let args = ["plan", "--map", &map, "--start", "60.5,30.5", "--goal", "700.5,300.5", "--repeats"];
+    assert_bad_input(&[&args[..], &["1000000000000000000"]].concat(), &["repeats 1000000000000000000", "1000"]);
+}
+
+#[test]
 fn issue_13_a_hundred_million_runs_stream_at_once_and_ctrl_c_ends_them_cleanly() {
     let work = scratch("stream-1e8");
     let (mut command, out, err) = limited(&work, &["bench", "--scenario", "B", "--runs", "100000000", "--json"]);
@@ -354,5 +361,15 @@ fn issue_13_a_hundred_million_runs_stream_at_once_and_ctrl_c_ends_them_cleanly()
     for (i, line) in lines.enumerate() {
         let record: serde_json::Value = serde_json::from_str(line).unwrap();
         assert_eq!((record["type"].as_str(), record["run_index"].as_u64()), (Some("run"), Some(i as u64)));
+    }
+}
+
+#[test]
+fn issue_13_a_start_or_goal_with_three_coordinates_is_refused() {
+    // Found by the mutation fuzzer (tests/mutants.rs): the third value was dropped.
+    let dir = scratch("three-coordinates");
+    for key in ["start", "goal"] {
+        let path = corridor(&dir, &[(&format!("{key} = [")[..], &format!("{key} = [7.0, ")[..])]);
+        assert_bad_input(&["run", "--scenario", &path], &[key, "a point [x, y] of 2 coordinates"]);
     }
 }

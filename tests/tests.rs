@@ -4,6 +4,7 @@ mod compare;
 mod hostile;
 mod maps;
 mod missions;
+mod mutants;
 mod plot;
 mod render;
 mod report;

@@ -79,7 +79,7 @@ pub(crate) struct BenchArgs {
     /// Scenario: a built-in name (A, B, …) or a path to a .toml file; repeatable.
     #[arg(long = "scenario", required = true, value_name = "NAME|FILE")]
     pub(crate) scenarios: Vec<String>,
-    /// Missions per planner and scenario (1 to 100000).
+    /// Missions per planner and scenario: 1 to 1e9 (records stream out), 1 to 100000 with --report.
     #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..))]
     pub(crate) runs: u64,
     /// Planners, comma-separated, or `all` (the four of the source study; variants such as rrt+shortcut and the
@@ -258,7 +258,7 @@ pub(crate) struct PlanArgs {
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
     pub(crate) runs: u64,
     /// Solve each query this many times (a fresh planner each time, identical work) and report the
-    /// fastest planner time, as the OMPL harness's `reps` does; filters out preemption on a busy machine.
+    /// fastest planner time, as the OMPL harness's `reps` does; filters out preemption on a busy machine (1 to 1000).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
     pub(crate) repeats: u64,
     /// Robot radius in cells.

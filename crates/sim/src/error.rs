@@ -207,6 +207,14 @@ pub enum SimError {
     /// A picture could not be drawn or encoded (a bad scale is bad input).
     #[error(transparent)]
     Render(#[from] crate::render::RenderError),
+    /// `plan --repeats` beyond [`crate::plan_report::MAX_REPEATS`].
+    #[error("repeats {repeats}: must be between 1 and {max}")]
+    TooManyRepeats {
+        /// The repeats asked for.
+        repeats: u64,
+        /// The cap.
+        max: u64,
+    },
     /// A streamed benchmark's sink refused a record (the caller keeps why,
     /// e.g. a closed output).
     #[error("the benchmark's output stopped taking records")]

@@ -131,6 +131,9 @@ impl PlanReport {
 /// ```
 pub fn plan_report(spec: &PlanSpec<'_>) -> Result<PlanReport, QueryError> {
     check_runs(spec.runs, crate::benchmark::MAX_RUNS)?;
+    if spec.repeats > MAX_REPEATS {
+        return Err(SimError::TooManyRepeats { repeats: spec.repeats, max: MAX_REPEATS }.into());
+    }
     let configs = spec.planners.iter().map(PlannerChoice::config).collect::<Result<Vec<_>, _>>()?;
     let query = PlanQuery::new(spec.grid, spec.start, spec.goal, spec.radius)?;
     let repeats = spec.repeats.max(1);
@@ -149,6 +152,10 @@ pub fn plan_report(spec: &PlanSpec<'_>) -> Result<PlanReport, QueryError> {
     let meta = Meta::for_query(map, spec.start, spec.goal, spec.radius, spec.base_seed, repeats);
     Ok(PlanReport { meta, records, summaries })
 }
+
+/// The most times one planning query may be repeated (`plan --repeats`):
+/// the fastest of a few repeats filters preemption; thousands add nothing.
+pub const MAX_REPEATS: u64 = 1000;
 
 /// Plans `repeats` times with a fresh planner of `config` and `seed`; keeps
 /// the first outcome with the fastest time, after checking every repeat
@@ -227,6 +234,15 @@ mod tests {
         assert!(jsonl.starts_with(r#"{"type":"meta","version":"#));
         assert!(jsonl.lines().nth(1).unwrap().starts_with(r#"{"type":"plan","run_index":0,"seed":"#));
         assert!(jsonl.lines().last().unwrap().starts_with(r#"{"type":"summary","planner":"rrt-connect","runs":4,"#));
+    }
+
+    #[test]
+    fn repeats_beyond_the_cap_are_refused_before_planning() {
+        let grid = corridor();
+        let spec = PlanSpec { repeats: u64::MAX, ..spec(&grid, &["rrt"]) };
+        let err = plan_report(&spec).unwrap_err();
+        assert_eq!(err.to_string(), format!("repeats {}: must be between 1 and {MAX_REPEATS}", u64::MAX));
+        assert!(plan_report(&PlanSpec { repeats: MAX_REPEATS, runs: 1, ..spec }).is_ok());
     }
 
     #[test]

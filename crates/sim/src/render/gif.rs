@@ -113,7 +113,19 @@ impl GifWriter {
                 self.height
             )));
         }
-        let indices: Vec<u8> = image.pixels().map(|p| self.palette.index(p.0)).collect();
+        // Frames are mostly long runs of one colour: remember the last one.
+        let mut last: Option<([u8; 3], u8)> = None;
+        let indices: Vec<u8> = image
+            .pixels()
+            .map(|p| match last {
+                Some((colour, index)) if colour == p.0 => index,
+                _ => {
+                    let index = self.palette.index(p.0);
+                    last = Some((p.0, index));
+                    index
+                }
+            })
+            .collect();
         let w = usize::from(self.width);
         let mut frame = match &self.previous {
             None => gif::Frame {

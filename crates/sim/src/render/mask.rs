@@ -13,11 +13,25 @@ pub(crate) struct Mask {
     height: u32,
     scale: Real,
     bits: Vec<bool>,
+    /// Pixel box `[x0, x1) × [y0, y1)` that holds every set bit (`None`:
+    /// nothing set), so painting a small shape does not scan the picture.
+    touched: Option<(u32, u32, u32, u32)>,
 }
 
 impl Mask {
     pub(crate) fn new(width: u32, height: u32, scale: Real) -> Self {
-        Self { width, height, scale, bits: vec![false; width as usize * height as usize] }
+        Self { width, height, scale, bits: vec![false; width as usize * height as usize], touched: None }
+    }
+
+    /// Widens [`Mask::touched`] to hold the pixel box `xs × ys`.
+    fn touch(&mut self, xs: std::ops::Range<u32>, ys: std::ops::Range<u32>) {
+        if xs.is_empty() || ys.is_empty() {
+            return;
+        }
+        self.touched = Some(match self.touched {
+            None => (xs.start, xs.end, ys.start, ys.end),
+            Some((x0, x1, y0, y1)) => (x0.min(xs.start), x1.max(xs.end), y0.min(ys.start), y1.max(ys.end)),
+        });
     }
 
     /// Pixel index range whose centres may lie within `reach` pixels of the
@@ -31,8 +45,10 @@ impl Mask {
     /// Sets every pixel whose centre satisfies `inside` (given in pixel
     /// coordinates), within the world box `[x0, x1] × [y0, y1]` widened by `reach` pixels.
     fn fill_where(&mut self, x0: Real, x1: Real, y0: Real, y1: Real, reach: Real, inside: impl Fn(Real, Real) -> bool) {
-        for py in self.span(y0, y1, reach, self.height) {
-            for px in self.span(x0, x1, reach, self.width) {
+        let (ys, xs) = (self.span(y0, y1, reach, self.height), self.span(x0, x1, reach, self.width));
+        self.touch(xs.clone(), ys.clone());
+        for py in ys {
+            for px in xs.clone() {
                 if inside(px as Real + 0.5, py as Real + 0.5) {
                     self.bits[py as usize * self.width as usize + px as usize] = true;
                 }
@@ -49,8 +65,9 @@ impl Mask {
             let p = a + (b - a) * (i as Real / pieces as Real);
             let q = a + (b - a) * ((i + 1) as Real / pieces as Real);
             let (px, py, qx, qy) = (p.x * s, p.y * s, q.x * s, q.y * s);
+            let reach2 = half_px * half_px;
             self.fill_where(p.x.min(q.x), p.x.max(q.x), p.y.min(q.y), p.y.max(q.y), half_px, |x, y| {
-                point_segment_distance(x, y, px, py, qx, qy) <= half_px
+                point_segment_distance2(x, y, px, py, qx, qy) <= reach2
             });
         }
     }
@@ -90,12 +107,17 @@ impl Mask {
     /// Every pixel whose centre lies in a cell of `grid` for which `pick` holds.
     pub(crate) fn cells(&mut self, grid: &OccupancyGrid, pick: impl Fn(u8) -> bool) {
         let (gw, gh) = (Occupancy::width(grid), Occupancy::height(grid));
+        self.touch(0..self.width, 0..self.height);
+        let cols: Vec<usize> =
+            (0..self.width).map(|px| (((px as Real + 0.5) / self.scale) as usize).min(gw.saturating_sub(1))).collect();
+        let width = self.width as usize;
         for py in 0..self.height {
             let row = (((py as Real + 0.5) / self.scale) as usize).min(gh.saturating_sub(1));
-            for px in 0..self.width {
-                let col = (((px as Real + 0.5) / self.scale) as usize).min(gw.saturating_sub(1));
-                if pick(grid.cells()[row * gw + col]) {
-                    self.bits[py as usize * self.width as usize + px as usize] = true;
+            let cells = &grid.cells()[row * gw..][..gw];
+            let bits = &mut self.bits[py as usize * width..][..width];
+            for (bit, &col) in bits.iter_mut().zip(&cols) {
+                if pick(cells[col]) {
+                    *bit = true;
                 }
             }
         }
@@ -103,24 +125,36 @@ impl Mask {
 
     /// Paints the covered pixels of `image` with `colour` at opacity `alpha` (0–1).
     pub(crate) fn paint(&self, image: &mut RgbImage, colour: Rgb<u8>, alpha: Real) {
+        let Some((x0, x1, y0, y1)) = self.touched else { return };
         let alpha = alpha.clamp(0.0, 1.0);
-        for (i, _) in self.bits.iter().enumerate().filter(|(_, b)| **b) {
-            let (x, y) = ((i % self.width as usize) as u32, (i / self.width as usize) as u32);
-            let pixel = image.get_pixel_mut(x, y);
-            for k in 0..3 {
-                let mixed = pixel.0[k] as Real * (1.0 - alpha) + colour.0[k] as Real * alpha;
-                pixel.0[k] = mixed.round().clamp(0.0, 255.0) as u8;
+        // The blend of every channel value with the colour, computed once.
+        let mix: [[u8; 256]; 3] = std::array::from_fn(|k| {
+            std::array::from_fn(|v| {
+                let mixed = v as Real * (1.0 - alpha) + colour.0[k] as Real * alpha;
+                mixed.round().clamp(0.0, 255.0) as u8
+            })
+        });
+        for y in y0..y1 {
+            let row = &self.bits[y as usize * self.width as usize..][..self.width as usize];
+            for x in x0..x1 {
+                if row[x as usize] {
+                    let pixel = image.get_pixel_mut(x, y);
+                    for k in 0..3 {
+                        pixel.0[k] = mix[k][usize::from(pixel.0[k])];
+                    }
+                }
             }
         }
     }
 }
 
-/// Distance from `(x, y)` to the segment `(ax, ay)`–`(bx, by)`.
-pub(crate) fn point_segment_distance(x: Real, y: Real, ax: Real, ay: Real, bx: Real, by: Real) -> Real {
+/// Squared distance from `(x, y)` to the segment `(ax, ay)`–`(bx, by)`
+/// (squared, so a stroke's test needs no square root).
+fn point_segment_distance2(x: Real, y: Real, ax: Real, ay: Real, bx: Real, by: Real) -> Real {
     let (dx, dy) = (bx - ax, by - ay);
     let len2 = dx * dx + dy * dy;
     let t = if len2 > 0.0 { (((x - ax) * dx + (y - ay) * dy) / len2).clamp(0.0, 1.0) } else { 0.0 };
-    (x - (ax + t * dx)).hypot(y - (ay + t * dy))
+    (x - (ax + t * dx)).powi(2) + (y - (ay + t * dy)).powi(2)
 }
 
 #[cfg(test)]
@@ -137,7 +171,7 @@ mod tests {
                     (x - (ax + t * (bx - ax))).hypot(y - (ay + t * (by - ay)))
                 })
                 .fold(Real::INFINITY, Real::min);
-            assert!((point_segment_distance(x, y, ax, ay, bx, by) - brute).abs() < 1e-3);
+            assert!((point_segment_distance2(x, y, ax, ay, bx, by).sqrt() - brute).abs() < 1e-3);
         }
     }
 }

@@ -12,8 +12,9 @@ use super::{MoverShapeKind, PathMode, SensorModel};
 type Num = Option<Spanned<f64>>;
 /// A spanned integer (counts).
 type Int = Option<Spanned<i64>>;
-/// A spanned `[x, y]` position, cells.
-type Pos = Option<Spanned<[f64; 2]>>;
+/// A spanned `[x, y]` position, cells: read as a list so the resolver can
+/// refuse a wrong length (a fixed-size array would drop a third value).
+type Pos = Option<Spanned<Vec<f64>>>;
 
 /// The top level of a scenario file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]

@@ -150,7 +150,7 @@ impl Ctx<'_> {
     }
 
     /// A required position.
-    fn position(&self, field: &str, value: &Option<Spanned<[f64; 2]>>) -> Result<Point, ScenarioError> {
+    fn position(&self, field: &str, value: &Option<Spanned<Vec<f64>>>) -> Result<Point, ScenarioError> {
         match value {
             Some(v) => self.point(field, v.span(), v.get_ref()),
             None => Err(ScenarioError::Missing { file: self.file.to_string(), line: None, field: field.to_string() }),
