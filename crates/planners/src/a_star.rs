@@ -8,16 +8,18 @@
 //! 2. Join the goal and the start to the graph (their cells, or the free
 //!    neighbours when their cell is blocked).
 //! 3. Search from the goal toward the start: pop the open vertex of
-//!    smallest `(f, g)` (`g` = cost to the goal, `f = g + h`, `h` the
-//!    octile distance to the start's cell), expand it — relax its moves and,
-//!    if the start links to it, the start — until the start itself is
-//!    popped. Smaller `g` first among equal `f` makes every vertex of every
-//!    cheapest route expanded by then, so their costs are exact and the
-//!    route is the canonical one D\* Lite also returns. Searching from the
-//!    goal is what D\* Lite does, so the two agree on ties.
+//!    smallest `f = g + h` (`g` = cost to the goal, `h` the octile distance
+//!    to the start's cell) from a radix heap (`f` never decreases), expand
+//!    it — relax its moves and, if the start links to it, the start's cost
+//!    — until the smallest `f` exceeds the start's cost. Every vertex with
+//!    `f` up to the optimum is expanded by then (as if the start were queued
+//!    last among equal keys), so the costs on every cheapest route are exact
+//!    and the route is the canonical one D\* Lite also returns. Searching
+//!    from the goal is what D\* Lite does, so the two agree on ties.
 //! 4. The route: start, cell centres of the canonical cheapest path with
 //!    collinear ones dropped, goal, split into pieces of at most λ.
-//! 5. The open list empties first → `NoGridRoute`; the time cap passes →
+//! 5. The open list empties with no cost at the start → `NoGridRoute`;
+//!    the time cap passes →
 //!    `TimeLimit`. There are no samples: each vertex is expanded at most
 //!    once, so the sample budget does not apply and a call's work is bounded
 //!    by the map's size.
@@ -26,7 +28,7 @@
 //! reached (given a cost), `collision_checks` = the endpoint checks (the
 //! cells' contract makes every move free without one).
 
-use crate::grid_search::{Endpoint, Graph, INF, Queue, Stamped, add, canonical_path, grid_of, one_point, route};
+use crate::grid_search::{BitSet, Endpoint, Graph, INF, RadixHeap, add, canonical_path, grid_of, one_point, route};
 use crate::params::{GridParams, Params};
 use crate::planner::{Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo};
 use crate::steer::{Checks, Stopwatch};
@@ -50,12 +52,12 @@ use crate::steer::{Checks, Stopwatch};
 #[derive(Debug, Default)]
 pub struct AStar {
     params: GridParams,
-    /// Cost to the goal per vertex (the start is vertex `width · height`).
-    /// No closed set: with a consistent heuristic an expanded vertex's cost
-    /// is final, so no relaxation lowers it and its one queue entry whose
-    /// key matches is popped once.
-    g: Stamped<u64>,
-    open: Queue<(u64, u64)>,
+    /// Cost to the goal per vertex (the start is vertex `width · height`),
+    /// reached and expanded sets.
+    labels: Labels,
+    /// Open vertices by `f = g + h` (never decreasing from pop to pop) with
+    /// their cost and vertex; an entry of an expanded vertex is stale.
+    open: RadixHeap<(u64, u32)>,
     path: Vec<usize>,
 }
 
@@ -80,37 +82,45 @@ impl AStar {
         let goal = Endpoint::new(&graph, &mut checks, req.goal);
         let start = Endpoint::new(&graph, &mut checks, req.start);
         let s = graph.len();
-        self.g.reset(s + 1, INF);
+        self.labels.reset(s + 1);
         self.open.clear();
         let (mut expanded, mut reached) = (0u64, 0usize);
-        let heuristic = |v: usize| if v == s { 0 } else { start.heuristic(&graph, v) };
         for &(v, c) in &goal.links {
-            relax(&mut self.g, &mut self.open, v, c, heuristic(v), &mut reached);
+            relax(&mut self.labels, &mut self.open, v, c, || start.heuristic(&graph, v), &mut reached);
         }
-        loop {
-            let Some(((_, cost), v)) = self.open.pop() else {
-                return Err(PlanError::NoGridRoute { expanded });
-            };
-            if cost != self.g.get(v) {
-                continue;
-            }
-            if v == s {
+        // The start is not queued: every vertex of `f` up to its cost comes
+        // before it (ties by smaller `g`, then by vertex, and it is the last
+        // vertex), so the search ends at the first larger `f`.
+        while let Some((f, (cost, v))) = self.open.pop() {
+            if f > self.labels.cost(s) {
                 break;
+            }
+            let v = v as usize;
+            if self.labels.closed.contains(v) {
+                continue;
             }
             if watch.out_of_time(&req.budget, expanded) {
                 return Err(Stopwatch::time_limit(&req.budget, expanded));
             }
+            self.labels.closed.insert(v);
             expanded += 1;
             if let Some(c) = start.link_cost(v) {
-                relax(&mut self.g, &mut self.open, s, add(cost, c), 0, &mut reached);
+                let to_start = add(cost, c);
+                if to_start < self.labels.cost(s) {
+                    reached += usize::from(self.labels.reached.insert(s));
+                    self.labels.g[s] = to_start;
+                }
             }
-            let (g, open) = (&mut self.g, &mut self.open);
+            let (labels, open) = (&mut self.labels, &mut self.open);
             graph.for_each_move_at(v, |n, c, cell| {
-                relax(g, open, n, add(cost, c), start.heuristic_at(cell), &mut reached);
+                relax(labels, open, n, add(cost, c), || start.heuristic_at(cell), &mut reached);
             });
         }
-        let g = &self.g;
-        canonical_path(&graph, &start, &goal, |v| g.get(v), &mut self.path)
+        if self.labels.cost(s) >= INF {
+            return Err(PlanError::NoGridRoute { expanded });
+        }
+        let labels = &self.labels;
+        canonical_path(&graph, &start, &goal, |v| labels.cost(v), &mut self.path)
             .ok_or(PlanError::NoGridRoute { expanded })?;
         let route = route(req.start, self.path.iter().map(|&v| graph.centre(v)), req.goal, req.range);
         let stats = PlanStats {
@@ -123,14 +133,58 @@ impl AStar {
     }
 }
 
-/// Lowers the cost of `v` to `cost` if that is cheaper and queues it with
-/// key `(cost + h, cost)`; counts a first cost in `reached`.
-fn relax(g: &mut Stamped<u64>, open: &mut Queue<(u64, u64)>, v: usize, cost: u64, h: u64, reached: &mut usize) {
-    if cost < g.get(v) {
-        *reached += usize::from(!g.is_set(v));
-        g.set(v, cost);
-        open.push((add(cost, h), cost), v);
+/// A\*'s per-vertex state, laid out for the cache: the closed and reached
+/// sets are bits (a map's worth fits in the second-level cache, and every
+/// relaxation reads them), costs are read only for reached vertices, so
+/// nothing is cleared per call but the bits.
+#[derive(Debug, Default)]
+struct Labels {
+    /// Cost to the goal, valid where `reached` holds.
+    g: Vec<u64>,
+    /// Vertices given a cost in this search.
+    reached: BitSet,
+    /// Vertices expanded in this search (their cost is final).
+    closed: BitSet,
+}
+
+impl Labels {
+    /// Starts a search over `n` vertices: none reached or closed.
+    fn reset(&mut self, n: usize) {
+        self.g.resize(n, INF);
+        self.reached.reset(n);
+        self.closed.reset(n);
     }
+
+    /// The cost of `v`: [`INF`] unless reached.
+    #[inline]
+    fn cost(&self, v: usize) -> u64 {
+        if self.reached.contains(v) { self.g[v] } else { INF }
+    }
+}
+
+/// Lowers the cost of `v` to `cost` if that is cheaper and `v` is not
+/// expanded (an expanded vertex's cost is final under a consistent
+/// heuristic), then queues it with key `cost + h` (`h` computed only then);
+/// counts a first cost in `reached`.
+#[inline]
+fn relax(
+    labels: &mut Labels,
+    open: &mut RadixHeap<(u64, u32)>,
+    v: usize,
+    cost: u64,
+    h: impl FnOnce() -> u64,
+    reached: &mut usize,
+) {
+    if labels.closed.contains(v) {
+        return;
+    }
+    if labels.reached.insert(v) {
+        *reached += 1;
+    } else if cost >= labels.g[v] {
+        return;
+    }
+    labels.g[v] = cost;
+    open.push(add(cost, h()), (cost, v as u32));
 }
 
 impl Planner for AStar {

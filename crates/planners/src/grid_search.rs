@@ -35,6 +35,9 @@ use crate::planner::{Plan, PlanError, PlanRequest, PlanStats, Planner};
 use crate::shortcut::pieces;
 use crate::steer::{Checks, Stopwatch};
 
+mod radix_heap;
+pub(crate) use radix_heap::RadixHeap;
+
 /// One cell of length in cost units (2³²).
 pub(crate) const STRAIGHT: u64 = 1 << 32;
 /// A diagonal move, √2 cells in cost units, rounded.
@@ -149,29 +152,52 @@ impl<'a> Graph<'a> {
     #[inline]
     pub(crate) fn for_each_move_at(&self, v: usize, mut f: impl FnMut(usize, u64, (usize, usize))) {
         let (c, r) = self.cell(v);
-        let (c, r) = (c as i64, r as i64);
-        let mut straight = [false; 4];
-        for (k, &(dc, dr)) in MOVES.iter().enumerate() {
-            let (nc, nr) = (c + dc, r + dr);
-            let ok = if k < 4 {
-                straight[k] = self.free(nc, nr);
-                straight[k]
-            } else {
-                // Diagonal k joins the straight moves on its two sides.
-                let sides = match k {
-                    4 => straight[0] && straight[1],
-                    5 => straight[1] && straight[2],
-                    6 => straight[2] && straight[3],
-                    _ => straight[3] && straight[0],
-                };
-                sides && self.free(nc, nr)
-            };
-            if ok {
-                let (nc, nr) = (nc as usize, nr as usize);
-                f(self.index(nc, nr), if k < 4 { STRAIGHT } else { DIAGONAL }, (nc, nr));
-            }
+        let mut moves = moves_of(self.free_around(c, r));
+        while moves != 0 {
+            let k = moves.trailing_zeros() as usize;
+            moves &= moves - 1;
+            let (dc, dr) = MOVES[k];
+            let (nc, nr) = (c.wrapping_add_signed(dc as isize), r.wrapping_add_signed(dr as isize));
+            f(self.index(nc, nr), if k < 4 { STRAIGHT } else { DIAGONAL }, (nc, nr));
         }
     }
+
+    /// The free cells of the 3 × 3 block around cell `(col, row)`: bit
+    /// `3 (dr + 1) + dc + 1` for the cell `(col + dc, row + dr)`. Three word
+    /// reads when the block lies inside one word of the bit plane per row.
+    #[inline]
+    fn free_around(&self, col: usize, row: usize) -> u32 {
+        if let Some(bits) = &self.bits {
+            let inner = col & 63;
+            if (1..63).contains(&inner)
+                && col > bits.cols.start
+                && col + 1 < bits.cols.end
+                && row > bits.rows.start
+                && row + 1 < bits.rows.end
+            {
+                let word = |r: usize| !(bits.words[r * bits.words_per_row + (col >> 6)] >> (inner - 1)) as u32 & 7;
+                return word(row - 1) | word(row) << 3 | word(row + 1) << 6;
+            }
+        }
+        let (c, r) = (col as i64, row as i64);
+        (0..9).filter(|&i| self.free(c + i % 3 - 1, r + i / 3 - 1)).fold(0, |m, i| m | 1 << i)
+    }
+}
+
+/// The moves allowed out of a free cell whose 3 × 3 block has the free
+/// cells `around` ([`Graph::free_around`]): bit `k` for move `MOVES[k]`; a
+/// diagonal needs both side cells free (no corner cutting).
+#[inline]
+fn moves_of(around: u32) -> u32 {
+    let bit = |i: u32| around >> i & 1;
+    let (east, south, west, north) = (bit(5), bit(7), bit(3), bit(1));
+    east | south << 1
+        | west << 2
+        | north << 3
+        | (bit(8) & east & south) << 4
+        | (bit(6) & south & west) << 5
+        | (bit(0) & west & north) << 6
+        | (bit(2) & north & east) << 7
 }
 
 /// How a continuous start or goal joins the graph (module docs).
@@ -397,6 +423,36 @@ impl<T: Copy> Stamped<T> {
     }
 }
 
+/// A set of vertices as bits, cleared per search (an eighth of a byte per
+/// vertex, so clearing a map's worth costs microseconds).
+#[derive(Debug, Default)]
+pub(crate) struct BitSet {
+    words: Vec<u64>,
+}
+
+impl BitSet {
+    /// An empty set over `n` vertices.
+    pub(crate) fn reset(&mut self, n: usize) {
+        self.words.clear();
+        self.words.resize(n.div_ceil(64), 0);
+    }
+
+    /// Whether `v` is in the set.
+    #[inline]
+    pub(crate) fn contains(&self, v: usize) -> bool {
+        self.words[v >> 6] >> (v & 63) & 1 == 1
+    }
+
+    /// Adds `v`; whether it was not in the set before.
+    #[inline]
+    pub(crate) fn insert(&mut self, v: usize) -> bool {
+        let (word, bit) = (&mut self.words[v >> 6], 1u64 << (v & 63));
+        let new = *word & bit == 0;
+        *word |= bit;
+        new
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -417,6 +473,46 @@ mod tests {
         assert_eq!(split.len(), 4);
         assert!(split.windows(2).all(|w| (w[1] - w[0]).norm() <= 4.0));
         assert_eq!(route(s, [s], s, 1.0), [s]);
+    }
+
+    /// The moves read from the bit plane's words agree with the cell rule
+    /// asked cell by cell, at word boundaries and the map's edges too.
+    #[test]
+    fn moves_from_the_bit_plane_match_cell_by_cell_moves() {
+        use crate::collision::{GridCells, GridDda};
+        use indoorsim_core::OccupancyGrid;
+        let (w, h) = (140, 9);
+        let cells: Vec<u8> = (0..w * h).map(|i| u8::from((i * 7919 + i / 13) % 5 == 0)).collect();
+        for radius in [0.0, 1.0] {
+            let checker = GridDda::from_raw(&OccupancyGrid::from_cells(w, h, cells.clone()).unwrap(), radius).unwrap();
+            let graph = Graph::new(&checker);
+            assert!(graph.bits.is_some());
+            for v in (0..graph.len()).filter(|&v| graph.is_free(v)) {
+                let mut fast = Vec::new();
+                graph.for_each_move_at(v, |n, c, cell| fast.push((n, c, cell)));
+                let (c, r) = graph.cell(v);
+                let free = |dc: i64, dr: i64| !checker.cell_blocked((c as i64 + dc) as usize, (r as i64 + dr) as usize);
+                let expected: Vec<_> = MOVES
+                    .iter()
+                    .enumerate()
+                    .filter(|&(k, &(dc, dr))| free(dc, dr) && (k < 4 || (free(dc, 0) && free(0, dr))))
+                    .map(|(k, &(dc, dr))| {
+                        let cell = ((c as i64 + dc) as usize, (r as i64 + dr) as usize);
+                        (graph.index(cell.0, cell.1), if k < 4 { STRAIGHT } else { DIAGONAL }, cell)
+                    })
+                    .collect();
+                assert_eq!(fast, expected, "r {radius} cell ({c}, {r})");
+            }
+        }
+    }
+
+    #[test]
+    fn bit_set_inserts_once_and_resets() {
+        let mut set = BitSet::default();
+        set.reset(130);
+        assert!(set.insert(129) && !set.insert(129) && set.contains(129) && !set.contains(128));
+        set.reset(130);
+        assert!(!set.contains(129));
     }
 
     #[test]
