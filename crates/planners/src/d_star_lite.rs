@@ -80,6 +80,26 @@ struct Kept {
     km: u64,
 }
 
+/// One vertex's state in the kept search.
+#[derive(Debug, Clone, Copy)]
+struct Vertex {
+    /// Cost to the goal.
+    g: u64,
+    /// One-step lookahead of `g`.
+    rhs: u64,
+    /// The key it is queued with, while `queued`.
+    key: Key,
+    /// The call that last touched it (for [`Repair::touched`]).
+    touched_in: u32,
+    /// Whether it is queued with `key`.
+    queued: bool,
+}
+
+impl Vertex {
+    /// Unknown: `g = rhs = ∞`, not queued, never touched.
+    const UNKNOWN: Self = Self { g: INF, rhs: INF, key: (INF, INF), touched_in: 0, queued: false };
+}
+
 /// The D\* Lite planner (`d-star-lite`): one per mission, since it keeps its
 /// search between calls (module docs).
 ///
@@ -106,16 +126,12 @@ struct Kept {
 pub struct DStarLite {
     params: GridParams,
     kept: Option<Kept>,
-    g: Vec<u64>,
-    rhs: Vec<u64>,
-    /// The key each queued vertex is queued with.
-    key: Vec<Key>,
-    queued: Vec<bool>,
+    /// Every vertex's state, one slot each (a repair reads and writes a
+    /// vertex's fields together, so they share a cache line).
+    vertices: Vec<Vertex>,
     open: Queue<Key>,
     /// Vertices with a finite `g`.
     finite: usize,
-    /// Per-call marks for [`Repair::touched`].
-    touched_in: Vec<u32>,
     call: u32,
     repair: Repair,
     changed: Vec<(usize, usize)>,
@@ -141,8 +157,8 @@ impl Search<'_, '_> {
     }
 
     fn touch(&mut self, v: usize) {
-        if self.d.touched_in[v] != self.d.call {
-            self.d.touched_in[v] = self.d.call;
+        if self.d.vertices[v].touched_in != self.d.call {
+            self.d.vertices[v].touched_in = self.d.call;
             self.d.repair.touched += 1;
         }
     }
@@ -152,35 +168,35 @@ impl Search<'_, '_> {
     }
 
     fn calculate_key(&self, v: usize) -> Key {
-        let m = self.d.g[v].min(self.d.rhs[v]);
+        let m = self.d.vertices[v].g.min(self.d.vertices[v].rhs);
         (add(add(m, self.heuristic(v)), self.km), m)
     }
 
     fn update_vertex(&mut self, v: usize) {
         self.touch(v);
-        if self.d.g[v] != self.d.rhs[v] {
+        if self.d.vertices[v].g != self.d.vertices[v].rhs {
             let key = self.calculate_key(v);
-            if !(self.d.queued[v] && self.d.key[v] == key) {
-                self.d.key[v] = key;
-                self.d.queued[v] = true;
+            if !(self.d.vertices[v].queued && self.d.vertices[v].key == key) {
+                self.d.vertices[v].key = key;
+                self.d.vertices[v].queued = true;
                 self.d.open.push(key, v);
             }
         } else {
-            self.d.queued[v] = false;
+            self.d.vertices[v].queued = false;
         }
     }
 
     /// `min over successors s' of c(v, s') + g(s')` (`v` not the goal).
     fn lookahead(&self, v: usize) -> u64 {
-        let g = &self.d.g;
+        let vertices = &self.d.vertices;
         if v == self.s() {
-            return self.start.links.iter().map(|&(n, c)| add(c, g[n])).min().unwrap_or(INF);
+            return self.start.links.iter().map(|&(n, c)| add(c, vertices[n].g)).min().unwrap_or(INF);
         }
         if !self.graph.is_free(v) {
             return INF;
         }
         let mut best = self.goal.link_cost(v).unwrap_or(INF);
-        self.graph.for_each_move(v, |n, c| best = best.min(add(c, g[n])));
+        self.graph.for_each_move(v, |n, c| best = best.min(add(c, vertices[n].g)));
         best
     }
 
@@ -199,7 +215,7 @@ impl Search<'_, '_> {
     /// The smallest live queue entry (stale ones are dropped).
     fn top(&mut self) -> Option<(Key, usize)> {
         while let Some((key, v)) = self.d.open.peek() {
-            if self.d.queued[v] && self.d.key[v] == key {
+            if self.d.vertices[v].queued && self.d.vertices[v].key == key {
                 return Some((key, v));
             }
             self.d.open.pop();
@@ -208,8 +224,8 @@ impl Search<'_, '_> {
     }
 
     fn set_g(&mut self, v: usize, value: u64) {
-        let was = self.d.g[v] < INF;
-        self.d.g[v] = value;
+        let was = self.d.vertices[v].g < INF;
+        self.d.vertices[v].g = value;
         match (was, value < INF) {
             (false, true) => self.d.finite += 1,
             (true, false) => self.d.finite -= 1,
@@ -231,7 +247,7 @@ impl Search<'_, '_> {
             }
             let k_new = self.calculate_key(u);
             if k_old < k_new {
-                self.d.key[u] = k_new;
+                self.d.vertices[u].key = k_new;
                 self.d.open.push(k_new, u);
                 self.d.repair.rekeyed += 1;
                 continue;
@@ -240,22 +256,22 @@ impl Search<'_, '_> {
             self.touch(u);
             preds.clear();
             self.predecessors(u, |p, c| preds.push((p, c)));
-            if self.d.g[u] > self.d.rhs[u] {
-                let g_u = self.d.rhs[u];
+            if self.d.vertices[u].g > self.d.vertices[u].rhs {
+                let g_u = self.d.vertices[u].rhs;
                 self.set_g(u, g_u);
-                self.d.queued[u] = false;
+                self.d.vertices[u].queued = false;
                 for &(p, c) in &preds {
                     if p != self.t() {
-                        self.d.rhs[p] = self.d.rhs[p].min(add(c, g_u));
+                        self.d.vertices[p].rhs = self.d.vertices[p].rhs.min(add(c, g_u));
                         self.update_vertex(p);
                     }
                 }
             } else {
-                let g_old = self.d.g[u];
+                let g_old = self.d.vertices[u].g;
                 self.set_g(u, INF);
                 for &(p, c) in &preds {
-                    if p != self.t() && self.d.rhs[p] == add(c, g_old) {
-                        self.d.rhs[p] = self.lookahead(p);
+                    if p != self.t() && self.d.vertices[p].rhs == add(c, g_old) {
+                        self.d.vertices[p].rhs = self.lookahead(p);
                     }
                     self.update_vertex(p);
                 }
@@ -285,17 +301,8 @@ impl DStarLite {
 
     /// Step 2: every vertex unknown, the goal queued.
     fn initialise(&mut self, n: usize) {
-        let total = n + 2;
-        for v in [&mut self.g, &mut self.rhs] {
-            v.clear();
-            v.resize(total, INF);
-        }
-        self.key.clear();
-        self.key.resize(total, (INF, INF));
-        self.queued.clear();
-        self.queued.resize(total, false);
-        self.touched_in.clear();
-        self.touched_in.resize(total, 0);
+        self.vertices.clear();
+        self.vertices.resize(n + 2, Vertex::UNKNOWN);
         self.open.clear();
         self.finite = 0;
     }
@@ -332,7 +339,7 @@ impl DStarLite {
         let mut search = Search { d: self, graph: graph.clone(), start, goal, km };
         let (s, t) = (search.s(), search.t());
         if fresh {
-            search.d.rhs[t] = 0;
+            search.d.vertices[t].rhs = 0;
             search.update_vertex(t);
         }
         for &(col, row) in &changed {
@@ -342,8 +349,8 @@ impl DStarLite {
                     let v = graph.index(c as usize, r as usize);
                     // The grid is already in its new state, so one
                     // recomputation per vertex covers all its changed moves.
-                    if search.d.touched_in[v] != search.d.call {
-                        search.d.rhs[v] = search.lookahead(v);
+                    if search.d.vertices[v].touched_in != search.d.call {
+                        search.d.vertices[v].rhs = search.lookahead(v);
                         search.update_vertex(v);
                     }
                 }
@@ -351,18 +358,19 @@ impl DStarLite {
         }
         search.d.changed = changed;
         search.set_g(s, INF);
-        search.d.rhs[s] = search.lookahead(s);
+        search.d.vertices[s].rhs = search.lookahead(s);
         search.update_vertex(s);
         search.compute_shortest_path(req, &watch)?;
         let Search { start, goal, .. } = search;
         let expanded = self.repair.expanded;
         self.kept =
             Some(Kept { goal: req.goal, revision, size: (graph.width, graph.height), start_cell, start_offset, km });
-        if self.rhs[s] >= INF {
+        if self.vertices[s].rhs >= INF {
             return Err(PlanError::NoGridRoute { expanded });
         }
-        let g = &self.g;
-        canonical_path(&graph, &start, &goal, |v| g[v], &mut self.path).ok_or(PlanError::NoGridRoute { expanded })?;
+        let vertices = &self.vertices;
+        canonical_path(&graph, &start, &goal, |v| vertices[v].g, &mut self.path)
+            .ok_or(PlanError::NoGridRoute { expanded })?;
         let route = route(req.start, self.path.iter().map(|&v| graph.centre(v)), req.goal, req.range);
         let stats = PlanStats {
             iterations: expanded,
