@@ -334,10 +334,13 @@ fn mutate(rng: &mut ChaCha8Rng, base: &Base, dir: &Path, index: usize) -> Mutant
     let mut expect = Expect::Either;
     let mut what = Vec::new();
     let edits = if rng.random_bool(0.2) { 2 } else { 1 };
+    let mut edited: Vec<String> = Vec::new();
     for _ in 0..edits {
-        let all = leaves(&table);
+        // A second edit takes another key, so it cannot undo the first.
+        let all: Vec<_> = leaves(&table).into_iter().filter(|(path, _)| !edited.contains(&dotted(path))).collect();
         let (path, value) = all[rng.random_range(0..all.len())].clone();
         let key = dotted(&path);
+        edited.push(key.clone());
         match rng.random_range(0..10) {
             0..=2 if value.is_float() || value.is_integer() => {
                 let current = value.as_float().or(value.as_integer().map(|i| i as f64)).unwrap();

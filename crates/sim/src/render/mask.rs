@@ -59,6 +59,11 @@ impl Mask {
     /// A segment from `a` to `b` (cells), `half_px` pixels either side.
     pub(crate) fn segment(&mut self, a: Point, b: Point, half_px: Real) {
         let s = self.scale;
+        // Only the part that can reach a pixel: a beam of a 10⁷-cell sensor
+        // on a small map is a few hundred pixels, not 10⁶ pieces.
+        let margin = (half_px + 1.0) / s;
+        let (w, h) = (self.width as Real / s, self.height as Real / s);
+        let Some((a, b)) = clip(a, b, -margin, w + margin, -margin, h + margin) else { return };
         // Long segments in short pieces, so each bounding box stays small.
         let pieces = (((b - a).norm() * s) / 16.0).ceil().max(1.0) as usize;
         for i in 0..pieces {
@@ -148,6 +153,40 @@ impl Mask {
     }
 }
 
+/// The part of the segment `a`–`b` inside the box `[x0, x1] × [y0, y1]`
+/// (Liang–Barsky), `None` when it misses the box.
+fn clip(a: Point, b: Point, x0: Real, x1: Real, y0: Real, y1: Real) -> Option<(Point, Point)> {
+    let d = b - a;
+    let (mut t0, mut t1) = (0.0, 1.0);
+    for (p, q) in [(-d.x, a.x - x0), (d.x, x1 - a.x), (-d.y, a.y - y0), (d.y, y1 - a.y)] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let t = q / p;
+            if p < 0.0 {
+                t0 = Real::max(t0, t);
+            } else {
+                t1 = Real::min(t1, t);
+            }
+        }
+    }
+    if !(t0 <= t1) {
+        return None;
+    }
+    let at = |t: Real| {
+        if t == 0.0 {
+            a
+        } else if t == 1.0 {
+            b
+        } else {
+            a + d * t
+        }
+    };
+    Some((at(t0), at(t1)))
+}
+
 /// Squared distance from `(x, y)` to the segment `(ax, ay)`–`(bx, by)`
 /// (squared, so a stroke's test needs no square root).
 fn point_segment_distance2(x: Real, y: Real, ax: Real, ay: Real, bx: Real, by: Real) -> Real {
@@ -160,6 +199,18 @@ fn point_segment_distance2(x: Real, y: Real, ax: Real, ay: Real, bx: Real, by: R
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_long_segment_covers_the_pixels_its_clipped_part_covers() {
+        let (mut long, mut short) = (Mask::new(40, 30, 2.0), Mask::new(40, 30, 2.0));
+        long.segment(Point::new(3.0, 4.0), Point::new(3.0 + 1e7, 4.0 + 0.5e7), 0.5);
+        short.segment(Point::new(3.0, 4.0), Point::new(3.0 + 40.0, 4.0 + 20.0), 0.5);
+        assert_eq!(long.bits, short.bits);
+        let mut outside = Mask::new(40, 30, 2.0);
+        outside.segment(Point::new(-50.0, -5.0), Point::new(100.0, -5.0), 0.5);
+        assert!(!outside.bits.iter().any(|&b| b) && outside.touched.is_none());
+        assert!(clip(Point::new(1.0, 1.0), Point::new(2.0, 2.0), 0.0, 5.0, 0.0, 5.0).is_some());
+    }
 
     #[test]
     fn segment_distance_matches_brute_force_sampling() {
