@@ -172,7 +172,7 @@ fn clip(a: Point, b: Point, x0: Real, x1: Real, y0: Real, y1: Real) -> Option<(P
             }
         }
     }
-    if !(t0 <= t1) {
+    if t0 > t1 {
         return None;
     }
     let at = |t: Real| {
