@@ -86,6 +86,7 @@ fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
             ("clearance_min", Num, false),
             ("clearance_mean", Num, false),
             ("path_irregularity", Num, false),
+            ("stops", UInt, false),
         ],
         "summary" => vec![
             ("type", Str, true),
@@ -136,7 +137,7 @@ fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
     }
 }
 
-const BENCH_SUMMARY_STATS: [&str; 17] = [
+const BENCH_SUMMARY_STATS: [&str; 18] = [
     "plans",
     "control_points",
     "distance_ratio",
@@ -154,9 +155,11 @@ const BENCH_SUMMARY_STATS: [&str; 17] = [
     "clearance_min",
     "clearance_mean",
     "path_irregularity",
+    "stops",
 ];
 /// Summary statistics present only with their optional run keys.
-const OPTIONAL_SUMMARY_STATS: [&str; 4] = ["distance_m", "clearance_min", "clearance_mean", "path_irregularity"];
+const OPTIONAL_SUMMARY_STATS: [&str; 5] =
+    ["distance_m", "clearance_min", "clearance_mean", "path_irregularity", "stops"];
 const PLAN_SUMMARY_STATS: [&str; 5] = ["length", "time_s", "iterations", "tree_size", "checks"];
 
 fn type_ok(value: &Value, t: T) -> bool {

@@ -129,13 +129,19 @@ pub struct RunMetrics {
     /// `rotation_rad ÷ distance`, radians per cell (with path metrics on).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub path_irregularity: Option<f64>,
+    /// Mid-segment stops: replans begun where a scan taken during a motion
+    /// found the rest of the segment blocked (with sensing while moving,
+    /// `[sensor] rate_hz`, SPEC §13; absent otherwise).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stops: Option<u64>,
 }
 
 impl RunMetrics {
     /// Every key of the serialised record, in order. `variant` and `params`
     /// are omitted outside parameter sweeps, `distance_m` when the map has no
-    /// resolution, the [`RunMetrics::PATH_KEYS`] when path metrics are off.
-    pub const KEYS: [&'static str; 25] = [
+    /// resolution, the [`RunMetrics::PATH_KEYS`] when path metrics are off,
+    /// `stops` without sensing while moving.
+    pub const KEYS: [&'static str; 26] = [
         "scenario",
         "planner",
         "variant",
@@ -161,6 +167,7 @@ impl RunMetrics {
         "clearance_min",
         "clearance_mean",
         "path_irregularity",
+        "stops",
     ];
 
     /// The path metrics' keys, present only when a run measured them.
@@ -208,6 +215,7 @@ impl RunMetrics {
             clearance_min: None,
             clearance_mean: None,
             path_irregularity: None,
+            stops: None,
         }
     }
 
@@ -227,9 +235,9 @@ impl RunMetrics {
     /// let m = RunMetrics::new("A", "rrt", 0, 0);
     /// let keys: Vec<&str> = m.numeric_metrics().iter().map(|(k, _)| *k).collect();
     /// assert_eq!(keys[0], "plans");
-    /// assert_eq!(*keys.last().unwrap(), "path_irregularity");
+    /// assert_eq!(*keys.last().unwrap(), "stops");
     /// ```
-    pub fn numeric_metrics(&self) -> [(&'static str, Option<f64>); 17] {
+    pub fn numeric_metrics(&self) -> [(&'static str, Option<f64>); 18] {
         [
             ("plans", Some(self.plans as f64)),
             ("control_points", Some(self.control_points as f64)),
@@ -248,6 +256,7 @@ impl RunMetrics {
             ("clearance_min", self.clearance_min),
             ("clearance_mean", self.clearance_mean),
             ("path_irregularity", self.path_irregularity),
+            ("stops", self.stops.map(|n| n as f64)),
         ]
     }
 }
@@ -283,6 +292,7 @@ mod tests {
             clearance_min: Some(0.25),
             clearance_mean: Some(4.5),
             path_irregularity: Some(0.0144),
+            stops: Some(2),
         }
     }
 
@@ -311,11 +321,13 @@ mod tests {
         let mut m = sample();
         m.distance_m = None;
         (m.clearance_min, m.clearance_mean, m.path_irregularity) = (None, None, None);
+        m.stops = None;
         m.collision_with = None;
         m.optimality_ratio = None;
         (m.variant, m.params) = (None, None);
         let json = serde_json::to_string(&m).unwrap();
-        let skipped = ["variant", "params", "distance_m", "clearance_min", "clearance_mean", "path_irregularity"];
+        let skipped =
+            ["variant", "params", "distance_m", "clearance_min", "clearance_mean", "path_irregularity", "stops"];
         let expected: Vec<&str> = RunMetrics::KEYS.iter().copied().filter(|k| !skipped.contains(k)).collect();
         assert_eq!(keys_of(&json), expected);
         assert!(json.contains(r#""collision_with":null"#));

@@ -11,10 +11,17 @@
 //!    after a turn when movers exist, and every `sense_every` cells).
 //! 4. Stop with an [`Outcome`].
 //!
+//! With sensing while moving (`[sensor] rate_hz`, SPEC §13, [`sensing`]) a
+//! turn or travel is also cut wherever a periodic scan falls due; the scan
+//! is taken at that exact pose and step 2 re-evaluates the rest of the
+//! segment, so a blocked segment stops the robot where it is (a *stop*).
+//!
 //! [`Mission::step`] makes exactly one transition; [`Mission::run`] loops to
 //! the end. Simulated time comes from the kinematics; wall time is measured
 //! only around `plan()` (planning time) and around the local-map and checker
 //! updates (map-update time).
+
+pub mod sensing;
 
 use std::time::Instant;
 
@@ -28,6 +35,7 @@ use rand_chacha::ChaCha8Rng;
 use crate::error::SimError;
 use crate::metrics::{CollisionKind, RunStatus};
 use crate::observer::{MissionEvent, MissionObserver};
+use sensing::ScanClock;
 
 /// How close (cells) the robot must be to the goal to count as there. Routes
 /// end exactly at the goal, so this only absorbs rounding.
@@ -46,6 +54,10 @@ pub struct MissionConfig {
     /// Extra sensing every this many cells of travel; 0 = only after each
     /// travel command.
     pub sense_every: Real,
+    /// Sensing while moving (SPEC §13): also scan every `1 / rate` simulated
+    /// seconds during turns and travel; `None` = only at the seed mode's
+    /// moments. See [`crate::mission::sensing`].
+    pub sense_rate_hz: Option<Real>,
     /// λ: maximum distance between route points, cells.
     pub range: Real,
     /// Distance within which planners try the goal edge, cells.
@@ -139,6 +151,9 @@ pub struct MissionTally {
     pub planning_time_s: Real,
     /// Wall time updating the local map and the checker, seconds.
     pub map_update_time_s: Real,
+    /// Replans begun where a motion command had been cut short (by sensing
+    /// while moving or a `sense_every` chunk): the robot stopped mid-segment.
+    pub stops: u64,
 }
 
 /// One mission: a robot in a world, a planner, a seed.
@@ -160,6 +175,10 @@ pub struct Mission<'w> {
     next: usize,
     state: MissionState,
     tally: MissionTally,
+    /// When sensing while moving takes its next scan (`None`: off).
+    scan_clock: Option<ScanClock>,
+    /// Whether the last motion command was cut short of its target.
+    interrupted: bool,
 }
 
 impl std::fmt::Debug for Mission<'_> {
@@ -210,6 +229,8 @@ impl<'w> Mission<'w> {
             next: 0,
             state: MissionState::Sense,
             tally: MissionTally::default(),
+            scan_clock: config.sense_rate_hz.map(ScanClock::new),
+            interrupted: false,
         })
     }
 
@@ -270,7 +291,7 @@ impl<'w> Mission<'w> {
         let from = self.state.clone();
         let next = match from {
             MissionState::Sense => self.sense(observer),
-            MissionState::Evaluate => self.evaluate(),
+            MissionState::Evaluate => self.evaluate(observer),
             MissionState::Plan => self.plan(observer),
             MissionState::Turn { target } => self.turn(target, observer),
             MissionState::Travel { target } => self.travel(target, observer),
@@ -290,6 +311,9 @@ impl<'w> Mission<'w> {
         self.world.movers_at(self.time_s, &mut self.movers_now);
         self.sensor.sweep(self.pose, &self.movers_now, &mut self.scan);
         self.tally.sensor_updates += 1;
+        if let Some(clock) = &mut self.scan_clock {
+            clock.scanned(self.time_s);
+        }
 
         let started = Instant::now();
         let update = self.local.insert_hits(self.scan.static_cells());
@@ -325,7 +349,8 @@ impl<'w> Mission<'w> {
         self.movers_now.iter().filter(|m| seen.binary_search(&m.id).is_ok()).map(TrackedMover::from_state).collect()
     }
 
-    fn evaluate(&mut self) -> MissionState {
+    fn evaluate(&mut self, observer: &mut dyn MissionObserver) -> MissionState {
+        let interrupted = std::mem::take(&mut self.interrupted);
         let position = self.pose.position();
         if (position - self.goal).norm() <= AT_GOAL_EPS {
             return MissionState::Done(Outcome::Reached);
@@ -334,6 +359,10 @@ impl<'w> Mission<'w> {
             return MissionState::Plan;
         };
         if !self.next_segment_free(target) {
+            if interrupted {
+                self.tally.stops += 1;
+                observer.on_event(&MissionEvent::Stopped { time_s: self.time_s, position });
+            }
             return MissionState::Plan;
         }
         self.motion_toward(target)
@@ -422,11 +451,20 @@ impl<'w> Mission<'w> {
             Ok(motion) => motion,
             Err(_) => return MissionState::Done(Outcome::Collision(CollisionWith::Static)),
         };
-        let segment = *motion.turn();
+        let mut segment = *motion.turn();
+        let cut = self.scan_clock.and_then(|clock| clock.cut_s(segment.start_s(), segment.end_s()));
+        if let Some(cut_s) = cut {
+            segment = truncate(&segment, cut_s);
+        }
         if let Some(state) = self.execute(&segment, observer) {
             return state;
         }
-        if self.world.has_movers() { MissionState::Sense } else { MissionState::Travel { target } }
+        if cut.is_some() {
+            self.interrupted = true;
+            return MissionState::Sense;
+        }
+        let scan_due = self.scan_clock.is_some_and(|clock| clock.is_due(self.time_s));
+        if self.world.has_movers() || scan_due { MissionState::Sense } else { MissionState::Travel { target } }
     }
 
     fn travel(&mut self, target: Point, observer: &mut dyn MissionObserver) -> MissionState {
@@ -435,11 +473,18 @@ impl<'w> Mission<'w> {
         }
         let position = self.pose.position();
         let remaining = (target - position).norm();
-        let chunk = self.config.sense_every;
+        let speed = self.config.drive.linear_speed();
+        let every = (self.config.sense_every > 0.0).then_some(self.config.sense_every);
+        // Sensing while moving: travel no farther than the next scan's pose.
+        let until_scan = self.scan_clock.map(|clock| clock.distance_until_due(self.time_s, speed));
+        let chunk = match (every, until_scan) {
+            (Some(a), Some(b)) => a.min(b),
+            (a, b) => a.or(b).unwrap_or(0.0),
+        };
         let arrives = chunk <= 0.0 || remaining <= chunk;
         let end = if arrives { target } else { position + (target - position) * (chunk / remaining) };
         let heading = self.pose.theta;
-        let duration_s = (end - position).norm() / self.config.drive.linear_speed();
+        let duration_s = (end - position).norm() / speed;
         let segment = MotionSegment::Straight { start: position, end, heading, start_s: self.time_s, duration_s };
         if let Some(state) = self.execute(&segment, observer) {
             return state;
@@ -456,6 +501,8 @@ impl<'w> Mission<'w> {
             self.tally.control_points += 1;
             observer.on_event(&MissionEvent::ControlPointReached { index: self.next });
             self.next += 1;
+        } else {
+            self.interrupted = true;
         }
         MissionState::Sense
     }

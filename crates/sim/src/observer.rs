@@ -3,7 +3,7 @@
 
 use indoorsim_core::kinematics::MotionSegment;
 use indoorsim_core::sensor::Scan;
-use indoorsim_core::{LocalMap, Real};
+use indoorsim_core::{LocalMap, Point, Real};
 use indoorsim_planners::{Plan, PlanError};
 
 use crate::mission::{MissionState, Outcome};
@@ -44,6 +44,14 @@ pub enum MissionEvent<'a> {
     ControlPointReached {
         /// Index of the point in the current route.
         index: usize,
+    },
+    /// A scan taken mid-segment found the rest of the segment blocked: the
+    /// robot stops where it is and replans (sensing while moving, SPEC §13).
+    Stopped {
+        /// Simulated time, seconds.
+        time_s: Real,
+        /// Where the robot stopped, cells.
+        position: Point,
     },
     /// The mission ended.
     Finished {

@@ -145,6 +145,7 @@ impl PreparedScenario {
             robot_radius: robot.radius,
             drive: DiffDrive::new(robot.track_width, robot.speed, robot.angular_speed)?,
             sense_every: scenario.sensor.sense_every,
+            sense_rate_hz: scenario.sensor.rate_hz,
             range: scenario.planner.range,
             goal_tolerance: scenario.goal_tolerance,
             budget: Budget { max_samples: scenario.planner.max_samples, max_time_s: scenario.planner.max_time_s },
@@ -285,6 +286,7 @@ impl PreparedScenario {
         record.tree_size = tally.tree_size;
         record.sensor_updates = tally.sensor_updates;
         record.distance_m = self.world.grid().georef().map(|g| tally.distance * g.resolution);
+        record.stops = self.config.sense_rate_hz.map(|_| tally.stops);
         if self.path_metrics {
             let field = self.clearance.get_or_init(|| ClearanceField::new(self.world.grid()));
             let (start, radius) = (self.scenario.start, self.config.robot_radius);

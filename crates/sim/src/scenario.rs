@@ -35,6 +35,7 @@
 //! | `sensor.model` | | `"beams"` | `"beams"`, `"bins"` | |
 //! | `sensor.max_range` | cells | 150.0 | in (0, 1e7] | yes |
 //! | `sensor.sense_every` | cells of travel | 0.0 (off) without movers, 10.0 with movers | 0 (off) or in [0.01, 1e7] | yes |
+//! | `sensor.rate_hz` | scans per simulated s while moving | none (off: sense at control points only) | in (0, 1000] | |
 //! | `planner.range` (λ) | cells | 50.0 | in (0, 1e7] | yes |
 //! | `planner.goal_bias` | probability | 0.05 | in [0, 1] | |
 //! | `planner.max_samples` | samples per call | 100000 | in [1, 1e7] | |
@@ -144,6 +145,10 @@ pub struct SensorSpec {
     pub max_range: Real,
     /// Cells of travel between extra scans; 0 = off.
     pub sense_every: Real,
+    /// Sensing while moving (SPEC §13): scans per simulated second during
+    /// turns and travel, at the exact pose of that instant; `None` (the seed
+    /// mode) = off.
+    pub rate_hz: Option<Real>,
 }
 
 /// Parameters common to every planner.
@@ -221,7 +226,7 @@ pub struct ScenarioDefaults {
 pub const DEFAULTS: ScenarioDefaults = ScenarioDefaults {
     goal_tolerance: 1.0,
     robot: RobotSpec { radius: 0.0, speed: 20.0, angular_speed: std::f64::consts::FRAC_PI_2, track_width: 10.0 },
-    sensor: SensorSpec { model: SensorModel::Beams, max_range: 150.0, sense_every: 0.0 },
+    sensor: SensorSpec { model: SensorModel::Beams, max_range: 150.0, sense_every: 0.0, rate_hz: None },
     sense_every_with_movers: 10.0,
     planner: PlannerSpec {
         range: 50.0,

@@ -16,7 +16,8 @@
 //!   the successful runs that carry a value. `distance_m` is left out of the
 //!   summary altogether when no run of the group has it (non-metric maps),
 //!   mirroring the records; so are the path metrics (`clearance_min`,
-//!   `clearance_mean`, `path_irregularity`) when no run measured them.
+//!   `clearance_mean`, `path_irregularity`) when no run measured them, and
+//!   `stops` when no run sensed while moving.
 //! * `spl` (success weighted by path length, Anderson et al. 2018) is the
 //!   mean over **all** runs of `S · ℓ* / max(ℓ, ℓ*)`, with `S` 1 for a run
 //!   that reached the goal and 0 otherwise, `ℓ` the distance travelled and
@@ -160,6 +161,10 @@ pub struct BenchSummary {
     /// Rotation per cell, radians per cell (as `clearance_min`).
     #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
     pub path_irregularity: Option<Option<MetricStats>>,
+    /// Mid-segment stops: outer `None` (key skipped) when no run sensed
+    /// while moving, like `distance_m`.
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub stops: Option<Option<MetricStats>>,
     /// Success weighted by path length over all runs, in `[0, 1]` (module
     /// docs); skipped without path metrics or when a successful run does not
     /// know the optimum.
@@ -191,7 +196,8 @@ impl BenchSummary {
         let success_rate = if runs.is_empty() { 0.0 } else { successes as f64 / runs.len() as f64 };
         let any_metric_map = runs.iter().any(|r| r.distance_m.is_some());
         let any_path_metrics = runs.iter().any(|r| r.clearance_min.is_some());
-        let mut columns: Vec<Vec<f64>> = vec![Vec::new(); 17];
+        let any_stops = runs.iter().any(|r| r.stops.is_some());
+        let mut columns: Vec<Vec<f64>> = vec![Vec::new(); 18];
         for run in runs.iter().filter(|r| r.status.is_success()) {
             for (column, (_, value)) in columns.iter_mut().zip(run.numeric_metrics()) {
                 if let Some(v) = value {
@@ -236,6 +242,10 @@ impl BenchSummary {
                 let d = next();
                 any_path_metrics.then_some(d)
             },
+            stops: {
+                let d = next();
+                any_stops.then_some(d)
+            },
             spl: if any_path_metrics { spl(&runs) } else { None },
         }
     }
@@ -264,7 +274,7 @@ impl BenchSummary {
     }
 
     /// Every numeric metric with its statistics, in record key order.
-    pub fn metrics(&self) -> [(&'static str, Option<&MetricStats>); 17] {
+    pub fn metrics(&self) -> [(&'static str, Option<&MetricStats>); 18] {
         [
             ("plans", self.plans.as_ref()),
             ("control_points", self.control_points.as_ref()),
@@ -283,6 +293,7 @@ impl BenchSummary {
             ("clearance_min", self.clearance_min.as_ref().and_then(Option::as_ref)),
             ("clearance_mean", self.clearance_mean.as_ref().and_then(Option::as_ref)),
             ("path_irregularity", self.path_irregularity.as_ref().and_then(Option::as_ref)),
+            ("stops", self.stops.as_ref().and_then(Option::as_ref)),
         ]
     }
 }

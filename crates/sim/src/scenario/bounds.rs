@@ -95,6 +95,7 @@ pub const BOUNDS: &[(&str, &str, Bound)] = &[
     ("robot.track_width", "cells", Bound::above(0.0, MAX_LENGTH)),
     ("sensor.max_range", "cells", Bound::above(0.0, MAX_LENGTH)),
     ("sensor.sense_every", "cells", Bound { min: 0.01, min_inclusive: true, max: MAX_LENGTH, zero_is_off: true }),
+    ("sensor.rate_hz", "Hz", Bound::above(0.0, 1e3)),
     ("planner.range", "cells", Bound::above(0.0, MAX_LENGTH)),
     ("planner.goal_bias", "probability", Bound::closed(0.0, 1.0)),
     ("planner.max_samples", "samples", Bound::closed(1.0, 1e7)),
@@ -149,6 +150,7 @@ impl super::Scenario {
             ("robot.track_width", Some(robot.track_width)),
             ("sensor.max_range", Some(sensor.max_range)),
             ("sensor.sense_every", Some(sensor.sense_every)),
+            ("sensor.rate_hz", sensor.rate_hz),
             ("planner.range", Some(planner.range)),
             ("planner.goal_bias", Some(planner.goal_bias)),
             ("planner.max_samples", Some(planner.max_samples as Real)),
@@ -193,9 +195,10 @@ mod tests {
         let text = "map = \"m.png\"\nstart = [1.5, 1.5]\ngoal = [8.5, 1.5]\n";
         let resolved = super::super::ScenarioFile::parse(text, "m.toml").unwrap().resolve(None).unwrap();
         type Edit = fn(&mut super::super::Scenario);
-        let edits: [(&str, Edit); 6] = [
+        let edits: [(&str, Edit); 7] = [
             ("robot.radius", |s| s.robot.radius = -1.0),
             ("sensor.sense_every", |s| s.sensor.sense_every = 1e-300),
+            ("sensor.rate_hz", |s| s.sensor.rate_hz = Some(0.0)),
             ("planner.goal_bias", |s| s.planner.goal_bias = 2.0),
             ("planner.max_samples", |s| s.planner.max_samples = 0),
             ("planner.max_time_s", |s| s.planner.max_time_s = Some(Real::NAN)),

@@ -84,6 +84,8 @@ pub struct SensorConfig {
     pub sense_every: Num,
     /// `sense_every_m`, metres of travel.
     pub sense_every_m: Num,
+    /// `rate_hz`, scans per simulated second while moving (SPEC §13).
+    pub rate_hz: Num,
 }
 
 /// The `[planner]` table.

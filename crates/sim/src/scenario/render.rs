@@ -113,6 +113,12 @@ pub(super) fn render_with_map(s: &Scenario, map: &str, comments: bool) -> String
     o.line("model", string(s.sensor.model.as_str()), "\"beams\" | \"bins\"");
     o.line("max_range", float(s.sensor.max_range), "cells");
     o.line("sense_every", float(s.sensor.sense_every), "cells of travel between extra scans; 0 = off");
+    // Off in the seed mode, which keeps its canonical rendering (and hash).
+    match s.sensor.rate_hz {
+        Some(rate) => o.line("rate_hz", float(rate), "scans per simulated second while moving"),
+        None if comments => o.comment("rate_hz = off (scans per simulated second while moving; > 0 to set)"),
+        None => {}
+    }
 
     o.header("[planner]");
     o.line("range", float(s.planner.range), "λ, cells");

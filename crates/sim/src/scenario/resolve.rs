@@ -294,6 +294,7 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         model: s.model.as_ref().map_or(d.sensor.model, |m| *m.get_ref()),
         max_range: ctx.cells("sensor.max_range", &s.max_range, &s.max_range_m, d.sensor.max_range)?,
         sense_every: ctx.cells("sensor.sense_every", &s.sense_every, &s.sense_every_m, sense_default)?,
+        rate_hz: s.rate_hz.as_ref().map(|r| ctx.number("sensor.rate_hz", r)).transpose()?,
     };
 
     let p = &c.planner;
