@@ -44,12 +44,14 @@ pub mod beams;
 pub mod bins;
 mod distance_field;
 pub mod jump_simd;
+pub mod noise;
 
 use std::sync::LazyLock;
 
 pub use beams::BeamSensor;
 pub use bins::BinSensor;
 pub use distance_field::DistanceField;
+pub use noise::SensorNoise;
 
 use crate::error::CoreError;
 use crate::grid::OccupancyGrid;
@@ -243,6 +245,11 @@ impl Scan {
     /// order (a cell seen by several readings appears several times).
     pub fn static_cells(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
         self.readings.iter().flatten().filter_map(Hit::cell)
+    }
+
+    /// The readings, for the noise wrapper ([`noise::SensorNoise`]).
+    pub(crate) fn readings_mut(&mut self) -> &mut [Option<Hit>; READINGS] {
+        &mut self.readings
     }
 
     /// Starts a new sweep: records pose and range, clears readings and stats.

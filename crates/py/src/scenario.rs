@@ -265,6 +265,20 @@ impl PyScenario {
         self.rebuild(py, "sensor_model", |s| s.sensor.model = model)
     }
 
+    /// Sensing while moving: scans per simulated second during turns and
+    /// travel (``None`` = off, the seed mode).
+    #[getter]
+    fn get_sensor_rate_hz(&self) -> Option<Real> {
+        self.scenario().sensor.rate_hz
+    }
+
+    /// Replaces the sensing-while-moving rate (Hz, ``None`` = off; its range
+    /// as in ``scenarios --show``).
+    #[setter]
+    fn set_sensor_rate_hz(&mut self, py: Python<'_>, rate_hz: Option<Real>) -> PyResult<()> {
+        self.rebuild(py, "sensor_rate_hz", |s| s.sensor.rate_hz = rate_hz)
+    }
+
     /// Planner edge length λ, cells.
     #[getter]
     fn get_planner_range(&self) -> Real {

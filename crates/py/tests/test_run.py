@@ -296,6 +296,7 @@ SETTABLE: list[tuple[str, Any, Any]] = [
     ("robot_angular_speed", 2.0, -1.0),
     ("sensor_range", 80.0, math.inf),
     ("sensor_model", "bins", "laser"),
+    ("sensor_rate_hz", 10.0, 0.0),
     ("planner_range", 30.0, math.nan),
     ("goal_bias", 0.2, 1.5),
     ("max_samples", 5000, 0),
@@ -405,3 +406,16 @@ def test_bench_refuses_runs_beyond_the_cap_and_duplicate_scenarios() -> None:
         indoorsim.bench(["B"], ["rrt"], runs=100_001)
     with pytest.raises(ValueError, match='two scenarios are named "B"'):
         indoorsim.bench(["B", "B"], ["rrt"], runs=1)
+
+
+def test_sensing_while_moving_adds_stops_to_the_records() -> None:
+    b = indoorsim.scenario("B")
+    assert b.sensor_rate_hz is None
+    plain = indoorsim.run(b, "rrt-connect", seed=3).metrics
+    assert "stops" not in plain
+    b.sensor_rate_hz = 10.0
+    moving = indoorsim.run(b, "rrt-connect", seed=3).metrics
+    assert moving["stops"] >= 0
+    assert moving["sensor_updates"] > plain["sensor_updates"]
+    b.sensor_rate_hz = None
+    assert "stops" not in indoorsim.run(b, "rrt-connect", seed=3).metrics

@@ -26,7 +26,7 @@ pub mod sensing;
 use std::time::Instant;
 
 use indoorsim_core::kinematics::{DiffDrive, MotionSegment};
-use indoorsim_core::sensor::{HitKind, RangeSensor, Scan};
+use indoorsim_core::sensor::{HitKind, RangeSensor, Scan, SensorNoise};
 use indoorsim_core::{CollisionJudge, CollisionWith, LocalMap, MoverState, Occupancy, Point, Pose, Real, World};
 use indoorsim_planners::collision::{CheckerKind, CollisionChecker, MapChecker, TimedChecker, TrackedMover};
 use indoorsim_planners::{Bounds, Budget, MotionLimits, PlanError, PlanRequest, Planner};
@@ -58,6 +58,9 @@ pub struct MissionConfig {
     /// seconds during turns and travel; `None` = only at the seed mode's
     /// moments. See [`crate::mission::sensing`].
     pub sense_rate_hz: Option<Real>,
+    /// Range-sensor noise (SPEC §13); drawn from the stream handed to
+    /// [`Mission::with_sensor_noise_rng`].
+    pub sensor_noise: SensorNoise,
     /// λ: maximum distance between route points, cells.
     pub range: Real,
     /// Distance within which planners try the goal edge, cells.
@@ -179,6 +182,9 @@ pub struct Mission<'w> {
     scan_clock: Option<ScanClock>,
     /// Whether the last motion command was cut short of its target.
     interrupted: bool,
+    /// The sensor-noise stream (SPEC §11: its own, so the planner's samples
+    /// do not shift).
+    noise_rng: Option<ChaCha8Rng>,
 }
 
 impl std::fmt::Debug for Mission<'_> {
@@ -231,7 +237,17 @@ impl<'w> Mission<'w> {
             tally: MissionTally::default(),
             scan_clock: config.sense_rate_hz.map(ScanClock::new),
             interrupted: false,
+            noise_rng: None,
         })
+    }
+
+    /// Hands the mission its sensor-noise stream (`stream_rng(seed,
+    /// SensorNoise)`). The noise of `config.sensor_noise` is applied to
+    /// every scan once the mission has this stream; without it (or with
+    /// [`SensorNoise::OFF`]) the sensor is exact.
+    pub fn with_sensor_noise_rng(mut self, rng: ChaCha8Rng) -> Self {
+        self.noise_rng = Some(rng);
+        self
     }
 
     /// The current state.
@@ -310,6 +326,12 @@ impl<'w> Mission<'w> {
     fn sense(&mut self, observer: &mut dyn MissionObserver) -> MissionState {
         self.world.movers_at(self.time_s, &mut self.movers_now);
         self.sensor.sweep(self.pose, &self.movers_now, &mut self.scan);
+        if let Some(rng) = &mut self.noise_rng
+            && !self.config.sensor_noise.is_off()
+        {
+            let grid = self.world.grid();
+            self.config.sensor_noise.apply(&mut self.scan, grid.width(), grid.height(), rng);
+        }
         self.tally.sensor_updates += 1;
         if let Some(clock) = &mut self.scan_clock {
             clock.scanned(self.time_s);

@@ -8,7 +8,7 @@ use std::time::Instant;
 use indoorsim_core::grid::image::decode_image_bytes;
 use indoorsim_core::grid::load::LoadOptions;
 use indoorsim_core::kinematics::DiffDrive;
-use indoorsim_core::sensor::RangeSensor;
+use indoorsim_core::sensor::{RangeSensor, SensorNoise};
 use indoorsim_core::{LocalMap, MovingObstacle, OccupancyGrid, Real, World};
 use indoorsim_planners::collision::CheckerKind;
 use indoorsim_planners::{Budget, Planner, PlannerConfig};
@@ -146,6 +146,11 @@ impl PreparedScenario {
             drive: DiffDrive::new(robot.track_width, robot.speed, robot.angular_speed)?,
             sense_every: scenario.sensor.sense_every,
             sense_rate_hz: scenario.sensor.rate_hz,
+            sensor_noise: SensorNoise::new(
+                scenario.sensor.range_sigma,
+                scenario.sensor.dropout,
+                scenario.sensor.false_hit,
+            )?,
             range: scenario.planner.range,
             goal_tolerance: scenario.goal_tolerance,
             budget: Budget { max_samples: scenario.planner.max_samples, max_time_s: scenario.planner.max_time_s },
@@ -267,6 +272,9 @@ impl PreparedScenario {
             planner,
             rng,
         )?;
+        if !self.config.sensor_noise.is_off() {
+            mission = mission.with_sensor_noise_rng(stream_rng(seed, StreamId::SensorNoise));
+        }
         let mut recorder = TravelRecorder::new(observer);
         let outcome = if self.path_metrics { mission.run(&mut recorder) } else { mission.run(recorder.inner()) };
         let tally = mission.tally();

@@ -35,6 +35,9 @@
 //! | `sensor.model` | | `"beams"` | `"beams"`, `"bins"` | |
 //! | `sensor.max_range` | cells | 150.0 | in (0, 1e7] | yes |
 //! | `sensor.sense_every` | cells of travel | 0.0 (off) without movers, 10.0 with movers | 0 (off) or in [0.01, 1e7] | yes |
+//! | `sensor.range_sigma` | cells | 0.0 (exact) | in [0, 1e7] | yes |
+//! | `sensor.dropout` | probability per reading | 0.0 | in [0, 1] | |
+//! | `sensor.false_hit` | probability per reading | 0.0 | in [0, 1] | |
 //! | `sensor.rate_hz` | scans per simulated s while moving | none (off: sense at control points only) | in (0, 1000] | |
 //! | `planner.range` (λ) | cells | 50.0 | in (0, 1e7] | yes |
 //! | `planner.goal_bias` | probability | 0.05 | in [0, 1] | |
@@ -149,6 +152,14 @@ pub struct SensorSpec {
     /// turns and travel, at the exact pose of that instant; `None` (the seed
     /// mode) = off.
     pub rate_hz: Option<Real>,
+    /// Range noise: standard deviation of each reading's distance, cells
+    /// (SPEC §13; 0 = exact, the seed mode).
+    pub range_sigma: Real,
+    /// Probability that a reading is lost (0 = never).
+    pub dropout: Real,
+    /// Probability that a reading is a spurious return nearer than the
+    /// truth (0 = never).
+    pub false_hit: Real,
 }
 
 /// Parameters common to every planner.
@@ -226,7 +237,15 @@ pub struct ScenarioDefaults {
 pub const DEFAULTS: ScenarioDefaults = ScenarioDefaults {
     goal_tolerance: 1.0,
     robot: RobotSpec { radius: 0.0, speed: 20.0, angular_speed: std::f64::consts::FRAC_PI_2, track_width: 10.0 },
-    sensor: SensorSpec { model: SensorModel::Beams, max_range: 150.0, sense_every: 0.0, rate_hz: None },
+    sensor: SensorSpec {
+        model: SensorModel::Beams,
+        max_range: 150.0,
+        sense_every: 0.0,
+        rate_hz: None,
+        range_sigma: 0.0,
+        dropout: 0.0,
+        false_hit: 0.0,
+    },
     sense_every_with_movers: 10.0,
     planner: PlannerSpec {
         range: 50.0,

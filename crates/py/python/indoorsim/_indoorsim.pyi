@@ -170,6 +170,11 @@ class Scenario:
     @sensor_model.setter
     def sensor_model(self, value: str) -> None: ...
     @property
+    def sensor_rate_hz(self) -> float | None:
+        """Sensing while moving, scans per simulated second (``None`` = off)."""
+    @sensor_rate_hz.setter
+    def sensor_rate_hz(self, value: float | None) -> None: ...
+    @property
     def planner_range(self) -> float:
         """Planner edge length λ, cells."""
     @planner_range.setter

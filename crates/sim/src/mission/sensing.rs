@@ -158,6 +158,7 @@ mod hidden_corner {
             drive: DiffDrive::new(10.0, 20.0, std::f64::consts::FRAC_PI_2).unwrap(),
             sense_every: 0.0,
             sense_rate_hz: rate_hz,
+            sensor_noise: indoorsim_core::sensor::SensorNoise::OFF,
             range: 50.0,
             goal_tolerance: 1.0,
             budget: Budget::DEFAULT,

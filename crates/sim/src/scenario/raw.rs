@@ -86,6 +86,14 @@ pub struct SensorConfig {
     pub sense_every_m: Num,
     /// `rate_hz`, scans per simulated second while moving (SPEC §13).
     pub rate_hz: Num,
+    /// `range_sigma`, cells: Gaussian range noise (SPEC §13).
+    pub range_sigma: Num,
+    /// `range_sigma_m`, metres.
+    pub range_sigma_m: Num,
+    /// `dropout`, probability per reading.
+    pub dropout: Num,
+    /// `false_hit`, probability per reading.
+    pub false_hit: Num,
 }
 
 /// The `[planner]` table.

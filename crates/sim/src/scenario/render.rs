@@ -119,6 +119,18 @@ pub(super) fn render_with_map(s: &Scenario, map: &str, comments: bool) -> String
         None if comments => o.comment("rate_hz = off (scans per simulated second while moving; > 0 to set)"),
         None => {}
     }
+    let noise = [
+        ("range_sigma", s.sensor.range_sigma, "range noise, standard deviation in cells"),
+        ("dropout", s.sensor.dropout, "probability that a reading is lost"),
+        ("false_hit", s.sensor.false_hit, "probability of a spurious nearer return"),
+    ];
+    for (key, value, comment) in noise {
+        if value != 0.0 {
+            o.line(key, float(value), comment);
+        } else if comments {
+            o.comment(&format!("{key} = 0.0 ({comment}; 0 = off)"));
+        }
+    }
 
     o.header("[planner]");
     o.line("range", float(s.planner.range), "λ, cells");

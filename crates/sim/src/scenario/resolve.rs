@@ -33,6 +33,7 @@ pub(super) fn uses_metres(c: &ScenarioConfig) -> bool {
         &c.robot.track_width_m,
         &c.sensor.max_range_m,
         &c.sensor.sense_every_m,
+        &c.sensor.range_sigma_m,
         &c.planner.range_m,
     ];
     top.iter().any(|v| v.is_some())
@@ -295,6 +296,9 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         max_range: ctx.cells("sensor.max_range", &s.max_range, &s.max_range_m, d.sensor.max_range)?,
         sense_every: ctx.cells("sensor.sense_every", &s.sense_every, &s.sense_every_m, sense_default)?,
         rate_hz: s.rate_hz.as_ref().map(|r| ctx.number("sensor.rate_hz", r)).transpose()?,
+        range_sigma: ctx.cells("sensor.range_sigma", &s.range_sigma, &s.range_sigma_m, d.sensor.range_sigma)?,
+        dropout: ctx.plain("sensor.dropout", &s.dropout, d.sensor.dropout)?,
+        false_hit: ctx.plain("sensor.false_hit", &s.false_hit, d.sensor.false_hit)?,
     };
 
     let p = &c.planner;
