@@ -271,3 +271,50 @@ fn informed_rrt_star_reaches_the_goal_on_a_and_b_and_drives_shorter_than_rrt_sta
         assert!(mean("informed-rrt-star") < mean("rrt-star"), "scenario {scenario}");
     }
 }
+
+/// Issue 14: sensing while moving at 10 Hz with sensor noise (σ = 0.5
+/// cell, 1 % dropouts) gives the same records on 1 and 2 threads, never
+/// collides with a wall on A and B, and reports its stops; without the
+/// options the records carry no `stops`.
+#[test]
+fn issue_14_sensing_while_moving_with_noise_is_deterministic_and_collision_free_on_a_and_b() {
+    use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, run_bench};
+    let realistic = |name: &str| {
+        let seed_mode = PreparedScenario::load(name).unwrap();
+        let mut scenario = seed_mode.scenario().clone();
+        (scenario.sensor.rate_hz, scenario.sensor.range_sigma, scenario.sensor.dropout) = (Some(10.0), 0.5, 0.01);
+        PreparedScenario::new(scenario, seed_mode.world().grid().clone()).unwrap()
+    };
+    let (a, b) = (realistic("A"), realistic("B"));
+    let spec = BenchSpec {
+        scenarios: vec![&a, &b],
+        planners: ["rrt", "rrt-star", "rrt-connect", "rrt-dynamic"]
+            .map(|n| BenchPlanner::Registry(PlannerChoice::named(n)))
+            .into(),
+        runs: 5,
+        base_seed: 0,
+    };
+    let one = run_bench(&spec, &BenchOptions::new(1)).unwrap();
+    let two = run_bench(&spec, &BenchOptions::new(2)).unwrap();
+    let mask = |mut r: RunMetrics| {
+        r.planning_time_s = 0.0;
+        r.map_update_time_s = 0.0;
+        r.wall_time_s = 0.0;
+        r
+    };
+    let masked = |runs: &[RunMetrics]| runs.iter().cloned().map(mask).collect::<Vec<_>>();
+    assert_eq!(masked(&one.output.runs), masked(&two.output.runs));
+    for r in &one.output.runs {
+        assert_ne!(
+            r.collision_with,
+            Some(indoorsim_sim::CollisionKind::Static),
+            "{} {} run {}",
+            r.scenario,
+            r.planner,
+            r.run_index
+        );
+        assert!(r.stops.is_some(), "{r:?}");
+    }
+    let plain = PreparedScenario::load("B").unwrap().run(&PlannerChoice::named("rrt"), 0, 1, &mut NoObserver).unwrap();
+    assert_eq!(plain.stops, None);
+}

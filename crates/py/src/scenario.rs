@@ -279,6 +279,42 @@ impl PyScenario {
         self.rebuild(py, "sensor_rate_hz", |s| s.sensor.rate_hz = rate_hz)
     }
 
+    /// Range noise: standard deviation of each reading's distance, cells (0 = exact).
+    #[getter]
+    fn get_sensor_range_sigma(&self) -> Real {
+        self.scenario().sensor.range_sigma
+    }
+
+    /// Replaces the range noise (cells; its range as in ``scenarios --show``).
+    #[setter]
+    fn set_sensor_range_sigma(&mut self, py: Python<'_>, sigma: Real) -> PyResult<()> {
+        self.rebuild(py, "sensor_range_sigma", |s| s.sensor.range_sigma = sigma)
+    }
+
+    /// Probability that a reading is lost.
+    #[getter]
+    fn get_sensor_dropout(&self) -> Real {
+        self.scenario().sensor.dropout
+    }
+
+    /// Replaces the dropout probability (in [0, 1]).
+    #[setter]
+    fn set_sensor_dropout(&mut self, py: Python<'_>, dropout: Real) -> PyResult<()> {
+        self.rebuild(py, "sensor_dropout", |s| s.sensor.dropout = dropout)
+    }
+
+    /// Probability that a reading is a spurious nearer return.
+    #[getter]
+    fn get_sensor_false_hit(&self) -> Real {
+        self.scenario().sensor.false_hit
+    }
+
+    /// Replaces the false-hit probability (in [0, 1]).
+    #[setter]
+    fn set_sensor_false_hit(&mut self, py: Python<'_>, false_hit: Real) -> PyResult<()> {
+        self.rebuild(py, "sensor_false_hit", |s| s.sensor.false_hit = false_hit)
+    }
+
     /// Planner edge length λ, cells.
     #[getter]
     fn get_planner_range(&self) -> Real {

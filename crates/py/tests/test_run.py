@@ -297,6 +297,9 @@ SETTABLE: list[tuple[str, Any, Any]] = [
     ("sensor_range", 80.0, math.inf),
     ("sensor_model", "bins", "laser"),
     ("sensor_rate_hz", 10.0, 0.0),
+    ("sensor_range_sigma", 0.5, -1.0),
+    ("sensor_dropout", 0.01, 1.5),
+    ("sensor_false_hit", 0.01, math.nan),
     ("planner_range", 30.0, math.nan),
     ("goal_bias", 0.2, 1.5),
     ("max_samples", 5000, 0),
@@ -419,3 +422,14 @@ def test_sensing_while_moving_adds_stops_to_the_records() -> None:
     assert moving["sensor_updates"] > plain["sensor_updates"]
     b.sensor_rate_hz = None
     assert "stops" not in indoorsim.run(b, "rrt-connect", seed=3).metrics
+
+
+def test_sensor_noise_is_reproducible_and_adds_no_record_keys() -> None:
+    b = indoorsim.scenario("B")
+    exact = indoorsim.run(b, "rrt-connect", seed=3).metrics
+    b.sensor_range_sigma = 0.5
+    b.sensor_dropout = 0.01
+    untimed = lambda m: {k: v for k, v in m.items() if not k.endswith("_time_s")}  # noqa: E731
+    noisy = untimed(indoorsim.run(b, "rrt-connect", seed=3).metrics)
+    assert noisy == untimed(indoorsim.run(b, "rrt-connect", seed=3).metrics)
+    assert set(noisy) == set(untimed(exact)), "noise adds no record keys"

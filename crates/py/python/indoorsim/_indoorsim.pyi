@@ -175,6 +175,21 @@ class Scenario:
     @sensor_rate_hz.setter
     def sensor_rate_hz(self, value: float | None) -> None: ...
     @property
+    def sensor_range_sigma(self) -> float:
+        """Range noise, standard deviation of each reading's distance, cells (0 = exact)."""
+    @sensor_range_sigma.setter
+    def sensor_range_sigma(self, value: float) -> None: ...
+    @property
+    def sensor_dropout(self) -> float:
+        """Probability that a reading is lost."""
+    @sensor_dropout.setter
+    def sensor_dropout(self, value: float) -> None: ...
+    @property
+    def sensor_false_hit(self) -> float:
+        """Probability that a reading is a spurious nearer return."""
+    @sensor_false_hit.setter
+    def sensor_false_hit(self, value: float) -> None: ...
+    @property
     def planner_range(self) -> float:
         """Planner edge length λ, cells."""
     @planner_range.setter
