@@ -429,7 +429,6 @@ def test_sensor_noise_is_reproducible_and_adds_no_record_keys() -> None:
     exact = indoorsim.run(b, "rrt-connect", seed=3).metrics
     b.sensor_range_sigma = 0.5
     b.sensor_dropout = 0.01
-    untimed = lambda m: {k: v for k, v in m.items() if not k.endswith("_time_s")}  # noqa: E731
     noisy = untimed(indoorsim.run(b, "rrt-connect", seed=3).metrics)
     assert noisy == untimed(indoorsim.run(b, "rrt-connect", seed=3).metrics)
     assert set(noisy) == set(untimed(exact)), "noise adds no record keys"
