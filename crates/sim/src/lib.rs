@@ -69,4 +69,6 @@ pub use scenario::{
 };
 pub use seed::{StreamId, derive_seed, run_seed, stream_rng};
 pub use summary::{BenchSummary, MetricStats, summarize};
-pub use trace::{TimedPose, Trace, TraceDocument, TraceObserver, TracedOutcome, TracedRoute, trace_mission};
+pub use trace::{
+    TimedPose, Trace, TraceDocument, TraceObserver, TracedOutcome, TracedRoute, TracedStop, trace_mission,
+};

@@ -43,6 +43,17 @@ pub struct TracedRoute {
     pub length: Real,
 }
 
+/// Where the robot stopped mid-segment to replan (sensing while moving).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TracedStop {
+    /// Simulated time, seconds.
+    pub t_s: Real,
+    /// Column-axis position, cells.
+    pub x: Real,
+    /// Row-axis position (down), cells.
+    pub y: Real,
+}
+
 /// How the traced mission ended.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TracedOutcome {
@@ -77,6 +88,10 @@ pub struct Trace {
     pub routes: Vec<TracedRoute>,
     /// The sensor poses of every scan, in order.
     pub sensing: Vec<TimedPose>,
+    /// Every mid-segment stop, in order (only with sensing while moving;
+    /// the key is left out when there is none).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub stops: Vec<TracedStop>,
     /// How the mission ended (`None` until it has).
     pub outcome: Option<TracedOutcome>,
 }
@@ -210,6 +225,9 @@ impl MissionObserver for TraceObserver {
             MissionEvent::Moved { segment } => {
                 self.push_pose(timed(segment, segment.start_s()));
                 self.push_pose(timed(segment, segment.end_s()));
+            }
+            MissionEvent::Stopped { time_s, position } => {
+                self.trace.stops.push(TracedStop { t_s: *time_s, x: position.x, y: position.y });
             }
             MissionEvent::Finished { outcome } => self.trace.outcome = Some(TracedOutcome::from_outcome(outcome)),
             _ => {}

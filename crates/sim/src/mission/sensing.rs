@@ -93,7 +93,7 @@ mod hidden_corner {
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
 
-    use crate::{Mission, MissionConfig, MissionEvent, MissionObserver, Outcome};
+    use crate::{Mission, MissionConfig, Outcome, TraceObserver};
 
     /// Straight to the goal when that is free, else through the first free
     /// via point beside the midpoint (a deterministic test double).
@@ -129,17 +129,6 @@ mod hidden_corner {
         }
     }
 
-    #[derive(Debug, Default)]
-    struct Stops(Vec<Point>);
-
-    impl MissionObserver for Stops {
-        fn on_event(&mut self, event: &MissionEvent<'_>) {
-            if let MissionEvent::Stopped { position, .. } = event {
-                self.0.push(*position);
-            }
-        }
-    }
-
     /// Runs the mission of the fixture with sensing rate `rate_hz`.
     fn mission(rate_hz: Option<f64>) -> (Outcome, u64, Vec<Point>) {
         // Two cells beside a straight 45-cell route at 3°: (43, 14) hides
@@ -171,9 +160,10 @@ mod hidden_corner {
         let goal = start + Vector::new(3f64.to_radians().cos(), 3f64.to_radians().sin()) * 45.0;
         let rng = ChaCha8Rng::seed_from_u64(0);
         let mut m = Mission::new(&world, &sensor, &config, start, goal, Box::new(Detour), rng).unwrap();
-        let mut stops = Stops::default();
-        let outcome = m.run(&mut stops);
-        (outcome, m.tally().stops, stops.0)
+        let mut trace = TraceObserver::new();
+        let outcome = m.run(&mut trace);
+        let stops = trace.trace().stops.iter().map(|s| Point::new(s.x, s.y)).collect();
+        (outcome, m.tally().stops, stops)
     }
 
     #[test]
