@@ -154,8 +154,10 @@ pub struct MissionTally {
     pub planning_time_s: Real,
     /// Wall time updating the local map and the checker, seconds.
     pub map_update_time_s: Real,
-    /// Replans begun where a motion command had been cut short (by sensing
-    /// while moving or a `sense_every` chunk): the robot stopped mid-segment.
+    /// With sensing while moving: replans begun where a motion command had
+    /// been cut short (by a due scan or a `sense_every` chunk), i.e. the
+    /// robot stopped mid-segment. Always 0 without a rate, so the seed
+    /// mode's events and traces are unchanged.
     pub stops: u64,
 }
 
@@ -180,7 +182,8 @@ pub struct Mission<'w> {
     tally: MissionTally,
     /// When sensing while moving takes its next scan (`None`: off).
     scan_clock: Option<ScanClock>,
-    /// Whether the last motion command was cut short of its target.
+    /// Whether the last motion command was cut short of its target while
+    /// sensing while moving is on.
     interrupted: bool,
     /// The sensor-noise stream (SPEC §11: its own, so the planner's samples
     /// do not shift).
@@ -524,7 +527,7 @@ impl<'w> Mission<'w> {
             observer.on_event(&MissionEvent::ControlPointReached { index: self.next });
             self.next += 1;
         } else {
-            self.interrupted = true;
+            self.interrupted = self.scan_clock.is_some();
         }
         MissionState::Sense
     }

@@ -177,3 +177,22 @@ mod hidden_corner {
         assert!(at.iter().all(|p| p.x < 40.0), "{at:?}");
     }
 }
+
+#[cfg(test)]
+mod seed_mode {
+    use crate::{PreparedScenario, TraceObserver};
+
+    #[test]
+    fn issue_14_sense_every_chunks_alone_record_no_stops() {
+        // The corridor with people senses every 10 cells of travel (seed
+        // mode): chunk ends are no stops, so its traces carry no `stops`.
+        let prepared = PreparedScenario::load_builtin("corridor-people").unwrap();
+        assert!(prepared.config().sense_every > 0.0 && prepared.config().sense_rate_hz.is_none());
+        for seed in 0..20 {
+            let mut trace = TraceObserver::new();
+            let record = prepared.run(&crate::PlannerChoice::named("rrt-connect"), 0, seed, &mut trace).unwrap();
+            assert_eq!(record.stops, None);
+            assert!(trace.trace().stops.is_empty(), "seed {seed}");
+        }
+    }
+}
