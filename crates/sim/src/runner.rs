@@ -8,7 +8,7 @@ use std::time::Instant;
 use indoorsim_core::grid::image::decode_image_bytes;
 use indoorsim_core::grid::load::LoadOptions;
 use indoorsim_core::kinematics::DiffDrive;
-use indoorsim_core::sensor::RangeSensor;
+use indoorsim_core::sensor::{RangeSensor, SensorNoise};
 use indoorsim_core::{LocalMap, MovingObstacle, OccupancyGrid, Real, World};
 use indoorsim_planners::collision::CheckerKind;
 use indoorsim_planners::{Budget, Planner, PlannerConfig};
@@ -145,6 +145,12 @@ impl PreparedScenario {
             robot_radius: robot.radius,
             drive: DiffDrive::new(robot.track_width, robot.speed, robot.angular_speed)?,
             sense_every: scenario.sensor.sense_every,
+            sense_rate_hz: scenario.sensor.rate_hz,
+            sensor_noise: SensorNoise::new(
+                scenario.sensor.range_sigma,
+                scenario.sensor.dropout,
+                scenario.sensor.false_hit,
+            )?,
             range: scenario.planner.range,
             goal_tolerance: scenario.goal_tolerance,
             budget: Budget { max_samples: scenario.planner.max_samples, max_time_s: scenario.planner.max_time_s },
@@ -266,6 +272,9 @@ impl PreparedScenario {
             planner,
             rng,
         )?;
+        if !self.config.sensor_noise.is_off() {
+            mission = mission.with_sensor_noise_rng(stream_rng(seed, StreamId::SensorNoise));
+        }
         let mut recorder = TravelRecorder::new(observer);
         let outcome = if self.path_metrics { mission.run(&mut recorder) } else { mission.run(recorder.inner()) };
         let tally = mission.tally();
@@ -285,6 +294,7 @@ impl PreparedScenario {
         record.tree_size = tally.tree_size;
         record.sensor_updates = tally.sensor_updates;
         record.distance_m = self.world.grid().georef().map(|g| tally.distance * g.resolution);
+        record.stops = self.config.sense_rate_hz.map(|_| tally.stops);
         if self.path_metrics {
             let field = self.clearance.get_or_init(|| ClearanceField::new(self.world.grid()));
             let (start, radius) = (self.scenario.start, self.config.robot_radius);

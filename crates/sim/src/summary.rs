@@ -16,7 +16,8 @@
 //!   the successful runs that carry a value. `distance_m` is left out of the
 //!   summary altogether when no run of the group has it (non-metric maps),
 //!   mirroring the records; so are the path metrics (`clearance_min`,
-//!   `clearance_mean`, `path_irregularity`) when no run measured them.
+//!   `clearance_mean`, `path_irregularity`) when no run measured them, and
+//!   `stops` when no run sensed while moving.
 //! * `spl` (success weighted by path length, Anderson et al. 2018) is the
 //!   mean over **all** runs of `S · ℓ* / max(ℓ, ℓ*)`, with `S` 1 for a run
 //!   that reached the goal and 0 otherwise, `ℓ` the distance travelled and
@@ -160,6 +161,10 @@ pub struct BenchSummary {
     /// Rotation per cell, radians per cell (as `clearance_min`).
     #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
     pub path_irregularity: Option<Option<MetricStats>>,
+    /// Mid-segment stops: outer `None` (key skipped) when no run sensed
+    /// while moving, like `distance_m`.
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub stops: Option<Option<MetricStats>>,
     /// Success weighted by path length over all runs, in `[0, 1]` (module
     /// docs); skipped without path metrics or when a successful run does not
     /// know the optimum.
@@ -217,7 +222,7 @@ impl BenchSummary {
     }
 
     /// Every numeric metric with its statistics, in record key order.
-    pub fn metrics(&self) -> [(&'static str, Option<&MetricStats>); 17] {
+    pub fn metrics(&self) -> [(&'static str, Option<&MetricStats>); 18] {
         [
             ("plans", self.plans.as_ref()),
             ("control_points", self.control_points.as_ref()),
@@ -236,6 +241,7 @@ impl BenchSummary {
             ("clearance_min", self.clearance_min.as_ref().and_then(Option::as_ref)),
             ("clearance_mean", self.clearance_mean.as_ref().and_then(Option::as_ref)),
             ("path_irregularity", self.path_irregularity.as_ref().and_then(Option::as_ref)),
+            ("stops", self.stops.as_ref().and_then(Option::as_ref)),
         ]
     }
 }
@@ -253,6 +259,7 @@ struct GroupTally {
     successes: u64,
     any_metric_map: bool,
     any_path_metrics: bool,
+    any_stops: bool,
     /// One column per [`RunMetrics::numeric_metrics`] entry, successful runs only.
     columns: Vec<Vec<f64>>,
     /// Σ 1 / max(optimality, 1) over the successful runs so far; `None` once
@@ -270,6 +277,7 @@ impl GroupTally {
             successes: 0,
             any_metric_map: false,
             any_path_metrics: false,
+            any_stops: false,
             columns: Vec::new(),
             spl_sum: Some(0.0),
         }
@@ -282,6 +290,7 @@ impl GroupTally {
         self.runs += 1;
         self.any_metric_map |= run.distance_m.is_some();
         self.any_path_metrics |= run.clearance_min.is_some();
+        self.any_stops |= run.stops.is_some();
         if !run.status.is_success() {
             return;
         }
@@ -303,7 +312,7 @@ impl GroupTally {
         let success_rate = if self.runs == 0 { 0.0 } else { self.successes as f64 / self.runs as f64 };
         let mut stats = self.columns.iter().map(|c| MetricStats::from_samples(c));
         let mut next = || stats.next().flatten();
-        let (metric_map, path_metrics) = (self.any_metric_map, self.any_path_metrics);
+        let (metric_map, path_metrics, stops) = (self.any_metric_map, self.any_path_metrics, self.any_stops);
         BenchSummary {
             scenario: self.scenario,
             planner: self.planner,
@@ -338,6 +347,10 @@ impl GroupTally {
             path_irregularity: {
                 let d = next();
                 path_metrics.then_some(d)
+            },
+            stops: {
+                let d = next();
+                stops.then_some(d)
             },
             spl: if path_metrics && self.runs > 0 { self.spl_sum.map(|sum| sum / self.runs as f64) } else { None },
         }

@@ -113,6 +113,24 @@ pub(super) fn render_with_map(s: &Scenario, map: &str, comments: bool) -> String
     o.line("model", string(s.sensor.model.as_str()), "\"beams\" | \"bins\"");
     o.line("max_range", float(s.sensor.max_range), "cells");
     o.line("sense_every", float(s.sensor.sense_every), "cells of travel between extra scans; 0 = off");
+    // Off in the seed mode, which keeps its canonical rendering (and hash).
+    match s.sensor.rate_hz {
+        Some(rate) => o.line("rate_hz", float(rate), "scans per simulated second while moving"),
+        None if comments => o.comment("rate_hz = off (scans per simulated second while moving; > 0 to set)"),
+        None => {}
+    }
+    let noise = [
+        ("range_sigma", s.sensor.range_sigma, "range noise, standard deviation in cells"),
+        ("dropout", s.sensor.dropout, "probability that a reading is lost"),
+        ("false_hit", s.sensor.false_hit, "probability of a spurious nearer return"),
+    ];
+    for (key, value, comment) in noise {
+        if value != 0.0 {
+            o.line(key, float(value), comment);
+        } else if comments {
+            o.comment(&format!("{key} = 0.0 ({comment}; 0 = off)"));
+        }
+    }
 
     o.header("[planner]");
     o.line("range", float(s.planner.range), "λ, cells");
