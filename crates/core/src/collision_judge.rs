@@ -493,7 +493,7 @@ fn linear_entry(g0: Real, g1: Real) -> Option<Real> {
 
 /// First `τ ∈ [0, tmax]` at which `p + v·τ` lies in the closed disc of radius
 /// `rho` about the origin.
-fn disc_entry(p: Vector, v: Vector, tmax: Real, rho: Real) -> Option<Real> {
+pub(crate) fn disc_entry(p: Vector, v: Vector, tmax: Real, rho: Real) -> Option<Real> {
     let c = p.norm_squared() - rho * rho;
     if c <= 0.0 {
         return Some(0.0);

@@ -9,6 +9,7 @@ pub mod kinematics;
 pub mod local_map;
 pub mod math;
 pub mod obstacles;
+pub mod people;
 pub mod sensor;
 pub mod traverse;
 pub mod world;

@@ -1,0 +1,475 @@
+//! One mission's people: their state, one social-force step, and the exact
+//! robot–person contact along a motion command.
+
+use super::{Body, People, STEP_S, WalkMode};
+use crate::collision_judge::disc_entry;
+use crate::kinematics::MotionSegment;
+use crate::math::{Point, Real, Vector};
+use crate::obstacles::{MoverShape, MoverState};
+
+/// One walking person.
+#[derive(Debug, Clone, PartialEq)]
+struct Walker {
+    id: usize,
+    radius: Real,
+    desired_speed: Real,
+    ignores_robot: bool,
+    waypoints: Vec<Point>,
+    mode: WalkMode,
+    /// Index of the waypoint walked to.
+    target: usize,
+    /// Ping-pong direction: toward higher waypoint indices.
+    forward: bool,
+    /// Centre at the crowd's time, cells.
+    position: Point,
+    /// Velocity over the current step, cells/s.
+    velocity: Vector,
+}
+
+impl Walker {
+    /// Unit direction toward the target (zero once there).
+    fn heading(&self) -> Vector {
+        let to = self.waypoints[self.target] - self.position;
+        let d = to.norm();
+        if d > self.arrival_distance() { to / d } else { Vector::zeros() }
+    }
+
+    /// How close to a waypoint counts as there: the radius, or one step's walk if longer.
+    fn arrival_distance(&self) -> Real {
+        self.radius.max(self.desired_speed * STEP_S)
+    }
+
+    /// Moves to the next waypoint once the target is reached; `false` when
+    /// the person vanishes.
+    fn advance_target(&mut self) -> bool {
+        let n = self.waypoints.len();
+        if (self.waypoints[self.target] - self.position).norm() > self.arrival_distance() || n == 1 {
+            return !(n == 1 && self.mode == WalkMode::Vanish && self.heading() == Vector::zeros());
+        }
+        match self.mode {
+            WalkMode::Loop => self.target = (self.target + 1) % n,
+            WalkMode::Vanish => {
+                if self.target + 1 == n {
+                    return false;
+                }
+                self.target += 1;
+            }
+            WalkMode::PingPong => {
+                if (self.forward && self.target + 1 == n) || (!self.forward && self.target == 0) {
+                    self.forward = !self.forward;
+                }
+                self.target = if self.forward { self.target + 1 } else { self.target - 1 };
+            }
+        }
+        true
+    }
+}
+
+/// The people of one mission, stepped every [`STEP_S`] seconds.
+///
+/// The crowd is at step `k` (time `k · STEP_S`); over `[k, k + 1]` steps
+/// each person moves from its position at constant velocity, so its state
+/// at any time inside the step is exact ([`Crowd::movers_at`]).
+///
+/// ```
+/// use indoorsim_core::people::{Crowd, DesiredSpeed, People, PersonSpec, WalkMode};
+/// use indoorsim_core::{OccupancyGrid, Point};
+/// use rand::SeedableRng;
+/// let grid = OccupancyGrid::new_free(200, 40);
+/// let walk = PersonSpec { radius: 3.0, waypoints: vec![Point::new(10.0, 20.0), Point::new(190.0, 20.0)],
+///     mode: WalkMode::Vanish, speed: DesiredSpeed::Fixed(15.0), ignores_robot: true };
+/// let people = People::new(&grid, vec![walk], 0.1, 0).unwrap();
+/// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+/// let mut crowd = Crowd::new(&people, None, &mut rng);
+/// for _ in 0..20 {
+///     crowd.step(None);
+/// }
+/// // One second at 15 cells/s along an empty map.
+/// let mut movers = Vec::new();
+/// crowd.movers_at(crowd.time_s(), &mut movers);
+/// assert!((movers[0].center.x - 25.0).abs() < 1e-9);
+/// ```
+#[derive(Debug, Clone)]
+pub struct Crowd<'p> {
+    people: &'p People,
+    steps: u64,
+    walkers: Vec<Walker>,
+    accelerations: Vec<Vector>,
+}
+
+impl<'p> Crowd<'p> {
+    /// The people of `people` at time 0, on their first waypoints and
+    /// walking toward the next at their desired speed (drawn from `rng`
+    /// where random); their first step already reacts to `robot`.
+    pub fn new(people: &'p People, robot: Option<Body>, rng: &mut dyn rand::Rng) -> Self {
+        let walkers = people
+            .persons()
+            .iter()
+            .enumerate()
+            .map(|(i, spec)| {
+                let mut walker = Walker {
+                    id: people.first_id() + i,
+                    radius: spec.radius,
+                    desired_speed: people.draw_speed(spec.speed, rng),
+                    ignores_robot: spec.ignores_robot,
+                    waypoints: spec.waypoints.clone(),
+                    mode: spec.mode,
+                    target: usize::from(spec.waypoints.len() > 1),
+                    forward: true,
+                    position: spec.waypoints[0],
+                    velocity: Vector::zeros(),
+                };
+                walker.velocity = walker.heading() * walker.desired_speed;
+                walker
+            })
+            .collect();
+        let mut crowd = Self { people, steps: 0, walkers, accelerations: Vec::new() };
+        crowd.update_velocities(robot);
+        crowd
+    }
+
+    /// The crowd's time: the start of the current step, seconds.
+    pub fn time_s(&self) -> Real {
+        self.steps as Real * STEP_S
+    }
+
+    /// How many people are in the world.
+    pub fn len(&self) -> usize {
+        self.walkers.len()
+    }
+
+    /// Whether everyone has vanished.
+    pub fn is_empty(&self) -> bool {
+        self.walkers.is_empty()
+    }
+
+    /// Appends every person's state at time `t` (inside the current step)
+    /// to `out` as a disc mover.
+    pub fn movers_at(&self, t: Real, out: &mut Vec<MoverState>) {
+        let dt = t - self.time_s();
+        out.extend(self.walkers.iter().map(|w| MoverState {
+            id: w.id,
+            shape: MoverShape::Disc { radius: w.radius },
+            center: w.position + w.velocity * dt,
+            velocity: w.velocity,
+        }));
+    }
+
+    /// Sets the velocities of the current step from the forces at its start
+    /// (semi-implicit Euler: `v ← v + a·Δt`, capped).
+    fn update_velocities(&mut self, robot: Option<Body>) {
+        let model = self.people.model();
+        let walls = self.people.walls();
+        self.accelerations.clear();
+        for (a, walker) in self.walkers.iter().enumerate() {
+            let me = Body { position: walker.position, velocity: walker.velocity, radius: walker.radius };
+            let mut force = model.driving(walker.heading() * walker.desired_speed, walker.velocity);
+            for (b, other) in self.walkers.iter().enumerate() {
+                if a != b {
+                    let body = Body { position: other.position, velocity: other.velocity, radius: other.radius };
+                    force += model.person_repulsion(&me, &body);
+                }
+            }
+            if let Some(robot) = robot
+                && !walker.ignores_robot
+            {
+                force += model.person_repulsion(&me, &robot);
+            }
+            if let Some(nearest) = walls.nearest(walker.position) {
+                force += model.wall_repulsion(walker.position, walker.radius, nearest);
+            }
+            self.accelerations.push(force);
+        }
+        for (walker, force) in self.walkers.iter_mut().zip(&self.accelerations) {
+            walker.velocity = model.cap_speed(walker.velocity + force * STEP_S, walker.desired_speed);
+        }
+    }
+
+    /// One step: everyone moves at the current step's velocity, people at
+    /// the end of a `vanish` walk leave, targets advance, and the next
+    /// step's velocities follow from the forces (the robot at `robot`).
+    pub fn step(&mut self, robot: Option<Body>) {
+        for walker in &mut self.walkers {
+            walker.position += walker.velocity * STEP_S;
+        }
+        self.walkers.retain_mut(Walker::advance_target);
+        self.steps += 1;
+        self.update_velocities(robot);
+    }
+
+    /// Advances the crowd along the robot's `segment` (turn in place or
+    /// straight travel, `radius` cells) and returns the first robot–person
+    /// contact `(time, mover id)`, exact: within each step both discs move
+    /// linearly, so contact is the smaller root of a quadratic. The crowd
+    /// is left at the step holding the segment's end (or the contact).
+    ///
+    /// Steps that end before the segment starts are taken with the robot
+    /// standing at the segment's start.
+    pub fn advance_along(&mut self, segment: &MotionSegment, radius: Real) -> Option<(Real, usize)> {
+        let (start, velocity) = match *segment {
+            MotionSegment::Turn { position, .. } => (position, Vector::zeros()),
+            MotionSegment::Straight { start, end, duration_s, .. } => {
+                (start, if duration_s > 0.0 { (end - start) / duration_s } else { Vector::zeros() })
+            }
+        };
+        let (t0, t1) = (segment.start_s(), segment.end_s());
+        let robot_at = |t: Real| start + velocity * (t - t0).max(0.0);
+        while self.time_s() + STEP_S <= t0 {
+            self.step(Some(Body { position: start, velocity: Vector::zeros(), radius }));
+        }
+        let mut from = t0;
+        loop {
+            let to = (self.time_s() + STEP_S).min(t1);
+            if let Some(contact) = self.first_contact(robot_at(from), velocity, radius, from, to) {
+                return Some(contact);
+            }
+            let next = self.time_s() + STEP_S;
+            if next > t1 {
+                return None;
+            }
+            from = next;
+            self.step(Some(Body { position: robot_at(next), velocity, radius }));
+        }
+    }
+
+    /// The first contact on `[from, to]` (inside the current step) of a
+    /// robot disc at `robot` at `from` moving at `velocity`.
+    fn first_contact(
+        &self,
+        robot: Point,
+        velocity: Vector,
+        radius: Real,
+        from: Real,
+        to: Real,
+    ) -> Option<(Real, usize)> {
+        let since = from - self.time_s();
+        let mut best: Option<(Real, usize)> = None;
+        for w in &self.walkers {
+            let relative = robot - (w.position + w.velocity * since);
+            if let Some(dt) = disc_entry(relative, velocity - w.velocity, to - from, radius + w.radius)
+                && best.is_none_or(|(t, _)| from + dt < t)
+            {
+                best = Some((from + dt, w.id));
+            }
+        }
+        best
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    use super::*;
+    use crate::grid::OccupancyGrid;
+    use crate::people::{DesiredSpeed, PersonSpec};
+
+    const M: Real = 0.05;
+
+    fn person(from: Point, to: Point, speed_mps: Real) -> PersonSpec {
+        PersonSpec {
+            radius: 0.25 / M,
+            waypoints: vec![from, to],
+            mode: WalkMode::Vanish,
+            speed: DesiredSpeed::Fixed(speed_mps / M),
+            ignores_robot: false,
+        }
+    }
+
+    fn states(crowd: &Crowd<'_>) -> Vec<MoverState> {
+        let mut out = Vec::new();
+        crowd.movers_at(crowd.time_s(), &mut out);
+        out
+    }
+
+    #[test]
+    fn a_single_person_reaches_desired_speed_within_the_relaxation_time() {
+        // Open floor, no walls within the cutoff: only the driving term acts,
+        // dv/dt = (v⁰ − v)/τ from rest, so v(t) = v⁰(1 − (1 − Δt/τ)^(t/Δt)) for
+        // semi-implicit Euler (→ v⁰(1 − e^(−t/τ)) as Δt → 0).
+        let grid = OccupancyGrid::new_free(400, 100);
+        let people =
+            People::new(&grid, vec![person(Point::new(20.0, 50.0), Point::new(390.0, 50.0), 1.3)], M, 0).unwrap();
+        let mut crowd = Crowd::new(&people, None, &mut ChaCha8Rng::seed_from_u64(0));
+        crowd.walkers[0].velocity = Vector::zeros();
+        crowd.update_velocities(None);
+        let v0 = 1.3 / M;
+        let tau = people.model().relaxation_s;
+        let steps = (tau / STEP_S).round() as i32;
+        for k in 1..=steps {
+            let v = crowd.walkers[0].velocity.x;
+            let discrete = v0 * (1.0 - (1.0 - STEP_S / tau).powi(k));
+            assert!((v - discrete).abs() < 1e-9 * v0, "step {k}: {v} vs {discrete}");
+            crowd.step(None);
+        }
+        // After one relaxation time: within e^(−1) (continuous) of the desired speed, and closer (discrete).
+        let v = crowd.walkers[0].velocity.x;
+        assert!(v0 - v <= v0 * (-1.0_f64).exp(), "{v} vs {v0}");
+        for _ in 0..80 {
+            crowd.step(None);
+        }
+        assert!((crowd.walkers[0].velocity.x - v0).abs() < 1e-3 * v0);
+        assert!(crowd.walkers[0].velocity.y.abs() < 1e-12);
+        let arrived = (0..2000).find(|_| {
+            crowd.step(None);
+            crowd.is_empty()
+        });
+        assert!(arrived.is_some(), "never reached the waypoint");
+    }
+
+    #[test]
+    fn two_people_head_on_in_a_2_m_corridor_pass_each_other() {
+        // A 2 m wide, 14 m long corridor (walls above and below), one person
+        // from each end, lateral offsets and speeds drawn per encounter.
+        let (len, width) = ((14.0 / M) as usize, (2.0 / M) as usize);
+        let mut grid = OccupancyGrid::new_free(len, width + 2);
+        for c in 0..len {
+            grid.cells_mut()[c] = 1;
+            grid.cells_mut()[(width + 1) * len + c] = 1;
+        }
+        let centre = 1.0 + width as Real / 2.0;
+        let mut rng = ChaCha8Rng::seed_from_u64(2026);
+        let (mut clean, mut reached) = (0, 0);
+        for _ in 0..100 {
+            let (ya, yb) = (centre + rng.random_range(-0.3..0.3) / M, centre + rng.random_range(-0.3..0.3) / M);
+            let (va, vb) = (rng.random_range(1.0..1.6), rng.random_range(1.0..1.6));
+            let a = person(Point::new(20.0, ya), Point::new(len as Real - 20.0, ya), va);
+            let b = person(Point::new(len as Real - 20.0, yb), Point::new(20.0, yb), vb);
+            let people = People::new(&grid, vec![a, b], M, 0).unwrap();
+            let mut crowd = Crowd::new(&people, None, &mut rng);
+            let mut min_gap = Real::INFINITY;
+            for _ in 0..(60.0 / STEP_S) as usize {
+                let s = states(&crowd);
+                if s.len() == 2 {
+                    min_gap = min_gap.min((s[0].center - s[1].center).norm() - 2.0 * 0.25 / M);
+                }
+                if crowd.is_empty() {
+                    break;
+                }
+                crowd.step(None);
+            }
+            reached += usize::from(crowd.is_empty());
+            clean += usize::from(crowd.is_empty() && min_gap > 0.0);
+        }
+        assert_eq!(reached, 100, "someone never arrived");
+        assert!(clean >= 95, "only {clean} of 100 encounters without contact");
+    }
+
+    #[test]
+    fn a_person_is_pushed_away_from_a_wall_as_computed_by_hand() {
+        // A wall of cells in column 0; a standing person (single waypoint,
+        // at its waypoint: no drive) 0.3 m from the wall face x = 1.
+        let grid = OccupancyGrid::from_ascii(&"#.........................\n".repeat(21)).unwrap();
+        let x = 1.0 + 0.3 / M;
+        let mut spec = person(Point::new(x, 10.5), Point::new(x, 10.5), 1.3);
+        spec.waypoints.truncate(1);
+        spec.mode = WalkMode::Loop;
+        let people = People::new(&grid, vec![spec], M, 0).unwrap();
+        let crowd = Crowd::new(&people, None, &mut ChaCha8Rng::seed_from_u64(0));
+        // A_w·e^((r − d)/B_w) = 25·e^((0.25 − 0.3)/0.08) m/s² along +x; over one step from rest.
+        let by_hand = 25.0 * (-0.05_f64 / 0.08).exp();
+        let v = crowd.walkers[0].velocity * M;
+        assert!((v.x - by_hand * STEP_S).abs() < 1e-9, "{} vs {}", v.x, by_hand * STEP_S);
+        assert!(v.y.abs() < 1e-12);
+    }
+
+    #[test]
+    fn people_avoid_a_robot_unless_they_ignore_it() {
+        let grid = OccupancyGrid::new_free(300, 100);
+        let mut spec = person(Point::new(20.0, 50.0), Point::new(280.0, 50.0), 1.3);
+        let robot = Body { position: Point::new(60.0, 51.0), velocity: Vector::zeros(), radius: 5.0 };
+        let mut lateral = Vec::new();
+        for ignores in [false, true] {
+            spec.ignores_robot = ignores;
+            let people = People::new(&grid, vec![spec.clone()], M, 0).unwrap();
+            let mut crowd = Crowd::new(&people, Some(robot), &mut ChaCha8Rng::seed_from_u64(0));
+            for _ in 0..10 {
+                crowd.step(Some(robot));
+            }
+            lateral.push(crowd.walkers[0].position.y);
+        }
+        assert!(lateral[0] < 50.0 - 0.5, "did not step aside: {}", lateral[0]);
+        assert_eq!(lateral[1], 50.0);
+    }
+
+    /// Brute-force reference: re-runs `crowd` along `segment` stepping it
+    /// the same way, and measures the smallest gap (centre distance minus
+    /// both radii) between the robot and any person at each time of `times`.
+    fn reference_gaps(mut crowd: Crowd<'_>, segment: &MotionSegment, radius: Real, times: &[Real]) -> Vec<Real> {
+        let t0 = segment.start_s();
+        let velocity = match *segment {
+            MotionSegment::Straight { start, end, duration_s, .. } if duration_s > 0.0 => (end - start) / duration_s,
+            _ => Vector::zeros(),
+        };
+        let mut out = Vec::new();
+        times
+            .iter()
+            .map(|&t| {
+                while crowd.time_s() + STEP_S <= t.max(t0) {
+                    let at = crowd.time_s() + STEP_S;
+                    let v = if at <= t0 { Vector::zeros() } else { velocity };
+                    crowd.step(Some(Body { position: segment.pose_at(at).position(), velocity: v, radius }));
+                }
+                out.clear();
+                crowd.movers_at(t, &mut out);
+                let robot = segment.pose_at(t).position();
+                out.iter()
+                    .map(|m| (m.center - robot).norm() - radius - m.shape.half_extents().0)
+                    .fold(Real::INFINITY, Real::min)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn advance_along_agrees_with_a_time_sampled_reference_on_10000_random_cases() {
+        let grid = OccupancyGrid::new_free(120, 120);
+        let mut rng = ChaCha8Rng::seed_from_u64(15);
+        let samples = 2000;
+        let (mut contacts, mut clear) = (0, 0);
+        for case in 0..10_000 {
+            let mut specs = Vec::new();
+            for _ in 0..rng.random_range(1..4) {
+                let from = Point::new(rng.random_range(20.0..100.0), rng.random_range(20.0..100.0));
+                let to = Point::new(rng.random_range(20.0..100.0), rng.random_range(20.0..100.0));
+                specs.push(person(from, to, rng.random_range(0.5..2.0)));
+            }
+            let people = People::new(&grid, specs, M, 0).unwrap();
+            let crowd = Crowd::new(&people, None, &mut rng);
+            let t0 = rng.random_range(0.0..0.2);
+            let start = Point::new(rng.random_range(20.0..100.0), rng.random_range(20.0..100.0));
+            let segment = if rng.random_bool(0.3) {
+                let duration_s = rng.random_range(0.0..1.5);
+                MotionSegment::Turn { position: start, start_heading: 0.0, angle: 1.0, start_s: t0, duration_s }
+            } else {
+                let end = Point::new(rng.random_range(20.0..100.0), rng.random_range(20.0..100.0));
+                let duration_s = (end - start).norm() / rng.random_range(5.0..60.0);
+                MotionSegment::Straight { start, end, heading: 0.0, start_s: t0, duration_s }
+            };
+            let radius = rng.random_range(0.0..8.0);
+            let found = crowd.clone().advance_along(&segment, radius).map(|(t, _)| t);
+            let span = segment.duration_s();
+            let times: Vec<Real> = (0..=samples).map(|i| t0 + span * i as Real / samples as Real).collect();
+            let gaps = reference_gaps(crowd.clone(), &segment, radius, &times);
+            let sampled = (0..=samples).find(|&i| gaps[i] <= 0.0).map(|i| times[i]);
+            match found {
+                Some(t) => {
+                    // The reported time is a contact, and no sample before it touches.
+                    let at = reference_gaps(crowd, &segment, radius, &[t])[0];
+                    assert!(at <= 1e-6, "case {case}: gap {at} at the reported contact {t}");
+                    assert!(
+                        sampled.is_none_or(|b| b >= t - 1e-9),
+                        "case {case}: sampled contact {sampled:?} before {t}"
+                    );
+                    contacts += 1;
+                }
+                None => {
+                    assert_eq!(sampled, None, "case {case}: missed a contact");
+                    clear += 1;
+                }
+            }
+        }
+        assert_eq!(contacts + clear, 10_000);
+        assert!(contacts > 1000 && clear > 1000, "{contacts} contacts, {clear} clear");
+    }
+}
