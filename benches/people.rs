@@ -30,7 +30,7 @@ fn hall() -> OccupancyGrid {
 fn bench_step(c: &mut Criterion) {
     let grid = hall();
     let mut rng = ChaCha8Rng::seed_from_u64(25);
-    let mut point = |rng: &mut ChaCha8Rng| Point::new(rng.random_range(20.0..380.0), rng.random_range(20.0..280.0));
+    let point = |rng: &mut ChaCha8Rng| Point::new(rng.random_range(20.0..380.0), rng.random_range(20.0..280.0));
     let persons: Vec<PersonSpec> = (0..25)
         .map(|_| PersonSpec {
             radius: 0.25 / M,
@@ -40,7 +40,7 @@ fn bench_step(c: &mut Criterion) {
             ignores_robot: false,
         })
         .collect();
-    let people = People::new(&grid, persons, M, 0).expect("valid people");
+    let people = People::new(&grid, persons, Some(M), 0).expect("valid people");
     let robot = Some(Body { position: Point::new(200.0, 150.0), velocity: Vector::new(20.0, 0.0), radius: 5.0 });
     let mut crowd = Crowd::new(&people, robot, &mut rng);
     for _ in 0..200 {

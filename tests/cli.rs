@@ -86,6 +86,10 @@ fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
             ("clearance_min", Num, false),
             ("clearance_mean", Num, false),
             ("path_irregularity", Num, false),
+            ("min_person_distance", OptNum, false),
+            ("personal_space_time_s", Num, false),
+            ("intimate_space_time_s", Num, false),
+            ("min_time_to_collision_s", OptNum, false),
         ],
         "summary" => vec![
             ("type", Str, true),
@@ -136,7 +140,7 @@ fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
     }
 }
 
-const BENCH_SUMMARY_STATS: [&str; 17] = [
+const BENCH_SUMMARY_STATS: [&str; 21] = [
     "plans",
     "control_points",
     "distance_ratio",
@@ -154,9 +158,22 @@ const BENCH_SUMMARY_STATS: [&str; 17] = [
     "clearance_min",
     "clearance_mean",
     "path_irregularity",
+    "min_person_distance",
+    "personal_space_time_s",
+    "intimate_space_time_s",
+    "min_time_to_collision_s",
 ];
 /// Summary statistics present only with their optional run keys.
-const OPTIONAL_SUMMARY_STATS: [&str; 4] = ["distance_m", "clearance_min", "clearance_mean", "path_irregularity"];
+const OPTIONAL_SUMMARY_STATS: [&str; 8] = [
+    "distance_m",
+    "clearance_min",
+    "clearance_mean",
+    "path_irregularity",
+    "min_person_distance",
+    "personal_space_time_s",
+    "intimate_space_time_s",
+    "min_time_to_collision_s",
+];
 const PLAN_SUMMARY_STATS: [&str; 5] = ["length", "time_s", "iterations", "tree_size", "checks"];
 
 fn type_ok(value: &Value, t: T) -> bool {

@@ -4,6 +4,7 @@ mod compare;
 mod hostile;
 mod maps;
 mod missions;
+mod people;
 mod plot;
 mod render;
 mod report;

@@ -48,6 +48,11 @@ pub enum CollisionWith {
         /// [`MovingObstacle::id`] of the obstacle.
         id: usize,
     },
+    /// The person with this mover id ([`crate::people`]).
+    Person {
+        /// The person's mover id.
+        id: usize,
+    },
 }
 
 /// The kind of obstacle a collision was with, as run records name it
@@ -59,6 +64,8 @@ pub enum CollisionKind {
     Static,
     /// A moving obstacle.
     Mover,
+    /// A person.
+    Person,
 }
 
 impl CollisionWith {
@@ -72,6 +79,7 @@ impl CollisionWith {
         match self {
             CollisionWith::Static => CollisionKind::Static,
             CollisionWith::Mover { .. } => CollisionKind::Mover,
+            CollisionWith::Person { .. } => CollisionKind::Person,
         }
     }
 }

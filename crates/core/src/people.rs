@@ -19,10 +19,12 @@
 //! what a planner knows of them is their position and velocity when seen.
 
 pub mod crowd;
+pub mod social;
 pub mod social_force;
 pub mod walls;
 
 pub use crowd::Crowd;
+pub use social::SocialTally;
 pub use social_force::{Body, SocialForce};
 pub use walls::WallField;
 
@@ -36,6 +38,15 @@ pub const STEP_S: Real = 0.05;
 /// Metres per cell assumed by the model on maps without a resolution: the
 /// default desired speed of 15 cells/s then is the paper's 1.3 m/s.
 pub const NOMINAL_METRES_PER_CELL: Real = 1.3 / 15.0;
+
+/// Personal space (SPEC §13): edge-to-edge distance, metres.
+pub const PERSONAL_SPACE_M: Real = 1.2;
+/// Personal space on maps without a resolution, cells.
+pub const PERSONAL_SPACE_CELLS: Real = 24.0;
+/// Intimate space (SPEC §13): edge-to-edge distance, metres.
+pub const INTIMATE_SPACE_M: Real = 0.45;
+/// Intimate space on maps without a resolution, cells.
+pub const INTIMATE_SPACE_CELLS: Real = 9.0;
 
 /// Mean of the `"random"` desired speed, m/s.
 pub const RANDOM_SPEED_MEAN_MPS: Real = 1.3;
@@ -104,6 +115,8 @@ pub struct People {
     walls: WallField,
     metres_per_cell: Real,
     first_id: usize,
+    personal_space: Real,
+    intimate_space: Real,
 }
 
 fn invalid(name: String, value: Real, expected: &str) -> CoreError {
@@ -112,8 +125,9 @@ fn invalid(name: String, value: Real, expected: &str) -> CoreError {
 
 impl People {
     /// The people `persons` on `grid` (whose blocked cells are the walls),
-    /// on a map of `metres_per_cell` (use [`NOMINAL_METRES_PER_CELL`] when
-    /// the map has no resolution). Person `i` is reported as mover id
+    /// on a map of `resolution` metres per cell (`None`: the model runs at
+    /// [`NOMINAL_METRES_PER_CELL`] and the social distances are the cell
+    /// values of SPEC §13). Person `i` is reported as mover id
     /// `first_id + i` (after the scripted movers).
     ///
     /// Errors name the field as `people[i].…`: no waypoints, non-finite
@@ -125,15 +139,20 @@ impl People {
     /// let grid = OccupancyGrid::new_free(10, 10);
     /// let person = PersonSpec { radius: 0.0, waypoints: vec![Point::new(1.0, 1.0)], mode: WalkMode::Loop,
     ///     speed: DesiredSpeed::Random, ignores_robot: false };
-    /// let err = People::new(&grid, vec![person], 0.1, 0).unwrap_err();
+    /// let err = People::new(&grid, vec![person], Some(0.1), 0).unwrap_err();
     /// assert_eq!(err.to_string(), "people[0].radius must be > 0 and finite, got 0");
     /// ```
     pub fn new<O: Occupancy + ?Sized>(
         grid: &O,
         persons: Vec<PersonSpec>,
-        metres_per_cell: Real,
+        resolution: Option<Real>,
         first_id: usize,
     ) -> Result<Self, CoreError> {
+        let metres_per_cell = resolution.unwrap_or(NOMINAL_METRES_PER_CELL);
+        let (personal_space, intimate_space) = match resolution {
+            Some(res) => (PERSONAL_SPACE_M / res, INTIMATE_SPACE_M / res),
+            None => (PERSONAL_SPACE_CELLS, INTIMATE_SPACE_CELLS),
+        };
         if !(metres_per_cell.is_finite() && metres_per_cell > 0.0) {
             return Err(invalid("map resolution".into(), metres_per_cell, "> 0 and finite"));
         }
@@ -160,7 +179,7 @@ impl People {
         let model = SocialForce::new(metres_per_cell);
         let widest = persons.iter().map(|p| p.radius).fold(0.0, Real::max);
         let walls = WallField::new(grid, model.wall_cutoff + widest);
-        Ok(Self { persons, model, walls, metres_per_cell, first_id })
+        Ok(Self { persons, model, walls, metres_per_cell, first_id, personal_space, intimate_space })
     }
 
     /// The persons, in scenario order.
@@ -181,6 +200,16 @@ impl People {
     /// Metres per cell the model runs at.
     pub fn metres_per_cell(&self) -> Real {
         self.metres_per_cell
+    }
+
+    /// Personal-space distance (edge to edge), cells.
+    pub fn personal_space(&self) -> Real {
+        self.personal_space
+    }
+
+    /// Intimate-space distance (edge to edge), cells.
+    pub fn intimate_space(&self) -> Real {
+        self.intimate_space
     }
 
     /// Mover id of the first person.
@@ -223,7 +252,7 @@ mod tests {
 
     #[test]
     fn random_speeds_have_the_stated_mean_and_range() {
-        let people = People::new(&OccupancyGrid::new_free(4, 4), Vec::new(), 0.1, 0).unwrap();
+        let people = People::new(&OccupancyGrid::new_free(4, 4), Vec::new(), Some(0.1), 0).unwrap();
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
         let draws: Vec<Real> = (0..20_000).map(|_| people.draw_speed(DesiredSpeed::Random, &mut rng) * 0.1).collect();
         let mean = draws.iter().sum::<Real>() / draws.len() as Real;

@@ -5,6 +5,7 @@
 use crate::grid::{Occupancy, OccupancyGrid};
 use crate::math::Real;
 use crate::obstacles::{MoverState, MovingObstacle};
+use crate::people::People;
 
 /// The ground truth: static map (unknown cells count as blocked) and movers.
 ///
@@ -22,12 +23,25 @@ use crate::obstacles::{MoverState, MovingObstacle};
 pub struct World {
     grid: OccupancyGrid,
     movers: Vec<MovingObstacle>,
+    people: Option<People>,
 }
 
 impl World {
     /// A world made of `grid` and `movers` (reported with their own ids).
     pub fn new(grid: OccupancyGrid, movers: Vec<MovingObstacle>) -> Self {
-        Self { grid, movers }
+        Self { grid, movers, people: None }
+    }
+
+    /// This world with `people` walking in it (none when `people` is empty).
+    pub fn with_people(mut self, people: People) -> Self {
+        self.people = (!people.is_empty()).then_some(people);
+        self
+    }
+
+    /// The people, when there are any. They are a stateful simulation, so
+    /// their state at a time lives in a mission's [`crate::people::Crowd`].
+    pub fn people(&self) -> Option<&People> {
+        self.people.as_ref()
     }
 
     /// A world without movers.

@@ -129,13 +129,34 @@ pub struct RunMetrics {
     /// `rotation_rad ÷ distance`, radians per cell (with path metrics on).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub path_irregularity: Option<f64>,
+    /// Smallest edge-to-edge distance between the robot and a person, cells
+    /// (only in scenarios with people; `null` if no person was ever there).
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub min_person_distance: Option<Option<f64>>,
+    /// Simulated time with some person within personal space (1.2 m, or
+    /// 24 cells without a resolution, edge to edge), s (only with people).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub personal_space_time_s: Option<f64>,
+    /// Simulated time with some person within intimate space (0.45 m, or
+    /// 9 cells), s (only with people).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub intimate_space_time_s: Option<f64>,
+    /// Smallest constant-velocity time to contact with a person, s (only
+    /// with people; `null` if never on a collision course).
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub min_time_to_collision_s: Option<Option<f64>>,
+}
+
+/// A key that is present (even as `null`) deserialises to `Some`.
+fn present<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Option<f64>>, D::Error> {
+    Option::<f64>::deserialize(d).map(Some)
 }
 
 impl RunMetrics {
     /// Every key of the serialised record, in order. `variant` and `params`
     /// are omitted outside parameter sweeps, `distance_m` when the map has no
     /// resolution, the [`RunMetrics::PATH_KEYS`] when path metrics are off.
-    pub const KEYS: [&'static str; 25] = [
+    pub const KEYS: [&'static str; 29] = [
         "scenario",
         "planner",
         "variant",
@@ -161,7 +182,15 @@ impl RunMetrics {
         "clearance_min",
         "clearance_mean",
         "path_irregularity",
+        "min_person_distance",
+        "personal_space_time_s",
+        "intimate_space_time_s",
+        "min_time_to_collision_s",
     ];
+
+    /// The social metrics' keys, present only in scenarios with people.
+    pub const SOCIAL_KEYS: [&'static str; 4] =
+        ["min_person_distance", "personal_space_time_s", "intimate_space_time_s", "min_time_to_collision_s"];
 
     /// The path metrics' keys, present only when a run measured them.
     pub const PATH_KEYS: [&'static str; 3] = ["clearance_min", "clearance_mean", "path_irregularity"];
@@ -208,6 +237,10 @@ impl RunMetrics {
             clearance_min: None,
             clearance_mean: None,
             path_irregularity: None,
+            min_person_distance: None,
+            personal_space_time_s: None,
+            intimate_space_time_s: None,
+            min_time_to_collision_s: None,
         }
     }
 
@@ -227,9 +260,9 @@ impl RunMetrics {
     /// let m = RunMetrics::new("A", "rrt", 0, 0);
     /// let keys: Vec<&str> = m.numeric_metrics().iter().map(|(k, _)| *k).collect();
     /// assert_eq!(keys[0], "plans");
-    /// assert_eq!(*keys.last().unwrap(), "path_irregularity");
+    /// assert_eq!(*keys.last().unwrap(), "min_time_to_collision_s");
     /// ```
-    pub fn numeric_metrics(&self) -> [(&'static str, Option<f64>); 17] {
+    pub fn numeric_metrics(&self) -> [(&'static str, Option<f64>); 21] {
         [
             ("plans", Some(self.plans as f64)),
             ("control_points", Some(self.control_points as f64)),
@@ -248,6 +281,10 @@ impl RunMetrics {
             ("clearance_min", self.clearance_min),
             ("clearance_mean", self.clearance_mean),
             ("path_irregularity", self.path_irregularity),
+            ("min_person_distance", self.min_person_distance.flatten()),
+            ("personal_space_time_s", self.personal_space_time_s),
+            ("intimate_space_time_s", self.intimate_space_time_s),
+            ("min_time_to_collision_s", self.min_time_to_collision_s.flatten()),
         ]
     }
 }
@@ -283,6 +320,10 @@ mod tests {
             clearance_min: Some(0.25),
             clearance_mean: Some(4.5),
             path_irregularity: Some(0.0144),
+            min_person_distance: Some(Some(2.5)),
+            personal_space_time_s: Some(1.25),
+            intimate_space_time_s: Some(0.5),
+            min_time_to_collision_s: Some(None),
         }
     }
 

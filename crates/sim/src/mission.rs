@@ -19,11 +19,13 @@
 use std::time::Instant;
 
 use indoorsim_core::kinematics::{DiffDrive, MotionSegment};
+use indoorsim_core::people::{Body, Crowd};
 use indoorsim_core::sensor::{HitKind, RangeSensor, Scan};
 use indoorsim_core::{CollisionJudge, CollisionWith, LocalMap, MoverState, Occupancy, Point, Pose, Real, World};
 use indoorsim_planners::collision::{CheckerKind, CollisionChecker, MapChecker, TimedChecker, TrackedMover};
 use indoorsim_planners::{Bounds, Budget, MotionLimits, PlanError, PlanRequest, Planner};
 use rand_chacha::ChaCha8Rng;
+use rand_chacha::rand_core::SeedableRng as _;
 
 use crate::error::SimError;
 use crate::metrics::{CollisionKind, RunStatus};
@@ -154,6 +156,8 @@ pub struct Mission<'w> {
     checker: MapChecker,
     scan: Scan,
     movers_now: Vec<MoverState>,
+    /// The world's people in this mission (none without people).
+    crowd: Option<Crowd<'w>>,
     pose: Pose,
     time_s: Real,
     route: Vec<Point>,
@@ -192,6 +196,9 @@ impl<'w> Mission<'w> {
         let local = LocalMap::new(grid.width(), grid.height(), config.robot_radius)?;
         let checker = MapChecker::for_empty_map(grid.width(), grid.height(), config.robot_radius, config.checker)?;
         planner.set_record_tree(config.record_trees);
+        let start_body =
+            Body { position: start, velocity: indoorsim_core::Vector::zeros(), radius: config.robot_radius };
+        let crowd = world.people().map(|people| Crowd::new(people, Some(start_body), &mut people_stream(&rng)));
         Ok(Self {
             world,
             sensor,
@@ -204,6 +211,7 @@ impl<'w> Mission<'w> {
             checker,
             scan: Scan::new(),
             movers_now: Vec::new(),
+            crowd,
             pose: Pose::new(start.x, start.y, 0.0),
             time_s: 0.0,
             route: Vec::new(),
@@ -288,6 +296,9 @@ impl<'w> Mission<'w> {
 
     fn sense(&mut self, observer: &mut dyn MissionObserver) -> MissionState {
         self.world.movers_at(self.time_s, &mut self.movers_now);
+        if let Some(crowd) = &self.crowd {
+            crowd.movers_at(self.time_s, &mut self.movers_now);
+        }
         self.sensor.sweep(self.pose, &self.movers_now, &mut self.scan);
         self.tally.sensor_updates += 1;
 
@@ -296,7 +307,7 @@ impl<'w> Mission<'w> {
         if update.new_hits > 0 {
             self.checker.update_map(self.local.changed_raw(), self.local.changed_inflated());
         }
-        if self.world.has_movers() {
+        if self.has_movers() {
             let tracked = self.tracked_movers();
             // Tracked movers come from the ground truth and are finite.
             self.checker.set_movers(tracked, self.time_s).expect("ground-truth movers are finite");
@@ -345,7 +356,7 @@ impl<'w> Mission<'w> {
     /// segment with its exact footprint (SPEC §12).
     fn next_segment_free(&self, target: Point) -> bool {
         let position = self.pose.position();
-        if !(self.planner.predicts_movers() && self.world.has_movers()) {
+        if !(self.planner.predicts_movers() && self.has_movers()) {
             return footprint_segment_free(&self.checker, position, target);
         }
         let Ok(motion) = self.config.drive.turn_and_travel(self.pose, target, self.time_s) else {
@@ -373,7 +384,7 @@ impl<'w> Mission<'w> {
     fn plan(&mut self, observer: &mut dyn MissionObserver) -> MissionState {
         let grid = self.world.grid();
         let drive = &self.config.drive;
-        let timed: Option<&dyn TimedChecker> = self.world.has_movers().then_some(&self.checker as &dyn TimedChecker);
+        let timed: Option<&dyn TimedChecker> = self.has_movers().then_some(&self.checker as &dyn TimedChecker);
         let request = PlanRequest {
             checker: &self.checker,
             timed,
@@ -426,7 +437,7 @@ impl<'w> Mission<'w> {
         if let Some(state) = self.execute(&segment, observer) {
             return state;
         }
-        if self.world.has_movers() { MissionState::Sense } else { MissionState::Travel { target } }
+        if self.has_movers() { MissionState::Sense } else { MissionState::Travel { target } }
     }
 
     fn travel(&mut self, target: Point, observer: &mut dyn MissionObserver) -> MissionState {
@@ -464,15 +475,41 @@ impl<'w> Mission<'w> {
     /// moves the robot and the clock. Returns the final state on a collision.
     fn execute(&mut self, segment: &MotionSegment, observer: &mut dyn MissionObserver) -> Option<MissionState> {
         self.tally.motion_commands += 1;
-        if let Some(collision) = self.judge.first_collision(self.world, segment) {
-            let reached = truncate(segment, collision.time_s);
+        let mut first = self.judge.first_collision(self.world, segment).map(|c| (c.time_s, c.with));
+        if let Some(crowd) = &mut self.crowd
+            && let Some((t, id)) = crowd.advance_along(segment, self.config.robot_radius)
+            && first.is_none_or(|(ts, _)| t < ts)
+        {
+            first = Some((t, CollisionWith::Person { id }));
+        }
+        if let Some((time_s, with)) = first {
+            let reached = truncate(segment, time_s);
             self.apply(&reached);
             observer.on_event(&MissionEvent::Moved { segment: &reached });
-            return Some(MissionState::Done(Outcome::Collision(collision.with)));
+            return Some(MissionState::Done(Outcome::Collision(with)));
         }
         self.apply(segment);
         observer.on_event(&MissionEvent::Moved { segment });
         None
+    }
+
+    /// Whether anything moves: scripted movers or people.
+    fn has_movers(&self) -> bool {
+        self.world.has_movers() || self.crowd.is_some()
+    }
+
+    /// The social metrics so far, in a world with people.
+    pub fn social(&self) -> Option<&indoorsim_core::people::SocialTally> {
+        self.crowd.as_ref().map(Crowd::social)
+    }
+
+    /// The people in the world now (empty without people).
+    pub fn people_now(&self) -> Vec<MoverState> {
+        let mut out = Vec::new();
+        if let Some(crowd) = &self.crowd {
+            crowd.movers_at(self.time_s, &mut out);
+        }
+        out
     }
 
     fn apply(&mut self, segment: &MotionSegment) {
@@ -481,6 +518,17 @@ impl<'w> Mission<'w> {
         self.tally.distance += segment.distance();
         self.tally.rotation_rad += segment.rotation_rad();
     }
+}
+
+/// The people's random stream of the mission whose planner stream is
+/// `planner`: the same ChaCha8 key on stream [`StreamId::People`], so it is
+/// `stream_rng(seed, StreamId::People)` and the planner's samples never shift.
+///
+/// [`StreamId::People`]: crate::StreamId::People
+fn people_stream(planner: &ChaCha8Rng) -> ChaCha8Rng {
+    let mut rng = ChaCha8Rng::from_seed(planner.get_seed());
+    rng.set_stream(crate::StreamId::People.id());
+    rng
 }
 
 /// Whether the robot can follow `a → b` on `checker`: with the planning
@@ -515,7 +563,18 @@ fn truncate(segment: &MotionSegment, t_s: Real) -> MotionSegment {
 
 #[cfg(test)]
 mod tests {
-    use crate::{NoObserver, PlannerChoice, PreparedScenario, RunStatus};
+    use rand::Rng as _;
+
+    use crate::{NoObserver, PlannerChoice, PreparedScenario, RunStatus, StreamId, stream_rng};
+
+    #[test]
+    fn people_stream_is_the_seeds_people_stream() {
+        for seed in [0, 7, u64::MAX] {
+            let mut derived = super::people_stream(&stream_rng(seed, StreamId::Planner));
+            let mut direct = stream_rng(seed, StreamId::People);
+            assert_eq!(derived.next_u64(), direct.next_u64(), "seed {seed}");
+        }
+    }
 
     #[test]
     fn issue_13_a_very_fast_robot_reaches_the_goal() {

@@ -140,6 +140,11 @@ impl PreparedScenario {
                 MovingObstacle::new(id, spec.shape, spec.path.clone(), spec.speed, spec.mode)?.with_phase(spec.phase)
             })
             .collect::<Result<Vec<_>, _>>()?;
+        let resolution = grid.georef().map(|g| g.resolution);
+        // The walls are indexed for people only where there are any.
+        let people = (!scenario.people.is_empty())
+            .then(|| indoorsim_core::people::People::new(&grid, scenario.people.clone(), resolution, movers.len()))
+            .transpose()?;
         let robot = &scenario.robot;
         let config = MissionConfig {
             robot_radius: robot.radius,
@@ -155,7 +160,10 @@ impl PreparedScenario {
         };
         Ok(Self {
             scenario,
-            world: World::new(grid, movers),
+            world: match people {
+                Some(people) => World::new(grid, movers).with_people(people),
+                None => World::new(grid, movers),
+            },
             sensor,
             config,
             optimal_length: OnceLock::new(),
@@ -292,6 +300,12 @@ impl PreparedScenario {
             record.clearance_min = Some(path.clearance_min);
             record.clearance_mean = Some(path.clearance_mean);
             record.path_irregularity = Some(path.path_irregularity);
+        }
+        if let Some(social) = mission.social() {
+            record.min_person_distance = Some(social.min_person_distance);
+            record.personal_space_time_s = Some(social.personal_space_time_s);
+            record.intimate_space_time_s = Some(social.intimate_space_time_s);
+            record.min_time_to_collision_s = Some(social.min_time_to_collision_s);
         }
         record.wall_time_s = started.elapsed().as_secs_f64();
         Ok((record, mission.into_local_map()))

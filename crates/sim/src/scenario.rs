@@ -50,6 +50,12 @@
 //! | `movers[i].path` | cells `[[x, y], …]` | *required* | 1 to 1000 points of 2 coordinates, finite, ≥ 0, inside the map | |
 //! | `movers[i].mode` | | `"ping-pong"` | `"ping-pong"`, `"loop"` | |
 //! | `movers[i].phase` | s of head start | 0.0 | in [0, 1e7] | |
+//! | `people` | | none | at most 256 | |
+//! | `people[i].radius` | cells | 0.25 m, or 3.0 without a resolution | in (0, 1e7] | yes |
+//! | `people[i].speed` | cells/s, or `"random"` | 1.3 m/s, or 15.0 without a resolution | in (0, 1e6]; `"random"`: N(1.3, 0.26²) m/s clipped to [0.5, 2.0] | yes |
+//! | `people[i].path` | cells `[[x, y], …]` | *required* | 1 to 1000 points of 2 coordinates, finite, ≥ 0 | |
+//! | `people[i].mode` | | `"loop"` | `"loop"`, `"ping-pong"`, `"vanish"` | |
+//! | `people[i].ignores_robot` | | false | true, false | |
 //!
 //! The ranges are one table, [`bounds::BOUNDS`]: physical plausibility plus
 //! bounded work (a mission's work is at most `limits.max_steps` times a
@@ -97,7 +103,9 @@ use serde::{Deserialize, Serialize};
 
 pub use builtin::{BuiltinScenario, ScenarioRegistry, builtin_scenarios};
 pub use placement::{BEAM_RESOLVED_RANGE, ScenarioWarning};
-pub use raw::{LimitsConfig, MoverConfig, PlannerConfig, RobotConfig, ScenarioConfig, SensorConfig};
+pub use raw::{
+    LimitsConfig, MoverConfig, PersonConfig, PlannerConfig, RobotConfig, ScenarioConfig, SensorConfig, SpeedValue,
+};
 pub use render::fnv1a64;
 
 use crate::error::ScenarioError;
@@ -215,6 +223,14 @@ pub struct ScenarioDefaults {
     pub mover_mode: PathMode,
     /// `movers[i].phase`, seconds.
     pub mover_phase: Real,
+    /// `people[i].radius` on maps without a resolution, cells.
+    pub person_radius: Real,
+    /// `people[i].radius` on maps with a resolution, metres.
+    pub person_radius_m: Real,
+    /// `people[i].speed` on maps without a resolution, cells/s.
+    pub person_speed: Real,
+    /// `people[i].speed` on maps with a resolution, m/s.
+    pub person_speed_mps: Real,
 }
 
 /// The defaults of every optional scenario key (SPEC §12 planner defaults).
@@ -237,6 +253,10 @@ pub const DEFAULTS: ScenarioDefaults = ScenarioDefaults {
     mover_speed: 12.0,
     mover_mode: PathMode::PingPong,
     mover_phase: 0.0,
+    person_radius: 3.0,
+    person_radius_m: 0.25,
+    person_speed: 15.0,
+    person_speed_mps: 1.3,
 };
 
 impl Default for ScenarioDefaults {
@@ -395,6 +415,8 @@ pub struct Scenario {
     pub limits: LimitsSpec,
     /// Moving obstacles (empty for static scenarios).
     pub movers: Vec<MoverSpec>,
+    /// People moved by the social force model (empty without people).
+    pub people: Vec<indoorsim_core::people::PersonSpec>,
     lines: PlacementLines,
 }
 

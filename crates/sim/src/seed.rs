@@ -63,6 +63,8 @@ pub enum StreamId {
     PythonPlanner,
     /// Bootstrap resamples of a paired comparison (`indoorsim compare`).
     Bootstrap,
+    /// People's random desired speeds (and, later, flow spawns).
+    People,
 }
 
 impl StreamId {
@@ -80,6 +82,7 @@ impl StreamId {
             StreamId::MoverPhase => 4,
             StreamId::PythonPlanner => 5,
             StreamId::Bootstrap => 6,
+            StreamId::People => 7,
         }
     }
 }

@@ -165,6 +165,19 @@ pub struct BenchSummary {
     /// know the optimum.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub spl: Option<f64>,
+    /// Smallest robot–person distance, cells: outer `None` (key skipped)
+    /// when no run had people, like `distance_m`.
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub min_person_distance: Option<Option<MetricStats>>,
+    /// Time in personal space, s (as `min_person_distance`).
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub personal_space_time_s: Option<Option<MetricStats>>,
+    /// Time in intimate space, s (as `min_person_distance`).
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub intimate_space_time_s: Option<Option<MetricStats>>,
+    /// Smallest time to collision with a person, s (as `min_person_distance`).
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub min_time_to_collision_s: Option<Option<MetricStats>>,
 }
 
 impl BenchSummary {
@@ -191,7 +204,8 @@ impl BenchSummary {
         let success_rate = if runs.is_empty() { 0.0 } else { successes as f64 / runs.len() as f64 };
         let any_metric_map = runs.iter().any(|r| r.distance_m.is_some());
         let any_path_metrics = runs.iter().any(|r| r.clearance_min.is_some());
-        let mut columns: Vec<Vec<f64>> = vec![Vec::new(); 17];
+        let any_people = runs.iter().any(|r| r.personal_space_time_s.is_some());
+        let mut columns: Vec<Vec<f64>> = vec![Vec::new(); 21];
         for run in runs.iter().filter(|r| r.status.is_success()) {
             for (column, (_, value)) in columns.iter_mut().zip(run.numeric_metrics()) {
                 if let Some(v) = value {
@@ -237,6 +251,22 @@ impl BenchSummary {
                 any_path_metrics.then_some(d)
             },
             spl: if any_path_metrics { spl(&runs) } else { None },
+            min_person_distance: {
+                let d = next();
+                any_people.then_some(d)
+            },
+            personal_space_time_s: {
+                let d = next();
+                any_people.then_some(d)
+            },
+            intimate_space_time_s: {
+                let d = next();
+                any_people.then_some(d)
+            },
+            min_time_to_collision_s: {
+                let d = next();
+                any_people.then_some(d)
+            },
         }
     }
 
@@ -264,7 +294,7 @@ impl BenchSummary {
     }
 
     /// Every numeric metric with its statistics, in record key order.
-    pub fn metrics(&self) -> [(&'static str, Option<&MetricStats>); 17] {
+    pub fn metrics(&self) -> [(&'static str, Option<&MetricStats>); 21] {
         [
             ("plans", self.plans.as_ref()),
             ("control_points", self.control_points.as_ref()),
@@ -283,6 +313,10 @@ impl BenchSummary {
             ("clearance_min", self.clearance_min.as_ref().and_then(Option::as_ref)),
             ("clearance_mean", self.clearance_mean.as_ref().and_then(Option::as_ref)),
             ("path_irregularity", self.path_irregularity.as_ref().and_then(Option::as_ref)),
+            ("min_person_distance", self.min_person_distance.as_ref().and_then(Option::as_ref)),
+            ("personal_space_time_s", self.personal_space_time_s.as_ref().and_then(Option::as_ref)),
+            ("intimate_space_time_s", self.intimate_space_time_s.as_ref().and_then(Option::as_ref)),
+            ("min_time_to_collision_s", self.min_time_to_collision_s.as_ref().and_then(Option::as_ref)),
         ]
     }
 }

@@ -1,7 +1,8 @@
 //! One mission's people: their state, one social-force step, and the exact
 //! robot–person contact along a motion command.
 
-use super::{Body, People, STEP_S, WalkMode};
+use super::social::Relative;
+use super::{Body, People, STEP_S, SocialTally, WalkMode};
 use crate::collision_judge::disc_entry;
 use crate::kinematics::MotionSegment;
 use crate::math::{Point, Real, Vector};
@@ -78,7 +79,7 @@ impl Walker {
 /// let grid = OccupancyGrid::new_free(200, 40);
 /// let walk = PersonSpec { radius: 3.0, waypoints: vec![Point::new(10.0, 20.0), Point::new(190.0, 20.0)],
 ///     mode: WalkMode::Vanish, speed: DesiredSpeed::Fixed(15.0), ignores_robot: true };
-/// let people = People::new(&grid, vec![walk], 0.1, 0).unwrap();
+/// let people = People::new(&grid, vec![walk], Some(0.1), 0).unwrap();
 /// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
 /// let mut crowd = Crowd::new(&people, None, &mut rng);
 /// for _ in 0..20 {
@@ -95,6 +96,8 @@ pub struct Crowd<'p> {
     steps: u64,
     walkers: Vec<Walker>,
     accelerations: Vec<Vector>,
+    social: SocialTally,
+    relative: Vec<Relative>,
 }
 
 impl<'p> Crowd<'p> {
@@ -123,7 +126,14 @@ impl<'p> Crowd<'p> {
                 walker
             })
             .collect();
-        let mut crowd = Self { people, steps: 0, walkers, accelerations: Vec::new() };
+        let mut crowd = Self {
+            people,
+            steps: 0,
+            walkers,
+            accelerations: Vec::new(),
+            social: SocialTally::new(),
+            relative: Vec::new(),
+        };
         crowd.update_velocities(robot);
         crowd
     }
@@ -131,6 +141,11 @@ impl<'p> Crowd<'p> {
     /// The crowd's time: the start of the current step, seconds.
     pub fn time_s(&self) -> Real {
         self.steps as Real * STEP_S
+    }
+
+    /// The social metrics accumulated by [`Crowd::advance_along`] so far.
+    pub fn social(&self) -> &SocialTally {
+        &self.social
     }
 
     /// How many people are in the world.
@@ -220,8 +235,10 @@ impl<'p> Crowd<'p> {
         let mut from = t0;
         loop {
             let to = (self.time_s() + STEP_S).min(t1);
-            if let Some(contact) = self.first_contact(robot_at(from), velocity, radius, from, to) {
-                return Some(contact);
+            let contact = self.first_contact(robot_at(from), velocity, radius, from, to);
+            self.measure(robot_at(from), velocity, radius, from, contact.map_or(to, |(t, _)| t));
+            if contact.is_some() {
+                return contact;
             }
             let next = self.time_s() + STEP_S;
             if next > t1 {
@@ -230,6 +247,20 @@ impl<'p> Crowd<'p> {
             from = next;
             self.step(Some(Body { position: robot_at(next), velocity, radius }));
         }
+    }
+
+    /// Adds the piece `[from, to]` (inside the current step) of a robot disc
+    /// at `robot` at `from` moving at `velocity` to the social metrics.
+    fn measure(&mut self, robot: Point, velocity: Vector, radius: Real, from: Real, to: Real) {
+        let since = from - self.time_s();
+        self.relative.clear();
+        self.relative.extend(self.walkers.iter().map(|w| Relative {
+            position: robot - (w.position + w.velocity * since),
+            velocity: velocity - w.velocity,
+            radii: radius + w.radius,
+        }));
+        let (personal, intimate) = (self.people.personal_space(), self.people.intimate_space());
+        self.social.add(&self.relative, to - from, personal, intimate);
     }
 
     /// The first contact on `[from, to]` (inside the current step) of a
@@ -290,7 +321,7 @@ mod tests {
         // semi-implicit Euler (→ v⁰(1 − e^(−t/τ)) as Δt → 0).
         let grid = OccupancyGrid::new_free(400, 100);
         let people =
-            People::new(&grid, vec![person(Point::new(20.0, 50.0), Point::new(390.0, 50.0), 1.3)], M, 0).unwrap();
+            People::new(&grid, vec![person(Point::new(20.0, 50.0), Point::new(390.0, 50.0), 1.3)], Some(M), 0).unwrap();
         let mut crowd = Crowd::new(&people, None, &mut ChaCha8Rng::seed_from_u64(0));
         crowd.walkers[0].velocity = Vector::zeros();
         crowd.update_velocities(None);
@@ -336,7 +367,7 @@ mod tests {
             let (va, vb) = (rng.random_range(1.0..1.6), rng.random_range(1.0..1.6));
             let a = person(Point::new(20.0, ya), Point::new(len as Real - 20.0, ya), va);
             let b = person(Point::new(len as Real - 20.0, yb), Point::new(20.0, yb), vb);
-            let people = People::new(&grid, vec![a, b], M, 0).unwrap();
+            let people = People::new(&grid, vec![a, b], Some(M), 0).unwrap();
             let mut crowd = Crowd::new(&people, None, &mut rng);
             let mut min_gap = Real::INFINITY;
             for _ in 0..(60.0 / STEP_S) as usize {
@@ -365,7 +396,7 @@ mod tests {
         let mut spec = person(Point::new(x, 10.5), Point::new(x, 10.5), 1.3);
         spec.waypoints.truncate(1);
         spec.mode = WalkMode::Loop;
-        let people = People::new(&grid, vec![spec], M, 0).unwrap();
+        let people = People::new(&grid, vec![spec], Some(M), 0).unwrap();
         let crowd = Crowd::new(&people, None, &mut ChaCha8Rng::seed_from_u64(0));
         // A_w·e^((r − d)/B_w) = 25·e^((0.25 − 0.3)/0.08) m/s² along +x; over one step from rest.
         let by_hand = 25.0 * (-0.05_f64 / 0.08).exp();
@@ -382,7 +413,7 @@ mod tests {
         let mut lateral = Vec::new();
         for ignores in [false, true] {
             spec.ignores_robot = ignores;
-            let people = People::new(&grid, vec![spec.clone()], M, 0).unwrap();
+            let people = People::new(&grid, vec![spec.clone()], Some(M), 0).unwrap();
             let mut crowd = Crowd::new(&people, Some(robot), &mut ChaCha8Rng::seed_from_u64(0));
             for _ in 0..10 {
                 crowd.step(Some(robot));
@@ -434,7 +465,7 @@ mod tests {
                 let to = Point::new(rng.random_range(20.0..100.0), rng.random_range(20.0..100.0));
                 specs.push(person(from, to, rng.random_range(0.5..2.0)));
             }
-            let people = People::new(&grid, specs, M, 0).unwrap();
+            let people = People::new(&grid, specs, Some(M), 0).unwrap();
             let crowd = Crowd::new(&people, None, &mut rng);
             let t0 = rng.random_range(0.0..0.2);
             let start = Point::new(rng.random_range(20.0..100.0), rng.random_range(20.0..100.0));

@@ -107,14 +107,18 @@ pub const BOUNDS: &[(&str, &str, Bound)] = &[
     ("movers[i].half_height", "cells", Bound::above(0.0, MAX_LENGTH)),
     ("movers[i].speed", "cells/s", Bound::closed(0.0, 1e6)),
     ("movers[i].phase", "s", Bound::closed(0.0, 1e7)),
+    ("people[i].radius", "cells", Bound::above(0.0, MAX_LENGTH)),
+    ("people[i].speed", "cells/s", Bound::above(0.0, 1e6)),
 ];
 
 /// The range of `key` (`robot.speed`; mover keys as `movers[i].speed` or
 /// with any index, `movers[3].speed`), or `None` for keys without one.
 pub fn bound_of(key: &str) -> Option<Bound> {
-    let generic = match key.strip_prefix("movers[").and_then(|rest| rest.split_once("].")) {
-        Some((_, field)) => format!("movers[i].{field}"),
-        None => key.to_string(),
+    let indexed = |table: &str| key.strip_prefix(table).and_then(|rest| rest.split_once("].")).map(|(_, f)| f);
+    let generic = match (indexed("movers["), indexed("people[")) {
+        (Some(field), _) => format!("movers[i].{field}"),
+        (None, Some(field)) => format!("people[i].{field}"),
+        (None, None) => key.to_string(),
     };
     BOUNDS.iter().find(|(k, _, _)| *k == generic).map(|(_, _, b)| *b)
 }

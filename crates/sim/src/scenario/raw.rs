@@ -6,6 +6,8 @@
 use serde::Deserialize;
 use toml::Spanned;
 
+use indoorsim_core::people::WalkMode;
+
 use super::{MoverShapeKind, PathMode, SensorModel};
 
 /// A spanned number (cells, cells/s, rad/s, seconds or metres).
@@ -48,6 +50,9 @@ pub struct ScenarioConfig {
     /// `[[movers]]`, in file order.
     #[serde(default)]
     pub movers: Vec<Spanned<MoverConfig>>,
+    /// `[[people]]`, in file order.
+    #[serde(default)]
+    pub people: Vec<Spanned<PersonConfig>>,
 }
 
 /// The `[robot]` table.
@@ -143,4 +148,34 @@ pub struct MoverConfig {
     pub mode: Option<Spanned<PathMode>>,
     /// `phase`, seconds of head start.
     pub phase: Num,
+}
+
+/// A person's `speed`: a number or the word `"random"`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum SpeedValue {
+    /// A fixed speed (cells/s, or m/s for `speed_m`).
+    Number(f64),
+    /// A word; only `"random"` is valid.
+    Word(String),
+}
+
+/// One `[[people]]` table.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PersonConfig {
+    /// `radius`, cells.
+    pub radius: Num,
+    /// `radius_m`, metres.
+    pub radius_m: Num,
+    /// `speed`: desired speed, cells/s, or `"random"`.
+    pub speed: Option<Spanned<SpeedValue>>,
+    /// `speed_m`: desired speed, m/s.
+    pub speed_m: Num,
+    /// `path`: waypoints `[[x, y], …]`, cells (required).
+    pub path: Spanned<Vec<Vec<f64>>>,
+    /// `mode`: `"loop"`, `"ping-pong"` or `"vanish"`.
+    pub mode: Option<Spanned<WalkMode>>,
+    /// `ignores_robot`: whether the person walks as if the robot were not there.
+    pub ignores_robot: Option<Spanned<bool>>,
 }

@@ -3,6 +3,7 @@
 
 use std::fmt::Write as _;
 
+use indoorsim_core::people::DesiredSpeed;
 use indoorsim_core::{MoverShape, Point, Real};
 
 use super::Scenario;
@@ -153,6 +154,20 @@ pub(super) fn render_with_map(s: &Scenario, map: &str, comments: bool) -> String
         o.line("path", format!("[{}]", path.join(", ")), "waypoints, cells");
         o.line("mode", string(m.mode.as_str()), "\"ping-pong\" | \"loop\"");
         o.line("phase", float(m.phase), "seconds of head start along the path");
+    }
+    // People only where there are any: a scenario without them renders
+    // (and hashes) as before the table existed.
+    for p in &s.people {
+        o.header("[[people]]");
+        o.line("radius", float(p.radius), "cells");
+        match p.speed {
+            DesiredSpeed::Fixed(v) => o.line("speed", float(v), "desired speed, cells/s, or \"random\""),
+            DesiredSpeed::Random => o.line("speed", string("random"), "N(1.3, 0.26²) m/s clipped to [0.5, 2]"),
+        }
+        let path: Vec<String> = p.waypoints.iter().map(|q| point(*q)).collect();
+        o.line("path", format!("[{}]", path.join(", ")), "waypoints, cells");
+        o.line("mode", string(p.mode.as_str()), "\"loop\" | \"ping-pong\" | \"vanish\"");
+        o.line("ignores_robot", p.ignores_robot.to_string(), "walks as if the robot were not there");
     }
     o.text
 }

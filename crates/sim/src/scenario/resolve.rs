@@ -4,11 +4,12 @@
 
 use std::ops::Range;
 
+use indoorsim_core::people::{DesiredSpeed, PersonSpec, WalkMode};
 use indoorsim_core::{Compact, MoverShape, Point, Real};
 use toml::Spanned;
 
 use super::bounds::{Bound, MAX_MOVERS, MAX_WAYPOINTS, bound_of};
-use super::raw::{MoverConfig, ScenarioConfig};
+use super::raw::{MoverConfig, PersonConfig, ScenarioConfig, SpeedValue};
 use super::{
     DEFAULTS, LimitsSpec, MoverShapeKind, MoverSpec, PlacementLines, PlannerSpec, RobotSpec, Scenario, ScenarioFile,
     SensorSpec, line_of,
@@ -39,6 +40,7 @@ pub(super) fn uses_metres(c: &ScenarioConfig) -> bool {
         || c.movers.iter().map(Spanned::get_ref).any(|m| {
             m.radius_m.is_some() || m.half_width_m.is_some() || m.half_height_m.is_some() || m.speed_m.is_some()
         })
+        || c.people.iter().map(Spanned::get_ref).any(|p| p.radius_m.is_some() || p.speed_m.is_some())
 }
 
 /// Validation context: where the text came from and the map's resolution.
@@ -166,6 +168,56 @@ impl Ctx<'_> {
         }
     }
 
+    /// Waypoints `[[x, y], …]` of `field` (1 to [`MAX_WAYPOINTS`]).
+    fn waypoints(&self, field: &str, path: &Spanned<Vec<Vec<f64>>>) -> Result<Vec<Point>, ScenarioError> {
+        let count = path.get_ref().len();
+        if count == 0 {
+            return Err(self.invalid(path.span(), field, "at least one waypoint", "[]".into()));
+        }
+        if count > MAX_WAYPOINTS {
+            let shown = format!("{count} waypoints");
+            return Err(self.invalid(path.span(), field, format!("at most {MAX_WAYPOINTS} waypoints"), shown));
+        }
+        path.get_ref().iter().enumerate().map(|(j, xy)| self.point(&format!("{field}[{j}]"), path.span(), xy)).collect()
+    }
+
+    /// One `[[people]]` table: defaults 0.25 m and 1.3 m/s where the map has
+    /// a resolution, 3 cells and 15 cells/s otherwise (SPEC §13).
+    fn person(&self, index: usize, spanned: &Spanned<PersonConfig>) -> Result<PersonSpec, ScenarioError> {
+        let p = spanned.get_ref();
+        let key = |k: &str| format!("people[{index}].{k}");
+        let (radius_default, speed_default) = match self.resolution {
+            Some(res) => (DEFAULTS.person_radius_m / res, DEFAULTS.person_speed_mps / res),
+            None => (DEFAULTS.person_radius, DEFAULTS.person_speed),
+        };
+        let radius = self.cells(&key("radius"), &p.radius, &p.radius_m, radius_default)?;
+        let speed = match &p.speed {
+            Some(v) if p.speed_m.is_some() => {
+                return Err(ScenarioError::Conflict {
+                    file: self.file.to_string(),
+                    line: self.line(v.span()),
+                    field: key("speed"),
+                    other: key("speed_m"),
+                });
+            }
+            Some(v) => match v.get_ref() {
+                SpeedValue::Number(n) => DesiredSpeed::Fixed(self.number(&key("speed"), &Spanned::new(v.span(), *n))?),
+                SpeedValue::Word(w) if w == "random" => DesiredSpeed::Random,
+                SpeedValue::Word(w) => {
+                    return Err(self.invalid(v.span(), &key("speed"), "a number or \"random\"", format!("{w:?}")));
+                }
+            },
+            None => DesiredSpeed::Fixed(self.cells(&key("speed"), &None, &p.speed_m, speed_default)?),
+        };
+        Ok(PersonSpec {
+            radius,
+            waypoints: self.waypoints(&key("path"), &p.path)?,
+            mode: p.mode.as_ref().map_or(WalkMode::Loop, |m| *m.get_ref()),
+            speed,
+            ignores_robot: p.ignores_robot.as_ref().is_some_and(|b| *b.get_ref()),
+        })
+    }
+
     fn mover(&self, index: usize, spanned: &Spanned<MoverConfig>) -> Result<MoverSpec, ScenarioError> {
         let m = spanned.get_ref();
         let key = |k: &str| format!("movers[{index}].{k}");
@@ -287,9 +339,15 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         return Err(ctx.invalid(span, "movers", format!("at most {MAX_MOVERS} movers"), c.movers.len().to_string()));
     }
     let movers = c.movers.iter().enumerate().map(|(i, m)| ctx.mover(i, m)).collect::<Result<Vec<_>, _>>()?;
+    if c.people.len() > MAX_MOVERS {
+        let span = c.people[MAX_MOVERS].span();
+        return Err(ctx.invalid(span, "people", format!("at most {MAX_MOVERS} people"), c.people.len().to_string()));
+    }
+    let people = c.people.iter().enumerate().map(|(i, p)| ctx.person(i, p)).collect::<Result<Vec<_>, _>>()?;
 
     let s = &c.sensor;
-    let sense_default = if movers.is_empty() { d.sensor.sense_every } else { d.sense_every_with_movers };
+    let sense_default =
+        if movers.is_empty() && people.is_empty() { d.sensor.sense_every } else { d.sense_every_with_movers };
     let sensor = SensorSpec {
         model: s.model.as_ref().map_or(d.sensor.model, |m| *m.get_ref()),
         max_range: ctx.cells("sensor.max_range", &s.max_range, &s.max_range_m, d.sensor.max_range)?,
@@ -332,6 +390,7 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         planner,
         limits,
         movers,
+        people,
         lines,
     })
 }
