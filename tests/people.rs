@@ -98,3 +98,26 @@ fn people_who_ignore_the_robot_walk_into_it_and_the_record_says_person() {
     let touching = |r: &&indoorsim_sim::RunMetrics| r.min_person_distance.flatten().is_some_and(|d| d < 1e-9);
     assert!(hits.iter().all(touching), "contact means distance 0: {hits:?}");
 }
+
+#[test]
+fn records_among_people_are_identical_on_1_and_2_threads() {
+    use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, RunMetrics, run_bench};
+    let prepared = hall(CROSSING);
+    let spec = BenchSpec {
+        scenarios: vec![&prepared],
+        planners: ["rrt", "rrt-dynamic"].map(|n| BenchPlanner::Registry(PlannerChoice::named(n))).into(),
+        runs: 6,
+        base_seed: 15,
+    };
+    let mask = |r: &RunMetrics| {
+        let mut r = r.clone();
+        (r.planning_time_s, r.map_update_time_s, r.wall_time_s) = (0.0, 0.0, 0.0);
+        r
+    };
+    let runs = |threads| -> Vec<RunMetrics> {
+        run_bench(&spec, &BenchOptions::new(threads)).unwrap().output.runs.iter().map(mask).collect()
+    };
+    let one = runs(1);
+    assert_eq!(one, runs(2));
+    assert!(one.iter().all(|r| r.personal_space_time_s.is_some()), "social metrics with people");
+}

@@ -503,4 +503,48 @@ mod tests {
         assert_eq!(contacts + clear, 10_000);
         assert!(contacts > 1000 && clear > 1000, "{contacts} contacts, {clear} clear");
     }
+
+    #[test]
+    fn social_metrics_agree_with_a_time_sampled_reference() {
+        let grid = OccupancyGrid::new_free(120, 120);
+        let mut rng = ChaCha8Rng::seed_from_u64(16);
+        let samples = 4000;
+        for case in 0..300 {
+            let specs: Vec<PersonSpec> = (0..rng.random_range(1..4))
+                .map(|_| {
+                    let from = Point::new(rng.random_range(30.0..90.0), rng.random_range(30.0..90.0));
+                    let to = Point::new(rng.random_range(30.0..90.0), rng.random_range(30.0..90.0));
+                    person(from, to, rng.random_range(0.5..2.0))
+                })
+                .collect();
+            let people = People::new(&grid, specs, Some(M), 0).unwrap();
+            let crowd = Crowd::new(&people, None, &mut rng);
+            let start = Point::new(rng.random_range(30.0..90.0), rng.random_range(30.0..90.0));
+            let end = Point::new(rng.random_range(30.0..90.0), rng.random_range(30.0..90.0));
+            let duration_s = (end - start).norm() / rng.random_range(5.0..40.0);
+            let segment = MotionSegment::Straight { start, end, heading: 0.0, start_s: 0.0, duration_s };
+            let radius = 5.0;
+            let mut exact = crowd.clone();
+            let contact = exact.advance_along(&segment, radius).map(|(t, _)| t);
+            let tally = *exact.social();
+            // The reference samples up to the contact (where the mission stops).
+            let stop = contact.unwrap_or(duration_s);
+            let times: Vec<Real> = (0..=samples).map(|i| stop * i as Real / samples as Real).collect();
+            let gaps = reference_gaps(crowd, &segment, radius, &times);
+            let sampled_min = gaps.iter().copied().fold(Real::INFINITY, Real::min).max(0.0);
+            let exact_min = tally.min_person_distance.unwrap();
+            // The sampled minimum is never below the exact one, and close to it.
+            assert!(exact_min <= sampled_min + 1e-9, "case {case}: {exact_min} > {sampled_min}");
+            // Between two samples the gap moves by at most the relative speed (robot ≤ 40, person ≤ 52 cells/s) × Δt.
+            assert!(sampled_min - exact_min <= 100.0 * stop / samples as Real + 1e-9, "case {case}");
+            let dt = stop / samples as Real;
+            for (threshold, measured) in [
+                (people.personal_space(), tally.personal_space_time_s),
+                (people.intimate_space(), tally.intimate_space_time_s),
+            ] {
+                let inside = gaps[..samples].iter().filter(|g| **g < threshold).count() as Real * dt;
+                assert!((inside - measured).abs() <= 8.0 * dt + 1e-9, "case {case}: {inside} vs {measured}");
+            }
+        }
+    }
 }

@@ -88,7 +88,7 @@ mod tests {
     #[test]
     fn every_default_is_a_choice_and_every_choice_has_values() {
         let choices = CompareMetric::choices();
-        assert_eq!(choices.len(), 18);
+        assert_eq!(choices.len(), 22);
         for metric in CompareMetric::DEFAULT {
             assert_eq!(CompareMetric::from_key(metric.key()), Ok(metric));
         }
@@ -98,7 +98,8 @@ mod tests {
         for key in choices {
             let metric = CompareMetric::from_key(key).unwrap();
             let optional = ["optimality_ratio", "distance_m", "clearance_min", "clearance_mean", "path_irregularity"]
-                .contains(&key);
+                .contains(&key)
+                || RunMetrics::SOCIAL_KEYS.contains(&key);
             assert_eq!(metric.value(&run).is_some(), !optional, "{key}");
         }
         assert_eq!(CompareMetric::from_key("plans").unwrap().value(&run), Some(3.0));

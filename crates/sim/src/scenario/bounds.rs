@@ -247,6 +247,7 @@ mod tests {
                 let shape = if field.starts_with("half_") { "box" } else { "disc" };
                 format!("{head}[[movers]]\nshape = \"{shape}\"\npath = [[1, 1]]\n{field} = {value}\n")
             }
+            Some(("people[i]", field)) => format!("{head}[[people]]\npath = [[1, 1]]\n{field} = {value}\n"),
             Some((table, field)) => format!("{head}[{table}]\n{field} = {value}\n"),
         }
     }
