@@ -87,6 +87,10 @@ fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
             ("clearance_mean", Num, false),
             ("path_irregularity", Num, false),
             ("stops", UInt, false),
+            ("min_person_distance", OptNum, false),
+            ("personal_space_time_s", Num, false),
+            ("intimate_space_time_s", Num, false),
+            ("min_time_to_collision_s", OptNum, false),
         ],
         "summary" => vec![
             ("type", Str, true),
@@ -137,7 +141,7 @@ fn record_fields(kind: &str) -> Vec<(&'static str, T, bool)> {
     }
 }
 
-const BENCH_SUMMARY_STATS: [&str; 18] = [
+const BENCH_SUMMARY_STATS: [&str; 22] = [
     "plans",
     "control_points",
     "distance_ratio",
@@ -156,10 +160,23 @@ const BENCH_SUMMARY_STATS: [&str; 18] = [
     "clearance_mean",
     "path_irregularity",
     "stops",
+    "min_person_distance",
+    "personal_space_time_s",
+    "intimate_space_time_s",
+    "min_time_to_collision_s",
 ];
 /// Summary statistics present only with their optional run keys.
-const OPTIONAL_SUMMARY_STATS: [&str; 5] =
-    ["distance_m", "clearance_min", "clearance_mean", "path_irregularity", "stops"];
+const OPTIONAL_SUMMARY_STATS: [&str; 9] = [
+    "distance_m",
+    "clearance_min",
+    "clearance_mean",
+    "path_irregularity",
+    "stops",
+    "min_person_distance",
+    "personal_space_time_s",
+    "intimate_space_time_s",
+    "min_time_to_collision_s",
+];
 const PLAN_SUMMARY_STATS: [&str; 5] = ["length", "time_s", "iterations", "tree_size", "checks"];
 
 fn type_ok(value: &Value, t: T) -> bool {

@@ -5,6 +5,7 @@ mod hostile;
 mod maps;
 mod missions;
 mod mutants;
+mod people;
 mod plot;
 mod render;
 mod report;

@@ -48,6 +48,11 @@ pub enum CollisionWith {
         /// [`MovingObstacle::id`] of the obstacle.
         id: usize,
     },
+    /// The person with this mover id ([`crate::people`]).
+    Person {
+        /// The person's mover id.
+        id: usize,
+    },
 }
 
 /// The kind of obstacle a collision was with, as run records name it
@@ -59,6 +64,8 @@ pub enum CollisionKind {
     Static,
     /// A moving obstacle.
     Mover,
+    /// A person.
+    Person,
 }
 
 impl CollisionWith {
@@ -72,6 +79,7 @@ impl CollisionWith {
         match self {
             CollisionWith::Static => CollisionKind::Static,
             CollisionWith::Mover { .. } => CollisionKind::Mover,
+            CollisionWith::Person { .. } => CollisionKind::Person,
         }
     }
 }
@@ -493,7 +501,7 @@ fn linear_entry(g0: Real, g1: Real) -> Option<Real> {
 
 /// First `τ ∈ [0, tmax]` at which `p + v·τ` lies in the closed disc of radius
 /// `rho` about the origin.
-fn disc_entry(p: Vector, v: Vector, tmax: Real, rho: Real) -> Option<Real> {
+pub(crate) fn disc_entry(p: Vector, v: Vector, tmax: Real, rho: Real) -> Option<Real> {
     let c = p.norm_squared() - rho * rho;
     if c <= 0.0 {
         return Some(0.0);

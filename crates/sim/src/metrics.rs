@@ -134,14 +134,36 @@ pub struct RunMetrics {
     /// `[sensor] rate_hz`, SPEC §13; absent otherwise).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stops: Option<u64>,
+    /// Smallest edge-to-edge distance between the robot and a person, cells
+    /// (only in scenarios with people; `null` if no person was ever there).
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub min_person_distance: Option<Option<f64>>,
+    /// Simulated time with some person within personal space (1.2 m, or
+    /// 24 cells without a resolution, edge to edge), s (only with people).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub personal_space_time_s: Option<f64>,
+    /// Simulated time with some person within intimate space (0.45 m, or
+    /// 9 cells), s (only with people).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub intimate_space_time_s: Option<f64>,
+    /// Smallest constant-velocity time to contact with a person, s (only
+    /// with people; `null` if never on a collision course).
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub min_time_to_collision_s: Option<Option<f64>>,
+}
+
+/// A key that is present (even as `null`) deserialises to `Some`.
+fn present<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Option<f64>>, D::Error> {
+    Option::<f64>::deserialize(d).map(Some)
 }
 
 impl RunMetrics {
     /// Every key of the serialised record, in order. `variant` and `params`
     /// are omitted outside parameter sweeps, `distance_m` when the map has no
     /// resolution, the [`RunMetrics::PATH_KEYS`] when path metrics are off,
-    /// `stops` without sensing while moving.
-    pub const KEYS: [&'static str; 26] = [
+    /// `stops` without sensing while moving, the
+    /// [`RunMetrics::SOCIAL_KEYS`] without people.
+    pub const KEYS: [&'static str; 30] = [
         "scenario",
         "planner",
         "variant",
@@ -168,7 +190,15 @@ impl RunMetrics {
         "clearance_mean",
         "path_irregularity",
         "stops",
+        "min_person_distance",
+        "personal_space_time_s",
+        "intimate_space_time_s",
+        "min_time_to_collision_s",
     ];
+
+    /// The social metrics' keys, present only in scenarios with people.
+    pub const SOCIAL_KEYS: [&'static str; 4] =
+        ["min_person_distance", "personal_space_time_s", "intimate_space_time_s", "min_time_to_collision_s"];
 
     /// The path metrics' keys, present only when a run measured them.
     pub const PATH_KEYS: [&'static str; 3] = ["clearance_min", "clearance_mean", "path_irregularity"];
@@ -216,6 +246,10 @@ impl RunMetrics {
             clearance_mean: None,
             path_irregularity: None,
             stops: None,
+            min_person_distance: None,
+            personal_space_time_s: None,
+            intimate_space_time_s: None,
+            min_time_to_collision_s: None,
         }
     }
 
@@ -235,9 +269,9 @@ impl RunMetrics {
     /// let m = RunMetrics::new("A", "rrt", 0, 0);
     /// let keys: Vec<&str> = m.numeric_metrics().iter().map(|(k, _)| *k).collect();
     /// assert_eq!(keys[0], "plans");
-    /// assert_eq!(*keys.last().unwrap(), "stops");
+    /// assert_eq!(*keys.last().unwrap(), "min_time_to_collision_s");
     /// ```
-    pub fn numeric_metrics(&self) -> [(&'static str, Option<f64>); 18] {
+    pub fn numeric_metrics(&self) -> [(&'static str, Option<f64>); 22] {
         [
             ("plans", Some(self.plans as f64)),
             ("control_points", Some(self.control_points as f64)),
@@ -257,6 +291,10 @@ impl RunMetrics {
             ("clearance_mean", self.clearance_mean),
             ("path_irregularity", self.path_irregularity),
             ("stops", self.stops.map(|n| n as f64)),
+            ("min_person_distance", self.min_person_distance.flatten()),
+            ("personal_space_time_s", self.personal_space_time_s),
+            ("intimate_space_time_s", self.intimate_space_time_s),
+            ("min_time_to_collision_s", self.min_time_to_collision_s.flatten()),
         ]
     }
 }
@@ -293,6 +331,10 @@ mod tests {
             clearance_mean: Some(4.5),
             path_irregularity: Some(0.0144),
             stops: Some(2),
+            min_person_distance: Some(Some(2.5)),
+            personal_space_time_s: Some(1.25),
+            intimate_space_time_s: Some(0.5),
+            min_time_to_collision_s: Some(None),
         }
     }
 

@@ -170,6 +170,19 @@ pub struct BenchSummary {
     /// know the optimum.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub spl: Option<f64>,
+    /// Smallest robot–person distance, cells: outer `None` (key skipped)
+    /// when no run had people, like `distance_m`.
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub min_person_distance: Option<Option<MetricStats>>,
+    /// Time in personal space, s (as `min_person_distance`).
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub personal_space_time_s: Option<Option<MetricStats>>,
+    /// Time in intimate space, s (as `min_person_distance`).
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub intimate_space_time_s: Option<Option<MetricStats>>,
+    /// Smallest time to collision with a person, s (as `min_person_distance`).
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub min_time_to_collision_s: Option<Option<MetricStats>>,
 }
 
 impl BenchSummary {
@@ -222,7 +235,7 @@ impl BenchSummary {
     }
 
     /// Every numeric metric with its statistics, in record key order.
-    pub fn metrics(&self) -> [(&'static str, Option<&MetricStats>); 18] {
+    pub fn metrics(&self) -> [(&'static str, Option<&MetricStats>); 22] {
         [
             ("plans", self.plans.as_ref()),
             ("control_points", self.control_points.as_ref()),
@@ -242,6 +255,10 @@ impl BenchSummary {
             ("clearance_mean", self.clearance_mean.as_ref().and_then(Option::as_ref)),
             ("path_irregularity", self.path_irregularity.as_ref().and_then(Option::as_ref)),
             ("stops", self.stops.as_ref().and_then(Option::as_ref)),
+            ("min_person_distance", self.min_person_distance.as_ref().and_then(Option::as_ref)),
+            ("personal_space_time_s", self.personal_space_time_s.as_ref().and_then(Option::as_ref)),
+            ("intimate_space_time_s", self.intimate_space_time_s.as_ref().and_then(Option::as_ref)),
+            ("min_time_to_collision_s", self.min_time_to_collision_s.as_ref().and_then(Option::as_ref)),
         ]
     }
 }
@@ -260,6 +277,7 @@ struct GroupTally {
     any_metric_map: bool,
     any_path_metrics: bool,
     any_stops: bool,
+    any_people: bool,
     /// One column per [`RunMetrics::numeric_metrics`] entry, successful runs only.
     columns: Vec<Vec<f64>>,
     /// Σ 1 / max(optimality, 1) over the successful runs so far; `None` once
@@ -278,6 +296,7 @@ impl GroupTally {
             any_metric_map: false,
             any_path_metrics: false,
             any_stops: false,
+            any_people: false,
             columns: Vec::new(),
             spl_sum: Some(0.0),
         }
@@ -291,6 +310,7 @@ impl GroupTally {
         self.any_metric_map |= run.distance_m.is_some();
         self.any_path_metrics |= run.clearance_min.is_some();
         self.any_stops |= run.stops.is_some();
+        self.any_people |= run.personal_space_time_s.is_some();
         if !run.status.is_success() {
             return;
         }
@@ -312,7 +332,8 @@ impl GroupTally {
         let success_rate = if self.runs == 0 { 0.0 } else { self.successes as f64 / self.runs as f64 };
         let mut stats = self.columns.iter().map(|c| MetricStats::from_samples(c));
         let mut next = || stats.next().flatten();
-        let (metric_map, path_metrics, stops) = (self.any_metric_map, self.any_path_metrics, self.any_stops);
+        let (metric_map, path_metrics, stops, people) =
+            (self.any_metric_map, self.any_path_metrics, self.any_stops, self.any_people);
         BenchSummary {
             scenario: self.scenario,
             planner: self.planner,
@@ -351,6 +372,22 @@ impl GroupTally {
             stops: {
                 let d = next();
                 stops.then_some(d)
+            },
+            min_person_distance: {
+                let d = next();
+                people.then_some(d)
+            },
+            personal_space_time_s: {
+                let d = next();
+                people.then_some(d)
+            },
+            intimate_space_time_s: {
+                let d = next();
+                people.then_some(d)
+            },
+            min_time_to_collision_s: {
+                let d = next();
+                people.then_some(d)
             },
             spl: if path_metrics && self.runs > 0 { self.spl_sum.map(|sum| sum / self.runs as f64) } else { None },
         }
