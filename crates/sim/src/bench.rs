@@ -280,7 +280,7 @@ where
 /// How many jobs one round of a streamed benchmark hands the pool: enough
 /// that threads rarely wait at a round's end, few enough that the records
 /// of a round are small and reach the sink soon.
-const ROUND_JOBS: usize = 256;
+const ROUND_JOBS: usize = 1024;
 
 /// The end of a streamed benchmark.
 #[derive(Debug, Clone, PartialEq)]
