@@ -58,6 +58,19 @@ fn guarded(args: &[&str]) -> Output {
     Output { status, stdout: std::fs::read(out).unwrap(), stderr: std::fs::read(err).unwrap() }
 }
 
+/// Waits for `child` to exit, failing with `hang` after [`HANG_GUARD`].
+#[track_caller]
+fn exit_within_guard(child: &mut std::process::Child, hang: &str) -> std::process::ExitStatus {
+    let started = Instant::now();
+    loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            return status;
+        }
+        assert!(started.elapsed() < HANG_GUARD, "{hang}");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
 /// Exit 2 and exactly one stderr line containing every needle.
 #[track_caller]
 fn assert_bad_input(args: &[&str], needles: &[&str]) {
@@ -172,14 +185,7 @@ fn issue_13_sigterm_leaves_no_temp_file() {
         std::thread::sleep(Duration::from_millis(20));
     }
     assert!(Command::new("kill").args(["-TERM", &child.id().to_string()]).status().unwrap().success());
-    let stopped = Instant::now();
-    let status = loop {
-        if let Some(status) = child.try_wait().unwrap() {
-            break status;
-        }
-        assert!(stopped.elapsed() < HANG_GUARD, "SIGTERM did not end the bench");
-        std::thread::sleep(Duration::from_millis(20));
-    };
+    let status = exit_within_guard(&mut child, "SIGTERM did not end the bench");
     assert!(!status.success());
     assert!(temp_files_in(&dir).is_empty(), "left behind: {:?}", temp_files_in(&dir));
     assert!(!out.exists(), "an interrupted bench writes no --out file");
@@ -342,14 +348,7 @@ fn issue_13_a_hundred_million_runs_stream_at_once_and_ctrl_c_ends_them_cleanly()
         std::thread::sleep(Duration::from_millis(20));
     }
     assert!(Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap().success());
-    let stopped = Instant::now();
-    let status = loop {
-        if let Some(status) = child.try_wait().unwrap() {
-            break status;
-        }
-        assert!(stopped.elapsed() < HANG_GUARD, "Ctrl-C did not end the bench");
-        std::thread::sleep(Duration::from_millis(20));
-    };
+    let status = exit_within_guard(&mut child, "Ctrl-C did not end the bench");
     let err = std::fs::read_to_string(&err).unwrap();
     assert_eq!(status.code(), Some(1), "{err}");
     assert_eq!(err.trim_end().lines().count(), 1, "{err:?}");

@@ -98,19 +98,27 @@ fn scenario_a_first_route_crosses_an_unseen_wall_and_is_replanned() {
     assert!(grid.width() >= 600, "scenario A is a floor plan");
 }
 
+/// `record` with its wall-time fields zeroed (the only fields that differ
+/// between two runs of one mission).
+fn untimed(mut record: RunMetrics) -> RunMetrics {
+    record.planning_time_s = 0.0;
+    record.map_update_time_s = 0.0;
+    record.wall_time_s = 0.0;
+    record
+}
+
+/// [`untimed`] of every record.
+fn untimed_runs(runs: &[RunMetrics]) -> Vec<RunMetrics> {
+    runs.iter().cloned().map(untimed).collect()
+}
+
 #[test]
 fn same_seed_gives_the_same_record_apart_from_time_fields() {
     let scenario = PreparedScenario::load("A").unwrap();
     for planner in planner_names() {
         let choice = PlannerChoice::named(*planner);
-        let mask = |mut r: RunMetrics| {
-            r.planning_time_s = 0.0;
-            r.map_update_time_s = 0.0;
-            r.wall_time_s = 0.0;
-            r
-        };
-        let a = mask(scenario.run(&choice, 3, run_seed(0, 3), &mut NoObserver).unwrap());
-        let b = mask(scenario.run(&choice, 3, run_seed(0, 3), &mut NoObserver).unwrap());
+        let a = untimed(scenario.run(&choice, 3, run_seed(0, 3), &mut NoObserver).unwrap());
+        let b = untimed(scenario.run(&choice, 3, run_seed(0, 3), &mut NoObserver).unwrap());
         assert_eq!(a, b);
     }
 }
@@ -205,14 +213,7 @@ fn grid_planners_reach_the_goal_on_a_and_b_and_d_star_lite_drives_a_star_s_route
     };
     let one = run_bench(&spec, &BenchOptions::new(1)).unwrap();
     let two = run_bench(&spec, &BenchOptions::new(2)).unwrap();
-    let mask = |mut r: RunMetrics| {
-        r.planning_time_s = 0.0;
-        r.map_update_time_s = 0.0;
-        r.wall_time_s = 0.0;
-        r
-    };
-    let masked = |runs: &[RunMetrics]| runs.iter().cloned().map(mask).collect::<Vec<_>>();
-    assert_eq!(masked(&one.output.runs), masked(&two.output.runs));
+    assert_eq!(untimed_runs(&one.output.runs), untimed_runs(&two.output.runs));
     for r in &one.output.runs {
         assert_eq!(r.status, RunStatus::Reached, "{} {} run {}: {r:?}", r.scenario, r.planner, r.run_index);
         assert_eq!(r.collisions, 0);
@@ -296,14 +297,7 @@ fn issue_14_sensing_while_moving_with_noise_is_deterministic_and_collision_free_
     };
     let one = run_bench(&spec, &BenchOptions::new(1)).unwrap();
     let two = run_bench(&spec, &BenchOptions::new(2)).unwrap();
-    let mask = |mut r: RunMetrics| {
-        r.planning_time_s = 0.0;
-        r.map_update_time_s = 0.0;
-        r.wall_time_s = 0.0;
-        r
-    };
-    let masked = |runs: &[RunMetrics]| runs.iter().cloned().map(mask).collect::<Vec<_>>();
-    assert_eq!(masked(&one.output.runs), masked(&two.output.runs));
+    assert_eq!(untimed_runs(&one.output.runs), untimed_runs(&two.output.runs));
     for r in &one.output.runs {
         assert_ne!(
             r.collision_with,

@@ -285,6 +285,14 @@ struct GroupTally {
     spl_sum: Option<f64>,
 }
 
+/// The next statistics, kept (`Some`) when the group has the metric's key
+/// at all, else left out (`None`): `next` is called either way, so the
+/// columns stay in step.
+fn gated(next: &mut impl FnMut() -> Option<MetricStats>, present: bool) -> Option<Option<MetricStats>> {
+    let stats = next();
+    present.then_some(stats)
+}
+
 impl GroupTally {
     fn new(scenario: String, planner: String) -> Self {
         Self {
@@ -353,42 +361,15 @@ impl GroupTally {
             sensor_updates: next(),
             map_update_time_s: next(),
             wall_time_s: next(),
-            distance_m: {
-                let d = next();
-                metric_map.then_some(d)
-            },
-            clearance_min: {
-                let d = next();
-                path_metrics.then_some(d)
-            },
-            clearance_mean: {
-                let d = next();
-                path_metrics.then_some(d)
-            },
-            path_irregularity: {
-                let d = next();
-                path_metrics.then_some(d)
-            },
-            stops: {
-                let d = next();
-                stops.then_some(d)
-            },
-            min_person_distance: {
-                let d = next();
-                people.then_some(d)
-            },
-            personal_space_time_s: {
-                let d = next();
-                people.then_some(d)
-            },
-            intimate_space_time_s: {
-                let d = next();
-                people.then_some(d)
-            },
-            min_time_to_collision_s: {
-                let d = next();
-                people.then_some(d)
-            },
+            distance_m: gated(&mut next, metric_map),
+            clearance_min: gated(&mut next, path_metrics),
+            clearance_mean: gated(&mut next, path_metrics),
+            path_irregularity: gated(&mut next, path_metrics),
+            stops: gated(&mut next, stops),
+            min_person_distance: gated(&mut next, people),
+            personal_space_time_s: gated(&mut next, people),
+            intimate_space_time_s: gated(&mut next, people),
+            min_time_to_collision_s: gated(&mut next, people),
             spl: if path_metrics && self.runs > 0 { self.spl_sum.map(|sum| sum / self.runs as f64) } else { None },
         }
     }
