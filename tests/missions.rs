@@ -180,7 +180,12 @@ fn issue_4_route_point_under_the_robot_does_not_loop_to_the_step_limit() {
 
 #[test]
 fn real_map_scenarios_every_planner_reaches_the_goal_over_30_seeds() {
-    for (file, metres) in [("real_small_house.toml", true), ("real_arena2.toml", false)] {
+    for (file, metres) in [
+        ("real_small_house.toml", true),
+        ("real_arena2.toml", false),
+        ("real_warehouse.toml", true),
+        ("real_depot.toml", true),
+    ] {
         let path = format!("{}/maps/{file}", env!("CARGO_MANIFEST_DIR"));
         let scenario = PreparedScenario::load(&path).unwrap();
         for planner in planner_names() {

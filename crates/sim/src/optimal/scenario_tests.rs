@@ -219,3 +219,22 @@ fn real_small_house_pair_is_reachable_across_rooms() {
     assert!(path.length >= (s.goal - s.start).norm());
     assert!(!graph.is_visible(s.start, s.goal));
 }
+
+/// The two cluttered buildings of the realistic-robot checks: reachable at
+/// their radius, and neither pair in line of sight (shelving in between).
+#[test]
+fn real_warehouse_and_depot_pairs_are_reachable_around_the_shelving() {
+    for (file, map, min_waypoints) in [
+        ("real_warehouse.toml", "tests/data/real/nav2_warehouse/warehouse.yaml", 4),
+        ("real_depot.toml", "tests/data/real/nav2_depot/depot.yaml", 3),
+    ] {
+        let s = load_scenario(file);
+        assert!(s.map.ends_with(map), "{file}: {}", s.map.display());
+        let grid = load_map(&s.map);
+        let graph = VisibilityGraph::new(&grid, s.radius).unwrap();
+        let path = graph.shortest_path(s.start, s.goal).unwrap().expect("pair reachable");
+        assert!(path.waypoints.len() >= min_waypoints, "{file}: {path:?}");
+        assert!(path.length > (s.goal - s.start).norm(), "{file}");
+        assert!(!graph.is_visible(s.start, s.goal), "{file}");
+    }
+}
