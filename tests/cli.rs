@@ -846,3 +846,65 @@ fn run_counts_beyond_what_a_call_can_hold_are_bad_input_at_once() {
         "runs 100001",
     );
 }
+
+/// SPEC §13: `--preset realistic` fills what a scenario leaves unset, on
+/// every command that loads one; explicit keys keep their values.
+#[test]
+fn preset_realistic_fills_unset_keys_on_show_run_and_bench() {
+    let shown = stdout(&run(&["scenarios", "--show", "B", "--preset", "realistic"]));
+    for needle in ["preset = \"realistic\"", "rate_hz = 10.0", "range_sigma = 0.5", "dropout = 0.01"] {
+        assert!(shown.contains(needle), "scenarios --show B --preset realistic lacks {needle}:\n{shown}");
+    }
+    assert!(!stdout(&run(&["scenarios", "--show", "B"])).contains("preset"), "the seed mode shows no preset");
+
+    let file = crate::util::scratch("preset").join("own.toml");
+    let text = format!(
+        "map = {:?}\nstart = [490.5, 40.5]\ngoal = [770.5, 200.5]\npreset = \"realistic\"\n[robot]\nradius = 3.0\n\
+         [sensor]\nrate_hz = 4.0\n",
+        repo("maps/scenario_b.png")
+    );
+    std::fs::write(&file, text).unwrap();
+    let own = stdout(&run(&["scenarios", "--show", file.to_str().unwrap()]));
+    assert!(own.contains("rate_hz = 4.0") && own.contains("range_sigma = 0.5"), "{own}");
+    let imposed = stdout(&run(&["scenarios", "--show", file.to_str().unwrap(), "--preset", "seed"]));
+    assert!(imposed.contains("rate_hz = 4.0") && imposed.contains("range_sigma = 0.0"), "{imposed}");
+
+    let bench = run(&[
+        "bench",
+        "--scenario",
+        "B",
+        "--runs",
+        "2",
+        "--planner",
+        "rrt-connect",
+        "--preset",
+        "realistic",
+        "--json",
+    ]);
+    assert_eq!(bench.status.code(), Some(0), "{}", stderr(&bench));
+    let records = lines(&stdout(&bench));
+    let runs: Vec<&Value> = records.iter().filter(|r| r["type"] == "run").collect();
+    assert_eq!(runs.len(), 2);
+    assert!(runs.iter().all(|r| r["stops"].is_u64()), "sensing while moving reports stops: {runs:?}");
+    let seed = runs[1]["seed"].as_u64().unwrap().to_string();
+    let one = run(&[
+        "run",
+        "--scenario",
+        "B",
+        "--planner",
+        "rrt-connect",
+        "--preset",
+        "realistic",
+        "--seed",
+        &seed,
+        "--json",
+    ]);
+    assert_eq!(one.status.code(), Some(0), "{}", stderr(&one));
+    let (mut single, mut from_bench) = (lines(&stdout(&one))[1].clone(), runs[1].clone());
+    for key in WALL_TIME_KEYS.iter().chain(&["run_index"]) {
+        single.as_object_mut().unwrap().remove(*key);
+        from_bench.as_object_mut().unwrap().remove(*key);
+    }
+    assert_eq!(single, from_bench, "run reproduces the bench's run 1 under the same preset");
+    assert_bad_input(&["bench", "--scenario", "B", "--runs", "2", "--preset", "noisy"], "--preset");
+}

@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::builder::PossibleValuesParser;
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use indoorsim_sim::Preset;
 use indoorsim_sim::compare::CompareMetric;
 use indoorsim_sim::plot::PlotMetric;
 
@@ -79,6 +80,10 @@ pub(crate) struct BenchArgs {
     /// Scenario: a built-in name (A, B, …) or a path to a .toml file; repeatable.
     #[arg(long = "scenario", required = true, value_name = "NAME|FILE")]
     pub(crate) scenarios: Vec<String>,
+    /// Impose a preset on the scenario: `realistic` (sensing at 10 Hz, range noise σ = 0.5 cell, 1 % dropouts; see
+    /// docs/model.md) or `seed` (every round-2 behaviour off). Keys the scenario sets keep their values.
+    #[arg(long, value_name = "NAME", value_parser = parse_preset)]
+    pub(crate) preset: Option<Preset>,
     /// Missions per planner and scenario: 1 to 1e9 (records stream out), 1 to 100000 with --report.
     #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..))]
     pub(crate) runs: u64,
@@ -133,6 +138,10 @@ pub(crate) struct MissionArgs {
     /// Scenario: a built-in name or a path to a .toml file.
     #[arg(long, value_name = "NAME|FILE")]
     pub(crate) scenario: String,
+    /// Impose a preset on the scenario: `realistic` (sensing at 10 Hz, range noise σ = 0.5 cell, 1 % dropouts; see
+    /// docs/model.md) or `seed` (every round-2 behaviour off). Keys the scenario sets keep their values.
+    #[arg(long, value_name = "NAME", value_parser = parse_preset)]
+    pub(crate) preset: Option<Preset>,
     /// Planner name (see `indoorsim planners`).
     #[arg(long, default_value = "rrt")]
     pub(crate) planner: String,
@@ -276,6 +285,10 @@ pub(crate) struct ShowArgs {
     /// Show this one in full.
     #[arg(long, value_name = "NAME")]
     pub(crate) show: Option<String>,
+    /// Impose a preset on the scenario: `realistic` (sensing at 10 Hz, range noise σ = 0.5 cell, 1 % dropouts; see
+    /// docs/model.md) or `seed` (every round-2 behaviour off). Keys the scenario sets keep their values.
+    #[arg(long, value_name = "NAME", value_parser = parse_preset)]
+    pub(crate) preset: Option<Preset>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -307,4 +320,9 @@ pub(crate) enum ImageFormat {
     Png,
     /// Binary PGM (P5), 8-bit grey.
     Pgm,
+}
+
+/// A `--preset` value.
+fn parse_preset(name: &str) -> Result<Preset, String> {
+    Preset::from_name(name).ok_or_else(|| format!("expected one of {}", Preset::choices()))
 }

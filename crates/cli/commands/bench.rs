@@ -32,7 +32,7 @@ pub(crate) fn run(args: BenchArgs) -> anyhow::Result<()> {
     // Check the chart's file name before any mission runs.
     let chart = args.plot.as_deref().map(|path| super::plot::chart_format(path).map(|f| (path, f))).transpose()?;
     let mut prepared: Vec<PreparedScenario> =
-        args.scenarios.iter().map(|s| load_scenario(s)).collect::<Result<_, _>>()?;
+        args.scenarios.iter().map(|s| load_scenario(s, args.preset)).collect::<Result<_, _>>()?;
     prepared.iter_mut().for_each(|p| p.set_path_metrics(args.path_metrics));
     // Open `--out` before any mission runs: an unwritable path fails at once.
     let mut out = args.out.as_deref().map(OutputFile::create).transpose()?;

@@ -29,7 +29,7 @@ pub(crate) fn run(args: ShowArgs) -> anyhow::Result<()> {
             }
             write!(stdout, "{}", text_table(&["scenario", "map", "obstacles", "description"], &rows))?;
         }
-        Some(name) => write!(stdout, "{}", load_scenario(name)?.scenario().to_toml())?,
+        Some(name) => write!(stdout, "{}", load_scenario(name, args.preset)?.scenario().to_toml())?,
     }
     stdout.flush()?;
     Ok(())

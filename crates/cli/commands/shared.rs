@@ -1,7 +1,7 @@
 //! Pieces several commands share: scenario loading with its warnings on
 //! stderr, planner choices from `--planner` and `--param`.
 
-use indoorsim_sim::{PlannerChoice, PreparedScenario, selection};
+use indoorsim_sim::{PlannerChoice, PreparedScenario, Preset, selection};
 
 use crate::args::MissionArgs;
 use crate::output::bad_input;
@@ -14,15 +14,15 @@ pub(crate) fn one_mission(args: &MissionArgs, command: &str) -> anyhow::Result<(
         return Err(bad_input(format!("--planner {:?}: {command} takes exactly one planner", args.planner)));
     }
     let choice = choices.remove(0);
-    let prepared = load_scenario(&args.scenario)?;
+    let prepared = load_scenario(&args.scenario, args.preset)?;
     prepared.planner(&choice)?;
     Ok((prepared, choice))
 }
 
-/// Loads a scenario by built-in name or path, as bad input on failure;
-/// its non-fatal warnings go to stderr.
-pub(crate) fn load_scenario(name: &str) -> anyhow::Result<PreparedScenario> {
-    let prepared = PreparedScenario::load(name).map_err(anyhow::Error::new)?;
+/// Loads a scenario by built-in name or path (with `--preset`, when given,
+/// imposed), as bad input on failure; its non-fatal warnings go to stderr.
+pub(crate) fn load_scenario(name: &str, preset: Option<Preset>) -> anyhow::Result<PreparedScenario> {
+    let prepared = PreparedScenario::load_with_preset(name, preset).map_err(anyhow::Error::new)?;
     for warning in prepared.scenario().warnings() {
         eprintln!("warning: {warning}");
     }

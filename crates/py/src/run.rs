@@ -190,7 +190,7 @@ pub(crate) fn scenario_arg(py: Python<'_>, value: &Bound<'_, PyAny>) -> PyResult
         return Ok(s.borrow().inner.clone());
     }
     if let Ok(name) = value.extract::<String>() {
-        return Ok(crate::scenario::scenario(py, &name)?.inner);
+        return Ok(crate::scenario::scenario(py, &name, None)?.inner);
     }
     Err(PyTypeError::new_err(format!(
         "scenario must be an indoorsim.Scenario or a built-in name, got {}",

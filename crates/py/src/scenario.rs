@@ -11,7 +11,7 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use indoorsim_sim::{OccupancyGrid, PreparedScenario, Real, SensorModel, SimError, builtin_scenarios};
+use indoorsim_sim::{OccupancyGrid, PreparedScenario, Preset, Real, SensorModel, SimError, builtin_scenarios};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
@@ -162,6 +162,13 @@ impl PyScenario {
     #[getter]
     fn description(&self) -> String {
         self.scenario().description.clone()
+    }
+
+    /// The preset whose values filled the keys the scenario left unset:
+    /// ``"seed"`` (every round-2 behaviour off) or ``"realistic"``.
+    #[getter]
+    fn preset(&self) -> &'static str {
+        self.scenario().preset.name()
     }
 
     /// Start position ``(x, y)``, cells; the robot starts with heading 0.
@@ -414,21 +421,33 @@ impl PyScenario {
 }
 
 /// Prepares a built-in scenario by name (``"A"``, ``"B"``, …).
-fn builtin(name: &str) -> Result<Prepared, SimError> {
-    Ok(Prepared { prepared: PreparedScenario::load_builtin(name)? })
+fn builtin(name: &str, preset: Option<Preset>) -> Result<Prepared, SimError> {
+    Ok(Prepared { prepared: PreparedScenario::load_builtin_with_preset(name, preset)? })
 }
 
 /// Prepares the scenario file at `path` (its map path is relative to it).
-fn from_file(path: &Path) -> Result<Prepared, SimError> {
-    Ok(Prepared { prepared: PreparedScenario::load_file(path)? })
+fn from_file(path: &Path, preset: Option<Preset>) -> Result<Prepared, SimError> {
+    Ok(Prepared { prepared: PreparedScenario::load_file_with_preset(path, preset)? })
 }
 
-/// The built-in scenario ``name`` (see ``scenarios()``), prepared on its map.
+/// The preset called `name` (``None`` = none imposed), or ``ValueError``.
+fn preset_named(name: Option<&str>) -> PyResult<Option<Preset>> {
+    name.map(|n| {
+        Preset::from_name(n)
+            .ok_or_else(|| value_error(format!("preset: expected one of {}, got {n:?}", Preset::choices())))
+    })
+    .transpose()
+}
+
+/// The built-in scenario ``name`` (see ``scenarios()``), prepared on its map;
+/// ``preset`` (``"realistic"``, ``"seed"``) fills the keys it leaves unset.
 ///
-/// Raises ``ValueError`` for an unknown name.
+/// Raises ``ValueError`` for an unknown name or preset.
 #[pyfunction]
-pub(crate) fn scenario(py: Python<'_>, name: &str) -> PyResult<PyScenario> {
-    let prepared = py.detach(|| builtin(name)).map_err(sim_error_to_py)?;
+#[pyo3(signature = (name, *, preset = None))]
+pub(crate) fn scenario(py: Python<'_>, name: &str, preset: Option<&str>) -> PyResult<PyScenario> {
+    let preset = preset_named(preset)?;
+    let prepared = py.detach(|| builtin(name, preset)).map_err(sim_error_to_py)?;
     warn_scenario(py, prepared.prepared.scenario())?;
     Ok(PyScenario { inner: Arc::new(prepared) })
 }
@@ -437,12 +456,15 @@ pub(crate) fn scenario(py: Python<'_>, name: &str) -> PyResult<PyScenario> {
 ///
 /// Raises ``FileNotFoundError`` when the file or its map does not exist and
 /// ``ValueError`` for anything wrong inside them (same messages as the CLI).
+/// ``preset`` as for ``scenario()``.
 #[pyfunction]
-pub(crate) fn load_scenario(py: Python<'_>, path: std::path::PathBuf) -> PyResult<PyScenario> {
+#[pyo3(signature = (path, *, preset = None))]
+pub(crate) fn load_scenario(py: Python<'_>, path: std::path::PathBuf, preset: Option<&str>) -> PyResult<PyScenario> {
+    let preset = preset_named(preset)?;
     if !path.exists() {
         return Err(file_not_found(format!("scenario {}: no such file", path.display())));
     }
-    let prepared = py.detach(|| from_file(&path)).map_err(sim_error_to_py)?;
+    let prepared = py.detach(|| from_file(&path, preset)).map_err(sim_error_to_py)?;
     warn_scenario(py, prepared.prepared.scenario())?;
     Ok(PyScenario { inner: Arc::new(prepared) })
 }

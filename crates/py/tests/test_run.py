@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 import threading
 import time
 from pathlib import Path
@@ -432,3 +433,22 @@ def test_sensor_noise_is_reproducible_and_adds_no_record_keys() -> None:
     noisy = untimed(indoorsim.run(b, "rrt-connect", seed=3).metrics)
     assert noisy == untimed(indoorsim.run(b, "rrt-connect", seed=3).metrics)
     assert set(noisy) == set(untimed(exact)), "noise adds no record keys"
+
+
+def test_a_preset_fills_the_keys_a_scenario_leaves_unset(tmp_path: Path) -> None:
+    seed = indoorsim.scenario("B")
+    assert seed.preset == "seed"
+    assert seed.sensor_rate_hz is None
+    realistic = indoorsim.scenario("B", preset="realistic")
+    assert realistic.preset == "realistic"
+    sensor = (realistic.sensor_rate_hz, realistic.sensor_range_sigma, realistic.sensor_dropout)
+    assert sensor == (10.0, 0.5, 0.01)
+    assert "stops" in indoorsim.run(realistic, "rrt-connect", seed=3).metrics
+    own = tmp_path / "own.toml"
+    own.write_text(realistic.to_toml().replace("rate_hz = 10.0", "rate_hz = 4.0"))
+    assert indoorsim.load_scenario(own).sensor_rate_hz == 4.0
+    imposed = indoorsim.load_scenario(own, preset="seed")
+    assert imposed.sensor_range_sigma == 0.5, "explicit keys keep their values"
+    message = 'preset: expected one of "seed" | "realistic", got "noisy"'
+    with pytest.raises(ValueError, match=re.escape(message)):
+        indoorsim.scenario("B", preset="noisy")

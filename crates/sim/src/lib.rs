@@ -69,8 +69,8 @@ pub use render::{
 pub use runner::{PlannerChoice, PreparedScenario};
 pub use scenario::{
     BEAM_RESOLVED_RANGE, BUILTIN_MAP_PREFIX, BuiltinScenario, DEFAULTS, LimitsSpec, MoverShapeKind, MoverSpec,
-    PlannerSpec, RobotSpec, Scenario, ScenarioDefaults, ScenarioFile, ScenarioRegistry, ScenarioWarning, SensorSpec,
-    builtin_scenarios, fnv1a64,
+    PlannerSpec, Preset, RobotSpec, Scenario, ScenarioDefaults, ScenarioFile, ScenarioRegistry, ScenarioWarning,
+    SensorSpec, builtin_scenarios, fnv1a64,
 };
 pub use seed::{StreamId, derive_seed, run_seed, stream_rng};
 pub use summary::{BenchSummary, MetricStats, SummaryBuilder, summarize};

@@ -19,7 +19,7 @@ use crate::mission::{Mission, MissionConfig};
 use crate::observer::MissionObserver;
 use crate::optimal::cached_optimal_length;
 use crate::path_metrics::{ClearanceField, TravelRecorder, path_metrics};
-use crate::scenario::{BUILTIN_MAP_PREFIX, PlannerSpec, Scenario, ScenarioFile, builtin_scenarios};
+use crate::scenario::{BUILTIN_MAP_PREFIX, PlannerSpec, Preset, Scenario, ScenarioFile, builtin_scenarios};
 use crate::seed::{StreamId, stream_rng};
 
 /// A planner by name plus `KEY=VALUE` parameter overrides (applied after
@@ -94,15 +94,34 @@ impl PreparedScenario {
     /// Loads a built-in scenario by name (`A`, `B`, …) or, when `name` ends in
     /// `.toml` or names an existing file, a scenario file.
     pub fn load(name: &str) -> Result<Self, SimError> {
+        Self::load_with_preset(name, None)
+    }
+
+    /// [`PreparedScenario::load`] with `preset`, when given, imposed on the
+    /// scenario ([`ScenarioFile::set_preset`]: the keys the file leaves
+    /// unset take the preset's values).
+    pub fn load_with_preset(name: &str, preset: Option<Preset>) -> Result<Self, SimError> {
         let path = Path::new(name);
-        if name.ends_with(".toml") || path.is_file() { Self::load_file(path) } else { Self::load_builtin(name) }
+        if name.ends_with(".toml") || path.is_file() {
+            Self::load_file_with_preset(path, preset)
+        } else {
+            Self::load_builtin_with_preset(name, preset)
+        }
     }
 
     /// Prepares the scenario file at `path` on its map (the map path is
     /// relative to the file; `builtin:NAME` is the embedded map of the
     /// built-in scenario `NAME`, see [`crate::Scenario::to_portable_toml`]).
     pub fn load_file(path: &Path) -> Result<Self, SimError> {
-        let file = ScenarioFile::load(path)?;
+        Self::load_file_with_preset(path, None)
+    }
+
+    /// [`PreparedScenario::load_file`] with `preset`, when given, imposed.
+    pub fn load_file_with_preset(path: &Path, preset: Option<Preset>) -> Result<Self, SimError> {
+        let mut file = ScenarioFile::load(path)?;
+        if let Some(preset) = preset {
+            file.set_preset(preset);
+        }
         let grid = match file.config().map.get_ref().strip_prefix(BUILTIN_MAP_PREFIX) {
             Some(name) => {
                 let builtin = builtin_scenarios().get(name)?;
@@ -117,8 +136,16 @@ impl PreparedScenario {
 
     /// Prepares the built-in scenario `name` (see [`builtin_scenarios`]) on its map.
     pub fn load_builtin(name: &str) -> Result<Self, SimError> {
+        Self::load_builtin_with_preset(name, None)
+    }
+
+    /// [`PreparedScenario::load_builtin`] with `preset`, when given, imposed.
+    pub fn load_builtin_with_preset(name: &str, preset: Option<Preset>) -> Result<Self, SimError> {
         let builtin = builtin_scenarios().get(name)?;
-        let file = builtin.parse()?;
+        let mut file = builtin.parse()?;
+        if let Some(preset) = preset {
+            file.set_preset(preset);
+        }
         let label = format!("{BUILTIN_MAP_PREFIX}{}/{}", builtin.name(), builtin.map_file());
         let grid = decode_image_bytes(builtin.map_bytes(), label, &LoadOptions::default())?;
         let scenario = file.resolve(grid.georef().map(|g| g.resolution))?;

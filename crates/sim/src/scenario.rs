@@ -28,6 +28,7 @@
 //! | `map` | path | *required* | image, ROS `.yaml` or MovingAI `.map` (a regular file) | |
 //! | `start`, `goal` | cells `[x, y]` | *required* | finite, ≥ 0, inside the map, footprint free; goal farther than `goal_tolerance` from start | |
 //! | `goal_tolerance` | cells | 1.0 | in (0, 1e7] | yes |
+//! | `preset` | | `"seed"` | `"seed"`, `"realistic"` ([`Preset`]: defaults for the keys left unset) | |
 //! | `robot.radius` | cells | 0.0 (point robot) | in [0, 1e7] and ≤ the map's diagonal | yes |
 //! | `robot.speed` | cells/s | 20.0 | in [0.001, 1e6] | yes |
 //! | `robot.angular_speed` | rad/s | π/2 ≈ 1.5707963 | in [0.001, 1000] | |
@@ -93,6 +94,7 @@
 pub mod bounds;
 mod builtin;
 pub(crate) mod placement;
+mod preset;
 mod raw;
 mod render;
 mod resolve;
@@ -107,6 +109,7 @@ use serde::{Deserialize, Serialize};
 
 pub use builtin::{BuiltinScenario, ScenarioRegistry, builtin_scenarios};
 pub use placement::{BEAM_RESOLVED_RANGE, ScenarioWarning};
+pub use preset::Preset;
 pub use raw::{
     LimitsConfig, MoverConfig, PersonConfig, PlannerConfig, RobotConfig, ScenarioConfig, SensorConfig, SpeedValue,
 };
@@ -299,6 +302,9 @@ pub struct ScenarioFile {
     default_name: String,
     text: String,
     config: ScenarioConfig,
+    /// A preset imposed by the caller ([`ScenarioFile::set_preset`]),
+    /// taking precedence over the file's `preset` key.
+    preset: Option<Preset>,
 }
 
 impl ScenarioFile {
@@ -348,7 +354,7 @@ impl ScenarioFile {
                 file: file.clone(),
             }
         })?;
-        Ok(Self { file, base_dir, default_name, text: text.to_string(), config })
+        Ok(Self { file, base_dir, default_name, text: text.to_string(), config, preset: None })
     }
 
     /// The name this file goes by in messages (the path as given, or
@@ -378,8 +384,16 @@ impl ScenarioFile {
         resolve::uses_metres(&self.config)
     }
 
-    /// Validates every value, fills in the defaults and converts `*_m` keys
-    /// with `map_resolution` (metres per cell; `None` for maps without one).
+    /// Imposes `preset` on this scenario, whatever its `preset` key says:
+    /// the keys the file leaves unset take that preset's values
+    /// ([`Preset`]); keys it sets keep theirs.
+    pub fn set_preset(&mut self, preset: Preset) {
+        self.preset = Some(preset);
+    }
+
+    /// Validates every value, fills in the defaults (those of the preset in
+    /// force, [`Preset`]) and converts `*_m` keys with `map_resolution`
+    /// (metres per cell; `None` for maps without one).
     pub fn resolve(&self, map_resolution: Option<Real>) -> Result<Scenario, ScenarioError> {
         resolve::resolve(self, map_resolution)
     }
@@ -441,6 +455,9 @@ pub struct Scenario {
     pub movers: Vec<MoverSpec>,
     /// People moved by the social force model (empty without people).
     pub people: Vec<indoorsim_core::people::PersonSpec>,
+    /// The preset whose defaults filled the keys the file left unset (its
+    /// values are in the fields above; the name is only shown).
+    pub preset: Preset,
     lines: PlacementLines,
 }
 

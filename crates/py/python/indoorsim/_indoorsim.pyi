@@ -132,6 +132,9 @@ class Scenario:
     def description(self) -> str:
         """One-line description."""
     @property
+    def preset(self) -> str:
+        """The preset that filled the keys the scenario left unset (``"seed"`` or ``"realistic"``)."""
+    @property
     def start(self) -> tuple[float, float]:
         """Start ``(x, y)``, cells."""
     @start.setter
@@ -223,11 +226,11 @@ class Scenario:
     def to_toml(self) -> str:
         """The resolved scenario as TOML; its ``map`` loads back from any directory."""
 
-def scenario(name: str) -> Scenario:
-    """A built-in scenario by name."""
+def scenario(name: str, *, preset: str | None = None) -> Scenario:
+    """A built-in scenario by name; ``preset`` fills the keys it leaves unset."""
 
-def load_scenario(path: str | PathLike[str]) -> Scenario:
-    """Load a scenario TOML file and its map."""
+def load_scenario(path: str | PathLike[str], *, preset: str | None = None) -> Scenario:
+    """Load a scenario TOML file and its map; ``preset`` as for ``scenario()``."""
 
 def scenarios() -> list[str]:
     """Names of the built-in scenarios."""

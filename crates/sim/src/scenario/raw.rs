@@ -36,6 +36,8 @@ pub struct ScenarioConfig {
     pub goal_tolerance: Num,
     /// `goal_tolerance_m`, metres.
     pub goal_tolerance_m: Num,
+    /// `preset`: the name of a set of defaults (`"seed"`, `"realistic"`).
+    pub preset: Option<Spanned<String>>,
     /// `[robot]`.
     #[serde(default)]
     pub robot: RobotConfig,

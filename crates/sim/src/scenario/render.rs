@@ -103,6 +103,12 @@ pub(super) fn render_with_map(s: &Scenario, map: &str, comments: bool) -> String
     o.line("start", point(s.start), "x (column), y (row), cells");
     o.line("goal", point(s.goal), "x (column), y (row), cells");
     o.line("goal_tolerance", float(s.goal_tolerance), "cells");
+    // Every value a preset gave is written out below as well; the key keeps
+    // the name for readers (and is absent in the seed mode, whose canonical
+    // rendering and hash stay as they were).
+    if s.preset != super::Preset::Seed {
+        o.line("preset", string(s.preset.name()), "defaults of the keys the file leaves unset");
+    }
 
     o.header("[robot]");
     o.line("radius", float(s.robot.radius), "footprint disc, cells (0 = point robot)");

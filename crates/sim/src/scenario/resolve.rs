@@ -11,8 +11,8 @@ use toml::Spanned;
 use super::bounds::{Bound, MAX_MOVERS, MAX_WAYPOINTS, bound_of};
 use super::raw::{MoverConfig, PersonConfig, ScenarioConfig, SpeedValue};
 use super::{
-    DEFAULTS, LimitsSpec, MoverShapeKind, MoverSpec, PlacementLines, PlannerSpec, RobotSpec, Scenario, ScenarioFile,
-    SensorSpec, line_of,
+    DEFAULTS, LimitsSpec, MoverShapeKind, MoverSpec, PlacementLines, PlannerSpec, Preset, RobotSpec, Scenario,
+    ScenarioFile, SensorSpec, line_of,
 };
 use crate::error::ScenarioError;
 
@@ -305,6 +305,13 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
     let ctx = Ctx { file: &file.file, text: &file.text, resolution };
     let c = &file.config;
     let d = DEFAULTS;
+    let preset = match (file.preset, &c.preset) {
+        (Some(imposed), _) => imposed,
+        (None, Some(named)) => Preset::from_name(named.get_ref())
+            .ok_or_else(|| ctx.invalid(named.span(), "preset", Preset::choices(), format!("{:?}", named.get_ref())))?,
+        (None, None) => Preset::Seed,
+    };
+    let pd = preset.defaults();
 
     let name = match &c.name {
         Some(n) => ctx.text("name", n, true)?,
@@ -353,9 +360,9 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         model: s.model.as_ref().map_or(d.sensor.model, |m| *m.get_ref()),
         max_range: ctx.cells("sensor.max_range", &s.max_range, &s.max_range_m, d.sensor.max_range)?,
         sense_every: ctx.cells("sensor.sense_every", &s.sense_every, &s.sense_every_m, sense_default)?,
-        rate_hz: s.rate_hz.as_ref().map(|r| ctx.number("sensor.rate_hz", r)).transpose()?,
-        range_sigma: ctx.cells("sensor.range_sigma", &s.range_sigma, &s.range_sigma_m, d.sensor.range_sigma)?,
-        dropout: ctx.plain("sensor.dropout", &s.dropout, d.sensor.dropout)?,
+        rate_hz: s.rate_hz.as_ref().map(|r| ctx.number("sensor.rate_hz", r)).transpose()?.or(pd.rate_hz),
+        range_sigma: ctx.cells("sensor.range_sigma", &s.range_sigma, &s.range_sigma_m, pd.range_sigma)?,
+        dropout: ctx.plain("sensor.dropout", &s.dropout, pd.dropout)?,
         false_hit: ctx.plain("sensor.false_hit", &s.false_hit, d.sensor.false_hit)?,
     };
 
@@ -396,6 +403,7 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         limits,
         movers,
         people,
+        preset,
         lines,
     })
 }
@@ -414,7 +422,33 @@ pub(super) fn text_problem(s: &str, non_empty: bool) -> Option<&'static str> {
 
 #[cfg(test)]
 mod tests {
-    use crate::ScenarioFile;
+    use crate::{Preset, ScenarioFile};
+
+    #[test]
+    fn a_preset_fills_only_the_keys_the_file_leaves_unset() {
+        let text = |extra: &str| format!("map = \"room.png\"\nstart = [1.5, 1.5]\ngoal = [20.5, 8.5]\n{extra}");
+        let seed = ScenarioFile::parse(&text(""), "s.toml").unwrap().resolve(None).unwrap();
+        assert_eq!((seed.preset, seed.sensor.rate_hz, seed.sensor.range_sigma), (Preset::Seed, None, 0.0));
+        let named = ScenarioFile::parse(&text("preset = \"realistic\"\n[sensor]\ndropout = 0.2\n"), "s.toml").unwrap();
+        let realistic = named.resolve(None).unwrap();
+        assert_eq!(realistic.preset, Preset::Realistic);
+        assert_eq!(realistic.sensor.rate_hz, Some(10.0));
+        assert_eq!(realistic.sensor.range_sigma, 0.5);
+        assert_eq!(realistic.sensor.dropout, 0.2, "an explicit key keeps its value");
+        // A preset imposed by the caller wins over the file's key.
+        let mut imposed = named.clone();
+        imposed.set_preset(Preset::Seed);
+        let back = imposed.resolve(None).unwrap();
+        assert_eq!((back.preset, back.sensor.rate_hz, back.sensor.dropout), (Preset::Seed, None, 0.2));
+        // The rendering keeps the name and every value; the seed mode's has no preset key.
+        let again = ScenarioFile::parse(&realistic.to_toml(), "s.toml").unwrap().resolve(None).unwrap();
+        assert_eq!((again.preset, again.sensor), (realistic.preset, realistic.sensor));
+        assert!(!seed.canonical_toml().contains("preset"));
+        assert_ne!(realistic.hash(), seed.hash());
+        let err = ScenarioFile::parse(&text("preset = \"noisy\"\n"), "s.toml").unwrap().resolve(None).unwrap_err();
+        let err = err.to_string();
+        assert!(err.contains("line 4") && err.contains("preset") && err.contains("\"realistic\""), "{err}");
+    }
 
     fn with_planner(table: &str) -> String {
         format!("map = \"room.png\"\nstart = [1.5, 1.5]\ngoal = [20.5, 8.5]\n[planner]\n{table}")
