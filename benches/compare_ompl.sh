@@ -4,6 +4,7 @@
 #   apt-get update && apt-get install -y libompl-dev
 #
 # Usage: benches/compare_ompl.sh MAP X0,Y0 X1,Y1 [SEEDS] [REPEATS]
+# (RRT, RRT-Connect and RRT* first; then Informed RRT* and BIT*, see below)
 #
 # Both sides do the same work (see benches/ompl/README.md): the map as a
 # 0/255 ground-truth grid (unknown = blocked), a point robot, range 50 cells,
@@ -17,6 +18,19 @@
 # RRT* neighbours: SPEC §12 fixes the radius rule min(γ (log n / n)^½, λ), so
 # the harness is compiled from a copy that calls `setKNearest(false)` on
 # OMPL's RRTstar (its default is k-nearest).
+#
+# Informed RRT* and BIT* (after the table above): the time to reach a route
+# shorter than 1.05 x the exact optimum (a point robot's, from a one-run bench
+# of a scenario on the converted map). OMPL's InformedRRTstar and BITstar
+# (radius rule, BITstar 100 samples per batch) stop at the first solution under
+# that cost (the harness's `target` mode, 5 s cap). Ours have a sample budget,
+# not a cost target, and a seed's search is the same whatever the budget up to
+# where it stops, so each seed is planned with refine_samples = 0, STEP, 2 STEP,
+# ... (a `--param` sweep; STEP 250 for informed-rrt-star, 200 = two batches for
+# bit-star, up to 10,000): our time to the target is the time of the smallest
+# budget whose route is under it (an upper bound). Both first-solution times
+# are shown too. This part is slow (about 45 budgets per seed): SEEDS=20 is a
+# quick look.
 #
 # Checks are not the same unit: OMPL counts state validity calls (one per
 # ≤ 1 px along every motion), indoorsim counts checker calls (one per segment).
@@ -55,6 +69,20 @@ for planner in rrt rrt-connect rrt-star; do
         > "$work/$planner.jsonl"
 done
 
+bench_toml="$work/pair.toml"
+printf 'map = "map.pgm"\nstart = [%s]\ngoal = [%s]\n' "$start" "$goal" > "$bench_toml"
+optimum=$("$indoorsim" bench --scenario "$bench_toml" --runs 1 --planner rrt-connect --json |
+    python3 -c 'import json, sys; r = [json.loads(l) for l in sys.stdin if "\"type\":\"run\"" in l][0]; print(r["distance"] / r["optimality_ratio"])')
+target=$(python3 -c "print(1.05 * $optimum)")
+"$work/grid_bench" "$work/map.pgm" "$work/pair.json" "$seeds" InformedRRTstar,BITstar 3 "$repeats" "$target" \
+    > "$work/ompl-informed.csv"
+for planner in informed-rrt-star bit-star; do
+    step=$([[ $planner == bit-star ]] && echo 200 || echo 250)
+    "$indoorsim" plan --map "$work/map.pgm" --start "$start" --goal "$goal" --planner "$planner" \
+        --runs "$seeds" --repeats "$repeats" --radius 0 --json \
+        --param "$planner.refine_samples=$(seq -s, 0 "$step" 10000)" > "$work/$planner.jsonl"
+done
+
 python3 - "$work" <<'PY'
 import csv, json, statistics, sys
 work = sys.argv[1]
@@ -75,4 +103,31 @@ for ours, theirs in ompl_names.items():
           f"| {mean([p['length'] for p in solved]):.1f} / {mean([float(r['len']) for r in exact]):.1f} "
           f"| {mean([p['tree_size'] for p in solved]):.0f} / {mean([float(r['vertices']) for r in exact]):.0f} "
           f"| {mean([p['checks'] for p in solved]):.0f} / {mean([float(r['checks']) for r in exact]):.0f} |")
+PY
+
+python3 - "$work" "$seeds" "$target" <<'PY'
+import csv, json, statistics, sys
+work, seeds, target = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
+med = lambda v: statistics.median(v) if v else float("nan")
+print()
+print(f"time to a route < {target:.1f} (1.05 x the exact optimum), and to the first solution:")
+print("| planner | ours median (µs) | OMPL median (µs) | OMPL / ours | reached (ours / OMPL) "
+      "| first solution: ours / OMPL median (µs) |")
+print("|---|---|---|---|---|---|")
+for ours, theirs in {"informed-rrt-star": "InformedRRTstar", "bit-star": "BITstar"}.items():
+    plans = [r for r in map(json.loads, open(f"{work}/{ours}.jsonl")) if r["type"] == "plan"]
+    # One block of `seeds` records per budget of the sweep, in increasing budget.
+    blocks = [plans[i:i + seeds] for i in range(0, len(plans), seeds)]
+    reached = []
+    for seed in range(seeds):
+        hit = next((b[seed] for b in blocks if b[seed]["status"] == "solved" and b[seed]["length"] < target), None)
+        if hit is not None:
+            reached.append(hit["time_s"] * 1e6)
+    first = [r["time_s"] * 1e6 for r in blocks[0] if r["status"] == "solved"]
+    rows = [r for r in csv.DictReader(open(f"{work}/ompl-informed.csv")) if r["planner"] == theirs]
+    target_rows = [float(r["us"]) for r in rows if r["mode"] == "target" and r["exact"] == "1"]
+    first_rows = [float(r["us"]) for r in rows if r["mode"] == "first" and r["exact"] == "1"]
+    a, b = med(reached), med(target_rows)
+    print(f"| {ours} | {a:.0f} | {b:.0f} | {b / a:.2f} | {len(reached)} / {len(target_rows)} "
+          f"| {med(first):.0f} / {med(first_rows):.0f} |")
 PY

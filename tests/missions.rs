@@ -273,6 +273,30 @@ fn informed_rrt_star_reaches_the_goal_on_a_and_b_and_drives_shorter_than_rrt_sta
     }
 }
 
+/// Issue 16: BIT\* reaches the goal without collision on A and B in every
+/// one of 100 seeds (run on 2 threads), and the first 10 of them give the
+/// same records on 1 thread.
+#[test]
+fn bit_star_reaches_the_goal_on_a_and_b_over_100_seeds_with_the_same_records_on_1_and_2_threads() {
+    use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, run_bench};
+    let (a, b) = (PreparedScenario::load("A").unwrap(), PreparedScenario::load("B").unwrap());
+    let spec = |runs| BenchSpec {
+        scenarios: vec![&a, &b],
+        planners: vec![BenchPlanner::Registry(PlannerChoice::named("bit-star"))],
+        runs,
+        base_seed: 0,
+    };
+    let all = run_bench(&spec(RUNS), &BenchOptions::new(2)).unwrap();
+    for r in &all.output.runs {
+        assert_eq!((r.status, r.collisions), (RunStatus::Reached, 0), "{} run {}: {r:?}", r.scenario, r.run_index);
+        assert!(r.optimality_ratio.expect("A and B have an optimal path") >= 1.0 - 1e-9);
+    }
+    assert_eq!(all.output.runs.len() as u64, 2 * RUNS);
+    let first = run_bench(&spec(10), &BenchOptions::new(1)).unwrap();
+    let head: Vec<RunMetrics> = all.output.runs.iter().filter(|r| r.run_index < 10).cloned().collect();
+    assert_eq!(untimed_runs(&first.output.runs), untimed_runs(&head));
+}
+
 /// Issue 14: sensing while moving at 10 Hz with sensor noise (σ = 0.5
 /// cell, 1 % dropouts) gives the same records on 1 and 2 threads, never
 /// collides with a wall on A and B, and reports its stops; without the

@@ -2,6 +2,7 @@
 mod cli;
 mod compare;
 mod hostile;
+mod informed;
 mod maps;
 mod missions;
 mod mutants;

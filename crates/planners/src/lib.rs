@@ -26,6 +26,7 @@
 //! ```
 
 mod a_star;
+mod bit_star;
 pub mod collision;
 mod d_star_lite;
 mod grid_search;
@@ -47,9 +48,13 @@ mod theta_star;
 mod tree;
 
 pub use a_star::AStar;
+pub use bit_star::BitStar;
 pub use d_star_lite::{DStarLite, Repair};
 pub use informed_rrt_star::InformedRrtStar;
-pub use params::{GridParams, ParamDoc, Params, RrtConnectParams, RrtDynamicParams, RrtParams, RrtStarParams};
+pub use params::{
+    BitStarParams, GridParams, InformedRrtStarParams, ParamDoc, Params, RrtConnectParams, RrtDynamicParams, RrtParams,
+    RrtStarParams,
+};
 pub use planner::{
     Bounds, Budget, MotionLimits, Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo, TreeSnapshot,
     route_length,

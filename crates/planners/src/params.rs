@@ -15,6 +15,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::planner::PlanError;
 
+mod informed;
+
+pub use informed::{BitStarParams, InformedRrtStarParams};
+
 /// One row of a parameter listing.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParamDoc {
@@ -177,18 +181,20 @@ pub trait Params: Clone + Default + PartialEq + fmt::Debug + Serialize + Deseria
     }
 }
 
-const GOAL_BIAS_DOC: &str = "probability that a sample is the goal itself";
-const REFINE_DOC: &str = "samples drawn after the first solution to improve it (0 = stop at the first solution)";
-const REWIRE_DOC: &str = "γ = rewire_factor × γ*, γ* = sqrt(2 (1 + 1/d) μ/ζ_d) with μ = the bounds' area (as OMPL)";
+pub(crate) const GOAL_BIAS_DOC: &str = "probability that a sample is the goal itself";
+pub(crate) const REFINE_DOC: &str =
+    "samples drawn after the first solution to improve it (0 = stop at the first solution)";
+pub(crate) const REWIRE_DOC: &str =
+    "γ = rewire_factor × γ*, γ* = sqrt(2 (1 + 1/d) μ/ζ_d) with μ = the bounds' area (as OMPL)";
 
-fn real(v: ParamValue) -> Real {
+pub(crate) fn real(v: ParamValue) -> Real {
     match v {
         ParamValue::Real(v) => v,
         ParamValue::Count(v) => v as Real,
     }
 }
 
-fn count(v: ParamValue) -> u64 {
+pub(crate) fn count(v: ParamValue) -> u64 {
     match v {
         ParamValue::Count(v) => v,
         ParamValue::Real(v) => v as u64,
@@ -274,11 +280,19 @@ impl RrtStarParams {
     /// assert!(p.radius(100_000, 307_200.0, 50.0) < 50.0);
     /// ```
     pub fn radius(&self, n: usize, area: Real, range: Real) -> Real {
-        let n = (n as Real).max(2.0);
-        let d = 2.0;
-        let gamma_star = (2.0 * (1.0 + 1.0 / d) * area / std::f64::consts::PI).sqrt();
-        (self.rewire_factor * gamma_star * (n.ln() / n).sqrt()).min(range)
+        rgg_radius(self.rewire_factor, n, area, range)
     }
+}
+
+/// The radius of the random geometric graph over `n` points in the plane
+/// (RRT\*'s `near`, BIT\*'s edges): `min(rewire_factor · γ* (ln n / n)^½,
+/// range)`, γ* = sqrt(2 (1 + 1/d) μ / ζ_d) with d = 2 and μ = `area`
+/// (cells²), as OMPL.
+pub(crate) fn rgg_radius(rewire_factor: Real, n: usize, area: Real, range: Real) -> Real {
+    let n = (n as Real).max(2.0);
+    let d = 2.0;
+    let gamma_star = (2.0 * (1.0 + 1.0 / d) * area / std::f64::consts::PI).sqrt();
+    (rewire_factor * gamma_star * (n.ln() / n).sqrt()).min(range)
 }
 
 impl Default for RrtStarParams {

@@ -8,8 +8,8 @@ use serde::Serialize;
 use crate::params::{ParamDoc, Params};
 use crate::planner::{PlanError, Planner};
 use crate::{
-    AStar, DStarLite, GridParams, InformedRrtStar, Rrt, RrtConnect, RrtConnectParams, RrtDynamic, RrtDynamicParams,
-    RrtParams, RrtStar, RrtStarParams, Shortcut, ThetaStar,
+    AStar, BitStar, BitStarParams, DStarLite, GridParams, InformedRrtStar, InformedRrtStarParams, Rrt, RrtConnect,
+    RrtConnectParams, RrtDynamic, RrtDynamicParams, RrtParams, RrtStar, RrtStarParams, Shortcut, ThetaStar,
 };
 
 /// The algorithm behind a registry name.
@@ -23,6 +23,7 @@ enum Algorithm {
     ThetaStar,
     DStarLite,
     InformedRrtStar,
+    BitStar,
 }
 
 /// One registered name: its algorithm, and whether the route is shortcut.
@@ -36,7 +37,7 @@ struct Entry {
 /// Every registered name: the source study's four in its order (the
 /// default benchmark set), then the named variants, the grid planners and
 /// the informed sampling planners.
-const ENTRIES: [Entry; 11] = [
+const ENTRIES: [Entry; 12] = [
     Entry { name: "rrt", algorithm: Algorithm::Rrt, shortcut: false },
     Entry { name: "rrt-star", algorithm: Algorithm::RrtStar, shortcut: false },
     Entry { name: "rrt-dynamic", algorithm: Algorithm::RrtDynamic, shortcut: false },
@@ -48,6 +49,7 @@ const ENTRIES: [Entry; 11] = [
     Entry { name: "theta-star", algorithm: Algorithm::ThetaStar, shortcut: false },
     Entry { name: "d-star-lite", algorithm: Algorithm::DStarLite, shortcut: false },
     Entry { name: "informed-rrt-star", algorithm: Algorithm::InformedRrtStar, shortcut: false },
+    Entry { name: "bit-star", algorithm: Algorithm::BitStar, shortcut: false },
 ];
 
 /// How many of [`ENTRIES`] are the source study's planners.
@@ -104,11 +106,12 @@ pub fn grid_planner_names() -> &'static [&'static str] {
 }
 
 /// The informed sampling planners [`by_name`] also accepts, not benchmarked
-/// unless asked for: RRT* refinements that sample only where a shorter
-/// route can be, the sampling state of the art the field compares with.
+/// unless asked for: Informed RRT* and BIT*, which sample only where a
+/// shorter route can be once they have one, the sampling state of the art
+/// the field compares with.
 ///
 /// ```
-/// assert_eq!(indoorsim_planners::informed_planner_names(), ["informed-rrt-star"]);
+/// assert_eq!(indoorsim_planners::informed_planner_names(), ["informed-rrt-star", "bit-star"]);
 /// ```
 pub fn informed_planner_names() -> &'static [&'static str] {
     &NAMES[INFORMED..]
@@ -119,7 +122,7 @@ pub fn informed_planner_names() -> &'static [&'static str] {
 ///
 /// ```
 /// let names: Vec<_> = indoorsim_planners::all_planner_names().collect();
-/// assert_eq!(names.len(), 11);
+/// assert_eq!(names.len(), 12);
 /// assert!(names.contains(&"rrt-connect+shortcut"));
 /// ```
 pub fn all_planner_names() -> impl Iterator<Item = &'static str> {
@@ -167,8 +170,10 @@ pub enum PlannerParams {
     ThetaStar(GridParams),
     /// D* Lite's (none).
     DStarLite(GridParams),
-    /// Informed RRT*'s (RRT*'s).
-    InformedRrtStar(RrtStarParams),
+    /// Informed RRT*'s (RRT*'s set, its own refinement default).
+    InformedRrtStar(InformedRrtStarParams),
+    /// BIT*'s.
+    BitStar(BitStarParams),
 }
 
 impl PlannerParams {
@@ -181,7 +186,8 @@ impl PlannerParams {
             Algorithm::AStar => Self::AStar(GridParams::default()),
             Algorithm::ThetaStar => Self::ThetaStar(GridParams::default()),
             Algorithm::DStarLite => Self::DStarLite(GridParams::default()),
-            Algorithm::InformedRrtStar => Self::InformedRrtStar(RrtStarParams::DEFAULT),
+            Algorithm::InformedRrtStar => Self::InformedRrtStar(InformedRrtStarParams::DEFAULT),
+            Algorithm::BitStar => Self::BitStar(BitStarParams::DEFAULT),
         }
     }
 
@@ -189,18 +195,22 @@ impl PlannerParams {
     pub fn describe(&self) -> Vec<ParamDoc> {
         match self {
             Self::Rrt(p) => p.describe(),
-            Self::RrtStar(p) | Self::RrtDynamic(p) | Self::InformedRrtStar(p) => p.describe(),
+            Self::RrtStar(p) | Self::RrtDynamic(p) => p.describe(),
             Self::RrtConnect(p) => p.describe(),
             Self::AStar(p) | Self::ThetaStar(p) | Self::DStarLite(p) => p.describe(),
+            Self::InformedRrtStar(p) => p.describe(),
+            Self::BitStar(p) => p.describe(),
         }
     }
 
     fn set_text(&mut self, planner: &str, name: &str, text: &str) -> Result<(), PlanError> {
         match self {
             Self::Rrt(p) => p.set_text(planner, name, text),
-            Self::RrtStar(p) | Self::RrtDynamic(p) | Self::InformedRrtStar(p) => p.set_text(planner, name, text),
+            Self::RrtStar(p) | Self::RrtDynamic(p) => p.set_text(planner, name, text),
             Self::RrtConnect(p) => p.set_text(planner, name, text),
             Self::AStar(p) | Self::ThetaStar(p) | Self::DStarLite(p) => p.set_text(planner, name, text),
+            Self::InformedRrtStar(p) => p.set_text(planner, name, text),
+            Self::BitStar(p) => p.set_text(planner, name, text),
         }
     }
 }
@@ -266,16 +276,17 @@ impl PlannerConfig {
     }
 
     /// Sets the goal bias of the planners that have one (every one but
-    /// RRT-Connect, whose goal is a tree root, and the grid planners, which
-    /// do not sample); `InvalidParameter` outside
+    /// RRT-Connect, whose goal is a tree root, BIT\*, whose goal is a sample
+    /// of every batch, and the grid planners, which do not sample);
+    /// `InvalidParameter` outside
     /// `[0, 1]`, unchanged then.
     pub fn set_goal_bias(&mut self, goal_bias: Real) -> Result<(), PlanError> {
         let field = match &mut self.params {
             PlannerParams::Rrt(p) => &mut p.goal_bias,
-            PlannerParams::RrtStar(p) | PlannerParams::RrtDynamic(p) | PlannerParams::InformedRrtStar(p) => {
-                &mut p.goal_bias
-            }
+            PlannerParams::RrtStar(p) | PlannerParams::RrtDynamic(p) => &mut p.goal_bias,
+            PlannerParams::InformedRrtStar(p) => &mut p.goal_bias,
             PlannerParams::RrtConnect(_)
+            | PlannerParams::BitStar(_)
             | PlannerParams::AStar(_)
             | PlannerParams::ThetaStar(_)
             | PlannerParams::DStarLite(_) => return Ok(()),
@@ -285,12 +296,13 @@ impl PlannerConfig {
         Ok(())
     }
 
-    /// Sets the refinement samples of the planners that refine after their
-    /// first solution (RRT*, RRT-Dynamic, Informed RRT* and RRT*'s variant).
+    /// Sets the refinement samples of the source study's refining planners
+    /// (RRT*, RRT-Dynamic and RRT*'s variant: the scenario key
+    /// `planner.refine_samples`). The informed planners keep their own
+    /// default ([`InformedRrtStarParams`], [`BitStarParams`]); only
+    /// [`PlannerConfig::set`] changes theirs.
     pub fn set_refine_samples(&mut self, refine_samples: u64) {
-        if let PlannerParams::RrtStar(p) | PlannerParams::RrtDynamic(p) | PlannerParams::InformedRrtStar(p) =
-            &mut self.params
-        {
+        if let PlannerParams::RrtStar(p) | PlannerParams::RrtDynamic(p) = &mut self.params {
             p.refine_samples = refine_samples;
         }
     }
@@ -312,6 +324,7 @@ impl PlannerConfig {
             PlannerParams::ThetaStar(p) => Box::new(ThetaStar::with_params(p)),
             PlannerParams::DStarLite(p) => Box::new(DStarLite::with_params(p)),
             PlannerParams::InformedRrtStar(p) => Box::new(InformedRrtStar::with_params(p)),
+            PlannerParams::BitStar(p) => Box::new(BitStar::with_params(p)),
         };
         if self.shortcut { Box::new(Shortcut::named(inner, self.name)) } else { inner }
     }
@@ -371,6 +384,21 @@ mod tests {
             star.params(),
             &PlannerParams::RrtStar(RrtStarParams { refine_samples: 7, ..RrtStarParams::DEFAULT })
         );
+    }
+
+    #[test]
+    fn informed_planners_keep_their_own_refinement_default_under_the_scenario_key() {
+        for name in ["informed-rrt-star", "bit-star"] {
+            let mut config = PlannerConfig::new(name).unwrap();
+            config.set_refine_samples(1_000);
+            assert_eq!(config, PlannerConfig::new(name).unwrap(), "{name}");
+            assert_eq!(config.describe().iter().find(|d| d.name == "refine_samples").unwrap().value, "5000");
+            config.set("refine_samples", "7").unwrap();
+            assert_eq!(config.describe().iter().find(|d| d.name == "refine_samples").unwrap().value, "7");
+        }
+        let mut bit = PlannerConfig::new("bit-star").unwrap();
+        bit.set_goal_bias(0.5).unwrap();
+        assert_eq!(bit, PlannerConfig::new("bit-star").unwrap());
     }
 
     #[test]

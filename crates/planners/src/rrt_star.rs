@@ -163,9 +163,29 @@ pub(crate) struct Neighbours {
 pub(crate) struct Star<'b, C> {
     pub(crate) costs: C,
     params: &'b RrtStarParams,
-    area: Real,
+    area: Measure<'b>,
     range: Real,
     neighbours: &'b mut Neighbours,
+}
+
+/// The measure μ (cells²) in the `near` radius rule: the bounds' area
+/// (RRT\*, RRT-Dynamic), or a value the sampler updates (Informed RRT\*'s
+/// measure of the informed set, OMPL's "pruned measure").
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Measure<'b> {
+    /// A fixed area.
+    Fixed(Real),
+    /// The current value of a shared cell.
+    Shared(&'b std::cell::Cell<Real>),
+}
+
+impl Measure<'_> {
+    fn get(self) -> Real {
+        match self {
+            Self::Fixed(a) => a,
+            Self::Shared(a) => a.get(),
+        }
+    }
 }
 
 impl<'b, C: Costs> Star<'b, C> {
@@ -176,7 +196,19 @@ impl<'b, C: Costs> Star<'b, C> {
         req: &PlanRequest<'_>,
         neighbours: &'b mut Neighbours,
     ) -> Self {
-        Self { costs, params, area: req.bounds.area(), range: req.range, neighbours }
+        Self { costs, params, area: Measure::Fixed(req.bounds.area()), range: req.range, neighbours }
+    }
+
+    /// The join of one call of `req` whose radius rule reads its measure
+    /// from `area` at every sample.
+    pub(crate) fn with_measure(
+        costs: C,
+        params: &'b RrtStarParams,
+        req: &PlanRequest<'_>,
+        neighbours: &'b mut Neighbours,
+        area: &'b std::cell::Cell<Real>,
+    ) -> Self {
+        Self { costs, params, area: Measure::Shared(area), range: req.range, neighbours }
     }
 }
 
@@ -189,7 +221,7 @@ impl<C: Costs> Join for Star<'_, C> {
         if C::NEAREST_CHECKED_FIRST && !self.costs.edge_free(checks, tree, nearest, new) {
             return None;
         }
-        let radius = self.params.radius(tree.len() + 1, self.area, self.range);
+        let radius = self.params.radius(tree.len() + 1, self.area.get(), self.range);
         let Neighbours { near, candidates } = &mut *self.neighbours;
         tree.near(new, radius, near);
         let (cost, parent) = choose_parent(&mut self.costs, checks, tree, near, nearest, new, candidates)?;

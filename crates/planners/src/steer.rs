@@ -78,6 +78,12 @@ impl<'a> Checks<'a> {
         self.exact_start
     }
 
+    /// Whether the point `p` is free (for the inflated footprint).
+    pub(crate) fn point(&mut self, p: Point) -> bool {
+        self.count += 1;
+        self.checker.is_free(p)
+    }
+
     /// Whether the edge `a → b` is free; edges that touch the start use the
     /// exact footprint when [`Checks::exact_start`] holds.
     pub(crate) fn segment(&mut self, a: Point, b: Point) -> bool {

@@ -74,7 +74,7 @@ proptest! {
     fn every_route_is_free_on_the_map_it_was_planned_on(
         cols in 2usize..4, rows in 1usize..3, room in 16usize..36, door in 3usize..6,
         map_seed in 0u64..1000, seed in 0u64..1000,
-        radius_index in 0usize..3, planner_index in 0usize..8, range in 8.0..60.0f64,
+        radius_index in 0usize..3, planner_index in 0usize..9, range in 8.0..60.0f64,
     ) {
         let radius = [0.0, 0.5, 1.0][radius_index];
         let grid = rooms(cols, rows, room, door, map_seed);
@@ -100,7 +100,7 @@ proptest! {
     #[test]
     fn no_two_consecutive_route_points_are_equal(
         room in 16usize..30, map_seed in 0u64..1000, seed in 0u64..1000,
-        planner_index in 0usize..7, goal_kind in 0usize..3, dx in -3.0..3.0f64,
+        planner_index in 0usize..9, goal_kind in 0usize..3, dx in -3.0..3.0f64,
     ) {
         let grid = rooms(2, 1, room, 4, map_seed);
         let checker = GridChecker::new(&grid, 0.0);
@@ -112,7 +112,9 @@ proptest! {
             _ => room_centre(1, 0, room),
         };
         let req = PlanRequest::new(&checker, start, goal, Bounds::of_map(grid.width(), grid.height()));
-        let plan = by_name(all_planner_names().nth(planner_index).unwrap()).unwrap().plan(&req, &mut rng(seed)).unwrap();
+        let sampling: Vec<&str> =
+            planner_names().iter().chain(variant_names()).chain(informed_planner_names()).copied().collect();
+        let plan = by_name(sampling[planner_index]).unwrap().plan(&req, &mut rng(seed)).unwrap();
         assert_route_valid(&plan, &req, &reference);
         prop_assert_eq!(plan.route.len() == 1, start == goal);
     }
@@ -354,9 +356,13 @@ fn sealed_request(checker: &dyn CollisionChecker, max_samples: u64) -> PlanReque
 fn issue_13_sealed_room_with_a_large_sample_budget_draws_every_sample() {
     let grid = sealed_room();
     let checker = GridChecker::new(&grid, 0.0);
-    for (name, max_samples) in
-        [("rrt", 150_000), ("rrt-connect", 150_000), ("rrt-star", 40_000), ("rrt-dynamic", 40_000)]
-    {
+    for (name, max_samples) in [
+        ("rrt", 150_000),
+        ("rrt-connect", 150_000),
+        ("rrt-star", 40_000),
+        ("rrt-dynamic", 40_000),
+        ("bit-star", 40_000),
+    ] {
         let req = sealed_request(&checker, max_samples);
         let err = by_name(name).unwrap().plan(&req, &mut rng(3)).unwrap_err();
         assert_eq!(err, PlanError::BudgetExhausted { samples: max_samples }, "{name}");
