@@ -10,13 +10,19 @@
 //! a fresh planner and the next seed's planner stream per iteration (as
 //! `indoorsim plan`), the checker built once outside the timing.
 //!
+//! A third group (`rrt-connect-short`) measures RRT-Connect's fixed cost per
+//! call: short queries (free start and goal 40–120 cells apart) on 10
+//! seeded multi-room plans (`indoorsim_testkit::FloorPlan::offices`), a
+//! fresh planner per query as `indoorsim plan` and the OMPL harness make,
+//! cycling through the 10 × 20 queries.
+//!
 //! Run with `cargo bench --bench planners`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use indoorsim_core::{CellState, Occupancy, OccupancyGrid, Point};
 use indoorsim_planners::{Bounds, PlanRequest, Planner, PlannerConfig, RrtStar, RrtStarParams, by_name};
 use indoorsim_sim::{PlanQuery, run_seed};
-use indoorsim_testkit::{GridChecker, room_centre, rooms};
+use indoorsim_testkit::{FloorPlan, GridChecker, room_centre, rooms};
 use rand::SeedableRng;
 
 /// The plan: [`rooms`] with a few pillars, so rooms are not empty boxes.
@@ -88,5 +94,44 @@ fn bench_scenario_a(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_planners, bench_scenario_a);
+/// 20 queries of free poses 40–120 cells apart on each of 10 offices plans.
+fn short_queries() -> Vec<PlanQuery> {
+    let mut queries = Vec::new();
+    for seed in 0..10 {
+        let plan = FloorPlan::offices(640, 480, seed);
+        let grid = OccupancyGrid::from_cells(plan.width, plan.height, plan.cells.clone()).expect("a generated plan");
+        let poses = plan.free_poses(4000, seed + 100);
+        let mut pairs = poses.chunks_exact(2).filter_map(|w| {
+            let (a, b) = (Point::new(w[0].0, w[0].1), Point::new(w[1].0, w[1].1));
+            ((40.0..120.0).contains(&(b - a).norm())).then_some((a, b))
+        });
+        let mut taken = 0;
+        while taken < 20 {
+            let (a, b) = pairs.next().expect("enough pairs");
+            if let Ok(query) = PlanQuery::new(&grid, a, b, 0.0) {
+                queries.push(query);
+                taken += 1;
+            }
+        }
+    }
+    queries
+}
+
+fn bench_short_queries(c: &mut Criterion) {
+    let queries = short_queries();
+    let mut group = c.benchmark_group("rrt-connect-short");
+    group.sample_size(30);
+    let mut i = 0u64;
+    group.bench_function("fresh-planner", |b| {
+        b.iter(|| {
+            i += 1;
+            let query = &queries[i as usize % queries.len()];
+            let mut planner = by_name("rrt-connect").expect("known planner");
+            query.run(planner.as_mut(), run_seed(0, i % 100))
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_planners, bench_scenario_a, bench_short_queries);
 criterion_main!(benches);

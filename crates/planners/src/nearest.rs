@@ -100,8 +100,9 @@ pub(crate) struct NearestIndex {
     forest: KdForest,
 }
 
-/// Points the arrays hold before their first reallocation.
-const INITIAL_CAPACITY: usize = 512;
+/// Points the arrays hold before their first reallocation (as the tree's:
+/// small first allocations, see `tree.rs`).
+const INITIAL_CAPACITY: usize = 64;
 
 /// Points per block of the linear scan (a multiple of the SIMD width).
 const LANES: usize = 8;
@@ -165,8 +166,8 @@ impl NearestIndex {
         self.bbox = (isize::MAX, isize::MIN, isize::MAX, isize::MIN);
         self.xs.clear();
         self.ys.clear();
-        self.xs.reserve(LINEAR_MAX);
-        self.ys.reserve(LINEAR_MAX);
+        self.xs.reserve(INITIAL_CAPACITY);
+        self.ys.reserve(INITIAL_CAPACITY);
         self.occupied = 0;
         self.crowded = false;
         self.forest.clear();

@@ -135,7 +135,7 @@ def test_bench_records_are_ordered_and_summarize() -> None:
 
 def test_grid_planners_are_listed_and_benchmarked_by_name() -> None:
     names = indoorsim.planners()
-    assert names[-4:] == ["a-star", "theta-star", "d-star-lite", "informed-rrt-star"]
+    assert names[-5:] == ["a-star", "theta-star", "d-star-lite", "informed-rrt-star", "bit-star"]
     records = indoorsim.bench("B", ["a-star", "d-star-lite"], runs=1, seed=1)
     assert [r["planner"] for r in records] == ["a-star", "d-star-lite"]
     assert all(r["status"] == "reached" and r["collisions"] == 0 for r in records)
@@ -432,3 +432,11 @@ def test_sensor_noise_is_reproducible_and_adds_no_record_keys() -> None:
     noisy = untimed(indoorsim.run(b, "rrt-connect", seed=3).metrics)
     assert noisy == untimed(indoorsim.run(b, "rrt-connect", seed=3).metrics)
     assert set(noisy) == set(untimed(exact)), "noise adds no record keys"
+
+
+def test_bit_star_runs_by_name_with_its_own_parameters() -> None:
+    result = indoorsim.run("B", planner="bit-star", seed=3, params={"refine_samples": 200})
+    assert result.metrics["status"] == "reached"
+    assert result.metrics["planner"] == "bit-star"
+    with pytest.raises(ValueError, match="goal_bias"):
+        indoorsim.run("B", planner="bit-star", params={"goal_bias": 0.1})
