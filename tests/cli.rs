@@ -697,6 +697,11 @@ fn planners_and_scenarios_list_and_show() {
     for needle in ["refine_samples", "1000", "samples", "goal_bias", "0.05", "[0, 1]"] {
         assert!(out.contains(needle), "planners --show lacks {needle}: {out}");
     }
+    let out = stdout(&run(&["planners", "--show", "bit-star"]));
+    for needle in ["refine_samples", "5000", "rewire_factor", "Batch Informed Trees"] {
+        assert!(out.contains(needle), "planners --show bit-star lacks {needle}: {out}");
+    }
+    assert!(!out.contains("goal_bias"), "BIT* has no goal bias: {out}");
     let out = stdout(&run(&["scenarios"]));
     assert!(out.lines().any(|l| l.starts_with("B ") && l.contains("static")));
     assert!(out.lines().any(|l| l.starts_with("corridor-people") && l.contains("moving obstacles")));

@@ -9,9 +9,13 @@ use indoorsim_core::Real;
 use serde::{Deserialize, Serialize};
 
 use super::{
-    GOAL_BIAS_DOC, ParamKind, ParamSpec, ParamValue, Params, REFINE_DOC, REWIRE_DOC, RrtStarParams, count, real,
-    rgg_radius,
+    GOAL_BIAS_DOC, ParamKind, ParamSpec, ParamValue, Params, REFINE_DOC, RrtStarParams, count, real, rgg_radius,
 };
+
+/// The radius rule of the informed planners: RRT\*'s, with the informed
+/// ellipse's area as μ once it is the smaller.
+const INFORMED_REWIRE_DOC: &str = "γ = rewire_factor × γ*, γ* = sqrt(2 (1 + 1/d) μ/ζ_d) with μ = the bounds' area, or the \
+     informed ellipse's once smaller (OMPL's pruned measure)";
 
 /// Parameters of Informed RRT\*: RRT\*'s set, with 5,000 refinement samples
 /// by default.
@@ -84,7 +88,7 @@ impl Params for InformedRrtStarParams {
             name: "rewire_factor",
             kind: ParamKind::Factor,
             unit: "",
-            doc: REWIRE_DOC,
+            doc: INFORMED_REWIRE_DOC,
             get: |p| ParamValue::Real(p.rewire_factor),
             set: |p, v| p.rewire_factor = real(v),
         },
@@ -153,7 +157,7 @@ impl Params for BitStarParams {
             name: "rewire_factor",
             kind: ParamKind::Factor,
             unit: "",
-            doc: REWIRE_DOC,
+            doc: INFORMED_REWIRE_DOC,
             get: |p| ParamValue::Real(p.rewire_factor),
             set: |p, v| p.rewire_factor = real(v),
         },
