@@ -136,7 +136,7 @@ def test_bench_records_are_ordered_and_summarize() -> None:
 
 def test_grid_planners_are_listed_and_benchmarked_by_name() -> None:
     names = indoorsim.planners()
-    assert names[-4:] == ["a-star", "theta-star", "d-star-lite", "informed-rrt-star"]
+    assert names[-5:] == ["a-star", "theta-star", "d-star-lite", "informed-rrt-star", "bit-star"]
     records = indoorsim.bench("B", ["a-star", "d-star-lite"], runs=1, seed=1)
     assert [r["planner"] for r in records] == ["a-star", "d-star-lite"]
     assert all(r["status"] == "reached" and r["collisions"] == 0 for r in records)
@@ -452,3 +452,11 @@ def test_a_preset_fills_the_keys_a_scenario_leaves_unset(tmp_path: Path) -> None
     message = 'preset: expected one of "seed" | "realistic", got "noisy"'
     with pytest.raises(ValueError, match=re.escape(message)):
         indoorsim.scenario("B", preset="noisy")
+
+
+def test_bit_star_runs_by_name_with_its_own_parameters() -> None:
+    result = indoorsim.run("B", planner="bit-star", seed=3, params={"refine_samples": 200})
+    assert result.metrics["status"] == "reached"
+    assert result.metrics["planner"] == "bit-star"
+    with pytest.raises(ValueError, match="goal_bias"):
+        indoorsim.run("B", planner="bit-star", params={"goal_bias": 0.1})
