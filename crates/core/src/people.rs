@@ -3,27 +3,32 @@
 //!
 //! Unlike the scripted [`crate::MovingObstacle`]s, which are closed-form in
 //! time, people are a stateful simulation: a [`Crowd`] advances them in
-//! fixed steps of [`STEP_S`] seconds with the social force model of
-//! Helbing & Molnár (1995) ([`SocialForce`]), integrated semi-implicitly
+//! fixed steps of [`STEP_S`] seconds with the social force model
+//! (Helbing & Molnár 1995) in the form and with the parameters of Helbing,
+//! Farkas & Vicsek (2000) ([`SocialForce`]), integrated semi-implicitly
 //! (velocity first, then position with the new velocity), so within one
 //! step every person moves in a straight line at constant velocity. The
 //! collision judge uses that: robot disc against person disc with linear
 //! relative motion is a quadratic ([`Crowd::advance_along`]).
 //!
-//! [`People`] is what does not change during a mission (the persons as the
-//! scenario gives them, the model, the indexed walls); a [`Crowd`] is one
-//! mission's people, seeded by the people's own random stream.
+//! [`People`] is what does not change during a mission (the persons and
+//! the [`FlowSpec`]s as the scenario gives them, the model, the indexed
+//! walls); a [`Crowd`] is one mission's people, seeded by the people's own
+//! random stream.
 //!
 //! The sensor sees people as movers ([`crate::MoverState`] discs whose ids
 //! follow the scripted movers'), so they never enter the static local map;
 //! what a planner knows of them is their position and velocity when seen.
 
 pub mod crowd;
+pub mod flow;
+mod neighbours;
 pub mod social;
 pub mod social_force;
 pub mod walls;
 
 pub use crowd::Crowd;
+pub use flow::{Area, FlowSpec};
 pub use social::SocialTally;
 pub use social_force::{Body, SocialForce};
 pub use walls::WallField;
@@ -111,8 +116,11 @@ pub struct PersonSpec {
 #[derive(Debug, Clone, PartialEq)]
 pub struct People {
     persons: Vec<PersonSpec>,
+    flows: Vec<FlowSpec>,
     model: SocialForce,
     walls: WallField,
+    /// Radius of the widest person or flow, cells.
+    widest: Real,
     metres_per_cell: Real,
     first_id: usize,
     personal_space: Real,
@@ -179,7 +187,54 @@ impl People {
         let model = SocialForce::new(metres_per_cell);
         let widest = persons.iter().map(|p| p.radius).fold(0.0, Real::max);
         let walls = WallField::new(grid, model.wall_cutoff + widest);
-        Ok(Self { persons, model, walls, metres_per_cell, first_id, personal_space, intimate_space })
+        Ok(Self {
+            persons,
+            flows: Vec::new(),
+            model,
+            walls,
+            widest,
+            metres_per_cell,
+            first_id,
+            personal_space,
+            intimate_space,
+        })
+    }
+
+    /// These people with `flows` spawning more on `grid` (the grid of
+    /// [`People::new`]). Errors name the field as `flows[i].…`.
+    ///
+    /// ```
+    /// use indoorsim_core::people::{Area, DesiredSpeed, FlowSpec, People};
+    /// use indoorsim_core::{OccupancyGrid, Point};
+    /// let grid = OccupancyGrid::new_free(10, 10);
+    /// let area = Area { min: Point::new(1.0, 1.0), max: Point::new(3.0, 3.0) };
+    /// let flow = FlowSpec { rate_per_min: 6.0, spawn: area, destination: area, radius: 0.5,
+    ///     speed: DesiredSpeed::Random, ignores_robot: false, phase_s: 0.0 };
+    /// let people = People::new(&grid, Vec::new(), None, 0).unwrap().with_flows(&grid, vec![flow]).unwrap();
+    /// assert!(!people.is_empty());
+    /// ```
+    pub fn with_flows<O: Occupancy + ?Sized>(mut self, grid: &O, flows: Vec<FlowSpec>) -> Result<Self, CoreError> {
+        for (i, flow) in flows.iter().enumerate() {
+            flow.validate(i)?;
+        }
+        let widest = flows.iter().map(|f| f.radius).fold(self.widest, Real::max);
+        if widest > self.widest {
+            self.walls = WallField::new(grid, self.model.wall_cutoff + widest);
+            self.widest = widest;
+        }
+        self.flows = flows;
+        Ok(self)
+    }
+
+    /// The flows, in scenario order.
+    pub fn flows(&self) -> &[FlowSpec] {
+        &self.flows
+    }
+
+    /// How far apart (cells, centre to centre) two people can act on each
+    /// other: the interaction radius plus two of the widest radii.
+    pub fn reach(&self) -> Real {
+        self.model.person_cutoff + 2.0 * self.widest
     }
 
     /// The persons, in scenario order.
@@ -217,9 +272,9 @@ impl People {
         self.first_id
     }
 
-    /// Whether there is no person at all.
+    /// Whether there is no person and no flow at all.
     pub fn is_empty(&self) -> bool {
-        self.persons.is_empty()
+        self.persons.is_empty() && self.flows.is_empty()
     }
 
     /// A desired speed in cells/s: `speed` itself, or a draw from `rng` for

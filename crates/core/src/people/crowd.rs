@@ -1,8 +1,13 @@
 //! One mission's people: their state, one social-force step, and the exact
 //! robot–person contact along a motion command.
 
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use super::flow::{FlowClock, SPAWN_TRIES};
+use super::neighbours::CellList;
 use super::social::Relative;
-use super::{Body, People, STEP_S, SocialTally, WalkMode};
+use super::{Body, People, PersonSpec, STEP_S, SocialTally, WalkMode};
 use crate::collision_judge::disc_entry;
 use crate::kinematics::MotionSegment;
 use crate::math::{Point, Real, Vector};
@@ -28,6 +33,30 @@ struct Walker {
 }
 
 impl Walker {
+    /// Person `id` of `spec` at its first waypoint, walking toward the next
+    /// at `desired_speed`.
+    fn new(id: usize, spec: &PersonSpec, desired_speed: Real) -> Self {
+        let mut walker = Walker {
+            id,
+            radius: spec.radius,
+            desired_speed,
+            ignores_robot: spec.ignores_robot,
+            waypoints: spec.waypoints.clone(),
+            mode: spec.mode,
+            target: usize::from(spec.waypoints.len() > 1),
+            forward: true,
+            position: spec.waypoints[0],
+            velocity: Vector::zeros(),
+        };
+        walker.velocity = walker.heading() * walker.desired_speed;
+        walker
+    }
+
+    /// This walker as a body others avoid.
+    fn body(&self) -> Body {
+        Body { position: self.position, velocity: self.velocity, radius: self.radius }
+    }
+
     /// Unit direction toward the target (zero once there).
     fn heading(&self) -> Vector {
         let to = self.waypoints[self.target] - self.position;
@@ -93,47 +122,63 @@ impl Walker {
 #[derive(Debug, Clone)]
 pub struct Crowd<'p> {
     people: &'p People,
-    steps: u64,
+    /// Steps since time 0 (negative while flows warm up).
+    steps: i64,
     walkers: Vec<Walker>,
     accelerations: Vec<Vector>,
     social: SocialTally,
     relative: Vec<Relative>,
+    /// The people near each other, rebuilt every step.
+    cells: CellList,
+    /// Per flow, when it spawns next.
+    clocks: Vec<FlowClock>,
+    /// The flows' stream (seeded from the people's stream; `None` without flows).
+    flow_rng: Option<ChaCha8Rng>,
+    /// Mover id of the next spawned person.
+    next_id: usize,
 }
 
 impl<'p> Crowd<'p> {
     /// The people of `people` at time 0, on their first waypoints and
     /// walking toward the next at their desired speed (drawn from `rng`
     /// where random); their first step already reacts to `robot`.
+    ///
+    /// With flows, a stream seeded from `rng` (after the persons' speeds)
+    /// draws every spawn, and a flow with a `phase_s` head start has been
+    /// running since `−phase_s` (the crowd steps from there with the robot
+    /// standing at `robot`); the persons join at time 0.
     pub fn new(people: &'p People, robot: Option<Body>, rng: &mut dyn rand::Rng) -> Self {
-        let walkers = people
+        let first_id = people.first_id();
+        let walkers: Vec<Walker> = people
             .persons()
             .iter()
             .enumerate()
-            .map(|(i, spec)| {
-                let mut walker = Walker {
-                    id: people.first_id() + i,
-                    radius: spec.radius,
-                    desired_speed: people.draw_speed(spec.speed, rng),
-                    ignores_robot: spec.ignores_robot,
-                    waypoints: spec.waypoints.clone(),
-                    mode: spec.mode,
-                    target: usize::from(spec.waypoints.len() > 1),
-                    forward: true,
-                    position: spec.waypoints[0],
-                    velocity: Vector::zeros(),
-                };
-                walker.velocity = walker.heading() * walker.desired_speed;
-                walker
-            })
+            .map(|(i, spec)| Walker::new(first_id + i, spec, people.draw_speed(spec.speed, rng)))
             .collect();
+        let mut flow_rng = (!people.flows().is_empty()).then(|| ChaCha8Rng::seed_from_u64(rng.next_u64()));
+        let clocks = match &mut flow_rng {
+            Some(flow_rng) => people.flows().iter().map(|f| FlowClock::new(f, flow_rng)).collect(),
+            None => Vec::new(),
+        };
+        let warmup_s = people.flows().iter().map(|f| f.phase_s).fold(0.0, Real::max);
         let mut crowd = Self {
             people,
-            steps: 0,
-            walkers,
+            steps: -((warmup_s / STEP_S).ceil() as i64),
+            walkers: Vec::new(),
             accelerations: Vec::new(),
             social: SocialTally::new(),
             relative: Vec::new(),
+            cells: CellList::default(),
+            clocks,
+            flow_rng,
+            next_id: first_id + walkers.len(),
         };
+        crowd.spawn_due(robot);
+        while crowd.steps < 0 {
+            crowd.update_velocities(robot);
+            crowd.advance(robot);
+        }
+        crowd.walkers.splice(0..0, walkers);
         crowd.update_velocities(robot);
         crowd
     }
@@ -141,6 +186,36 @@ impl<'p> Crowd<'p> {
     /// The crowd's time: the start of the current step, seconds.
     pub fn time_s(&self) -> Real {
         self.steps as Real * STEP_S
+    }
+
+    /// Spawns the people of every flow whose spawn is due at the crowd's
+    /// time (each on a free spot, see [`super::flow`]), with the robot at `robot`.
+    fn spawn_due(&mut self, robot: Option<Body>) {
+        let Some(rng) = &mut self.flow_rng else { return };
+        let (people, now) = (self.people, self.steps as Real * STEP_S);
+        for (flow, clock) in people.flows().iter().zip(&mut self.clocks) {
+            while clock.next_s <= now {
+                let free = |p: Point, walkers: &[Walker]| {
+                    people.walls().disc_clear(p, flow.radius)
+                        && robot.is_none_or(|b| (b.position - p).norm() > b.radius + flow.radius)
+                        && walkers.iter().all(|w| (w.position - p).norm() > w.radius + flow.radius)
+                };
+                let Some(at) = (0..SPAWN_TRIES).map(|_| flow.spawn.sample(rng)).find(|&p| free(p, &self.walkers))
+                else {
+                    break;
+                };
+                let spec = PersonSpec {
+                    radius: flow.radius,
+                    waypoints: vec![at, flow.destination.sample(rng)],
+                    mode: WalkMode::Vanish,
+                    speed: flow.speed,
+                    ignores_robot: flow.ignores_robot,
+                };
+                self.walkers.push(Walker::new(self.next_id, &spec, people.draw_speed(flow.speed, rng)));
+                self.next_id += 1;
+                clock.spawned(flow, rng);
+            }
+        }
     }
 
     /// The social metrics accumulated by [`Crowd::advance_along`] so far.
@@ -175,16 +250,16 @@ impl<'p> Crowd<'p> {
     fn update_velocities(&mut self, robot: Option<Body>) {
         let model = self.people.model();
         let walls = self.people.walls();
+        self.cells.rebuild(self.people.reach(), self.walkers.iter().map(|w| w.position));
         self.accelerations.clear();
         for (a, walker) in self.walkers.iter().enumerate() {
-            let me = Body { position: walker.position, velocity: walker.velocity, radius: walker.radius };
+            let me = walker.body();
             let mut force = model.driving(walker.heading() * walker.desired_speed, walker.velocity);
-            for (b, other) in self.walkers.iter().enumerate() {
+            self.cells.near(walker.position, |b| {
                 if a != b {
-                    let body = Body { position: other.position, velocity: other.velocity, radius: other.radius };
-                    force += model.person_repulsion(&me, &body);
+                    force += model.person_repulsion(&me, &self.walkers[b].body());
                 }
-            }
+            });
             if let Some(robot) = robot
                 && !walker.ignores_robot
             {
@@ -204,12 +279,19 @@ impl<'p> Crowd<'p> {
     /// the end of a `vanish` walk leave, targets advance, and the next
     /// step's velocities follow from the forces (the robot at `robot`).
     pub fn step(&mut self, robot: Option<Body>) {
+        self.advance(robot);
+        self.update_velocities(robot);
+    }
+
+    /// The first half of a step: moves everyone, removes who vanished and
+    /// spawns who is due (the robot at `robot`).
+    fn advance(&mut self, robot: Option<Body>) {
         for walker in &mut self.walkers {
             walker.position += walker.velocity * STEP_S;
         }
         self.walkers.retain_mut(Walker::advance_target);
         self.steps += 1;
-        self.update_velocities(robot);
+        self.spawn_due(robot);
     }
 
     /// Advances the crowd along the robot's `segment` (turn in place or

@@ -53,7 +53,16 @@ pub struct SocialForce {
     pub max_speed_factor: Real,
     /// Walls farther than this (cells) do not repel.
     pub wall_cutoff: Real,
+    /// Pedestrians whose edges are farther apart than this (cells) do not
+    /// interact (see [`INTERACTION_RADIUS_M`]).
+    pub person_cutoff: Real,
 }
+
+/// Pedestrians farther apart than this (edge to edge, m) are not evaluated:
+/// their push is below `A e^(−5/B)`, under 0.1 m/s² up to `B` = 1.4 m (a
+/// relative speed of 1.5 m/s), so the interaction of a crowd is a few
+/// neighbours per person rather than all pairs.
+pub const INTERACTION_RADIUS_M: Real = 5.0;
 
 /// The published values in metres and seconds.
 pub mod paper {
@@ -119,6 +128,7 @@ impl SocialForce {
             wall_range,
             max_speed_factor: paper::MAX_SPEED_FACTOR,
             wall_cutoff: CUTOFF_RANGES * wall_range,
+            person_cutoff: INTERACTION_RADIUS_M / m,
         }
     }
 
@@ -136,7 +146,8 @@ impl SocialForce {
     /// The interaction (cells/s²) of `other` with the pedestrian `me`, with
     /// `d` measured edge to edge (the discs' radii off the centre distance,
     /// at least 0); zero when the two centres coincide, and cut where
-    /// `d > CUTOFF_RANGES · B` (below e⁻⁸ of `A`).
+    /// `d > CUTOFF_RANGES · B` (below e⁻⁸ of `A`) or beyond
+    /// [`SocialForce::person_cutoff`]. The angle `θ` comes from [`fast_atan2`].
     ///
     /// ```
     /// use indoorsim_core::{Point, Vector, people::{Body, SocialForce}};
@@ -158,6 +169,9 @@ impl SocialForce {
         }
         let u = away / centres;
         let d = (centres - (me.radius + other.radius) * m).max(0.0);
+        if d > self.person_cutoff * m {
+            return Vector::zeros();
+        }
         let velocity = me.velocity;
         let w = (other.velocity - velocity) * (self.lambda * m) + u;
         let w_len = w.norm();
@@ -166,7 +180,7 @@ impl SocialForce {
             return Vector::zeros();
         }
         let w_hat = w / w_len;
-        let theta = (u.x * w_hat.y - u.y * w_hat.x).atan2(u.dot(&w_hat));
+        let theta = fast_atan2(u.x * w_hat.y - u.y * w_hat.x, u.dot(&w_hat));
         let decay = -d / b;
         let slowing = (decay - (self.n_prime * b * theta).powi(2)).exp();
         let turning = (decay - (self.n * b * theta).powi(2)).exp();
@@ -210,9 +224,50 @@ impl SocialForce {
     }
 }
 
+/// `atan2(y, x)` within 1e-5 rad, from a minimax polynomial of `atan` on
+/// [−1, 1] (Abramowitz & Stegun 4.4.49's form): plain arithmetic, so the same
+/// bits on every platform, and several times cheaper than `libm`'s.
+///
+/// ```
+/// use indoorsim_core::people::social_force::fast_atan2;
+/// assert!((fast_atan2(1.0, -1.0) - 0.75 * std::f64::consts::PI).abs() < 1e-5);
+/// assert_eq!(fast_atan2(0.0, 0.0), 0.0);
+/// ```
+pub fn fast_atan2(y: Real, x: Real) -> Real {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let (ax, ay) = (x.abs(), y.abs());
+    if ax == 0.0 && ay == 0.0 {
+        return 0.0;
+    }
+    let a = ax.min(ay) / ax.max(ay);
+    let s = a * a;
+    let mut r = ((((-0.0117212 * s + 0.05265332) * s - 0.11643287) * s + 0.19354346) * s - 0.33262347) * s + 0.99997726;
+    r *= a;
+    if ay > ax {
+        r = FRAC_PI_2 - r;
+    }
+    if x < 0.0 {
+        r = PI - r;
+    }
+    if y < 0.0 { -r } else { r }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fast_atan2_is_within_1e_5_of_atan2() {
+        for i in 0..20_000 {
+            let angle = -3.2 + 6.4 * i as Real / 20_000.0;
+            for radius in [1e-6, 1.0, 7e5] {
+                let (y, x) = (radius * angle.sin(), radius * angle.cos());
+                assert!((fast_atan2(y, x) - y.atan2(x)).abs() < 1e-5, "{y} {x}");
+            }
+        }
+        assert_eq!(fast_atan2(0.0, -1.0), std::f64::consts::PI);
+        assert_eq!(fast_atan2(-2.0, 0.0), -std::f64::consts::FRAC_PI_2);
+    }
 
     #[test]
     fn person_repulsion_matches_a_hand_computation_off_axis() {
@@ -227,7 +282,7 @@ mod tests {
         let w = Vector::new(-2.0, 0.0) + u;
         let b = 0.35 * w.norm();
         let w_hat = w / w.norm();
-        let theta = w_hat.y.atan2(w_hat.x) - u.y.atan2(u.x);
+        let theta = fast_atan2(u.x * w_hat.y - u.y * w_hat.x, u.dot(&w_hat));
         let left = Vector::new(-w_hat.y, w_hat.x);
         let expected = 4.5
             * (w_hat * (-d / b - (3.0 * b * theta).powi(2)).exp()
@@ -253,6 +308,11 @@ mod tests {
         let far = Body { position: Point::new(400.0, 0.0), velocity: Vector::zeros(), radius: 2.5 };
         let me = Body { position: Point::origin(), velocity: Vector::zeros(), radius: 2.5 };
         assert_eq!(model.person_repulsion(&me, &far), Vector::zeros());
+        // Head-on at 2.6 m/s, so B ≈ 2.2 m, but beyond the 5 m radius.
+        let fast = Body { position: Point::new(55.5, 0.0), velocity: Vector::new(-26.0, 0.0), radius: 2.5 };
+        assert_eq!(model.person_repulsion(&me, &fast), Vector::zeros());
+        let near = Body { position: Point::new(54.5, 0.0), ..fast };
+        assert!(model.person_repulsion(&me, &near).x < 0.0);
         let wall = Point::new(model.wall_cutoff + 3.5, 0.0);
         assert_eq!(model.wall_repulsion(Point::origin(), 2.5, wall), Vector::zeros());
     }

@@ -105,6 +105,22 @@ impl WallField {
         }
         best.map(|(_, q)| q)
     }
+
+    /// Whether a disc of `radius` at `p` lies inside the map and clear of
+    /// every blocked square (for a `radius` within the field's cutoff).
+    ///
+    /// ```
+    /// use indoorsim_core::{OccupancyGrid, Point, people::WallField};
+    /// let walls = WallField::new(&OccupancyGrid::from_ascii("#.....\n......").unwrap(), 10.0);
+    /// assert!(walls.disc_clear(Point::new(3.0, 1.0), 0.9));
+    /// assert!(!walls.disc_clear(Point::new(1.5, 1.0), 0.9)); // touches the wall
+    /// assert!(!walls.disc_clear(Point::new(5.5, 1.0), 0.9)); // crosses the map's edge
+    /// ```
+    pub fn disc_clear(&self, p: Point, radius: Real) -> bool {
+        let (w, h) = (self.width as Real, self.height as Real);
+        let inside = p.x >= radius && p.y >= radius && p.x + radius <= w && p.y + radius <= h;
+        inside && self.nearest(p).is_none_or(|q| (p - q).norm() > radius)
+    }
 }
 
 #[cfg(test)]
