@@ -218,5 +218,31 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     building.save(&dir, "scenario_a")?;
     building.save(&dir, "scenario_b")?;
     corridor_people().save(&dir, "corridor_people")?;
+    lobby().save(&dir, "lobby_crowd")?;
     Ok(())
+}
+
+/// The entrance hall of `lobby-crowd`, 600 × 300 cells: three doors in the
+/// north wall and three in the south wall, through which flows of people
+/// cross the hall (and the robot's west–east route); a reception desk by
+/// the west wall and two pillars, off the route.
+fn lobby() -> Canvas {
+    let mut c = Canvas::new(600, 300, false);
+    c.wall_h(0, 0, 600);
+    c.wall_h(296, 0, 600);
+    c.wall_v(0, 0, 300);
+    c.wall_v(596, 0, 300);
+    for (name, x0) in [("north-1", 150), ("north-2", 280), ("north-3", 410)] {
+        c.door_h(name, 0, x0, x0 + 40);
+    }
+    for (name, x0) in [("south-1", 190), ("south-2", 320), ("south-3", 450)] {
+        c.door_h(name, 296, x0, x0 + 40);
+    }
+    // The doors lead outside: a strip of wall beyond each keeps the map closed.
+    c.block(rect(0, 0, 600, 1));
+    c.block(rect(0, 299, 600, 300));
+    c.block(rect(20, 40, 60, 100)); // reception desk
+    c.block(rect(240, 60, 252, 72)); // pillar
+    c.block(rect(360, 228, 372, 240)); // pillar
+    c
 }

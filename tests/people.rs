@@ -121,3 +121,137 @@ fn records_among_people_are_identical_on_1_and_2_threads() {
     assert_eq!(one, runs(2));
     assert!(one.iter().all(|r| r.personal_space_time_s.is_some()), "social metrics with people");
 }
+
+/// The runs of `planners` on built-in `name`, `runs` each from base seed 0
+/// (as `indoorsim bench --scenario NAME --runs RUNS`), on 2 threads.
+fn bench_builtin(name: &str, planners: &[&str], runs: u64) -> Vec<indoorsim_sim::RunMetrics> {
+    use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, run_bench};
+    let prepared = PreparedScenario::load_builtin(name).unwrap();
+    let spec = BenchSpec {
+        scenarios: vec![&prepared],
+        planners: planners.iter().map(|n| BenchPlanner::Registry(PlannerChoice::named(n))).collect(),
+        runs,
+        base_seed: 0,
+    };
+    run_bench(&spec, &BenchOptions::new(2)).unwrap().output.runs
+}
+
+#[test]
+fn issue_15_lobby_crowd_rrt_dynamic_copes_where_rrt_collides() {
+    let runs = bench_builtin("lobby-crowd", &["rrt", "rrt-dynamic"], 100);
+    let of = |name: &str| runs.iter().filter(move |r| r.planner == name).collect::<Vec<_>>();
+    let (rrt, dynamic) = (of("rrt"), of("rrt-dynamic"));
+    assert_eq!((rrt.len(), dynamic.len()), (100, 100));
+    let count = |rs: &[&indoorsim_sim::RunMetrics], status| rs.iter().filter(|r| r.status == status).count();
+    let reached = count(&dynamic, RunStatus::Reached);
+    assert!(reached >= 85, "rrt-dynamic reached the goal in {reached} of 100");
+    let dynamic_hits = count(&dynamic, RunStatus::Collision);
+    assert!(dynamic_hits <= 5, "rrt-dynamic collided in {dynamic_hits} of 100");
+    let rrt_hits = count(&rrt, RunStatus::Collision);
+    assert!(rrt_hits >= 20, "rrt collided in only {rrt_hits} of 100: the scenario tests nothing");
+    assert!(
+        rrt.iter()
+            .chain(&dynamic)
+            .all(|r| r.status != RunStatus::Collision || r.collision_with == Some(CollisionKind::Person))
+    );
+    // Paired by seed (run index): rrt-dynamic spends less time in people's personal space.
+    let differences: Vec<f64> = rrt
+        .iter()
+        .zip(&dynamic)
+        .map(|(a, b)| {
+            assert_eq!(a.seed, b.seed, "pairs share the seed");
+            b.personal_space_time_s.unwrap() - a.personal_space_time_s.unwrap()
+        })
+        .collect();
+    let mean = differences.iter().sum::<f64>() / differences.len() as f64;
+    assert!(mean < 0.0, "mean paired difference of personal_space_time_s {mean} s");
+    // Every mission among people lasts over a minute of simulated time unless it ends early.
+    assert!(dynamic.iter().filter(|r| r.status == RunStatus::Reached).all(|r| r.mission_time_s >= 60.0));
+}
+
+#[test]
+fn issue_15_lobby_crowd_holds_15_to_25_people_and_replays() {
+    use indoorsim_core::people::Crowd;
+    use rand::SeedableRng;
+    let prepared = PreparedScenario::load_builtin("lobby-crowd").unwrap();
+    let people = prepared.world().people().expect("lobby-crowd has people");
+    assert_eq!((people.persons().len(), people.flows().len()), (0, 3));
+    let mut counts = Vec::new();
+    let mut first = None;
+    for seed in 0..5u64 {
+        let mut crowd = Crowd::new(people, None, &mut rand_chacha::ChaCha8Rng::seed_from_u64(seed));
+        for step in 0..1200 {
+            if step % 10 == 0 {
+                counts.push(crowd.len());
+            }
+            crowd.step(None);
+        }
+        let mut states = Vec::new();
+        crowd.movers_at(crowd.time_s(), &mut states);
+        let mut again = Crowd::new(people, None, &mut rand_chacha::ChaCha8Rng::seed_from_u64(seed));
+        (0..1200).for_each(|_| again.step(None));
+        let mut replayed = Vec::new();
+        again.movers_at(again.time_s(), &mut replayed);
+        assert_eq!(states, replayed, "seed {seed}: the flows replay");
+        first.get_or_insert(states);
+    }
+    counts.sort_unstable();
+    let median = counts[counts.len() / 2];
+    let mean = counts.iter().sum::<usize>() as f64 / counts.len() as f64;
+    assert!((15..=25).contains(&median) && (15.0..=25.0).contains(&mean), "median {median}, mean {mean}");
+    assert!(counts[counts.len() / 20] >= 10 && counts[counts.len() * 19 / 20] <= 30, "{counts:?}");
+}
+
+#[test]
+fn issue_15_lobby_crowd_records_are_identical_on_1_and_2_threads() {
+    use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, RunMetrics, run_bench};
+    let prepared = PreparedScenario::load_builtin("lobby-crowd").unwrap();
+    let spec = BenchSpec {
+        scenarios: vec![&prepared],
+        planners: ["rrt-connect", "rrt-dynamic"].map(|n| BenchPlanner::Registry(PlannerChoice::named(n))).into(),
+        runs: 6,
+        base_seed: 15,
+    };
+    let mask = |r: &RunMetrics| {
+        let mut r = r.clone();
+        (r.planning_time_s, r.map_update_time_s, r.wall_time_s) = (0.0, 0.0, 0.0);
+        r
+    };
+    let runs = |threads| -> Vec<RunMetrics> {
+        run_bench(&spec, &BenchOptions::new(threads)).unwrap().output.runs.iter().map(mask).collect()
+    };
+    let one = runs(1);
+    assert_eq!(one, runs(2));
+    // Replay by seed: run i alone gives its bench record.
+    let alone = prepared.run(&PlannerChoice::named("rrt-dynamic"), 2, one[8].seed, &mut NoObserver).unwrap();
+    assert_eq!(mask(&alone), one[8]);
+}
+
+#[test]
+fn issue_15_office_people_walk_between_the_rooms_of_scenario_a() {
+    use indoorsim_core::Occupancy;
+    use indoorsim_core::people::Crowd;
+    use rand::SeedableRng;
+    let prepared = PreparedScenario::load_builtin("office-people").unwrap();
+    let a = PreparedScenario::load_builtin("A").unwrap();
+    assert_eq!(prepared.world().grid(), a.world().grid(), "scenario A's building");
+    assert_eq!((prepared.scenario().start, prepared.scenario().goal), (a.scenario().start, a.scenario().goal));
+    let people = prepared.world().people().unwrap();
+    assert_eq!(people.persons().len(), 8);
+    // Two minutes of walking: nobody's centre ever enters a wall.
+    let grid = prepared.world().grid();
+    let mut crowd = Crowd::new(people, None, &mut rand_chacha::ChaCha8Rng::seed_from_u64(3));
+    let mut states = Vec::new();
+    for _ in 0..2400 {
+        crowd.step(None);
+        states.clear();
+        crowd.movers_at(crowd.time_s(), &mut states);
+        assert_eq!(states.len(), 8);
+        for s in &states {
+            assert!(!grid.is_blocked(s.center.x as usize, s.center.y as usize), "a person in a wall at {:?}", s.center);
+        }
+    }
+    let runs = bench_builtin("office-people", &["rrt-dynamic"], 20);
+    let reached = runs.iter().filter(|r| r.status == RunStatus::Reached).count();
+    assert!(reached >= 14, "rrt-dynamic reached the goal in {reached} of 20");
+}

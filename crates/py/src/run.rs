@@ -170,7 +170,9 @@ pub struct RunResult {
     local_map: Py<PyAny>,
     /// The mission's trace, the document ``indoorsim run --trace`` writes
     /// (inputs, record, timed poses, routes with their times, sensing poses,
-    /// outcome; ``docs/json-schema.md``) as a dict; ``None`` unless ``trace=True``.
+    /// outcome and, among people, ``people``: every person's ``id``, ``x``,
+    /// ``y`` and ``radius`` at each scan; ``docs/json-schema.md``) as a dict;
+    /// ``None`` unless ``trace=True``.
     #[pyo3(get)]
     trace: Option<Py<PyAny>>,
 }

@@ -367,6 +367,18 @@ impl PyScenario {
         self.scenario().movers.len()
     }
 
+    /// Number of ``[[people]]`` (people moved by the social force model).
+    #[getter]
+    fn people(&self) -> usize {
+        self.scenario().people.len()
+    }
+
+    /// Number of ``[[flows]]`` (spawning people at a rate).
+    #[getter]
+    fn flows(&self) -> usize {
+        self.scenario().flows.len()
+    }
+
     /// The scenario's map (a copy of the ground truth).
     #[getter]
     fn get_map(&self) -> Map {

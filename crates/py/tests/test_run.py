@@ -432,3 +432,25 @@ def test_sensor_noise_is_reproducible_and_adds_no_record_keys() -> None:
     noisy = untimed(indoorsim.run(b, "rrt-connect", seed=3).metrics)
     assert noisy == untimed(indoorsim.run(b, "rrt-connect", seed=3).metrics)
     assert set(noisy) == set(untimed(exact)), "noise adds no record keys"
+
+
+def test_issue_15_traces_among_people_hold_their_positions_per_scan(tmp_path: Path) -> None:
+    lobby = indoorsim.scenario("lobby-crowd")
+    assert (lobby.people, lobby.flows, lobby.movers) == (0, 3, 0)
+    assert indoorsim.scenario("office-people").people == 8
+    result = indoorsim.run(lobby, planner="rrt-connect", seed=2, trace=True)
+    trace = result.trace
+    assert trace is not None
+    people = trace["people"]
+    assert len(people) == len(trace["sensing"]), "one snapshot per scan"
+    assert [p["t_s"] for p in people] == [s["t_s"] for s in trace["sensing"]]
+    assert all(10 <= len(p["people"]) <= 40 for p in people), [len(p["people"]) for p in people]
+    first = people[0]["people"][0]
+    assert set(first) == {"id", "x", "y", "radius"}
+    assert result.metrics["personal_space_time_s"] is not None
+    # A replay by seed walks the same people.
+    again = indoorsim.run(lobby, planner="rrt-connect", seed=2, trace=True).trace
+    assert again is not None and again["people"] == people
+    # No people, no key (the seed mode's traces stay as they were).
+    plain = indoorsim.run("A", planner="rrt", seed=1, trace=True).trace
+    assert plain is not None and "people" not in plain

@@ -75,5 +75,6 @@ pub use scenario::{
 pub use seed::{StreamId, derive_seed, run_seed, stream_rng};
 pub use summary::{BenchSummary, MetricStats, SummaryBuilder, summarize};
 pub use trace::{
-    TimedPose, Trace, TraceDocument, TraceObserver, TracedOutcome, TracedRoute, TracedStop, trace_mission,
+    TimedPose, Trace, TraceDocument, TraceObserver, TracedOutcome, TracedPeople, TracedPerson, TracedRoute, TracedStop,
+    trace_mission,
 };

@@ -337,7 +337,9 @@ impl<'w> Mission<'w> {
     fn sense(&mut self, observer: &mut dyn MissionObserver) -> MissionState {
         self.world.movers_at(self.time_s, &mut self.movers_now);
         if let Some(crowd) = &self.crowd {
+            let scripted = self.movers_now.len();
             crowd.movers_at(self.time_s, &mut self.movers_now);
+            observer.on_event(&MissionEvent::People { time_s: self.time_s, people: &self.movers_now[scripted..] });
         }
         self.sensor.sweep(self.pose, &self.movers_now, &mut self.scan);
         if let Some(rng) = &mut self.noise_rng

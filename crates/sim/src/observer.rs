@@ -53,6 +53,14 @@ pub enum MissionEvent<'a> {
         /// Where the robot stopped, cells.
         position: Point,
     },
+    /// Where the people were when the robot sensed (only with people;
+    /// reported just before that scan's [`MissionEvent::Sensed`]).
+    People {
+        /// Simulated time, seconds.
+        time_s: Real,
+        /// Every person in the world then, as disc movers (centre, velocity, radius; cells).
+        people: &'a [indoorsim_core::MoverState],
+    },
     /// The mission ended.
     Finished {
         /// How it ended.

@@ -27,6 +27,7 @@ mod gif;
 mod layers;
 mod mask;
 mod mission_picture;
+mod people;
 mod recorder;
 
 use image::{Rgb, RgbImage};
@@ -66,6 +67,8 @@ pub const TRAJECTORY_COLOUR: Rgb<u8> = Rgb([0, 150, 40]);
 pub const ROBOT_COLOUR: Rgb<u8> = Rgb([255, 130, 0]);
 /// Moving obstacles and their paths.
 pub const MOVER_COLOUR: Rgb<u8> = Rgb([150, 60, 200]);
+/// People (SPEC §13) and their trails.
+pub const PERSON_COLOUR: Rgb<u8> = Rgb([215, 40, 120]);
 /// The start position.
 pub const START_COLOUR: Rgb<u8> = Rgb([255, 0, 0]);
 /// The goal position.
@@ -123,6 +126,9 @@ pub struct MissionScene<'a> {
     pub beams: Option<&'a Beams>,
     /// The moving obstacles of the world (drawn at [`MissionScene::time_s`]).
     pub movers: &'a [MovingObstacle],
+    /// The people the trace recorded at each scan (drawn as of
+    /// [`MissionScene::time_s`] with a short trail; empty without people).
+    pub people: &'a [crate::trace::TracedPeople],
     /// Start position, cells.
     pub start: Point,
     /// Goal position, cells.
@@ -178,7 +184,7 @@ pub fn render_mission(scene: &MissionScene<'_>, scale: Real) -> Result<RgbImage,
 /// let local = LocalMap::new(4, 3, 0.5).unwrap();
 /// let scene = MissionScene {
 ///     global: &global, local_map: &local, poses: &[], routes: &[], tree: None, beams: None,
-///     movers: &[], start: Point::new(0.5, 0.5), goal: Point::new(3.5, 2.5), robot_radius: 0.5, time_s: 0.0,
+///     movers: &[], people: &[], start: Point::new(0.5, 0.5), goal: Point::new(3.5, 2.5), robot_radius: 0.5, time_s: 0.0,
 /// };
 /// let image = render_picture(&scene, 100.0, "a caption").unwrap();
 /// assert_eq!(image.dimensions(), (400, 300 + footer_height(400, "a caption", &scene).unwrap()));

@@ -142,8 +142,11 @@ impl PreparedScenario {
             .collect::<Result<Vec<_>, _>>()?;
         let resolution = grid.georef().map(|g| g.resolution);
         // The walls are indexed for people only where there are any.
-        let people = (!scenario.people.is_empty())
-            .then(|| indoorsim_core::people::People::new(&grid, scenario.people.clone(), resolution, movers.len()))
+        let people = (!scenario.people.is_empty() || !scenario.flows.is_empty())
+            .then(|| {
+                indoorsim_core::people::People::new(&grid, scenario.people.clone(), resolution, movers.len())?
+                    .with_flows(&grid, scenario.flows.clone())
+            })
             .transpose()?;
         let robot = &scenario.robot;
         let config = MissionConfig {

@@ -60,6 +60,13 @@
 //! | `people[i].path` | cells `[[x, y], …]` | *required* | 1 to 1000 points of 2 coordinates, finite, ≥ 0 | |
 //! | `people[i].mode` | | `"loop"` | `"loop"`, `"ping-pong"`, `"vanish"` | |
 //! | `people[i].ignores_robot` | | false | true, false | |
+//! | `flows` | | none | at most 256 | |
+//! | `flows[i].rate_per_min` | spawns per minute (Poisson) | *required* | in (0, 600] | |
+//! | `flows[i].spawn`, `destination` | cells `[x_min, y_min, x_max, y_max]` | *required* | finite, ≥ 0, min ≤ max, inside the map | |
+//! | `flows[i].radius` | cells | 0.25 m, or 3.0 without a resolution | in (0, 1e7] | yes |
+//! | `flows[i].speed` | cells/s, or `"random"` | 1.3 m/s, or 15.0 without a resolution | in (0, 1e6]; `"random"` as for people | yes |
+//! | `flows[i].ignores_robot` | | false | true, false | |
+//! | `flows[i].phase` | s the flow has run at t = 0 | 0.0 | in [0, 600] | |
 //!
 //! The ranges are one table, [`bounds::BOUNDS`]: physical plausibility plus
 //! bounded work (a mission's work is at most `limits.max_steps` times a
@@ -108,7 +115,8 @@ use serde::{Deserialize, Serialize};
 pub use builtin::{BuiltinScenario, ScenarioRegistry, builtin_scenarios};
 pub use placement::{BEAM_RESOLVED_RANGE, ScenarioWarning};
 pub use raw::{
-    LimitsConfig, MoverConfig, PersonConfig, PlannerConfig, RobotConfig, ScenarioConfig, SensorConfig, SpeedValue,
+    FlowConfig, LimitsConfig, MoverConfig, PersonConfig, PlannerConfig, RobotConfig, ScenarioConfig, SensorConfig,
+    SpeedValue,
 };
 pub use render::fnv1a64;
 
@@ -441,6 +449,8 @@ pub struct Scenario {
     pub movers: Vec<MoverSpec>,
     /// People moved by the social force model (empty without people).
     pub people: Vec<indoorsim_core::people::PersonSpec>,
+    /// Flows spawning people (empty without flows).
+    pub flows: Vec<indoorsim_core::people::FlowSpec>,
     lines: PlacementLines,
 }
 

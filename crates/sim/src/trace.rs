@@ -94,6 +94,32 @@ pub struct Trace {
     pub stops: Vec<TracedStop>,
     /// How the mission ended (`None` until it has).
     pub outcome: Option<TracedOutcome>,
+    /// Where the people were at every scan, in order (only with people;
+    /// the key is left out otherwise).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub people: Vec<TracedPeople>,
+}
+
+/// The people in the world at one scan.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TracedPeople {
+    /// Simulated time, seconds.
+    pub t_s: Real,
+    /// Every person then, in the crowd's order.
+    pub people: Vec<TracedPerson>,
+}
+
+/// One person at one moment.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TracedPerson {
+    /// Mover id (after the scripted movers'; spawned people get new ids).
+    pub id: usize,
+    /// Column-axis centre, cells.
+    pub x: Real,
+    /// Row-axis centre (down), cells.
+    pub y: Real,
+    /// Radius, cells.
+    pub radius: Real,
 }
 
 impl Trace {
@@ -230,6 +256,13 @@ impl MissionObserver for TraceObserver {
                 self.trace.stops.push(TracedStop { t_s: *time_s, x: position.x, y: position.y });
             }
             MissionEvent::Finished { outcome } => self.trace.outcome = Some(TracedOutcome::from_outcome(outcome)),
+            MissionEvent::People { time_s, people } => self.trace.people.push(TracedPeople {
+                t_s: *time_s,
+                people: people
+                    .iter()
+                    .map(|m| TracedPerson { id: m.id, x: m.center.x, y: m.center.y, radius: m.shape.half_extents().0 })
+                    .collect(),
+            }),
             _ => {}
         }
     }

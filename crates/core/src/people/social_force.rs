@@ -61,7 +61,9 @@ pub struct SocialForce {
 /// Pedestrians farther apart than this (edge to edge, m) are not evaluated:
 /// their push is below `A e^(−5/B)`, under 0.1 m/s² up to `B` = 1.4 m (a
 /// relative speed of 1.5 m/s), so the interaction of a crowd is a few
-/// neighbours per person rather than all pairs.
+/// neighbours per person rather than all pairs. (At 3 m the head-on test
+/// drops to 93 of 100 encounters without contact: faster pairs need the
+/// early anticipation.)
 pub const INTERACTION_RADIUS_M: Real = 5.0;
 
 /// The published values in metres and seconds.
@@ -162,18 +164,16 @@ impl SocialForce {
     /// ```
     pub fn person_repulsion(&self, me: &Body, other: &Body) -> Vector {
         let m = self.metres_per_cell;
-        let away = (me.position - other.position) * m;
-        let centres = away.norm();
-        if centres < DIRECTION_EPS {
+        let away = me.position - other.position;
+        let centres2 = away.norm_squared();
+        let reach = self.person_cutoff + me.radius + other.radius;
+        if centres2 > reach * reach || centres2 < (DIRECTION_EPS / m) * (DIRECTION_EPS / m) {
             return Vector::zeros();
         }
+        let centres = centres2.sqrt();
         let u = away / centres;
-        let d = (centres - (me.radius + other.radius) * m).max(0.0);
-        if d > self.person_cutoff * m {
-            return Vector::zeros();
-        }
-        let velocity = me.velocity;
-        let w = (other.velocity - velocity) * (self.lambda * m) + u;
+        let d = ((centres - (me.radius + other.radius)) * m).max(0.0);
+        let w = (other.velocity - me.velocity) * (self.lambda * m) + u;
         let w_len = w.norm();
         let b = self.gamma_m * w_len;
         if b <= 0.0 || d > CUTOFF_RANGES * b {
@@ -181,9 +181,10 @@ impl SocialForce {
         }
         let w_hat = w / w_len;
         let theta = fast_atan2(u.x * w_hat.y - u.y * w_hat.x, u.dot(&w_hat));
-        let decay = -d / b;
-        let slowing = (decay - (self.n_prime * b * theta).powi(2)).exp();
-        let turning = (decay - (self.n * b * theta).powi(2)).exp();
+        // e^(−d/B − (nBθ)²) and e^(−d/B − (n′Bθ)²) from two exponentials.
+        let q = (b * theta).powi(2);
+        let turning = fast_exp(-d / b - self.n * self.n * q);
+        let slowing = turning * fast_exp(-(self.n_prime * self.n_prime - self.n * self.n) * q);
         let left = Vector::new(-w_hat.y, w_hat.x);
         let sign = if theta > 0.0 {
             1.0
@@ -224,6 +225,28 @@ impl SocialForce {
     }
 }
 
+/// `eˣ` within a relative 1e-9 for `x ≤ 0` (0 below −700): `2ᵏ · p(r)` with
+/// `r = x − k ln 2`, `|r| ≤ ln 2 / 2`, and `p` the degree-9 Taylor polynomial;
+/// plain arithmetic, so the same bits on every platform.
+///
+/// ```
+/// use indoorsim_core::people::social_force::fast_exp;
+/// assert!((fast_exp(-1.0) / (-1.0_f64).exp() - 1.0).abs() < 1e-9);
+/// assert_eq!(fast_exp(-800.0), 0.0);
+/// ```
+pub fn fast_exp(x: Real) -> Real {
+    if x < -700.0 {
+        return 0.0;
+    }
+    let k = (x * std::f64::consts::LOG2_E).round();
+    let r = x - k * std::f64::consts::LN_2;
+    let mut p = 1.0 / 362_880.0;
+    for c in [1.0 / 40_320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0] {
+        p = p * r + c;
+    }
+    p * Real::from_bits(((k as i64 + 1023) as u64) << 52)
+}
+
 /// `atan2(y, x)` within 1e-5 rad, from a minimax polynomial of `atan` on
 /// [−1, 1] (Abramowitz & Stegun 4.4.49's form): plain arithmetic, so the same
 /// bits on every platform, and several times cheaper than `libm`'s.
@@ -257,6 +280,16 @@ mod tests {
     use super::*;
 
     #[test]
+    fn fast_exp_is_within_1e_9_of_exp() {
+        for i in 0..=70_000 {
+            let x = -700.0 + i as Real * 0.01;
+            let (fast, exact) = (fast_exp(x), x.exp());
+            assert!((fast / exact - 1.0).abs() < 1e-9, "{x}: {fast} vs {exact}");
+        }
+        assert_eq!(fast_exp(0.0), 1.0);
+    }
+
+    #[test]
     fn fast_atan2_is_within_1e_5_of_atan2() {
         for i in 0..20_000 {
             let angle = -3.2 + 6.4 * i as Real / 20_000.0;
@@ -282,12 +315,13 @@ mod tests {
         let w = Vector::new(-2.0, 0.0) + u;
         let b = 0.35 * w.norm();
         let w_hat = w / w.norm();
-        let theta = fast_atan2(u.x * w_hat.y - u.y * w_hat.x, u.dot(&w_hat));
+        let theta = (u.x * w_hat.y - u.y * w_hat.x).atan2(u.dot(&w_hat));
         let left = Vector::new(-w_hat.y, w_hat.x);
         let expected = 4.5
             * (w_hat * (-d / b - (3.0 * b * theta).powi(2)).exp()
                 - left * (theta.signum() * (-d / b - (2.0 * b * theta).powi(2)).exp()));
-        assert!((f - expected).norm() < 1e-12, "{f:?} vs {expected:?}");
+        // The fast atan2 and exp are within 1e-5 rad and 1e-9: a relative 1e-4 here.
+        assert!((f - expected).norm() < 1e-4 * expected.norm(), "{f:?} vs {expected:?}");
     }
 
     #[test]

@@ -213,6 +213,12 @@ class Scenario:
     def movers(self) -> int:
         """Number of moving obstacles."""
     @property
+    def people(self) -> int:
+        """Number of ``[[people]]`` (people moved by the social force model)."""
+    @property
+    def flows(self) -> int:
+        """Number of ``[[flows]]`` (spawning people at a rate)."""
+    @property
     def map(self) -> Map:
         """The scenario's map (a copy)."""
     @map.setter
@@ -253,7 +259,7 @@ class RunResult:
         """``bool[H, W]``: cells sensed occupied."""
     @property
     def trace(self) -> dict[str, Any] | None:
-        """The ``indoorsim run --trace`` document when ``trace=True``."""
+        """The ``indoorsim run --trace`` document when ``trace=True`` (among people, ``people``: positions per scan)."""
 
 _ParamValue: TypeAlias = int | float | str
 

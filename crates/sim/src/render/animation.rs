@@ -122,7 +122,7 @@ pub fn render_gif(
     };
     let first = draw(0)?;
     let last = if frames > 1 { Some(draw(frames - 1)?) } else { None };
-    let fixed = [
+    let mut fixed = vec![
         FREE_COLOUR,
         GLOBAL_COLOUR,
         LOCAL_COLOUR,
@@ -136,6 +136,10 @@ pub fn render_gif(
         MOVER_COLOUR,
         BEAM_COLOUR,
     ];
+    // People's colour only where there are people (other palettes stay as they were).
+    if !recording.trace().people.is_empty() {
+        fixed.push(super::PERSON_COLOUR);
+    }
     let samples: Vec<&RgbImage> = std::iter::once(&first).chain(last.as_ref()).collect();
     let (width, height) = first.dimensions();
     let mut writer = GifWriter::new(width, height, &fixed, &samples)?;

@@ -104,6 +104,9 @@ pub fn legend_for(scene: &MissionScene<'_>) -> Vec<LegendEntry> {
     if !scene.movers.is_empty() {
         legend.push(entry(MOVER_COLOUR, "movers"));
     }
+    if !scene.people.is_empty() {
+        legend.push(entry(super::PERSON_COLOUR, "people"));
+    }
     if scene.beams.is_some() {
         legend.push(entry(faint(BEAM_COLOUR, 0.5), "beams"));
     }

@@ -41,6 +41,7 @@ pub(super) fn draw_scene(image: &mut RgbImage, scene: &MissionScene<'_>, scale: 
     maps(image, &pen, scene);
     tree(image, &pen, scene);
     movers(image, &pen, scene);
+    super::people::draw_people(image, scale, scene);
     beams(image, &pen, scene);
     routes(image, &pen, scene);
     trajectory(image, &pen, scene);

@@ -84,6 +84,7 @@ pub fn render_mission_picture(
         tree: None,
         beams: None,
         movers: prepared.world().movers(),
+        people: &[],
         start: scenario.start,
         goal: scenario.goal,
         robot_radius: scenario.robot.radius,

@@ -97,6 +97,7 @@ impl RenderObserver {
             poses: &trace.poses,
             routes: &trace.routes,
             tree: self.trees.last().and_then(Option::as_ref),
+            people: &trace.people,
             ..base
         }
     }
@@ -152,6 +153,7 @@ impl FrameReplay<'_> {
             routes: &trace.routes[..mark.routes],
             tree: mark.routes.checked_sub(1).and_then(|i| recording.trees[i].as_ref()),
             beams: recording.frame_beams(index),
+            people: &trace.people,
             time_s: mark.time_s,
             ..self.base
         })

@@ -47,6 +47,7 @@ fn scene<'a>(global: &'a OccupancyGrid, local: &'a LocalMap, trace: &'a Trace) -
         tree: None,
         beams: None,
         movers: &[],
+        people: &[],
         start: Point::new(1.5, 4.5),
         goal: Point::new(18.5, 4.5),
         robot_radius: 0.4,
@@ -192,6 +193,7 @@ pub(super) fn final_base<'a>(
         tree: None,
         beams: None,
         movers: world.movers(),
+        people: &[],
         start: prepared.scenario().start,
         goal: prepared.scenario().goal,
         robot_radius: prepared.scenario().robot.radius,
@@ -221,4 +223,25 @@ fn issue_13_an_animation_of_one_frame_encodes() {
     let still = RenderObserver::animated();
     let animation = animation::render_gif(&still, base, 1.0, "no motion", 1).unwrap();
     assert_eq!((animation.frames, gif_frame_count(&animation.bytes)), (1, 1));
+}
+
+#[test]
+fn people_are_drawn_at_the_scene_time_with_a_trail() {
+    use crate::trace::{TracedPeople, TracedPerson};
+    let (global, local, trace) = scene_parts();
+    let walk: Vec<TracedPeople> = (0..5)
+        .map(|k| TracedPeople {
+            t_s: k as f64 * 0.5,
+            people: vec![TracedPerson { id: 3, x: 11.0 + k as f64 * 1.5, y: 1.0, radius: 0.6 }],
+        })
+        .collect();
+    let scene = MissionScene { people: &walk, time_s: 1.2, ..scene(&global, &local, &trace) };
+    let image = render_mission(&scene, 10.0).unwrap();
+    // At t = 1.2 s the person stands where the snapshot of t = 1.0 s put it, x = 14.
+    let body = *image.get_pixel(140, 10);
+    assert!(body.0[0] > 150 && body.0[1] < 120, "a person's body: {body:?}");
+    let trail = *image.get_pixel(125, 10);
+    assert!(trail != FREE_COLOUR && trail.0[1] > body.0[1], "a fainter trail behind it: {trail:?}");
+    assert_eq!(*image.get_pixel(172, 10), FREE_COLOUR, "not yet where it walks later");
+    assert!(caption::legend_for(&scene).iter().any(|e| e.label == "people"));
 }

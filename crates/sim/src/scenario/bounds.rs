@@ -113,16 +113,21 @@ pub const BOUNDS: &[(&str, &str, Bound)] = &[
     ("movers[i].phase", "s", Bound::closed(0.0, 1e7)),
     ("people[i].radius", "cells", Bound::above(0.0, MAX_LENGTH)),
     ("people[i].speed", "cells/s", Bound::above(0.0, 1e6)),
+    ("flows[i].rate_per_min", "spawns per minute", Bound::above(0.0, 600.0)),
+    ("flows[i].radius", "cells", Bound::above(0.0, MAX_LENGTH)),
+    ("flows[i].speed", "cells/s", Bound::above(0.0, 1e6)),
+    ("flows[i].phase", "s", Bound::closed(0.0, 600.0)),
 ];
 
 /// The range of `key` (`robot.speed`; mover keys as `movers[i].speed` or
 /// with any index, `movers[3].speed`), or `None` for keys without one.
 pub fn bound_of(key: &str) -> Option<Bound> {
     let indexed = |table: &str| key.strip_prefix(table).and_then(|rest| rest.split_once("].")).map(|(_, f)| f);
-    let generic = match (indexed("movers["), indexed("people[")) {
-        (Some(field), _) => format!("movers[i].{field}"),
-        (None, Some(field)) => format!("people[i].{field}"),
-        (None, None) => key.to_string(),
+    let generic = match (indexed("movers["), indexed("people["), indexed("flows[")) {
+        (Some(field), _, _) => format!("movers[i].{field}"),
+        (None, Some(field), _) => format!("people[i].{field}"),
+        (None, None, Some(field)) => format!("flows[i].{field}"),
+        (None, None, None) => key.to_string(),
     };
     BOUNDS.iter().find(|(k, _, _)| *k == generic).map(|(_, _, b)| *b)
 }
@@ -257,6 +262,10 @@ mod tests {
                 format!("{head}[[movers]]\nshape = \"{shape}\"\npath = [[1, 1]]\n{field} = {value}\n")
             }
             Some(("people[i]", field)) => format!("{head}[[people]]\npath = [[1, 1]]\n{field} = {value}\n"),
+            Some(("flows[i]", field)) => {
+                let rate = if field == "rate_per_min" { String::new() } else { "rate_per_min = 6\n".into() };
+                format!("{head}[[flows]]\n{rate}spawn = [1, 1, 2, 2]\ndestination = [5, 5, 6, 6]\n{field} = {value}\n")
+            }
             Some((table, field)) => format!("{head}[{table}]\n{field} = {value}\n"),
         }
     }

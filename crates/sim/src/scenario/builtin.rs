@@ -107,6 +107,18 @@ const BUILTINS: &[BuiltinScenario] = &[
         include_bytes!("../../../../maps/corridor_people.png"),
         "corridor_people.png",
     ),
+    BuiltinScenario::new(
+        "lobby-crowd",
+        include_str!("../../../../maps/lobby_crowd.toml"),
+        include_bytes!("../../../../maps/lobby_crowd.png"),
+        "lobby_crowd.png",
+    ),
+    BuiltinScenario::new(
+        "office-people",
+        include_str!("../../../../maps/office_people.toml"),
+        include_bytes!("../../../../maps/scenario_a.png"),
+        "scenario_a.png",
+    ),
 ];
 
 /// The registry of the scenarios compiled into indoorsim.

@@ -153,6 +153,17 @@ impl Scenario {
                 }
             }
         }
+        // A flow's rectangles lie inside the map (both corners).
+        for (i, flow) in self.flows.iter().enumerate() {
+            for (name, area) in [("spawn", &flow.spawn), ("destination", &flow.destination)] {
+                for p in [area.min, area.max] {
+                    if !(p.x <= w as Real && p.y <= h as Real) {
+                        let reason = format!("is outside the {w}x{h} map");
+                        return Err(placement(format!("flows[{i}].{name}"), None, p, reason));
+                    }
+                }
+            }
+        }
         Ok(())
     }
 

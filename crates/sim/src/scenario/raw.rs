@@ -54,6 +54,9 @@ pub struct ScenarioConfig {
     /// `[[people]]`, in file order.
     #[serde(default)]
     pub people: Vec<Spanned<PersonConfig>>,
+    /// `[[flows]]`, in file order.
+    #[serde(default)]
+    pub flows: Vec<Spanned<FlowConfig>>,
 }
 
 /// The `[robot]` table.
@@ -189,4 +192,28 @@ pub struct PersonConfig {
     pub mode: Option<Spanned<WalkMode>>,
     /// `ignores_robot`: whether the person walks as if the robot were not there.
     pub ignores_robot: Option<Spanned<bool>>,
+}
+
+/// One `[[flows]]` table.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FlowConfig {
+    /// `rate_per_min`: mean spawns per minute (required).
+    pub rate_per_min: Spanned<f64>,
+    /// `spawn`: `[x_min, y_min, x_max, y_max]`, cells (required).
+    pub spawn: Spanned<Vec<f64>>,
+    /// `destination`: `[x_min, y_min, x_max, y_max]`, cells (required).
+    pub destination: Spanned<Vec<f64>>,
+    /// `radius`, cells.
+    pub radius: Num,
+    /// `radius_m`, metres.
+    pub radius_m: Num,
+    /// `speed`: desired speed, cells/s, or `"random"`.
+    pub speed: Option<Spanned<SpeedValue>>,
+    /// `speed_m`: desired speed, m/s.
+    pub speed_m: Num,
+    /// `ignores_robot`: whether the flow's people walk as if the robot were not there.
+    pub ignores_robot: Option<Spanned<bool>>,
+    /// `phase`: seconds the flow has been running when the mission starts.
+    pub phase: Num,
 }

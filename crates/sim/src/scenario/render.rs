@@ -187,6 +187,23 @@ pub(super) fn render_with_map(s: &Scenario, map: &str, comments: bool) -> String
         o.line("mode", string(p.mode.as_str()), "\"loop\" | \"ping-pong\" | \"vanish\"");
         o.line("ignores_robot", p.ignores_robot.to_string(), "walks as if the robot were not there");
     }
+    // Flows likewise only where there are any.
+    for f in &s.flows {
+        o.header("[[flows]]");
+        o.line("rate_per_min", float(f.rate_per_min), "mean spawns per minute (Poisson)");
+        let area = |a: &indoorsim_core::people::Area| {
+            format!("[{}, {}, {}, {}]", float(a.min.x), float(a.min.y), float(a.max.x), float(a.max.y))
+        };
+        o.line("spawn", area(&f.spawn), "[x_min, y_min, x_max, y_max], cells");
+        o.line("destination", area(&f.destination), "[x_min, y_min, x_max, y_max], cells; vanish there");
+        o.line("radius", float(f.radius), "cells");
+        match f.speed {
+            DesiredSpeed::Fixed(v) => o.line("speed", float(v), "desired speed, cells/s, or \"random\""),
+            DesiredSpeed::Random => o.line("speed", string("random"), "N(1.3, 0.26²) m/s clipped to [0.5, 2]"),
+        }
+        o.line("ignores_robot", f.ignores_robot.to_string(), "walks as if the robot were not there");
+        o.line("phase", float(f.phase_s), "seconds the flow has run at the start");
+    }
     o.text
 }
 

@@ -4,12 +4,12 @@
 
 use std::ops::Range;
 
-use indoorsim_core::people::{DesiredSpeed, PersonSpec, WalkMode};
+use indoorsim_core::people::{Area, DesiredSpeed, FlowSpec, PersonSpec, WalkMode};
 use indoorsim_core::{Compact, MoverShape, Point, Real};
 use toml::Spanned;
 
 use super::bounds::{Bound, MAX_MOVERS, MAX_WAYPOINTS, bound_of};
-use super::raw::{MoverConfig, PersonConfig, ScenarioConfig, SpeedValue};
+use super::raw::{FlowConfig, MoverConfig, PersonConfig, ScenarioConfig, SpeedValue};
 use super::{
     DEFAULTS, LimitsSpec, MoverShapeKind, MoverSpec, PlacementLines, PlannerSpec, RobotSpec, Scenario, ScenarioFile,
     SensorSpec, line_of,
@@ -42,6 +42,7 @@ pub(super) fn uses_metres(c: &ScenarioConfig) -> bool {
             m.radius_m.is_some() || m.half_width_m.is_some() || m.half_height_m.is_some() || m.speed_m.is_some()
         })
         || c.people.iter().map(Spanned::get_ref).any(|p| p.radius_m.is_some() || p.speed_m.is_some())
+        || c.flows.iter().map(Spanned::get_ref).any(|f| f.radius_m.is_some() || f.speed_m.is_some())
 }
 
 /// Validation context: where the text came from and the map's resolution.
@@ -192,30 +193,79 @@ impl Ctx<'_> {
             None => (DEFAULTS.person_radius, DEFAULTS.person_speed),
         };
         let radius = self.cells(&key("radius"), &p.radius, &p.radius_m, radius_default)?;
-        let speed = match &p.speed {
-            Some(v) if p.speed_m.is_some() => {
-                return Err(ScenarioError::Conflict {
-                    file: self.file.to_string(),
-                    line: self.line(v.span()),
-                    field: key("speed"),
-                    other: key("speed_m"),
-                });
-            }
-            Some(v) => match v.get_ref() {
-                SpeedValue::Number(n) => DesiredSpeed::Fixed(self.number(&key("speed"), &Spanned::new(v.span(), *n))?),
-                SpeedValue::Word(w) if w == "random" => DesiredSpeed::Random,
-                SpeedValue::Word(w) => {
-                    return Err(self.invalid(v.span(), &key("speed"), "a number or \"random\"", format!("{w:?}")));
-                }
-            },
-            None => DesiredSpeed::Fixed(self.cells(&key("speed"), &None, &p.speed_m, speed_default)?),
-        };
+        let speed = self.desired_speed(&key, &p.speed, &p.speed_m, speed_default)?;
         Ok(PersonSpec {
             radius,
             waypoints: self.waypoints(&key("path"), &p.path)?,
             mode: p.mode.as_ref().map_or(WalkMode::Loop, |m| *m.get_ref()),
             speed,
             ignores_robot: p.ignores_robot.as_ref().is_some_and(|b| *b.get_ref()),
+        })
+    }
+
+    /// A desired speed: `speed` (a number of cells/s or `"random"`) or
+    /// `speed_m`, or `default` cells/s; `key` makes the field names.
+    fn desired_speed(
+        &self,
+        key: &dyn Fn(&str) -> String,
+        speed: &Option<Spanned<SpeedValue>>,
+        speed_m: &Option<Spanned<f64>>,
+        default: Real,
+    ) -> Result<DesiredSpeed, ScenarioError> {
+        match speed {
+            Some(v) if speed_m.is_some() => Err(ScenarioError::Conflict {
+                file: self.file.to_string(),
+                line: self.line(v.span()),
+                field: key("speed"),
+                other: key("speed_m"),
+            }),
+            Some(v) => match v.get_ref() {
+                SpeedValue::Number(n) => {
+                    Ok(DesiredSpeed::Fixed(self.number(&key("speed"), &Spanned::new(v.span(), *n))?))
+                }
+                SpeedValue::Word(w) if w == "random" => Ok(DesiredSpeed::Random),
+                SpeedValue::Word(w) => {
+                    Err(self.invalid(v.span(), &key("speed"), "a number or \"random\"", format!("{w:?}")))
+                }
+            },
+            None => Ok(DesiredSpeed::Fixed(self.cells(&key("speed"), &None, speed_m, default)?)),
+        }
+    }
+
+    /// A rectangle `[x_min, y_min, x_max, y_max]` of `field`, cells.
+    fn area(&self, field: &str, value: &Spanned<Vec<f64>>) -> Result<Area, ScenarioError> {
+        let v = value.get_ref();
+        let shown = || format!("[{}]", v.iter().map(|c| Compact(*c).to_string()).collect::<Vec<_>>().join(", "));
+        match v.as_slice() {
+            [x0, y0, x1, y1] if v.iter().all(|c| c.is_finite() && *c >= 0.0) && x0 <= x1 && y0 <= y1 => {
+                Ok(Area { min: Point::new(*x0, *y0), max: Point::new(*x1, *y1) })
+            }
+            [_, _, _, _] => Err(self.invalid(
+                value.span(),
+                field,
+                "finite coordinates >= 0 with x_min <= x_max and y_min <= y_max",
+                shown(),
+            )),
+            _ => Err(self.invalid(value.span(), field, "a rectangle [x_min, y_min, x_max, y_max]", shown())),
+        }
+    }
+
+    /// One `[[flows]]` table: the person defaults of SPEC §13, phase 0.
+    fn flow(&self, index: usize, spanned: &Spanned<FlowConfig>) -> Result<FlowSpec, ScenarioError> {
+        let f = spanned.get_ref();
+        let key = |k: &str| format!("flows[{index}].{k}");
+        let (radius_default, speed_default) = match self.resolution {
+            Some(res) => (DEFAULTS.person_radius_m / res, DEFAULTS.person_speed_mps / res),
+            None => (DEFAULTS.person_radius, DEFAULTS.person_speed),
+        };
+        Ok(FlowSpec {
+            rate_per_min: self.number(&key("rate_per_min"), &f.rate_per_min)?,
+            spawn: self.area(&key("spawn"), &f.spawn)?,
+            destination: self.area(&key("destination"), &f.destination)?,
+            radius: self.cells(&key("radius"), &f.radius, &f.radius_m, radius_default)?,
+            speed: self.desired_speed(&key, &f.speed, &f.speed_m, speed_default)?,
+            ignores_robot: f.ignores_robot.as_ref().is_some_and(|b| *b.get_ref()),
+            phase_s: self.plain(&key("phase"), &f.phase, 0.0)?,
         })
     }
 
@@ -345,10 +395,18 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         return Err(ctx.invalid(span, "people", format!("at most {MAX_MOVERS} people"), c.people.len().to_string()));
     }
     let people = c.people.iter().enumerate().map(|(i, p)| ctx.person(i, p)).collect::<Result<Vec<_>, _>>()?;
+    if c.flows.len() > MAX_MOVERS {
+        let span = c.flows[MAX_MOVERS].span();
+        return Err(ctx.invalid(span, "flows", format!("at most {MAX_MOVERS} flows"), c.flows.len().to_string()));
+    }
+    let flows = c.flows.iter().enumerate().map(|(i, f)| ctx.flow(i, f)).collect::<Result<Vec<_>, _>>()?;
 
     let s = &c.sensor;
-    let sense_default =
-        if movers.is_empty() && people.is_empty() { d.sensor.sense_every } else { d.sense_every_with_movers };
+    let sense_default = if movers.is_empty() && people.is_empty() && flows.is_empty() {
+        d.sensor.sense_every
+    } else {
+        d.sense_every_with_movers
+    };
     let sensor = SensorSpec {
         model: s.model.as_ref().map_or(d.sensor.model, |m| *m.get_ref()),
         max_range: ctx.cells("sensor.max_range", &s.max_range, &s.max_range_m, d.sensor.max_range)?,
@@ -396,6 +454,7 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         limits,
         movers,
         people,
+        flows,
         lines,
     })
 }
