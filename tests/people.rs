@@ -129,7 +129,7 @@ fn bench_builtin(name: &str, planners: &[&str], runs: u64) -> Vec<indoorsim_sim:
     let prepared = PreparedScenario::load_builtin(name).unwrap();
     let spec = BenchSpec {
         scenarios: vec![&prepared],
-        planners: planners.iter().map(|n| BenchPlanner::Registry(PlannerChoice::named(n))).collect(),
+        planners: planners.iter().map(|n| BenchPlanner::Registry(PlannerChoice::named(*n))).collect(),
         runs,
         base_seed: 0,
     };

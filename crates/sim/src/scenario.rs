@@ -61,7 +61,7 @@
 //! | `people[i].mode` | | `"loop"` | `"loop"`, `"ping-pong"`, `"vanish"` | |
 //! | `people[i].ignores_robot` | | false | true, false | |
 //! | `flows` | | none | at most 256 | |
-//! | `flows[i].rate_per_min` | spawns per minute (Poisson) | *required* | in (0, 600] | |
+//! | `flows[i].rate_per_min` | spawns per minute (Poisson; at most 256 people at a time) | *required* | in (0, 120] | |
 //! | `flows[i].spawn`, `destination` | cells `[x_min, y_min, x_max, y_max]` | *required* | finite, ≥ 0, min ≤ max, inside the map | |
 //! | `flows[i].radius` | cells | 0.25 m, or 3.0 without a resolution | in (0, 1e7] | yes |
 //! | `flows[i].speed` | cells/s, or `"random"` | 1.3 m/s, or 15.0 without a resolution | in (0, 1e6]; `"random"` as for people | yes |

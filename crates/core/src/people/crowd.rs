@@ -4,7 +4,7 @@
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use super::flow::{FlowClock, SPAWN_TRIES};
+use super::flow::{FlowClock, MAX_CROWD, SPAWN_TRIES};
 use super::neighbours::CellList;
 use super::social::Relative;
 use super::{Body, People, PersonSpec, STEP_S, SocialTally, WalkMode};
@@ -194,7 +194,7 @@ impl<'p> Crowd<'p> {
         let Some(rng) = &mut self.flow_rng else { return };
         let (people, now) = (self.people, self.steps as Real * STEP_S);
         for (flow, clock) in people.flows().iter().zip(&mut self.clocks) {
-            while clock.next_s <= now {
+            while clock.next_s <= now && self.walkers.len() < MAX_CROWD {
                 let free = |p: Point, walkers: &[Walker]| {
                     people.walls().disc_clear(p, flow.radius)
                         && robot.is_none_or(|b| (b.position - p).norm() > b.radius + flow.radius)
@@ -467,6 +467,58 @@ mod tests {
         }
         assert_eq!(reached, 100, "someone never arrived");
         assert!(clean >= 95, "only {clean} of 100 encounters without contact");
+    }
+
+    #[test]
+    fn flows_spawn_on_free_spots_replay_and_vanish_at_their_destination() {
+        use crate::people::{Area, FlowSpec};
+        // A 20 m × 10 m floor with a wall across the spawn rectangle and the robot standing in it.
+        let mut grid = OccupancyGrid::new_free(400, 200);
+        for r in 0..200 {
+            for c in 38..42 {
+                grid.cells_mut()[r * 400 + c] = 1;
+            }
+        }
+        let area = |x0, y0, x1, y1| Area { min: Point::new(x0, y0), max: Point::new(x1, y1) };
+        let flow = FlowSpec {
+            rate_per_min: 120.0,
+            spawn: area(20.0, 20.0, 60.0, 180.0),
+            destination: area(360.0, 20.0, 380.0, 180.0),
+            radius: 5.0,
+            speed: DesiredSpeed::Random,
+            ignores_robot: false,
+            phase_s: 0.0,
+        };
+        let people = People::new(&grid, Vec::new(), Some(M), 0).unwrap().with_flows(&grid, vec![flow]).unwrap();
+        let robot = Body { position: Point::new(30.0, 100.0), velocity: Vector::zeros(), radius: 10.0 };
+        let run = |seed: u64| {
+            let mut crowd = Crowd::new(&people, Some(robot), &mut ChaCha8Rng::seed_from_u64(seed));
+            let mut spawned = std::collections::BTreeSet::new();
+            for _ in 0..(120.0 / STEP_S) as usize {
+                crowd.step(Some(robot));
+                for (i, w) in crowd.walkers.iter().enumerate() {
+                    if !spawned.insert(w.id) {
+                        continue;
+                    }
+                    // New this step, still on its spawn point: clear of walls, robot and everyone.
+                    assert_eq!(w.position, w.waypoints[0]);
+                    let (x, y) = (w.position.x, w.position.y);
+                    assert!((20.0..60.0).contains(&x) && (20.0..180.0).contains(&y));
+                    assert!(x + 5.0 < 38.0 || x - 5.0 > 42.0, "on the wall at {x}");
+                    assert!((w.position - robot.position).norm() > 15.0, "on the robot");
+                    for (j, other) in crowd.walkers.iter().enumerate() {
+                        assert!(i == j || (other.position - w.position).norm() > 10.0, "on another person");
+                    }
+                }
+            }
+            (spawned.len(), crowd.len(), states(&crowd))
+        };
+        let (spawned, alive, last) = run(9);
+        // 120 per minute for two minutes: Poisson, mean 240.
+        assert!((190..=290).contains(&spawned), "{spawned} spawned");
+        assert!(spawned - alive > 120, "only {} of {spawned} arrived and vanished", spawned - alive);
+        assert_eq!(run(9).2, last, "the same seed spawns the same people");
+        assert_ne!(run(10).2, last);
     }
 
     #[test]

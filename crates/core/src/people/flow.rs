@@ -7,7 +7,8 @@
 //! destination uniformly in the rectangles; a position whose disc would
 //! overlap the robot, another person, a wall or the map's edge is drawn
 //! again (up to [`SPAWN_TRIES`] times), and when all fail the spawn waits for
-//! the next step. Every draw comes from the crowd's flow stream, itself
+//! the next step, as it does while [`MAX_CROWD`] people are in the world.
+//! Every draw comes from the crowd's flow stream, itself
 //! seeded from the people's stream, so spawn times and positions replay by
 //! seed.
 
@@ -18,6 +19,10 @@ use super::DesiredSpeed;
 
 /// Positions drawn per spawn and step before the spawn waits for the next step.
 pub const SPAWN_TRIES: usize = 16;
+
+/// Flows spawn nobody while this many people are in the world (the spawn
+/// waits), so a step's work stays bounded whatever the rates.
+pub const MAX_CROWD: usize = 256;
 
 /// An axis-aligned rectangle, cells: `min` is its corner of smallest
 /// coordinates, `max` the opposite one.

@@ -113,7 +113,7 @@ pub const BOUNDS: &[(&str, &str, Bound)] = &[
     ("movers[i].phase", "s", Bound::closed(0.0, 1e7)),
     ("people[i].radius", "cells", Bound::above(0.0, MAX_LENGTH)),
     ("people[i].speed", "cells/s", Bound::above(0.0, 1e6)),
-    ("flows[i].rate_per_min", "spawns per minute", Bound::above(0.0, 600.0)),
+    ("flows[i].rate_per_min", "spawns per minute", Bound::above(0.0, 120.0)),
     ("flows[i].radius", "cells", Bound::above(0.0, MAX_LENGTH)),
     ("flows[i].speed", "cells/s", Bound::above(0.0, 1e6)),
     ("flows[i].phase", "s", Bound::closed(0.0, 600.0)),
