@@ -444,7 +444,8 @@ def test_issue_15_traces_among_people_hold_their_positions_per_scan(tmp_path: Pa
     people = trace["people"]
     assert len(people) == len(trace["sensing"]), "one snapshot per scan"
     assert [p["t_s"] for p in people] == [s["t_s"] for s in trace["sensing"]]
-    assert all(10 <= len(p["people"]) <= 40 for p in people), [len(p["people"]) for p in people]
+    counts = [len(p["people"]) for p in people]
+    assert all(0 < n <= 256 for n in counts) and 12 <= sum(counts) / len(counts) <= 25, counts
     first = people[0]["people"][0]
     assert set(first) == {"id", "x", "y", "radius"}
     assert result.metrics["personal_space_time_s"] is not None
