@@ -76,9 +76,9 @@ fn bases() -> Vec<Base> {
         .unwrap()
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "toml") && !p.to_string_lossy().ends_with(".doors.toml"))
-        // office-people is scenario A's file with eight [[people]] tables (whose keys lobby_crowd.toml's
-        // and corridor_people.toml's mutants share): its GIF of 150+ frames at 800 × 600 needs more than
-        // the 20 s in a test build on a loaded machine.
+        // office-people (scenario A's file plus eight [[people]]) is left out: its GIF of 150+ frames at
+        // 800 × 600 needs more than the 20 s in a test build on a loaded machine. Its [[people]] keys are
+        // then not mutated here; their ranges are covered by bounds.rs and tests/people.rs.
         .filter(|p| !p.ends_with("office_people.toml"))
         .collect();
     files.sort();
