@@ -445,13 +445,16 @@ def test_issue_15_traces_among_people_hold_their_positions_per_scan(tmp_path: Pa
     assert len(people) == len(trace["sensing"]), "one snapshot per scan"
     assert [p["t_s"] for p in people] == [s["t_s"] for s in trace["sensing"]]
     counts = [len(p["people"]) for p in people]
-    assert all(0 < n <= 256 for n in counts) and 12 <= sum(counts) / len(counts) <= 25, counts
+    assert all(0 < n <= 256 for n in counts), counts
+    assert 12 <= sum(counts) / len(counts) <= 25, counts
     first = people[0]["people"][0]
     assert set(first) == {"id", "x", "y", "radius"}
     assert result.metrics["personal_space_time_s"] is not None
     # A replay by seed walks the same people.
     again = indoorsim.run(lobby, planner="rrt-connect", seed=2, trace=True).trace
-    assert again is not None and again["people"] == people
+    assert again is not None
+    assert again["people"] == people
     # No people, no key (the seed mode's traces stay as they were).
     plain = indoorsim.run("A", planner="rrt", seed=1, trace=True).trace
-    assert plain is not None and "people" not in plain
+    assert plain is not None
+    assert "people" not in plain

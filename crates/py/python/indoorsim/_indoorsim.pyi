@@ -259,7 +259,7 @@ class RunResult:
         """``bool[H, W]``: cells sensed occupied."""
     @property
     def trace(self) -> dict[str, Any] | None:
-        """The ``indoorsim run --trace`` document when ``trace=True`` (among people, ``people``: positions per scan)."""
+        """The ``indoorsim run --trace`` document when ``trace=True`` (with people: positions per scan)."""
 
 _ParamValue: TypeAlias = int | float | str
 
