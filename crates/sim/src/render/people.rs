@@ -12,11 +12,13 @@ use crate::trace::TracedPeople;
 /// Length of a person's trail, simulated seconds.
 pub(super) const TRAIL_S: Real = 2.0;
 
-/// The snapshots a scene at `time_s` shows: those of the last [`TRAIL_S`]
-/// seconds up to `time_s`, oldest first (the last is where people are drawn).
+/// The snapshots a scene at `time_s` shows: the latest one at or before
+/// `time_s` (where people are drawn) and those of the [`TRAIL_S`] seconds
+/// before it, oldest first.
 fn recent(people: &[TracedPeople], time_s: Real) -> &[TracedPeople] {
     let end = people.partition_point(|p| p.t_s <= time_s + 1e-9);
-    let start = people[..end].partition_point(|p| p.t_s < time_s - TRAIL_S);
+    let Some(latest) = end.checked_sub(1).map(|i| people[i].t_s) else { return &[] };
+    let start = people[..end].partition_point(|p| p.t_s < latest - TRAIL_S);
     &people[start..end]
 }
 
@@ -55,8 +57,9 @@ mod tests {
         let people: Vec<TracedPeople> = (0..10).map(|k| at(k as Real * 0.5, k as Real)).collect();
         let shown = recent(&people, 3.2);
         let times: Vec<Real> = shown.iter().map(|s| s.t_s).collect();
-        assert_eq!(times, [1.5, 2.0, 2.5, 3.0]);
+        assert_eq!(times, [1.0, 1.5, 2.0, 2.5, 3.0]);
         assert!(recent(&people, -1.0).is_empty());
-        assert_eq!(recent(&people, 100.0).len(), 1, "only the last snapshot within the trail");
+        let last: Vec<Real> = recent(&people, 100.0).iter().map(|s| s.t_s).collect();
+        assert_eq!(last, [2.5, 3.0, 3.5, 4.0, 4.5], "the last snapshot and its trail");
     }
 }
