@@ -29,11 +29,13 @@ use toml::{Table, Value};
 /// Mutants generated and run.
 const MUTANTS: usize = 640;
 
-/// Shipped scenarios left out: the warehouse's 1006 × 1674 map makes every
-/// GIF frame 1.7 M pixels, so its animations alone take seconds and the
-/// 20 s limit would measure the machine's load, not a hang. Its keys are
-/// the same as the other real maps', which are mutated.
-const LARGE_MAP_SCENARIOS: [&str; 1] = ["real_warehouse.toml"];
+/// Shipped scenarios left out because their animations alone take seconds,
+/// so the 20 s limit would measure the machine's load, not a hang: the
+/// warehouse's 1006 × 1674 map makes every GIF frame 1.7 M pixels, and
+/// office-people (scenario A's file plus eight `[[people]]`) draws 150+
+/// frames of 800 × 600. Their keys are mutated in the other scenarios
+/// (real maps; people's ranges are covered by `bounds.rs` and `tests/people.rs`).
+const LARGE_MAP_SCENARIOS: [&str; 2] = ["real_warehouse.toml", "office_people.toml"];
 
 /// Wall time one invocation may take before it counts as a hang.
 const WALL_LIMIT: Duration = Duration::from_secs(20);

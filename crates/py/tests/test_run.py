@@ -460,3 +460,29 @@ def test_bit_star_runs_by_name_with_its_own_parameters() -> None:
     assert result.metrics["planner"] == "bit-star"
     with pytest.raises(ValueError, match="goal_bias"):
         indoorsim.run("B", planner="bit-star", params={"goal_bias": 0.1})
+
+
+def test_issue_15_traces_among_people_hold_their_positions_per_scan(tmp_path: Path) -> None:
+    lobby = indoorsim.scenario("lobby-crowd")
+    assert (lobby.people, lobby.flows, lobby.movers) == (0, 3, 0)
+    assert indoorsim.scenario("office-people").people == 8
+    result = indoorsim.run(lobby, planner="rrt-connect", seed=2, trace=True)
+    trace = result.trace
+    assert trace is not None
+    people = trace["people"]
+    assert len(people) == len(trace["sensing"]), "one snapshot per scan"
+    assert [p["t_s"] for p in people] == [s["t_s"] for s in trace["sensing"]]
+    counts = [len(p["people"]) for p in people]
+    assert all(0 < n <= 256 for n in counts), counts
+    assert 12 <= sum(counts) / len(counts) <= 25, counts
+    first = people[0]["people"][0]
+    assert set(first) == {"id", "x", "y", "radius"}
+    assert result.metrics["personal_space_time_s"] is not None
+    # A replay by seed walks the same people.
+    again = indoorsim.run(lobby, planner="rrt-connect", seed=2, trace=True).trace
+    assert again is not None
+    assert again["people"] == people
+    # No people, no key (the seed mode's traces stay as they were).
+    plain = indoorsim.run("A", planner="rrt", seed=1, trace=True).trace
+    assert plain is not None
+    assert "people" not in plain

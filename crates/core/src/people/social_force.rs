@@ -53,7 +53,18 @@ pub struct SocialForce {
     pub max_speed_factor: Real,
     /// Walls farther than this (cells) do not repel.
     pub wall_cutoff: Real,
+    /// Pedestrians whose edges are farther apart than this (cells) do not
+    /// interact (see [`INTERACTION_RADIUS_M`]).
+    pub person_cutoff: Real,
 }
+
+/// Pedestrians farther apart than this (edge to edge, m) are not evaluated:
+/// their push is below `A e^(−5/B)`, under 0.1 m/s² up to `B` = 1.4 m (a
+/// relative speed of 1.5 m/s), so the interaction of a crowd is a few
+/// neighbours per person rather than all pairs. (At 3 m the head-on test
+/// drops to 93 of 100 encounters without contact: faster pairs need the
+/// early anticipation.)
+pub const INTERACTION_RADIUS_M: Real = 5.0;
 
 /// The published values in metres and seconds.
 pub mod paper {
@@ -119,6 +130,7 @@ impl SocialForce {
             wall_range,
             max_speed_factor: paper::MAX_SPEED_FACTOR,
             wall_cutoff: CUTOFF_RANGES * wall_range,
+            person_cutoff: INTERACTION_RADIUS_M / m,
         }
     }
 
@@ -136,7 +148,8 @@ impl SocialForce {
     /// The interaction (cells/s²) of `other` with the pedestrian `me`, with
     /// `d` measured edge to edge (the discs' radii off the centre distance,
     /// at least 0); zero when the two centres coincide, and cut where
-    /// `d > CUTOFF_RANGES · B` (below e⁻⁸ of `A`).
+    /// `d > CUTOFF_RANGES · B` (below e⁻⁸ of `A`) or beyond
+    /// [`SocialForce::person_cutoff`]. The angle `θ` comes from [`fast_atan2`].
     ///
     /// ```
     /// use indoorsim_core::{Point, Vector, people::{Body, SocialForce}};
@@ -151,25 +164,27 @@ impl SocialForce {
     /// ```
     pub fn person_repulsion(&self, me: &Body, other: &Body) -> Vector {
         let m = self.metres_per_cell;
-        let away = (me.position - other.position) * m;
-        let centres = away.norm();
-        if centres < DIRECTION_EPS {
+        let away = me.position - other.position;
+        let centres2 = away.norm_squared();
+        let reach = self.person_cutoff + me.radius + other.radius;
+        if centres2 > reach * reach || centres2 < (DIRECTION_EPS / m) * (DIRECTION_EPS / m) {
             return Vector::zeros();
         }
+        let centres = centres2.sqrt();
         let u = away / centres;
-        let d = (centres - (me.radius + other.radius) * m).max(0.0);
-        let velocity = me.velocity;
-        let w = (other.velocity - velocity) * (self.lambda * m) + u;
+        let d = ((centres - (me.radius + other.radius)) * m).max(0.0);
+        let w = (other.velocity - me.velocity) * (self.lambda * m) + u;
         let w_len = w.norm();
         let b = self.gamma_m * w_len;
         if b <= 0.0 || d > CUTOFF_RANGES * b {
             return Vector::zeros();
         }
         let w_hat = w / w_len;
-        let theta = (u.x * w_hat.y - u.y * w_hat.x).atan2(u.dot(&w_hat));
-        let decay = -d / b;
-        let slowing = (decay - (self.n_prime * b * theta).powi(2)).exp();
-        let turning = (decay - (self.n * b * theta).powi(2)).exp();
+        let theta = fast_atan2(u.x * w_hat.y - u.y * w_hat.x, u.dot(&w_hat));
+        // e^(−d/B − (nBθ)²) and e^(−d/B − (n′Bθ)²) from two exponentials.
+        let q = (b * theta).powi(2);
+        let turning = fast_exp(-d / b - self.n * self.n * q);
+        let slowing = turning * fast_exp(-(self.n_prime * self.n_prime - self.n * self.n) * q);
         let left = Vector::new(-w_hat.y, w_hat.x);
         let sign = if theta > 0.0 {
             1.0
@@ -210,9 +225,82 @@ impl SocialForce {
     }
 }
 
+/// `eˣ` within a relative 1e-9 for `x ≤ 0` (0 below −700): `2ᵏ · p(r)` with
+/// `r = x − k ln 2`, `|r| ≤ ln 2 / 2`, and `p` the degree-9 Taylor polynomial;
+/// plain arithmetic, so the same bits on every platform.
+///
+/// ```
+/// use indoorsim_core::people::social_force::fast_exp;
+/// assert!((fast_exp(-1.0) / (-1.0_f64).exp() - 1.0).abs() < 1e-9);
+/// assert_eq!(fast_exp(-800.0), 0.0);
+/// ```
+pub fn fast_exp(x: Real) -> Real {
+    if x < -700.0 {
+        return 0.0;
+    }
+    let k = (x * std::f64::consts::LOG2_E).round();
+    let r = x - k * std::f64::consts::LN_2;
+    let mut p = 1.0 / 362_880.0;
+    for c in [1.0 / 40_320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0] {
+        p = p * r + c;
+    }
+    p * Real::from_bits(((k as i64 + 1023) as u64) << 52)
+}
+
+/// `atan2(y, x)` within 1e-5 rad, from a minimax polynomial of `atan` on
+/// [−1, 1] (Abramowitz & Stegun 4.4.49's form): plain arithmetic, so the same
+/// bits on every platform, and several times cheaper than `libm`'s.
+///
+/// ```
+/// use indoorsim_core::people::social_force::fast_atan2;
+/// assert!((fast_atan2(1.0, -1.0) - 0.75 * std::f64::consts::PI).abs() < 1e-5);
+/// assert_eq!(fast_atan2(0.0, 0.0), 0.0);
+/// ```
+pub fn fast_atan2(y: Real, x: Real) -> Real {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let (ax, ay) = (x.abs(), y.abs());
+    if ax == 0.0 && ay == 0.0 {
+        return 0.0;
+    }
+    let a = ax.min(ay) / ax.max(ay);
+    let s = a * a;
+    let mut r = ((((-0.0117212 * s + 0.05265332) * s - 0.11643287) * s + 0.19354346) * s - 0.33262347) * s + 0.99997726;
+    r *= a;
+    if ay > ax {
+        r = FRAC_PI_2 - r;
+    }
+    if x < 0.0 {
+        r = PI - r;
+    }
+    if y < 0.0 { -r } else { r }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fast_exp_is_within_1e_9_of_exp() {
+        for i in 0..=70_000 {
+            let x = -700.0 + i as Real * 0.01;
+            let (fast, exact) = (fast_exp(x), x.exp());
+            assert!((fast / exact - 1.0).abs() < 1e-9, "{x}: {fast} vs {exact}");
+        }
+        assert_eq!(fast_exp(0.0), 1.0);
+    }
+
+    #[test]
+    fn fast_atan2_is_within_1e_5_of_atan2() {
+        for i in 0..20_000 {
+            let angle = -3.2 + 6.4 * i as Real / 20_000.0;
+            for radius in [1e-6, 1.0, 7e5] {
+                let (y, x) = (radius * angle.sin(), radius * angle.cos());
+                assert!((fast_atan2(y, x) - y.atan2(x)).abs() < 1e-5, "{y} {x}");
+            }
+        }
+        assert_eq!(fast_atan2(0.0, -1.0), std::f64::consts::PI);
+        assert_eq!(fast_atan2(-2.0, 0.0), -std::f64::consts::FRAC_PI_2);
+    }
 
     #[test]
     fn person_repulsion_matches_a_hand_computation_off_axis() {
@@ -227,12 +315,13 @@ mod tests {
         let w = Vector::new(-2.0, 0.0) + u;
         let b = 0.35 * w.norm();
         let w_hat = w / w.norm();
-        let theta = w_hat.y.atan2(w_hat.x) - u.y.atan2(u.x);
+        let theta = (u.x * w_hat.y - u.y * w_hat.x).atan2(u.dot(&w_hat));
         let left = Vector::new(-w_hat.y, w_hat.x);
         let expected = 4.5
             * (w_hat * (-d / b - (3.0 * b * theta).powi(2)).exp()
                 - left * (theta.signum() * (-d / b - (2.0 * b * theta).powi(2)).exp()));
-        assert!((f - expected).norm() < 1e-12, "{f:?} vs {expected:?}");
+        // The fast atan2 and exp are within 1e-5 rad and 1e-9: a relative 1e-4 here.
+        assert!((f - expected).norm() < 1e-4 * expected.norm(), "{f:?} vs {expected:?}");
     }
 
     #[test]
@@ -253,6 +342,11 @@ mod tests {
         let far = Body { position: Point::new(400.0, 0.0), velocity: Vector::zeros(), radius: 2.5 };
         let me = Body { position: Point::origin(), velocity: Vector::zeros(), radius: 2.5 };
         assert_eq!(model.person_repulsion(&me, &far), Vector::zeros());
+        // Head-on at 2.6 m/s, so B ≈ 2.2 m, but beyond the 5 m radius.
+        let fast = Body { position: Point::new(55.5, 0.0), velocity: Vector::new(-26.0, 0.0), radius: 2.5 };
+        assert_eq!(model.person_repulsion(&me, &fast), Vector::zeros());
+        let near = Body { position: Point::new(54.5, 0.0), ..fast };
+        assert!(model.person_repulsion(&me, &near).x < 0.0);
         let wall = Point::new(model.wall_cutoff + 3.5, 0.0);
         assert_eq!(model.wall_repulsion(Point::origin(), 2.5, wall), Vector::zeros());
     }
