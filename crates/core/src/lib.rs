@@ -22,7 +22,7 @@ pub use grid::load::{LoadOptions, MapFormat, load, load_with};
 pub use grid::movingai::ScenProblem;
 pub use grid::{CellState, GeoReference, Occupancy, OccupancyGrid};
 pub use kinematics::{DiffDrive, MotionSegment, TurnAndTravel, WheelSpeeds};
-pub use local_map::{LocalMap, LocalMapUpdate};
+pub use local_map::{LocalMap, LocalMapModel, LocalMapUpdate, UnknownCells};
 pub use math::{Compact, Point, Pose, Real, Vector, compact_numbers_in, wrap_angle};
 pub use obstacles::{MoverShape, MoverState, MovingObstacle, PathMode};
 pub use sensor::{Hit, HitKind, RangeSensor, Scan, SensorModel};

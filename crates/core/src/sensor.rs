@@ -61,6 +61,11 @@ use crate::obstacles::MoverState;
 /// Number of readings per sweep (one per degree).
 pub const READINGS: usize = 360;
 
+/// Cells nearer than this are resolved by 1° beams (`1 / tan 1°` ≈ 57.3,
+/// SPEC §12): every *fully visible* cell that near is entered by some beam.
+/// Partly hidden cells can still fall between two beams.
+pub const BEAM_RESOLVED_RANGE: Real = 57.0;
+
 /// Which range-sensor model a scenario uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]

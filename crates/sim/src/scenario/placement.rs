@@ -7,10 +7,9 @@ use super::Scenario;
 use crate::error::ScenarioError;
 
 /// Cells nearer than this are resolved by 1° beams (`1 / tan 1°` ≈ 57.3,
-/// SPEC §12): a static scenario with `λ + r` at most this is collision-free,
-/// provided `r > 0` (a point robot can still graze into a cell hidden behind
-/// a seen corner: [`ScenarioWarning::PointRobot`]).
-pub const BEAM_RESOLVED_RANGE: Real = 57.0;
+/// SPEC §12); a static scenario with `λ + r` above it gets
+/// [`ScenarioWarning::BeamGap`] (a point robot: [`ScenarioWarning::PointRobot`]).
+pub use indoorsim_core::sensor::BEAM_RESOLVED_RANGE;
 
 /// A non-fatal remark about a scenario, for the CLI to print.
 #[derive(Debug, Clone, PartialEq)]
