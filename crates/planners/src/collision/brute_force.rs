@@ -124,6 +124,17 @@ impl BruteForceChecker {
         }
     }
 
+    /// Each cell `(col, row)` of `cells` takes its state in `raw` (cells
+    /// can become free again on a log-odds map); cells outside are ignored.
+    pub fn sync_cells(&mut self, cells: &[(usize, usize)], raw: &impl Occupancy) {
+        for &(col, row) in cells {
+            if col < self.grid.width() && row < self.grid.height() {
+                let state = if raw.is_blocked(col, row) { CellState::Occupied } else { CellState::Free };
+                self.grid.set_state(col, row, state);
+            }
+        }
+    }
+
     /// Whether the capsule of `radius` around `a → b` stays inside the map
     /// and clear of every blocked square in its bounding box.
     fn capsule_free(&self, a: Point, b: Point) -> bool {

@@ -204,6 +204,34 @@ impl GridDda {
         }
     }
 
+    /// Incremental update in both directions (a log-odds local map frees
+    /// cells too): each cell `(col, row)` of `cells` takes its state in
+    /// `inflated`. Cells outside the grid are ignored; cells whose state
+    /// changed are recorded for [`GridCells::changes_since`].
+    ///
+    /// ```
+    /// use indoorsim_core::{OccupancyGrid, Point};
+    /// use indoorsim_planners::collision::{CollisionChecker, GridDda};
+    /// let mut grid = OccupancyGrid::from_ascii("......\n..#...\n......").unwrap();
+    /// let mut checker = GridDda::new(&grid, 0.0).unwrap();
+    /// let (a, b) = (Point::new(0.5, 1.5), Point::new(5.5, 1.5));
+    /// assert!(!checker.segment_free(a, b));
+    /// grid.cells_mut()[6 + 2] = 0;
+    /// checker.sync_cells(&[(2, 1)], &grid);
+    /// assert!(checker.segment_free(a, b));
+    /// ```
+    pub fn sync_cells(&mut self, cells: &[(usize, usize)], inflated: &impl Occupancy) {
+        for &(col, row) in cells {
+            if col < self.width && row < self.height {
+                let blocked = inflated.is_blocked(col, row);
+                if blocked != self.rows.get(row, col) {
+                    self.set_cell(col, row, blocked);
+                    self.changes.record(col, row);
+                }
+            }
+        }
+    }
+
     /// Whether the disc of `radius` centred anywhere on `a → b` stays inside
     /// `[0, width] × [0, height]` (NaN is outside).
     #[inline]

@@ -19,7 +19,7 @@
 //! the grid only for those queries cost a third of a mission's CPU time.
 
 use indoorsim_core::inflation::inflate_grid;
-use indoorsim_core::{Occupancy, OccupancyGrid, Point, Real};
+use indoorsim_core::{LocalMap, Occupancy, OccupancyGrid, Point, Real};
 
 use crate::collision::error::CollisionError;
 use crate::collision::{
@@ -167,6 +167,30 @@ impl StaticMapChecker {
             Planning::Parry(parry) => parry.mark_occupied(new_raw_cells),
         }
     }
+
+    /// Incremental update in both directions, for a log-odds local map
+    /// whose cells can become free again: each cell of `changed_raw` takes
+    /// its state in `raw`, each of `changed_inflated` its state in
+    /// `inflated` (the local map lists both after each update:
+    /// [`LocalMap::changed_raw`](indoorsim_core::LocalMap::changed_raw),
+    /// [`LocalMap::changed_inflated`](indoorsim_core::LocalMap::changed_inflated)).
+    /// The grid checker records the changes for grid planners; a parry
+    /// checker re-merges its rectangles when a cell was freed.
+    pub fn sync(
+        &mut self,
+        raw: &impl Occupancy,
+        changed_raw: &[(usize, usize)],
+        inflated: &impl Occupancy,
+        changed_inflated: &[(usize, usize)],
+    ) {
+        match &mut self.planning {
+            Planning::Grid { grid, exact } => {
+                grid.sync_cells(changed_inflated, inflated);
+                exact.sync_cells(changed_raw, raw);
+            }
+            Planning::Parry(parry) => parry.sync_cells(changed_raw, raw),
+        }
+    }
 }
 
 impl CollisionChecker for StaticMapChecker {
@@ -265,6 +289,13 @@ impl MoverChecker<StaticMapChecker> {
     pub fn update_map(&mut self, new_raw_cells: &[(usize, usize)], newly_inflated: &[(usize, usize)]) {
         self.map_mut().update(new_raw_cells, newly_inflated);
     }
+
+    /// Incremental update in both directions from the last update of
+    /// `local` (see [`StaticMapChecker::sync`]): the path for a log-odds
+    /// local map, whose cells can become free again.
+    pub fn sync_map(&mut self, local: &LocalMap) {
+        self.map_mut().sync(local.raw(), local.changed_raw(), local.inflated(), local.changed_inflated());
+    }
 }
 
 #[cfg(test)]
@@ -356,6 +387,41 @@ mod tests {
             CheckerKind::from_name("grid").unwrap_err().to_string(),
             "unknown collision checker \"grid\" (expected one of: parry, grid-dda, parry-generic)"
         );
+    }
+
+    #[test]
+    fn sync_from_a_log_odds_map_matches_a_fresh_build() {
+        use indoorsim_core::Pose;
+        use indoorsim_core::local_map::{LocalMapModel, UnknownCells};
+        use indoorsim_core::sensor::{RangeSensor, Scan, SensorModel, SensorNoise};
+        use rand::SeedableRng;
+        let world = rooms();
+        let sensor = RangeSensor::new(&world, 30.0, SensorModel::Beams).unwrap();
+        // Phantoms (false hits) appear and are carved away again.
+        let noise = SensorNoise::new(0.7, 0.05, 0.2).unwrap();
+        let poses = [(2.5, 2.5), (5.5, 3.5), (12.5, 2.5), (15.5, 6.5), (3.5, 6.5), (12.5, 2.5), (2.5, 2.5)];
+        let mut scan = Scan::new();
+        for kind in CheckerKind::ALL {
+            for radius in [0.0, 1.0] {
+                for unknown in [UnknownCells::Free, UnknownCells::Blocked] {
+                    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+                    let mut local = LocalMap::with_model(20, 8, radius, LocalMapModel::LogOdds { unknown }).unwrap();
+                    let mut checker = MapChecker::for_empty_map(20, 8, radius, kind).unwrap();
+                    let mut freed = 0;
+                    for (x, y) in poses {
+                        sensor.sweep(Pose::new(x, y, 0.3), &[], &mut scan);
+                        noise.apply(&mut scan, 20, 8, &mut rng);
+                        freed += local.update(&scan).freed;
+                        checker.sync_map(&local);
+                        let fresh =
+                            MapChecker::from_local_map(local.raw(), local.inflated(), radius, kind, vec![], 0.0)
+                                .unwrap();
+                        assert_same_answers(&checker, &fresh, kind.name());
+                    }
+                    assert!(freed > 0, "{kind:?} r {radius} {unknown:?}: nothing was freed");
+                }
+            }
+        }
     }
 
     #[test]

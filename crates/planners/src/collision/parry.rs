@@ -239,6 +239,34 @@ impl ParryChecker {
         }
     }
 
+    /// Incremental update in both directions: each cell `(col, row)` of
+    /// `cells` takes its state in `raw`. Only new occupied cells: as
+    /// [`ParryChecker::mark_occupied`]; when some cell became free, its
+    /// rectangle cannot be split in place, so everything is re-merged
+    /// ([`ParryChecker::rebuild`]). Cells outside the grid are ignored.
+    pub fn sync_cells(&mut self, cells: &[(usize, usize)], raw: &impl Occupancy) {
+        let inside = |&&(c, r): &&(usize, usize)| c < self.width && r < self.height;
+        let freed: Vec<usize> = cells
+            .iter()
+            .filter(inside)
+            .filter(|&&(c, r)| !raw.is_blocked(c, r) && self.occupied[r * self.width + c])
+            .map(|&(c, r)| r * self.width + c)
+            .collect();
+        let added: Vec<(usize, usize)> =
+            cells.iter().filter(inside).filter(|&&(c, r)| raw.is_blocked(c, r)).copied().collect();
+        if freed.is_empty() {
+            self.mark_occupied(&added);
+            return;
+        }
+        for index in freed {
+            self.occupied[index] = false;
+        }
+        for (c, r) in added {
+            self.occupied[r * self.width + c] = true;
+        }
+        self.rebuild();
+    }
+
     /// The smallest distance from the segment `a → b` (a point when `a == b`)
     /// to an occupied cell's closed square, cells, when some square is
     /// nearer than `within`; `None` otherwise. Exact up to rounding (the

@@ -257,6 +257,72 @@ fn d_star_lite_after_each_map_change_returns_a_star_s_route() {
     }
 }
 
+/// D\* Lite when cells become free as well as blocked (a log-odds local
+/// map clears phantoms and re-opens doors): after random sequences of
+/// blocking and freeing blocks of cells, told through `GridDda::sync_cells`,
+/// its route is A\*'s from scratch, and the kept search is repaired, not redone.
+#[test]
+fn d_star_lite_after_blocking_and_freeing_returns_a_star_s_route() {
+    use rand::RngExt;
+    for seed in 0..6u64 {
+        let plan = FloorPlan::offices(200, 150, seed);
+        let mut cells = grid_of(&plan);
+        let mut checker = GridDda::new(&cells, 0.0).unwrap();
+        let poses = plan.free_poses(100, seed + 20);
+        let ends: Vec<Point> = poses.iter().map(|&(x, y, _)| Point::new(x, y)).take(2).collect();
+        let (mut start, goal) = (ends[0], ends[1]);
+        let mut changes = ChaCha8Rng::seed_from_u64(seed);
+        let (mut repairs, mut freed) = (0, 0);
+        let mut d_star = DStarLite::default();
+        for step in 0..25 {
+            let req = PlanRequest::new(&checker, start, goal, Bounds::of_map(cells.width(), cells.height()));
+            let expected = AStar::default().plan(&req, &mut rng());
+            let got = d_star.plan(&req, &mut rng());
+            repairs += usize::from(!d_star.last_repair().fresh);
+            match (&expected, &got) {
+                (Ok(a), Ok(d)) => assert_eq!(a.route, d.route, "seed {seed} step {step}"),
+                (Err(a), Err(d)) => {
+                    assert_eq!(std::mem::discriminant(a), std::mem::discriminant(d), "seed {seed} step {step}")
+                }
+                _ => panic!("seed {seed} step {step}: a-star {expected:?}, d-star-lite {got:?}"),
+            }
+            // Block a 3 × 3 block or free a 7 × 7 one (walls included), then
+            // tell the checker the cells that changed.
+            let (block, size) = if changes.random_bool(0.5) { (true, 3) } else { (false, 7) };
+            let mut corner =
+                || (changes.random_range(0..cells.width() - size), changes.random_range(0..cells.height() - size));
+            // A freeing change goes where something is blocked (walls are thin).
+            let (mut c0, mut r0) = corner();
+            for _ in 0..100 {
+                if block || cells.is_blocked(c0 + size / 2, r0 + size / 2) {
+                    break;
+                }
+                (c0, r0) = corner();
+            }
+            let mut changed = Vec::new();
+            for (c, r) in (r0..r0 + size).flat_map(|r| (c0..c0 + size).map(move |c| (c, r))) {
+                if cells.is_blocked(c, r) != block {
+                    let width = cells.width();
+                    cells.cells_mut()[r * width + c] = u8::from(block);
+                    changed.push((c, r));
+                }
+            }
+            freed += usize::from(!block && !changed.is_empty());
+            checker.sync_cells(&changed, &cells);
+            if let Ok(plan) = got {
+                let next = plan.route[plan.route.len().min(2) - 1];
+                if checker.is_free(next) && next != goal {
+                    start = next;
+                }
+            }
+            if !checker.is_free(start) || !checker.is_free(goal) {
+                break;
+            }
+        }
+        assert!(freed > 3 && repairs > 3, "seed {seed}: {freed} freeing changes, {repairs} repairs");
+    }
+}
+
 /// Changes near the robot (where its scans find them) on a building's far
 /// pair are repaired by touching a small part of what a fresh search on the
 /// changed map touches: a block beside the route only its own neighbourhood,
