@@ -85,7 +85,8 @@ impl LocalMapModel {
 /// `λ + r ≤ 57` cells from a scan's pose lies inside that scan's reach. So
 /// the robot drives through seen-free cells only, while the part of a route
 /// beyond everything reached so far stays optimistic.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum UnknownCells {
     /// Unknown is free (`free`, the seed's optimism).
     #[default]

@@ -68,9 +68,9 @@ pub use render::{
 };
 pub use runner::{PlannerChoice, PreparedScenario};
 pub use scenario::{
-    BEAM_RESOLVED_RANGE, BUILTIN_MAP_PREFIX, BuiltinScenario, DEFAULTS, LimitsSpec, MoverShapeKind, MoverSpec,
-    PlannerSpec, RobotSpec, Scenario, ScenarioDefaults, ScenarioFile, ScenarioRegistry, ScenarioWarning, SensorSpec,
-    builtin_scenarios, fnv1a64,
+    BEAM_RESOLVED_RANGE, BUILTIN_MAP_PREFIX, BuiltinScenario, DEFAULTS, LimitsSpec, LocalMapKind, LocalMapSpec,
+    MoverShapeKind, MoverSpec, PlannerSpec, RobotSpec, Scenario, ScenarioDefaults, ScenarioFile, ScenarioRegistry,
+    ScenarioWarning, SensorSpec, builtin_scenarios, fnv1a64,
 };
 pub use seed::{StreamId, derive_seed, run_seed, stream_rng};
 pub use summary::{BenchSummary, MetricStats, SummaryBuilder, summarize};

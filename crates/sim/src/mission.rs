@@ -28,7 +28,9 @@ use std::time::Instant;
 use indoorsim_core::kinematics::{DiffDrive, MotionSegment};
 use indoorsim_core::people::{Body, Crowd};
 use indoorsim_core::sensor::{HitKind, RangeSensor, Scan, SensorNoise};
-use indoorsim_core::{CollisionJudge, CollisionWith, LocalMap, MoverState, Occupancy, Point, Pose, Real, World};
+use indoorsim_core::{
+    CollisionJudge, CollisionWith, LocalMap, LocalMapModel, MoverState, Occupancy, Point, Pose, Real, World,
+};
 use indoorsim_planners::collision::{CheckerKind, CollisionChecker, MapChecker, TimedChecker, TrackedMover};
 use indoorsim_planners::{Bounds, Budget, MotionLimits, PlanError, PlanRequest, Planner};
 use rand_chacha::ChaCha8Rng;
@@ -77,6 +79,9 @@ pub struct MissionConfig {
     pub checker: CheckerKind,
     /// Whether planners record their trees (for pictures; costs time).
     pub record_trees: bool,
+    /// The local map's model (SPEC §13 `[local_map] model`, with the
+    /// `[planner] unknown` rule); [`LocalMapModel::Hits`] is the seed mode.
+    pub local_map: LocalMapModel,
 }
 
 /// How a mission ended.
@@ -221,7 +226,11 @@ impl<'w> Mission<'w> {
         rng: ChaCha8Rng,
     ) -> Result<Self, SimError> {
         let grid = world.grid();
-        let local = LocalMap::new(grid.width(), grid.height(), config.robot_radius)?;
+        let mut local = LocalMap::with_model(grid.width(), grid.height(), config.robot_radius, config.local_map)?;
+        // Planning may cross the start's and the goal's own cells while
+        // they are unknown (the first scan carves the start's anyway).
+        let cell = |p: Point| (p.x.max(0.0) as usize, p.y.max(0.0) as usize);
+        local.allow_unknown(&[cell(start), cell(goal)]);
         let checker = MapChecker::for_empty_map(grid.width(), grid.height(), config.robot_radius, config.checker)?;
         planner.set_record_tree(config.record_trees);
         let start_body =
@@ -352,9 +361,11 @@ impl<'w> Mission<'w> {
         }
 
         let started = Instant::now();
-        let update = self.local.insert_hits(self.scan.static_cells());
-        if update.new_hits > 0 {
-            self.checker.update_map(self.local.changed_raw(), self.local.changed_inflated());
+        // With `hits` only new hit cells change anything (the seed mode's
+        // update); with `log_odds` cells change in both directions.
+        let update = self.local.update(&self.scan);
+        if update.changed() {
+            self.checker.sync_map(&self.local);
         }
         if self.has_movers() {
             let tracked = self.tracked_movers();

@@ -24,6 +24,7 @@
 pub mod animation;
 pub mod caption;
 mod gif;
+mod knowledge;
 mod layers;
 mod mask;
 mod mission_picture;
@@ -34,10 +35,11 @@ use indoorsim_core::{LocalMap, MovingObstacle, Occupancy, OccupancyGrid, Point, 
 use indoorsim_planners::TreeSnapshot;
 
 pub use caption::Caption;
+pub use knowledge::{KNOWN_FREE_COLOUR, KNOWN_OCCUPIED_COLOUR, KNOWN_UNKNOWN_ALPHA, KNOWN_UNKNOWN_COLOUR, STOP_COLOUR};
 pub use mission_picture::{MissionPicture, PictureFormat, render_mission_picture};
 pub use recorder::{Beams, RenderObserver};
 
-use crate::trace::{TimedPose, TracedRoute};
+use crate::trace::{TimedPose, TracedRoute, TracedStop};
 
 /// Largest picture [`render_mission`] draws, pixels (width × height).
 pub const MAX_RENDER_PIXELS: u64 = 64 * 1024 * 1024;
@@ -131,6 +133,9 @@ pub struct MissionScene<'a> {
     pub robot_radius: Real,
     /// Simulated time of the scene, seconds.
     pub time_s: Real,
+    /// Where sensing while moving stopped the robot so far (empty without
+    /// `rate_hz`).
+    pub stops: &'a [TracedStop],
 }
 
 /// Picture size in pixels for a `width × height` cell map at `scale`
@@ -179,6 +184,7 @@ pub fn render_mission(scene: &MissionScene<'_>, scale: Real) -> Result<RgbImage,
 /// let scene = MissionScene {
 ///     global: &global, local_map: &local, poses: &[], routes: &[], tree: None, beams: None,
 ///     movers: &[], start: Point::new(0.5, 0.5), goal: Point::new(3.5, 2.5), robot_radius: 0.5, time_s: 0.0,
+///     stops: &[],
 /// };
 /// let image = render_picture(&scene, 100.0, "a caption").unwrap();
 /// assert_eq!(image.dimensions(), (400, 300 + footer_height(400, "a caption", &scene).unwrap()));

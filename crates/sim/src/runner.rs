@@ -163,6 +163,7 @@ impl PreparedScenario {
             max_time_s: scenario.limits.max_time_s,
             checker: CheckerKind::default(),
             record_trees: false,
+            local_map: scenario.local_map_model(),
         };
         Ok(Self {
             scenario,

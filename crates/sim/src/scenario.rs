@@ -44,6 +44,8 @@
 //! | `planner.max_samples` | samples per call | 100000 | in [1, 1e7] | |
 //! | `planner.refine_samples` | samples | 1000 | in [0, 1e7] | |
 //! | `planner.max_time_s` | wall-clock s per planner call | none (off) | in (0, 1e7] | |
+//! | `planner.unknown` | | `"free"` | `"free"`, `"blocked"` (needs `local_map.model = "log_odds"`) | |
+//! | `local_map.model` | | `"hits"` | `"hits"`, `"log_odds"` | |
 //! | `limits.max_steps` | motion commands | 10000 | in [1, 1e6] | |
 //! | `limits.max_time_s` | simulated s | 3600.0 | in (0, 1e7] | |
 //! | `movers` | | none | at most 256 | |
@@ -100,6 +102,7 @@ mod resolve;
 use std::path::{Path, PathBuf};
 
 use indoorsim_core::input::{MAX_SMALL_TEXT_BYTES, read_text_file};
+use indoorsim_core::local_map::{LocalMapModel, UnknownCells};
 use indoorsim_core::sensor::SensorModel;
 use indoorsim_core::{MoverShape, PathMode, Point, Real, compact_numbers_in};
 use indoorsim_planners::{Budget, RrtParams, RrtStarParams};
@@ -185,6 +188,53 @@ pub struct PlannerSpec {
     /// cap. A call that reaches it fails like an exhausted budget (typed
     /// `TimeLimit`); results under a cap depend on the machine's speed.
     pub max_time_s: Option<Real>,
+    /// What planning makes of unknown cells of a log-odds local map (SPEC
+    /// §13, `planner.unknown`); `Free` (the seed's optimism) otherwise.
+    pub unknown: UnknownCells,
+}
+
+/// How the local map learns from scans (`[local_map] model`, SPEC §13).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LocalMapKind {
+    /// Static hits accumulate, unseen space is free (`hits`, the seed mode).
+    #[default]
+    Hits,
+    /// Log-odds carving along each beam, tri-state cells (`log_odds`).
+    LogOdds,
+}
+
+impl LocalMapKind {
+    /// The name scenario files and Python use (`hits`, `log_odds`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            LocalMapKind::Hits => "hits",
+            LocalMapKind::LogOdds => "log_odds",
+        }
+    }
+
+    /// The kind called `name`.
+    pub fn from_name(name: &str) -> Option<Self> {
+        [LocalMapKind::Hits, LocalMapKind::LogOdds].into_iter().find(|k| k.as_str() == name)
+    }
+}
+
+/// The local map (`[local_map]`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct LocalMapSpec {
+    /// The model.
+    pub model: LocalMapKind,
+}
+
+impl Scenario {
+    /// The local-map model a mission of this scenario builds: the
+    /// `[local_map] model` with the `planner.unknown` rule.
+    pub fn local_map_model(&self) -> LocalMapModel {
+        match self.local_map.model {
+            LocalMapKind::Hits => LocalMapModel::Hits,
+            LocalMapKind::LogOdds => LocalMapModel::LogOdds { unknown: self.planner.unknown },
+        }
+    }
 }
 
 /// When a mission gives up (`step_limit`).
@@ -247,6 +297,8 @@ pub struct ScenarioDefaults {
     pub person_speed: Real,
     /// `people[i].speed` on maps with a resolution, m/s.
     pub person_speed_mps: Real,
+    /// `[local_map]`.
+    pub local_map: LocalMapSpec,
 }
 
 /// The defaults of every optional scenario key (SPEC §12 planner defaults).
@@ -269,6 +321,7 @@ pub const DEFAULTS: ScenarioDefaults = ScenarioDefaults {
         max_samples: Budget::DEFAULT.max_samples,
         refine_samples: RrtStarParams::DEFAULT.refine_samples,
         max_time_s: None,
+        unknown: UnknownCells::Free,
     },
     limits: LimitsSpec { max_steps: 10_000, max_time_s: 3600.0 },
     mover_shape: MoverShapeKind::Disc,
@@ -281,6 +334,7 @@ pub const DEFAULTS: ScenarioDefaults = ScenarioDefaults {
     person_radius_m: 0.25,
     person_speed: 15.0,
     person_speed_mps: 1.3,
+    local_map: LocalMapSpec { model: LocalMapKind::Hits },
 };
 
 impl Default for ScenarioDefaults {
@@ -441,6 +495,8 @@ pub struct Scenario {
     pub movers: Vec<MoverSpec>,
     /// People moved by the social force model (empty without people).
     pub people: Vec<indoorsim_core::people::PersonSpec>,
+    /// The local map (SPEC §13).
+    pub local_map: LocalMapSpec,
     lines: PlacementLines,
 }
 

@@ -7,9 +7,9 @@ use image::{Rgb, RgbImage};
 use plotters::prelude::{BitMapBackend, IntoDrawingArea, RGBColor, TextStyle};
 
 use super::{
-    BEAM_COLOUR, CONTROL_POINT_COLOUR, FREE_COLOUR, GLOBAL_COLOUR, GOAL_COLOUR, INFLATED_COLOUR, LOCAL_COLOUR,
-    MOVER_COLOUR, MissionScene, ROBOT_COLOUR, ROUTE_COLOUR, RenderError, START_COLOUR, TEXT_COLOUR, TRAJECTORY_COLOUR,
-    TREE_COLOUR,
+    BEAM_COLOUR, CONTROL_POINT_COLOUR, FREE_COLOUR, GLOBAL_COLOUR, GOAL_COLOUR, INFLATED_COLOUR, KNOWN_FREE_COLOUR,
+    KNOWN_OCCUPIED_COLOUR, KNOWN_UNKNOWN_ALPHA, KNOWN_UNKNOWN_COLOUR, LOCAL_COLOUR, MOVER_COLOUR, MissionScene,
+    ROBOT_COLOUR, ROUTE_COLOUR, RenderError, START_COLOUR, STOP_COLOUR, TEXT_COLOUR, TRAJECTORY_COLOUR, TREE_COLOUR,
 };
 use crate::font;
 use crate::metrics::{RunMetrics, RunStatus};
@@ -97,9 +97,18 @@ pub fn legend_for(scene: &MissionScene<'_>) -> Vec<LegendEntry> {
     if scene.tree.is_some() {
         legend.push(entry(faint(TREE_COLOUR, 0.6), "last tree"));
     }
-    legend.push(entry(LOCAL_COLOUR, "seen"));
-    legend.push(entry(GLOBAL_COLOUR, "unseen"));
+    if scene.local_map.knowledge().is_some() {
+        legend.push(entry(KNOWN_OCCUPIED_COLOUR, "occupied"));
+        legend.push(entry(KNOWN_FREE_COLOUR, "free"));
+        legend.push(entry(faint(KNOWN_UNKNOWN_COLOUR, KNOWN_UNKNOWN_ALPHA), "unknown"));
+    } else {
+        legend.push(entry(LOCAL_COLOUR, "seen"));
+        legend.push(entry(GLOBAL_COLOUR, "unseen"));
+    }
     legend.push(entry(faint(INFLATED_COLOUR, 0.3), "margin"));
+    if !scene.stops.is_empty() {
+        legend.push(entry(STOP_COLOUR, "stops"));
+    }
     legend.push(entry(ROBOT_COLOUR, "robot"));
     if !scene.movers.is_empty() {
         legend.push(entry(MOVER_COLOUR, "movers"));

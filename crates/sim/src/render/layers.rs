@@ -4,6 +4,7 @@
 use image::RgbImage;
 use indoorsim_core::{MoverShape, Point, Real};
 
+use super::knowledge;
 use super::mask::Mask;
 use super::{
     BEAM_COLOUR, CONTROL_POINT_COLOUR, GLOBAL_COLOUR, GOAL_COLOUR, INFLATED_COLOUR, LOCAL_COLOUR, MOVER_COLOUR,
@@ -44,12 +45,14 @@ pub(super) fn draw_scene(image: &mut RgbImage, scene: &MissionScene<'_>, scale: 
     beams(image, &pen, scene);
     routes(image, &pen, scene);
     trajectory(image, &pen, scene);
+    knowledge::stops(image, || pen.mask(), scene, scale);
     robot(image, &pen, scene);
     markers(image, &pen, scene);
 }
 
 /// Global map (grey, unknown bluish), the local map's inflated margin
-/// (faint rose) and the local map (black).
+/// (faint rose) and the local map (black; a log-odds map in three tones,
+/// [`knowledge::unknown_and_free`], [`knowledge::occupied`]).
 fn maps(image: &mut RgbImage, pen: &Pen, scene: &MissionScene<'_>) {
     let mut layer = pen.mask();
     layer.cells(scene.global, |v| v == 1 || v > 2);
@@ -57,12 +60,18 @@ fn maps(image: &mut RgbImage, pen: &Pen, scene: &MissionScene<'_>) {
     let mut layer = pen.mask();
     layer.cells(scene.global, |v| v == 2);
     layer.paint(image, UNKNOWN_COLOUR, 1.0);
+    // A log-odds map shows its three states under the margin.
+    let tri_state = knowledge::unknown_and_free(image, || pen.mask(), scene);
     let mut layer = pen.mask();
     layer.cells(scene.local_map.inflated(), |v| v != 0);
     layer.paint(image, INFLATED_COLOUR, 0.3);
-    let mut layer = pen.mask();
-    layer.cells(scene.local_map.raw(), |v| v != 0);
-    layer.paint(image, LOCAL_COLOUR, 1.0);
+    if tri_state {
+        knowledge::occupied(image, || pen.mask(), scene);
+    } else {
+        let mut layer = pen.mask();
+        layer.cells(scene.local_map.raw(), |v| v != 0);
+        layer.paint(image, LOCAL_COLOUR, 1.0);
+    }
 }
 
 /// The last planner tree: thinnest lines, light.

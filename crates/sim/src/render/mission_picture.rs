@@ -88,6 +88,7 @@ pub fn render_mission_picture(
         goal: scenario.goal,
         robot_radius: scenario.robot.radius,
         time_s: record.mission_time_s,
+        stops: &[],
     };
     let caption = Caption::from_record(&record).text();
     let (bytes, description) = match format {

@@ -3,8 +3,9 @@
 //! the beams), so a recorded mission behaves exactly like an unrecorded one.
 //!
 //! An animation does not keep a local map per scan (a 4000 × 4000 map is
-//! 32 MB per copy): it keeps the cells each scan added, and
-//! [`FrameReplay`] rebuilds the local map of each frame in order from them.
+//! 32 MB per copy): it keeps the cells each scan added (a log-odds map: the
+//! scans themselves), and [`FrameReplay`] rebuilds the local map of each
+//! frame in order from them.
 
 use indoorsim_core::sensor::Scan;
 use indoorsim_core::{LocalMap, Point};
@@ -36,6 +37,16 @@ impl Beams {
     }
 }
 
+/// What one scan did to the local map, for the replay.
+#[derive(Debug, Clone)]
+enum MapStep {
+    /// The hit cells `(col, row)` it added (the `hits` model).
+    Hits(Vec<(usize, usize)>),
+    /// The scan itself: a log-odds map changes in both directions, so the
+    /// replay integrates the same scans in the same order.
+    Scan(Box<Scan>),
+}
+
 /// How much of the recording one animation frame shows: the state right
 /// after one motion command.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -61,8 +72,8 @@ pub struct RenderObserver {
     trace: TraceObserver,
     trees: Vec<Option<TreeSnapshot>>,
     animated: bool,
-    /// Per scan, the cells `(col, row)` it added to the local map.
-    map_changes: Vec<Vec<(usize, usize)>>,
+    /// Per scan, what replays its change of the local map.
+    map_changes: Vec<MapStep>,
     beams: Vec<Beams>,
     frames: Vec<FrameMark>,
 }
@@ -97,6 +108,7 @@ impl RenderObserver {
             poses: &trace.poses,
             routes: &trace.routes,
             tree: self.trees.last().and_then(Option::as_ref),
+            stops: &trace.stops,
             ..base
         }
     }
@@ -141,8 +153,11 @@ impl FrameReplay<'_> {
             self.map.clear();
             self.applied = 0;
         }
-        for cells in &recording.map_changes[self.applied..mark.scans] {
-            self.map.insert_hits(cells.iter().copied());
+        for step in &recording.map_changes[self.applied..mark.scans] {
+            match step {
+                MapStep::Hits(cells) => self.map.insert_hits(cells.iter().copied()),
+                MapStep::Scan(scan) => self.map.update(scan),
+            };
         }
         self.applied = mark.scans;
         let trace = recording.trace();
@@ -153,6 +168,7 @@ impl FrameReplay<'_> {
             tree: mark.routes.checked_sub(1).and_then(|i| recording.trees[i].as_ref()),
             beams: recording.frame_beams(index),
             time_s: mark.time_s,
+            stops: &trace.stops[..trace.stops.partition_point(|stop| stop.t_s <= mark.time_s)],
             ..self.base
         })
     }
@@ -164,7 +180,10 @@ impl MissionObserver for RenderObserver {
         match event {
             MissionEvent::Planned { plan, .. } => self.trees.push(plan.tree.clone()),
             MissionEvent::Sensed { scan, local_map, .. } if self.animated => {
-                self.map_changes.push(local_map.changed_raw().to_vec());
+                self.map_changes.push(match local_map.knowledge() {
+                    None => MapStep::Hits(local_map.changed_raw().to_vec()),
+                    Some(_) => MapStep::Scan(Box::new((*scan).clone())),
+                });
                 self.beams.push(Beams::from_scan(scan));
             }
             MissionEvent::Moved { segment } if self.animated => {
@@ -240,7 +259,19 @@ mod tests {
 
     #[test]
     fn replayed_local_maps_equal_the_maps_of_the_mission_in_any_order() {
-        let scenario = PreparedScenario::load("B").unwrap();
+        use indoorsim_core::{LocalMapModel, UnknownCells};
+        let models = [LocalMapModel::Hits, LocalMapModel::LogOdds { unknown: UnknownCells::Blocked }];
+        for model in models {
+            let mut scenario = PreparedScenario::load("B").unwrap();
+            scenario.config_mut().local_map = model;
+            if model != LocalMapModel::Hits {
+                scenario.config_mut().sense_rate_hz = Some(10.0);
+            }
+            replay_matches_the_mission(&scenario);
+        }
+    }
+
+    fn replay_matches_the_mission(scenario: &PreparedScenario) {
         let (mut observer, mut copies) = (RenderObserver::animated(), MapCopies::default());
         let (record, local) = scenario
             .run_planner(
@@ -251,7 +282,7 @@ mod tests {
                 &mut Both(&mut observer, &mut copies),
             )
             .unwrap();
-        let base = super::super::tests::final_base(&scenario, &local, record.mission_time_s);
+        let base = super::super::tests::final_base(scenario, &local, record.mission_time_s);
         let n = observer.motion_commands();
         assert_eq!(n, copies.scans_at_move.len());
         let mut replay = observer.replay(base);
@@ -262,6 +293,7 @@ mod tests {
             let got = replay.scene(i).unwrap().local_map;
             assert_eq!(got.raw(), want.raw(), "frame {i}: raw map");
             assert_eq!(got.inflated(), want.inflated(), "frame {i}: inflated map");
+            assert_eq!(got.knowledge(), want.knowledge(), "frame {i}: tri-state map");
         }
     }
 }

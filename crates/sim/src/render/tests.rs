@@ -2,7 +2,7 @@
 
 use super::*;
 use crate::trace::Trace;
-use indoorsim_core::{MoverShape, PathMode};
+use indoorsim_core::{CellState, MoverShape, PathMode};
 use indoorsim_planners::TreeSnapshot;
 
 fn pose(x: Real, y: Real) -> TimedPose {
@@ -51,6 +51,7 @@ fn scene<'a>(global: &'a OccupancyGrid, local: &'a LocalMap, trace: &'a Trace) -
         goal: Point::new(18.5, 4.5),
         robot_radius: 0.4,
         time_s: 0.0,
+        stops: &trace.stops,
     }
 }
 
@@ -196,6 +197,7 @@ pub(super) fn final_base<'a>(
         goal: prepared.scenario().goal,
         robot_radius: prepared.scenario().robot.radius,
         time_s,
+        stops: &[],
     }
 }
 
@@ -221,4 +223,37 @@ fn issue_13_an_animation_of_one_frame_encodes() {
     let still = RenderObserver::animated();
     let animation = animation::render_gif(&still, base, 1.0, "no motion", 1).unwrap();
     assert_eq!((animation.frames, gif_frame_count(&animation.bytes)), (1, 1));
+}
+
+#[test]
+fn a_log_odds_map_is_drawn_in_three_tones_with_the_stops() {
+    use indoorsim_core::sensor::{RangeSensor, Scan, SensorModel};
+    use indoorsim_core::{LocalMapModel, Pose, UnknownCells};
+    let (global, _, mut trace) = scene_parts();
+    let sensor = RangeSensor::new(&global, 100.0, SensorModel::Beams).unwrap();
+    let mut scan = Scan::new();
+    sensor.sweep(Pose::new(1.5, 4.5, 0.0), &[], &mut scan);
+    let mut local = LocalMap::with_model(20, 6, 0.0, LocalMapModel::LogOdds { unknown: UnknownCells::Free }).unwrap();
+    local.update(&scan);
+    trace.poses.clear();
+    trace.routes.clear();
+    trace.stops.push(crate::trace::TracedStop { t_s: 0.5, x: 15.0, y: 1.5 });
+    let scene = scene(&global, &local, &trace);
+    let image = render_mission(&scene, 10.0).unwrap();
+    let known = local.knowledge().unwrap();
+    // Free in front of the wall, occupied on its face, unknown behind it.
+    assert_eq!(
+        (known.state(5, 3), known.state(8, 3), known.state(12, 2)),
+        (CellState::Free, CellState::Occupied, CellState::Unknown)
+    );
+    assert_eq!(*image.get_pixel(55, 35), KNOWN_FREE_COLOUR);
+    assert_eq!(*image.get_pixel(85, 35), KNOWN_OCCUPIED_COLOUR);
+    let unknown = *image.get_pixel(125, 25);
+    assert!(unknown.0[0] < 230 && unknown.0[2] > unknown.0[0], "grey wash behind the wall: {unknown:?}");
+    assert_eq!(*image.get_pixel(159, 15), STOP_COLOUR, "the stop's ring");
+    let legend: Vec<&str> = caption::legend_for(&scene).iter().map(|e| e.label).collect();
+    for label in ["occupied", "free", "unknown", "stops"] {
+        assert!(legend.contains(&label), "legend {legend:?} lacks {label}");
+    }
+    assert!(!legend.contains(&"seen"));
 }

@@ -180,6 +180,15 @@ impl super::Scenario {
                 });
             }
         }
+        if let Some(expected) = super::resolve::unknown_problem(self.local_map.model, planner.unknown) {
+            return Err(ScenarioError::Invalid {
+                file: self.file.clone(),
+                line: None,
+                field: "planner.unknown".to_string(),
+                expected: expected.to_string(),
+                value: format!("{:?}", planner.unknown.name()),
+            });
+        }
         for (key, value) in values {
             let (Some(value), Some(bound)) = (value, bound_of(key)) else { continue };
             if !bound.accepts(value) {

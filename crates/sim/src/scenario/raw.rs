@@ -8,7 +8,9 @@ use toml::Spanned;
 
 use indoorsim_core::people::WalkMode;
 
-use super::{MoverShapeKind, PathMode, SensorModel};
+use indoorsim_core::local_map::UnknownCells;
+
+use super::{LocalMapKind, MoverShapeKind, PathMode, SensorModel};
 
 /// A spanned number (cells, cells/s, rad/s, seconds or metres).
 type Num = Option<Spanned<f64>>;
@@ -54,6 +56,17 @@ pub struct ScenarioConfig {
     /// `[[people]]`, in file order.
     #[serde(default)]
     pub people: Vec<Spanned<PersonConfig>>,
+    /// `[local_map]`.
+    #[serde(default)]
+    pub local_map: LocalMapConfig,
+}
+
+/// The `[local_map]` table (SPEC §13).
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LocalMapConfig {
+    /// `model`: `"hits"` or `"log_odds"`.
+    pub model: Option<Spanned<LocalMapKind>>,
 }
 
 /// The `[robot]` table.
@@ -118,6 +131,8 @@ pub struct PlannerConfig {
     pub refine_samples: Int,
     /// `max_time_s`, wall-clock seconds per planner call.
     pub max_time_s: Num,
+    /// `unknown`: `"free"` or `"blocked"` (SPEC §13).
+    pub unknown: Option<Spanned<UnknownCells>>,
 }
 
 /// The `[limits]` table.

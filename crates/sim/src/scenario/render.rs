@@ -6,8 +6,10 @@ use std::fmt::Write as _;
 use indoorsim_core::people::DesiredSpeed;
 use indoorsim_core::{MoverShape, Point, Real};
 
-use super::Scenario;
+use indoorsim_core::local_map::UnknownCells;
+
 use super::bounds::bound_of;
+use super::{LocalMapKind, Scenario};
 
 /// FNV-1a, 64-bit: offset basis `0xcbf29ce484222325`, prime `0x100000001b3`,
 /// one byte at a time (Fowler, Noll & Vo). Stable across platforms and
@@ -149,6 +151,14 @@ pub(super) fn render_with_map(s: &Scenario, map: &str, comments: bool) -> String
         None if comments => o.comment("max_time_s = off (wall-clock cap per planner call, s; > 0 to set)"),
         None => {}
     }
+    // The seed mode's values render as comments only, so its canonical
+    // rendering (and hash) is what it was before the keys existed.
+    let unknown_comment = "unknown cells of a log-odds map: \"free\" | \"blocked\"";
+    match s.planner.unknown {
+        UnknownCells::Blocked => o.line("unknown", string("blocked"), unknown_comment),
+        UnknownCells::Free if comments => o.comment(&format!("unknown = \"free\" ({unknown_comment})")),
+        UnknownCells::Free => {}
+    }
 
     o.header("[limits]");
     o.line("max_steps", s.limits.max_steps.to_string(), "motion commands");
@@ -186,6 +196,18 @@ pub(super) fn render_with_map(s: &Scenario, map: &str, comments: bool) -> String
         o.line("path", format!("[{}]", path.join(", ")), "waypoints, cells");
         o.line("mode", string(p.mode.as_str()), "\"loop\" | \"ping-pong\" | \"vanish\"");
         o.line("ignores_robot", p.ignores_robot.to_string(), "walks as if the robot were not there");
+    }
+    let model_comment = "what scans teach the local map: \"hits\" | \"log_odds\"";
+    match s.local_map.model {
+        LocalMapKind::LogOdds => {
+            o.header("[local_map]");
+            o.line("model", string(LocalMapKind::LogOdds.as_str()), model_comment);
+        }
+        LocalMapKind::Hits if comments => {
+            o.text.push_str("\n# [local_map]\n");
+            o.comment(&format!("model = \"hits\" ({model_comment})"));
+        }
+        LocalMapKind::Hits => {}
     }
     o.text
 }

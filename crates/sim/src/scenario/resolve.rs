@@ -4,6 +4,7 @@
 
 use std::ops::Range;
 
+use indoorsim_core::local_map::UnknownCells;
 use indoorsim_core::people::{DesiredSpeed, PersonSpec, WalkMode};
 use indoorsim_core::{Compact, MoverShape, Point, Real};
 use toml::Spanned;
@@ -11,8 +12,8 @@ use toml::Spanned;
 use super::bounds::{Bound, MAX_MOVERS, MAX_WAYPOINTS, bound_of};
 use super::raw::{MoverConfig, PersonConfig, ScenarioConfig, SpeedValue};
 use super::{
-    DEFAULTS, LimitsSpec, MoverShapeKind, MoverSpec, PlacementLines, PlannerSpec, RobotSpec, Scenario, ScenarioFile,
-    SensorSpec, line_of,
+    DEFAULTS, LimitsSpec, LocalMapKind, LocalMapSpec, MoverShapeKind, MoverSpec, PlacementLines, PlannerSpec,
+    RobotSpec, Scenario, ScenarioFile, SensorSpec, line_of,
 };
 use crate::error::ScenarioError;
 
@@ -366,7 +367,13 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         max_samples: ctx.count("planner.max_samples", &p.max_samples, d.planner.max_samples)?,
         refine_samples: ctx.count("planner.refine_samples", &p.refine_samples, d.planner.refine_samples)?,
         max_time_s: p.max_time_s.as_ref().map(|t| ctx.number("planner.max_time_s", t)).transpose()?,
+        unknown: p.unknown.as_ref().map_or(d.planner.unknown, |u| *u.get_ref()),
     };
+    let local_map = LocalMapSpec { model: c.local_map.model.as_ref().map_or(d.local_map.model, |m| *m.get_ref()) };
+    if let (Some(unknown), Some(expected)) = (&p.unknown, unknown_problem(local_map.model, planner.unknown)) {
+        let value = format!("{:?}", planner.unknown.name());
+        return Err(ctx.invalid(unknown.span(), "planner.unknown", expected, value));
+    }
 
     let l = &c.limits;
     let limits = LimitsSpec {
@@ -396,8 +403,16 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         limits,
         movers,
         people,
+        local_map,
         lines,
     })
+}
+
+/// What `planner.unknown` should be when `unknown` is not valid with the
+/// local-map `model`: `blocked` needs the tri-state of `log_odds`.
+pub(super) fn unknown_problem(model: LocalMapKind, unknown: UnknownCells) -> Option<&'static str> {
+    (model == LocalMapKind::Hits && unknown == UnknownCells::Blocked)
+        .then_some("\"free\" with local_map.model = \"hits\" (\"blocked\" needs \"log_odds\": hits know no free cells)")
 }
 
 /// What a text value (`name`, `description`) should be, when `s` is not
