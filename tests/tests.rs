@@ -2,6 +2,7 @@
 mod cli;
 mod compare;
 mod hostile;
+mod local_map;
 mod maps;
 mod missions;
 mod mutants;

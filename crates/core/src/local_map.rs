@@ -350,7 +350,7 @@ impl LocalMap {
         layer.pending.clear();
         let LogOddsLayer { odds, knowledge, pending, .. } = &mut *layer;
         let cells = knowledge.cells_mut();
-        odds.integrate(scan, |index, state| {
+        odds.integrate(scan, self.radius, |index, state| {
             cells[index] = state as u8;
             pending.push(index);
         });

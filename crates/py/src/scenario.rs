@@ -11,7 +11,9 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use indoorsim_sim::{OccupancyGrid, PreparedScenario, Real, SensorModel, SimError, builtin_scenarios};
+use indoorsim_sim::{
+    LocalMapKind, OccupancyGrid, PreparedScenario, Real, SensorModel, SimError, UnknownCells, builtin_scenarios,
+};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
@@ -309,6 +311,42 @@ impl PyScenario {
     #[setter]
     fn set_sensor_false_hit(&mut self, py: Python<'_>, false_hit: Real) -> PyResult<()> {
         self.rebuild(py, "sensor_false_hit", |s| s.sensor.false_hit = false_hit)
+    }
+
+    /// What scans teach the local map: ``"hits"`` (the seed mode) or
+    /// ``"log_odds"`` (SPEC §13: carving along each beam, tri-state cells).
+    #[getter]
+    fn get_local_map_model(&self) -> &'static str {
+        self.scenario().local_map.model.as_str()
+    }
+
+    /// Replaces the local-map model (``"hits"`` or ``"log_odds"``).
+    #[setter]
+    fn set_local_map_model(&mut self, py: Python<'_>, model: &str) -> PyResult<()> {
+        let model = LocalMapKind::from_name(model)
+            .ok_or_else(|| value_error(format!("local_map_model must be \"hits\" or \"log_odds\", got {model:?}")))?;
+        self.rebuild(py, "local_map_model", |s| s.local_map.model = model)
+    }
+
+    /// What planning makes of a log-odds map's unknown cells: ``"free"``
+    /// (the seed's optimism) or ``"blocked"`` (within a scan's reach).
+    #[getter]
+    fn get_planner_unknown(&self) -> &'static str {
+        self.scenario().planner.unknown.name()
+    }
+
+    /// Replaces the unknown-cell rule (``"free"``, or ``"blocked"`` with
+    /// ``local_map_model = "log_odds"``).
+    #[setter]
+    fn set_planner_unknown(&mut self, py: Python<'_>, unknown: &str) -> PyResult<()> {
+        let unknown = match unknown {
+            "free" => UnknownCells::Free,
+            "blocked" => UnknownCells::Blocked,
+            other => {
+                return Err(value_error(format!("planner_unknown must be \"free\" or \"blocked\", got {other:?}")));
+            }
+        };
+        self.rebuild(py, "planner_unknown", |s| s.planner.unknown = unknown)
     }
 
     /// Planner edge length λ, cells.

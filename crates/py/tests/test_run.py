@@ -300,6 +300,7 @@ SETTABLE: list[tuple[str, Any, Any]] = [
     ("sensor_range_sigma", 0.5, -1.0),
     ("sensor_dropout", 0.01, 1.5),
     ("sensor_false_hit", 0.01, math.nan),
+    ("local_map_model", "log_odds", "octree"),
     ("planner_range", 30.0, math.nan),
     ("goal_bias", 0.2, 1.5),
     ("max_samples", 5000, 0),
@@ -432,3 +433,22 @@ def test_sensor_noise_is_reproducible_and_adds_no_record_keys() -> None:
     noisy = untimed(indoorsim.run(b, "rrt-connect", seed=3).metrics)
     assert noisy == untimed(indoorsim.run(b, "rrt-connect", seed=3).metrics)
     assert set(noisy) == set(untimed(exact)), "noise adds no record keys"
+
+
+def test_log_odds_and_unknown_blocked_are_scenario_properties() -> None:
+    b = indoorsim.scenario("B")
+    assert (b.local_map_model, b.planner_unknown) == ("hits", "free")
+    with pytest.raises(ValueError, match="planner.unknown must be"):
+        b.planner_unknown = "blocked"
+    assert b.planner_unknown == "free"
+    plain = indoorsim.run(b, "rrt-connect", seed=3).metrics
+    b.local_map_model = "log_odds"
+    b.planner_unknown = "blocked"
+    carved = indoorsim.run(b, "rrt-connect", seed=3).metrics
+    assert carved["status"] == "reached"
+    assert set(carved) == set(plain), "no new record keys"
+    with pytest.raises(ValueError, match="planner_unknown must be"):
+        b.planner_unknown = "maybe"
+    with pytest.raises(ValueError, match="planner.unknown must be"):
+        b.local_map_model = "hits"
+    assert "unknown = \"blocked\"" in b.to_toml() and "model = \"log_odds\"" in b.to_toml()

@@ -41,8 +41,8 @@ pub use benchmark::{
 pub use error::{ScenarioError, SimError};
 /// World-model types the faces (CLI, Python) use, so that they depend on sim alone.
 pub use indoorsim_core::{
-    CellState, CoreError, GeoReference, MapError, Occupancy, OccupancyGrid, PathMode, Point, Pose, Real,
-    load as load_map, sensor, sensor::SensorModel,
+    CellState, CoreError, GeoReference, LocalMapModel, MapError, Occupancy, OccupancyGrid, PathMode, Point, Pose, Real,
+    UnknownCells, load as load_map, sensor, sensor::SensorModel,
 };
 /// The planner interface, for planners written outside the workspace (Python planners).
 pub use indoorsim_planners::{

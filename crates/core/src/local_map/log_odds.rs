@@ -19,12 +19,19 @@
 //!   in free space) next to the robot is gone after one scan, one farther
 //!   away after a few.
 //!
+//! - The robot's own footprint at the scan pose is known free: every cell
+//!   whose closed square meets the disc is set to the free clamp (−2). The
+//!   mission only scans from poses the exact collision judge let the robot
+//!   reach, where no occupied square touches the disc, so this never erases
+//!   an obstacle; it erases phantoms under the robot, which would otherwise
+//!   block its own start.
+//!
 //! Values are stored as integers in steps of 0.05 ([`STEPS_PER_UNIT`]):
 //! `l_free = −8`, `l_occ = +17`, the clamp `[−40, +70]`, so sums and
 //! thresholds are exact and the same on every machine.
 
 use crate::grid::CellState;
-use crate::math::Real;
+use crate::math::{Point, Real};
 use crate::sensor::Scan;
 use crate::traverse::{CellWalk, clip_to_box};
 
@@ -100,10 +107,33 @@ impl LogOdds {
         }
     }
 
+    /// Sets every cell whose closed square meets the disc of `radius`
+    /// around `centre` to the free clamp.
+    fn clear_footprint(&mut self, centre: Point, radius: Real) {
+        let (width, height) = (self.width as Real, self.height as Real);
+        let lo = |v: Real| (v - radius).floor().max(0.0);
+        let (c0, r0) = (lo(centre.x), lo(centre.y));
+        let (c1, r1) = ((centre.x + radius).floor().min(width - 1.0), (centre.y + radius).floor().min(height - 1.0));
+        if !(c0 <= c1 && r0 <= r1) {
+            return;
+        }
+        for row in r0 as usize..=r1 as usize {
+            for col in c0 as usize..=c1 as usize {
+                let dx = (col as Real - centre.x).max(centre.x - (col + 1) as Real).max(0.0);
+                let dy = (row as Real - centre.y).max(centre.y - (row + 1) as Real).max(0.0);
+                if dx * dx + dy * dy <= radius * radius {
+                    let index = row * self.width + col;
+                    self.add(index, L_MIN - self.values[index]);
+                }
+            }
+        }
+    }
+
     /// Applies every reading of `scan` (module docs) and calls
     /// `changed(index, new_state)` once for every cell whose tri-state
     /// differs from before the scan, in the order of their first change.
-    pub(crate) fn integrate(&mut self, scan: &Scan, mut changed: impl FnMut(usize, CellState)) {
+    /// `radius` is the robot's footprint radius, cells (module docs).
+    pub(crate) fn integrate(&mut self, scan: &Scan, radius: Real, mut changed: impl FnMut(usize, CellState)) {
         let origin = scan.pose().position();
         let (width, height) = (self.width, self.height);
         for i in 0..scan.readings().len() {
@@ -131,6 +161,7 @@ impl LogOdds {
                 self.add(index, L_OCC);
             }
         }
+        self.clear_footprint(origin, radius);
         for (index, before) in std::mem::take(&mut self.touched) {
             self.listed[index] = false;
             let now = state_of(self.values[index]);
@@ -172,7 +203,7 @@ mod tests {
         sensor.sweep(Pose::new(0.5, 0.5, 0.0), &[], &mut scan);
         let mut odds = LogOdds::new(9, 1);
         let mut changes = Vec::new();
-        odds.integrate(&scan, |i, s| changes.push((i, s)));
+        odds.integrate(&scan, 0.0, |i, s| changes.push((i, s)));
         let states: Vec<CellState> = (0..9).map(|i| state_of(odds.values[i])).collect();
         use CellState::{Free as F, Occupied as O, Unknown as U};
         assert_eq!(states, [F, F, F, F, F, F, O, U, U]);

@@ -63,6 +63,25 @@ fn update_phantoms_in_free_space_are_cleared_by_later_scans() {
 }
 
 #[test]
+fn update_clears_phantoms_under_the_robot_at_once() {
+    let (_, sensor) = corridor();
+    let pose = Pose::new(10.5, 4.5, 0.0);
+    let mut scan = Scan::new();
+    let mut map = LocalMap::with_model(40, 9, 2.0, log_odds(UnknownCells::Free)).unwrap();
+    sensor.sweep(pose, &[], &mut scan);
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    // Spurious returns everywhere, many of them within the robot's disc.
+    SensorNoise::new(0.0, 0.0, 1.0).unwrap().apply(&mut scan, 40, 9, &mut rng);
+    map.update(&scan);
+    map.update(&scan);
+    let known = map.knowledge().unwrap();
+    assert!(blocked_set(known).iter().any(|&(c, r)| c.abs_diff(10) <= 3 && r.abs_diff(4) <= 3), "phantoms near");
+    for (c, r) in (8..=12).flat_map(|c| (3..=5).map(move |r| (c, r))) {
+        assert_eq!(known.state(c, r), CellState::Free, "({c}, {r}) meets the disc of radius 2 around (10.5, 4.5)");
+    }
+}
+
+#[test]
 fn update_unknown_blocked_blocks_reached_unknown_cells_only() {
     let (grid, sensor) = corridor();
     let mut scan = Scan::new();

@@ -190,6 +190,16 @@ class Scenario:
     @sensor_false_hit.setter
     def sensor_false_hit(self, value: float) -> None: ...
     @property
+    def local_map_model(self) -> str:
+        """``"hits"`` (the seed mode) or ``"log_odds"`` (tri-state cells)."""
+    @local_map_model.setter
+    def local_map_model(self, value: str) -> None: ...
+    @property
+    def planner_unknown(self) -> str:
+        """Unknown cells of a log-odds map for planning: ``"free"`` or ``"blocked"``."""
+    @planner_unknown.setter
+    def planner_unknown(self, value: str) -> None: ...
+    @property
     def planner_range(self) -> float:
         """Planner edge length λ, cells."""
     @planner_range.setter
