@@ -1,4 +1,5 @@
-//! Local-map update after one 360-hit scan, and the exact collision judge on
+//! Local-map update after one 360-hit scan (hits; and a log-odds update
+//! of one 360-beam scan at range 150), and the exact collision judge on
 //! 50-cell segments.
 //!
 //! Run with `cargo bench --bench local_map`.
@@ -8,7 +9,8 @@ use std::hint::black_box;
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use indoorsim_core::{
-    CollisionJudge, LocalMap, MotionSegment, MoverShape, MovingObstacle, OccupancyGrid, PathMode, Point, Vector, World,
+    CollisionJudge, LocalMap, LocalMapModel, MotionSegment, MoverShape, MovingObstacle, Occupancy, OccupancyGrid,
+    PathMode, Point, Pose, RangeSensor, Scan, SensorModel, UnknownCells, Vector, World,
 };
 use indoorsim_testkit::FloorPlan;
 
@@ -43,6 +45,31 @@ fn local_map(c: &mut Criterion) {
         known.insert_hits(hits.iter().copied());
         group.bench_function(format!("insert_360_known_hits_r{radius}"), |b| {
             b.iter(|| black_box(known.insert_hits(hits.iter().copied())))
+        });
+    }
+    group.finish();
+}
+
+/// One log-odds update (SPEC §13) from a 360-beam scan at range 150 on
+/// scenario A's map, from the start and from the corridor (long beams),
+/// onto a map that has seen that scan before (the steady state of a
+/// mission) and onto a fresh one.
+fn log_odds(c: &mut Criterion) {
+    let grid = indoorsim_core::load(concat!(env!("CARGO_MANIFEST_DIR"), "/maps/scenario_a.png")).unwrap();
+    let sensor = RangeSensor::new(&grid, 150.0, SensorModel::Beams).unwrap();
+    let model = LocalMapModel::LogOdds { unknown: UnknownCells::Blocked };
+    let empty = LocalMap::with_model(grid.width(), grid.height(), 3.0, model).unwrap();
+    let mut group = c.benchmark_group("local_map");
+    for (name, pose) in [("start", Pose::new(60.5, 200.5, 0.0)), ("corridor", Pose::new(300.5, 297.5, 0.0))] {
+        let mut scan = Scan::new();
+        sensor.sweep(pose, &[], &mut scan);
+        let mut seen = empty.clone();
+        seen.update(&scan);
+        group.bench_function(format!("log_odds_360_beams_range_150_{name}"), |b| {
+            b.iter(|| black_box(seen.update(black_box(&scan))))
+        });
+        group.bench_function(format!("log_odds_360_beams_range_150_{name}_fresh_map"), |b| {
+            b.iter_batched_ref(|| empty.clone(), |map| black_box(map.update(&scan)), BatchSize::LargeInput)
         });
     }
     group.finish();
@@ -100,5 +127,5 @@ fn collision_judge(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, local_map, collision_judge);
+criterion_group!(benches, local_map, log_odds, collision_judge);
 criterion_main!(benches);

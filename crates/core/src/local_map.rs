@@ -19,7 +19,7 @@
 //! distance `< r` of one's square (so `r = 0` inflates nothing). The view is
 //! updated incrementally: with `hits` each *new* hit cell stamps a
 //! precomputed disc-of-cells pattern around itself; with `log_odds` the
-//! stamps are reference-counted ([`counted`]) so a cell that stops being
+//! stamps are reference-counted (each inflated cell counts the stamps on it) so a cell that stops being
 //! blocked frees its margin. Nothing is ever rebuilt from scratch.
 //!
 //! The rule and why strict `<` is conservative: [`crate::inflation`].
