@@ -3,6 +3,7 @@ mod cli;
 mod compare;
 mod hostile;
 mod informed;
+mod local_map;
 mod maps;
 mod missions;
 mod mutants;

@@ -41,8 +41,8 @@ pub use benchmark::{
 pub use error::{ScenarioError, SimError};
 /// World-model types the faces (CLI, Python) use, so that they depend on sim alone.
 pub use indoorsim_core::{
-    CellState, CoreError, GeoReference, MapError, Occupancy, OccupancyGrid, PathMode, Point, Pose, Real,
-    load as load_map, sensor, sensor::SensorModel,
+    CellState, CoreError, GeoReference, LocalMapModel, MapError, Occupancy, OccupancyGrid, PathMode, Point, Pose, Real,
+    UnknownCells, load as load_map, sensor, sensor::SensorModel,
 };
 /// The planner interface, for planners written outside the workspace (Python planners).
 pub use indoorsim_planners::{
@@ -68,9 +68,9 @@ pub use render::{
 };
 pub use runner::{PlannerChoice, PreparedScenario};
 pub use scenario::{
-    BEAM_RESOLVED_RANGE, BUILTIN_MAP_PREFIX, BuiltinScenario, DEFAULTS, LimitsSpec, MoverShapeKind, MoverSpec,
-    PlannerSpec, Preset, RobotSpec, Scenario, ScenarioDefaults, ScenarioFile, ScenarioRegistry, ScenarioWarning,
-    SensorSpec, builtin_scenarios, fnv1a64,
+    BEAM_RESOLVED_RANGE, BUILTIN_MAP_PREFIX, BuiltinScenario, DEFAULTS, LimitsSpec, LocalMapKind, LocalMapSpec,
+    MoverShapeKind, MoverSpec, PlannerSpec, Preset, RobotSpec, Scenario, ScenarioDefaults, ScenarioFile,
+    ScenarioRegistry, ScenarioWarning, SensorSpec, builtin_scenarios, fnv1a64,
 };
 pub use seed::{StreamId, derive_seed, run_seed, stream_rng};
 pub use summary::{BenchSummary, MetricStats, SummaryBuilder, summarize};
