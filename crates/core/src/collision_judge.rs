@@ -24,8 +24,14 @@
 //!   grown by `r` (treated exactly, as a rounded box). While turning in place
 //!   the robot stands still but the movers move: any overlap is a collision.
 //!
+//! - *arcs* (one turn-while-travel step, [`MotionSegment::Arc`]): see
+//!   [`arc`] — closed-form against the squares, conservative advancement
+//!   against movers.
+//!
 //! The judge reports the first contact time; a contact at the very start of a
 //! segment is reported at its start time.
+
+pub mod arc;
 
 use crate::error::CoreError;
 use crate::grid::Occupancy;
@@ -155,11 +161,19 @@ impl CollisionJudge {
         let (a, b) = match *segment {
             MotionSegment::Turn { position, .. } => (position, position),
             MotionSegment::Straight { start, end, .. } => (start, end),
+            MotionSegment::Arc { start, .. } => (start.position(), segment.end_pose().position()),
         };
         let (t0, duration) = (segment.start_s(), segment.duration_s());
         let finite = [a.x, a.y, b.x, b.y, t0, duration].iter().all(|v| v.is_finite());
         if !finite || duration < 0.0 {
             return Some(Collision { time_s: t0, with: CollisionWith::Static, position: a });
+        }
+        if let MotionSegment::Arc { .. } = segment {
+            return arc::first_arc_collision(world, segment, self.radius).map(|(time_s, with)| Collision {
+                time_s,
+                with,
+                position: segment.pose_at(time_s).position(),
+            });
         }
         let mut best: Option<(Real, CollisionWith)> = first_static_contact(world.grid(), a, b, self.radius)
             .map(|fraction| (t0 + fraction * duration, CollisionWith::Static));

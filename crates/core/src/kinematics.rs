@@ -6,16 +6,19 @@
 //! linear speed `v`; acceleration is ignored. A motion is a sequence of
 //! [`MotionSegment`]s, each with a start time and a duration in simulated
 //! seconds, so the collision judge and the mission loop work per segment. The
-//! segment enum is `#[non_exhaustive]` so an arc segment (turn-while-travelling)
-//! can be added without breaking callers.
+//! segment enum is `#[non_exhaustive]`; its [`MotionSegment::Arc`] is one
+//! control step of turn-while-travel (SPEC §13): both wheel speeds constant,
+//! so the centre moves on an exact circular arc (see [`crate::kinematics::arc`]).
 //!
 //! Handedness: headings grow from `+x` toward `+y` and `y` points down the
 //! map, so on the map image (the floor seen from above) a positive `ω` is a
 //! clockwise turn, that is a turn to the robot's **right**. The left wheel is
 //! therefore the faster one when `ω > 0`.
 
+pub mod arc;
+
 use crate::error::CoreError;
-use crate::math::{Point, Pose, Real, wrap_angle};
+use crate::math::{Point, Pose, Real, Vector, wrap_angle};
 
 /// A differential-drive robot: two wheels `track_width` apart, driven at a
 /// constant linear speed when travelling and a constant angular speed when
@@ -197,20 +200,39 @@ pub enum MotionSegment {
         /// Duration, seconds.
         duration_s: Real,
     },
+    /// Constant body speeds `(v, ω)` over the whole segment (both wheel
+    /// speeds constant): a circular arc of signed radius `v/ω`, or a
+    /// straight line when `ω = 0`. Poses are exact ([`arc::pose_after`]).
+    Arc {
+        /// Pose at the start, cells and radians.
+        start: Pose,
+        /// Linear speed `v`, cells/s (≥ 0).
+        speed: Real,
+        /// Yaw rate `ω`, rad/s (positive toward `+y`).
+        omega: Real,
+        /// Start time, seconds.
+        start_s: Real,
+        /// Duration, seconds.
+        duration_s: Real,
+    },
 }
 
 impl MotionSegment {
     /// Start time, seconds.
     pub fn start_s(&self) -> Real {
         match *self {
-            MotionSegment::Turn { start_s, .. } | MotionSegment::Straight { start_s, .. } => start_s,
+            MotionSegment::Turn { start_s, .. }
+            | MotionSegment::Straight { start_s, .. }
+            | MotionSegment::Arc { start_s, .. } => start_s,
         }
     }
 
     /// Duration, seconds.
     pub fn duration_s(&self) -> Real {
         match *self {
-            MotionSegment::Turn { duration_s, .. } | MotionSegment::Straight { duration_s, .. } => duration_s,
+            MotionSegment::Turn { duration_s, .. }
+            | MotionSegment::Straight { duration_s, .. }
+            | MotionSegment::Arc { duration_s, .. } => duration_s,
         }
     }
 
@@ -224,6 +246,7 @@ impl MotionSegment {
         match *self {
             MotionSegment::Turn { .. } => 0.0,
             MotionSegment::Straight { start, end, .. } => (end - start).norm(),
+            MotionSegment::Arc { speed, duration_s, .. } => speed.abs() * duration_s,
         }
     }
 
@@ -232,6 +255,7 @@ impl MotionSegment {
         match *self {
             MotionSegment::Turn { angle, .. } => angle.abs(),
             MotionSegment::Straight { .. } => 0.0,
+            MotionSegment::Arc { omega, duration_s, .. } => omega.abs() * duration_s,
         }
     }
 
@@ -270,6 +294,29 @@ impl MotionSegment {
                 let p = if f >= 1.0 { end } else { start + (end - start) * f };
                 Pose::new(p.x, p.y, wrap_angle(heading))
             }
+            MotionSegment::Arc { start, speed, omega, start_s, duration_s } => {
+                let tau = (t - start_s).clamp(0.0, duration_s.max(0.0));
+                arc::pose_after(start, speed, omega, if f >= 1.0 { duration_s } else { tau })
+            }
+        }
+    }
+
+    /// The velocity of the robot's centre at time `t` (cells/s), clamped to
+    /// the segment like [`MotionSegment::pose_at`]; zero for a turn.
+    pub fn velocity_at(&self, t: Real) -> Vector {
+        match *self {
+            MotionSegment::Turn { .. } => Vector::zeros(),
+            MotionSegment::Straight { start, end, duration_s, .. } => {
+                if duration_s > 0.0 {
+                    (end - start) / duration_s
+                } else {
+                    Vector::zeros()
+                }
+            }
+            MotionSegment::Arc { speed, .. } => {
+                let theta = self.pose_at(t).theta;
+                Vector::new(theta.cos(), theta.sin()) * speed
+            }
         }
     }
 
@@ -293,6 +340,7 @@ impl MotionSegment {
         match *self {
             MotionSegment::Turn { angle, .. } => (0.0, angle / duration),
             MotionSegment::Straight { .. } => (self.distance() / duration, 0.0),
+            MotionSegment::Arc { speed, omega, .. } => (speed, omega),
         }
     }
 }

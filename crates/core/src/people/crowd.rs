@@ -3,6 +3,7 @@
 
 use super::social::Relative;
 use super::{Body, People, STEP_S, SocialTally, WalkMode};
+use crate::collision_judge::arc::first_body_contact;
 use crate::collision_judge::disc_entry;
 use crate::kinematics::MotionSegment;
 use crate::math::{Point, Real, Vector};
@@ -220,12 +221,18 @@ impl<'p> Crowd<'p> {
     ///
     /// Steps that end before the segment starts are taken with the robot
     /// standing at the segment's start.
+    ///
+    /// An arc (turn-while-travel) is judged by conservative advancement
+    /// ([`crate::collision_judge::arc`]); its social metrics take the robot
+    /// along each step's chord (off the arc by its sagitta, about `v²Δt²ω/8`
+    /// cells: 4·10⁻⁴ cells at 20 cells/s and π/2 rad/s).
     pub fn advance_along(&mut self, segment: &MotionSegment, radius: Real) -> Option<(Real, usize)> {
         let (start, velocity) = match *segment {
             MotionSegment::Turn { position, .. } => (position, Vector::zeros()),
             MotionSegment::Straight { start, end, duration_s, .. } => {
                 (start, if duration_s > 0.0 { (end - start) / duration_s } else { Vector::zeros() })
             }
+            _ => return self.advance_along_arc(segment, radius),
         };
         let (t0, t1) = (segment.start_s(), segment.end_s());
         let robot_at = |t: Real| start + velocity * (t - t0).max(0.0);
@@ -246,6 +253,37 @@ impl<'p> Crowd<'p> {
             }
             from = next;
             self.step(Some(Body { position: robot_at(next), velocity, radius }));
+        }
+    }
+
+    /// [`Crowd::advance_along`] for a curved segment.
+    fn advance_along_arc(&mut self, segment: &MotionSegment, radius: Real) -> Option<(Real, usize)> {
+        let (t0, t1) = (segment.start_s(), segment.end_s());
+        let start = segment.start_pose().position();
+        while self.time_s() + STEP_S <= t0 {
+            self.step(Some(Body { position: start, velocity: Vector::zeros(), radius }));
+        }
+        let mut from = t0;
+        loop {
+            let to = (self.time_s() + STEP_S).min(t1);
+            let bodies = self.walkers.iter().map(|w| (w.id, w.position, w.velocity, w.radius));
+            let contact = first_body_contact(segment, radius, bodies, self.time_s(), from, to);
+            let until = contact.map_or(to, |(t, _)| t);
+            let at = segment.pose_at(from).position();
+            let chord_velocity =
+                if until > from { (segment.pose_at(until).position() - at) / (until - from) } else { Vector::zeros() };
+            self.measure(at, chord_velocity, radius, from, until);
+            if contact.is_some() {
+                return contact;
+            }
+            let next = self.time_s() + STEP_S;
+            if next > t1 {
+                return None;
+            }
+            from = next;
+            let robot =
+                Body { position: segment.pose_at(next).position(), velocity: segment.velocity_at(next), radius };
+            self.step(Some(robot));
         }
     }
 
