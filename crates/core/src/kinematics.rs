@@ -16,6 +16,8 @@
 //! therefore the faster one when `ω > 0`.
 
 pub mod arc;
+pub mod noise;
+pub mod pursuit;
 
 use crate::error::CoreError;
 use crate::math::{Point, Pose, Real, Vector, wrap_angle};

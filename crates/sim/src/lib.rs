@@ -55,7 +55,7 @@ pub use merge::merge_shards;
 pub use message::one_line;
 pub use meta::{MapMeta, Meta, MetaSubject, PlannerMeta, ScenarioMeta, ShardMeta};
 pub use metrics::{CollisionKind, RunMetrics, RunStatus};
-pub use mission::{Mission, MissionConfig, MissionState, MissionTally, Outcome};
+pub use mission::{Mission, MissionConfig, MissionState, MissionTally, MotionModel, Outcome};
 pub use observer::{MissionEvent, MissionObserver, NoObserver};
 pub use optimal::{
     OptimalError, OptimalPath, VisibilityGraph, cached_optimal_length, optimal_path, optimal_path_length,
@@ -72,6 +72,7 @@ pub use scenario::{
     PlannerSpec, RobotSpec, Scenario, ScenarioDefaults, ScenarioFile, ScenarioRegistry, ScenarioWarning, SensorSpec,
     builtin_scenarios, fnv1a64,
 };
+pub use scenario::{MotionKind, MotionSpec};
 pub use seed::{StreamId, derive_seed, run_seed, stream_rng};
 pub use summary::{BenchSummary, MetricStats, SummaryBuilder, summarize};
 pub use trace::{

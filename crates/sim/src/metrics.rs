@@ -150,6 +150,11 @@ pub struct RunMetrics {
     /// with people; `null` if never on a collision course).
     #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
     pub min_time_to_collision_s: Option<Option<f64>>,
+    /// `Σ|Δθ| ÷ distance` (= `rotation_rad ÷ distance`), radians per cell:
+    /// how much the robot turned per cell driven. Only with
+    /// `[robot] motion = "turn_while_travel"` (SPEC §13); absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub curvature_mean: Option<f64>,
 }
 
 /// A key that is present (even as `null`) deserialises to `Some`.
@@ -163,7 +168,7 @@ impl RunMetrics {
     /// resolution, the [`RunMetrics::PATH_KEYS`] when path metrics are off,
     /// `stops` without sensing while moving, the
     /// [`RunMetrics::SOCIAL_KEYS`] without people.
-    pub const KEYS: [&'static str; 30] = [
+    pub const KEYS: [&'static str; 31] = [
         "scenario",
         "planner",
         "variant",
@@ -194,6 +199,7 @@ impl RunMetrics {
         "personal_space_time_s",
         "intimate_space_time_s",
         "min_time_to_collision_s",
+        "curvature_mean",
     ];
 
     /// The social metrics' keys, present only in scenarios with people.
@@ -250,6 +256,7 @@ impl RunMetrics {
             personal_space_time_s: None,
             intimate_space_time_s: None,
             min_time_to_collision_s: None,
+            curvature_mean: None,
         }
     }
 
@@ -269,9 +276,9 @@ impl RunMetrics {
     /// let m = RunMetrics::new("A", "rrt", 0, 0);
     /// let keys: Vec<&str> = m.numeric_metrics().iter().map(|(k, _)| *k).collect();
     /// assert_eq!(keys[0], "plans");
-    /// assert_eq!(*keys.last().unwrap(), "min_time_to_collision_s");
+    /// assert_eq!(*keys.last().unwrap(), "curvature_mean");
     /// ```
-    pub fn numeric_metrics(&self) -> [(&'static str, Option<f64>); 22] {
+    pub fn numeric_metrics(&self) -> [(&'static str, Option<f64>); 23] {
         [
             ("plans", Some(self.plans as f64)),
             ("control_points", Some(self.control_points as f64)),
@@ -295,6 +302,7 @@ impl RunMetrics {
             ("personal_space_time_s", self.personal_space_time_s),
             ("intimate_space_time_s", self.intimate_space_time_s),
             ("min_time_to_collision_s", self.min_time_to_collision_s.flatten()),
+            ("curvature_mean", self.curvature_mean),
         ]
     }
 }
@@ -335,6 +343,7 @@ mod tests {
             personal_space_time_s: Some(1.25),
             intimate_space_time_s: Some(0.5),
             min_time_to_collision_s: Some(None),
+            curvature_mean: Some(0.0125),
         }
     }
 
@@ -364,12 +373,21 @@ mod tests {
         m.distance_m = None;
         (m.clearance_min, m.clearance_mean, m.path_irregularity) = (None, None, None);
         m.stops = None;
+        m.curvature_mean = None;
         m.collision_with = None;
         m.optimality_ratio = None;
         (m.variant, m.params) = (None, None);
         let json = serde_json::to_string(&m).unwrap();
-        let skipped =
-            ["variant", "params", "distance_m", "clearance_min", "clearance_mean", "path_irregularity", "stops"];
+        let skipped = [
+            "variant",
+            "params",
+            "distance_m",
+            "clearance_min",
+            "clearance_mean",
+            "path_irregularity",
+            "stops",
+            "curvature_mean",
+        ];
         let expected: Vec<&str> = RunMetrics::KEYS.iter().copied().filter(|k| !skipped.contains(k)).collect();
         assert_eq!(keys_of(&json), expected);
         assert!(json.contains(r#""collision_with":null"#));

@@ -21,6 +21,7 @@
 //! only around `plan()` (planning time) and around the local-map and checker
 //! updates (map-update time).
 
+pub mod motion;
 pub mod sensing;
 
 use std::time::Instant;
@@ -37,6 +38,8 @@ use rand_chacha::rand_core::SeedableRng as _;
 use crate::error::SimError;
 use crate::metrics::{CollisionKind, RunStatus};
 use crate::observer::{MissionEvent, MissionObserver};
+use indoorsim_core::kinematics::noise::ActuatorNoise;
+pub use motion::MotionModel;
 use sensing::ScanClock;
 
 /// How close (cells) the robot must be to the goal to count as there. Routes
@@ -77,6 +80,17 @@ pub struct MissionConfig {
     pub checker: CheckerKind,
     /// Whether planners record their trees (for pictures; costs time).
     pub record_trees: bool,
+    /// How the robot follows a route (SPEC §13, [`motion`]): turn-and-travel
+    /// (the seed) or turn-while-travel (pure pursuit, exact arcs).
+    pub motion: MotionModel,
+    /// Actuator noise (SPEC §13); drawn from the stream handed to
+    /// [`Mission::with_actuator_noise_rng`].
+    pub actuator_noise: ActuatorNoise,
+    /// Distance within which a control point (and the goal) counts as
+    /// reached, cells. Consulted only when the robot can miss a point (with
+    /// actuator noise or turn-while-travel): the exact turn-and-travel robot
+    /// lands on every point.
+    pub waypoint_tolerance: Real,
 }
 
 /// How a mission ended.
@@ -192,6 +206,10 @@ pub struct Mission<'w> {
     /// The sensor-noise stream (SPEC §11: its own, so the planner's samples
     /// do not shift).
     noise_rng: Option<ChaCha8Rng>,
+    /// The actuator-noise stream (`stream_rng(seed, ActuatorNoise)`).
+    actuator_rng: Option<ChaCha8Rng>,
+    /// Turn-while-travel: the follower's state ([`motion`]).
+    follow: motion::Follow,
 }
 
 impl std::fmt::Debug for Mission<'_> {
@@ -249,7 +267,17 @@ impl<'w> Mission<'w> {
             scan_clock: config.sense_rate_hz.map(ScanClock::new),
             interrupted: false,
             noise_rng: None,
+            actuator_rng: None,
+            follow: motion::Follow::default(),
         })
+    }
+
+    /// Hands the mission its actuator-noise stream (`stream_rng(seed,
+    /// ActuatorNoise)`); without it (or with [`ActuatorNoise::OFF`]) the
+    /// drive is exact.
+    pub fn with_actuator_noise_rng(mut self, rng: ChaCha8Rng) -> Self {
+        self.actuator_rng = Some(rng);
+        self
     }
 
     /// Hands the mission its sensor-noise stream (`stream_rng(seed,
@@ -347,6 +375,7 @@ impl<'w> Mission<'w> {
             self.config.sensor_noise.apply(&mut self.scan, grid.width(), grid.height(), rng);
         }
         self.tally.sensor_updates += 1;
+        self.follow.scanned();
         if let Some(clock) = &mut self.scan_clock {
             clock.scanned(self.time_s);
         }
@@ -388,7 +417,7 @@ impl<'w> Mission<'w> {
     fn evaluate(&mut self, observer: &mut dyn MissionObserver) -> MissionState {
         let interrupted = std::mem::take(&mut self.interrupted);
         let position = self.pose.position();
-        if (position - self.goal).norm() <= AT_GOAL_EPS {
+        if (position - self.goal).norm() <= self.goal_reach() {
             return MissionState::Done(Outcome::Reached);
         }
         let Some(&target) = self.route.get(self.next) else {
@@ -422,8 +451,12 @@ impl<'w> Mission<'w> {
             && self.checker.segment_free_during(position, target, turn_end, motion.end_s())
     }
 
-    /// Turn first when the heading is off, otherwise travel.
+    /// Turn first when the heading is off, otherwise travel (turn-while-travel
+    /// always "travels": its control steps turn as they go).
     fn motion_toward(&self, target: Point) -> MissionState {
+        if self.config.motion.is_pursuit() {
+            return MissionState::Travel { target };
+        }
         let offset = target - self.pose.position();
         let heading = offset.y.atan2(offset.x);
         // A route point the robot already stands on needs no turn (its
@@ -507,6 +540,9 @@ impl<'w> Mission<'w> {
         if !self.within_limits() {
             return MissionState::Done(Outcome::StepLimit);
         }
+        if let MotionModel::TurnWhileTravel(pursuit) = self.config.motion {
+            return self.pursue(pursuit, observer);
+        }
         let position = self.pose.position();
         let remaining = (target - position).norm();
         let speed = self.config.drive.linear_speed();
@@ -524,6 +560,15 @@ impl<'w> Mission<'w> {
         let segment = MotionSegment::Straight { start: position, end, heading, start_s: self.time_s, duration_s };
         if let Some(state) = self.execute(&segment, observer) {
             return state;
+        }
+        if arrives && self.noisy() {
+            // The true pose is off the target: reached only within the tolerance.
+            if (self.pose.position() - target).norm() <= self.config.waypoint_tolerance {
+                self.tally.control_points += 1;
+                observer.on_event(&MissionEvent::ControlPointReached { index: self.next });
+                self.next += 1;
+            }
+            return MissionState::Sense;
         }
         if arrives {
             // The pose at the end time can round short of the target: by
@@ -545,8 +590,15 @@ impl<'w> Mission<'w> {
 
     /// Executes one motion command: judges it against the ground truth, then
     /// moves the robot and the clock. Returns the final state on a collision.
-    fn execute(&mut self, segment: &MotionSegment, observer: &mut dyn MissionObserver) -> Option<MissionState> {
+    fn execute(&mut self, commanded: &MotionSegment, observer: &mut dyn MissionObserver) -> Option<MissionState> {
         self.tally.motion_commands += 1;
+        let perturbed = match &mut self.actuator_rng {
+            Some(rng) if !self.config.actuator_noise.is_off() => {
+                Some(self.config.actuator_noise.perturb(commanded, rng))
+            }
+            _ => None,
+        };
+        let segment = perturbed.as_ref().unwrap_or(commanded);
         let mut first = self.judge.first_collision(self.world, segment).map(|c| (c.time_s, c.with));
         if let Some(crowd) = &mut self.crowd
             && let Some((t, id)) = crowd.advance_along(segment, self.config.robot_radius)
@@ -563,6 +615,18 @@ impl<'w> Mission<'w> {
         self.apply(segment);
         observer.on_event(&MissionEvent::Moved { segment });
         None
+    }
+
+    /// Whether the drive is noisy (the robot can end a command off its target).
+    fn noisy(&self) -> bool {
+        self.actuator_rng.is_some() && !self.config.actuator_noise.is_off()
+    }
+
+    /// How close to the goal counts as there, cells: the rounding epsilon
+    /// for the exact turn-and-travel robot (which lands on it), else
+    /// `waypoint_tolerance`.
+    fn goal_reach(&self) -> Real {
+        if self.noisy() || self.config.motion.is_pursuit() { self.config.waypoint_tolerance } else { AT_GOAL_EPS }
     }
 
     /// Whether anything moves: scripted movers or people.
@@ -629,6 +693,9 @@ fn truncate(segment: &MotionSegment, t_s: Real) -> MotionSegment {
             start_s,
             duration_s: done_s,
         },
+        MotionSegment::Arc { start, speed, omega, start_s, .. } => {
+            MotionSegment::Arc { start, speed, omega, start_s, duration_s: done_s }
+        }
         _ => *segment,
     }
 }

@@ -8,6 +8,8 @@ use std::time::Instant;
 use indoorsim_core::grid::image::decode_image_bytes;
 use indoorsim_core::grid::load::LoadOptions;
 use indoorsim_core::kinematics::DiffDrive;
+use indoorsim_core::kinematics::noise::ActuatorNoise;
+use indoorsim_core::kinematics::pursuit::PurePursuit;
 use indoorsim_core::sensor::{RangeSensor, SensorNoise};
 use indoorsim_core::{LocalMap, MovingObstacle, OccupancyGrid, Real, World};
 use indoorsim_planners::collision::CheckerKind;
@@ -15,11 +17,11 @@ use indoorsim_planners::{Budget, Planner, PlannerConfig};
 
 use crate::error::SimError;
 use crate::metrics::RunMetrics;
-use crate::mission::{Mission, MissionConfig};
+use crate::mission::{Mission, MissionConfig, MotionModel};
 use crate::observer::MissionObserver;
 use crate::optimal::cached_optimal_length;
 use crate::path_metrics::{ClearanceField, TravelRecorder, path_metrics};
-use crate::scenario::{BUILTIN_MAP_PREFIX, PlannerSpec, Scenario, ScenarioFile, builtin_scenarios};
+use crate::scenario::{BUILTIN_MAP_PREFIX, MotionKind, PlannerSpec, Scenario, ScenarioFile, builtin_scenarios};
 use crate::seed::{StreamId, stream_rng};
 
 /// A planner by name plus `KEY=VALUE` parameter overrides (applied after
@@ -163,6 +165,13 @@ impl PreparedScenario {
             max_time_s: scenario.limits.max_time_s,
             checker: CheckerKind::default(),
             record_trees: false,
+            motion: motion_model(&scenario),
+            actuator_noise: ActuatorNoise::new(
+                scenario.motion.turn_sigma,
+                scenario.motion.travel_sigma,
+                scenario.motion.heading_drift,
+            )?,
+            waypoint_tolerance: scenario.motion.waypoint_tolerance,
         };
         Ok(Self {
             scenario,
@@ -283,6 +292,9 @@ impl PreparedScenario {
         if !self.config.sensor_noise.is_off() {
             mission = mission.with_sensor_noise_rng(stream_rng(seed, StreamId::SensorNoise));
         }
+        if !self.config.actuator_noise.is_off() {
+            mission = mission.with_actuator_noise_rng(stream_rng(seed, StreamId::ActuatorNoise));
+        }
         let mut recorder = TravelRecorder::new(observer);
         let outcome = if self.path_metrics { mission.run(&mut recorder) } else { mission.run(recorder.inner()) };
         let tally = mission.tally();
@@ -302,7 +314,7 @@ impl PreparedScenario {
         record.tree_size = tally.tree_size;
         record.sensor_updates = tally.sensor_updates;
         record.distance_m = self.world.grid().georef().map(|g| tally.distance * g.resolution);
-        record.stops = self.config.sense_rate_hz.map(|_| tally.stops);
+        record.stops = (self.config.sense_rate_hz.is_some() || self.config.motion.is_pursuit()).then_some(tally.stops);
         if self.path_metrics {
             let field = self.clearance.get_or_init(|| ClearanceField::new(self.world.grid()));
             let (start, radius) = (self.scenario.start, self.config.robot_radius);
@@ -316,6 +328,9 @@ impl PreparedScenario {
             record.personal_space_time_s = Some(social.personal_space_time_s);
             record.intimate_space_time_s = Some(social.intimate_space_time_s);
             record.min_time_to_collision_s = Some(social.min_time_to_collision_s);
+        }
+        if self.config.motion.is_pursuit() {
+            record.curvature_mean = Some(if tally.distance > 0.0 { tally.rotation_rad / tally.distance } else { 0.0 });
         }
         record.wall_time_s = started.elapsed().as_secs_f64();
         Ok((record, mission.into_local_map()))
@@ -400,5 +415,16 @@ mod tests {
         let s = prepared.scenario();
         let direct = crate::optimal_path_length(prepared.world().grid(), s.robot.radius, s.start, s.goal);
         assert_eq!(Some(length), direct.unwrap());
+    }
+}
+
+/// The mission's motion model from the scenario's `[robot]` motion keys.
+fn motion_model(scenario: &Scenario) -> MotionModel {
+    match scenario.motion.model {
+        MotionKind::TurnAndTravel => MotionModel::TurnAndTravel,
+        MotionKind::TurnWhileTravel => MotionModel::TurnWhileTravel(PurePursuit {
+            lookahead: scenario.motion.lookahead_for(scenario.planner.range),
+            control_hz: scenario.motion.control_hz,
+        }),
     }
 }

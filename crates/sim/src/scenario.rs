@@ -32,6 +32,13 @@
 //! | `robot.speed` | cells/s | 20.0 | in [0.001, 1e6] | yes |
 //! | `robot.angular_speed` | rad/s | π/2 ≈ 1.5707963 | in [0.001, 1000] | |
 //! | `robot.track_width` | cells | 10.0 | in (0, 1e7] | yes |
+//! | `robot.motion` | | `"turn_and_travel"` | `"turn_and_travel"`, `"turn_while_travel"` | |
+//! | `robot.lookahead` | cells (pure pursuit) | λ/2 | in (0, 1e7] | yes |
+//! | `robot.control_hz` | control steps per simulated s | 20.0 | in (0, 1000] | |
+//! | `robot.turn_sigma` | rad per rad turned | 0.0 (exact) | in [0, 1] | |
+//! | `robot.travel_sigma` | fraction of the speed | 0.0 (exact) | in [0, 1] | |
+//! | `robot.heading_drift` | rad per cell driven | 0.0 (exact) | in [0, 1] | |
+//! | `robot.waypoint_tolerance` | cells | 1.0 | in (0, 1e7] | yes |
 //! | `sensor.model` | | `"beams"` | `"beams"`, `"bins"` | |
 //! | `sensor.max_range` | cells | 150.0 | in (0, 1e7] | yes |
 //! | `sensor.sense_every` | cells of travel | 0.0 (off) without movers, 10.0 with movers | 0 (off) or in [0.01, 1e7] | yes |
@@ -147,6 +154,58 @@ pub struct RobotSpec {
     pub track_width: Real,
 }
 
+/// How the robot follows its route (`robot.motion`, SPEC §13).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MotionKind {
+    /// Turn in place, then drive straight (the seed mode).
+    TurnAndTravel,
+    /// Pure pursuit with exact arcs per control step.
+    TurnWhileTravel,
+}
+
+impl MotionKind {
+    /// The name as written in scenario files.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            MotionKind::TurnAndTravel => "turn_and_travel",
+            MotionKind::TurnWhileTravel => "turn_while_travel",
+        }
+    }
+}
+
+/// The motion model and the drive's noise (SPEC §13 "Motion", "Actuator
+/// noise"; keys of `[robot]`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotionSpec {
+    /// `robot.motion`.
+    pub model: MotionKind,
+    /// Pure-pursuit lookahead `L`, cells; `None` = λ/2 (`planner.range / 2`).
+    pub lookahead: Option<Real>,
+    /// Control steps per simulated second (turn-while-travel).
+    pub control_hz: Real,
+    /// Turn noise, rad per rad turned (standard deviation).
+    pub turn_sigma: Real,
+    /// Speed noise, fraction of the commanded speed (standard deviation).
+    pub travel_sigma: Real,
+    /// Heading drift while driving, rad per cell (standard deviation).
+    pub heading_drift: Real,
+    /// Distance within which a control point counts as reached, cells.
+    pub waypoint_tolerance: Real,
+}
+
+impl MotionSpec {
+    /// The effective lookahead for a planner range `range` (λ), cells.
+    pub fn lookahead_for(&self, range: Real) -> Real {
+        self.lookahead.unwrap_or(0.5 * range)
+    }
+
+    /// Whether every key has its seed-mode value.
+    pub fn is_seed(&self) -> bool {
+        *self == DEFAULTS.motion
+    }
+}
+
 /// The range sensor.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SensorSpec {
@@ -247,6 +306,8 @@ pub struct ScenarioDefaults {
     pub person_speed: Real,
     /// `people[i].speed` on maps with a resolution, m/s.
     pub person_speed_mps: Real,
+    /// The motion keys of `[robot]`.
+    pub motion: MotionSpec,
 }
 
 /// The defaults of every optional scenario key (SPEC §12 planner defaults).
@@ -281,6 +342,15 @@ pub const DEFAULTS: ScenarioDefaults = ScenarioDefaults {
     person_radius_m: 0.25,
     person_speed: 15.0,
     person_speed_mps: 1.3,
+    motion: MotionSpec {
+        model: MotionKind::TurnAndTravel,
+        lookahead: None,
+        control_hz: 20.0,
+        turn_sigma: 0.0,
+        travel_sigma: 0.0,
+        heading_drift: 0.0,
+        waypoint_tolerance: 1.0,
+    },
 };
 
 impl Default for ScenarioDefaults {
@@ -441,6 +511,8 @@ pub struct Scenario {
     pub movers: Vec<MoverSpec>,
     /// People moved by the social force model (empty without people).
     pub people: Vec<indoorsim_core::people::PersonSpec>,
+    /// The motion model and actuator noise (`[robot]` keys, SPEC §13).
+    pub motion: MotionSpec,
     lines: PlacementLines,
 }
 

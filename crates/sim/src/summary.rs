@@ -183,6 +183,10 @@ pub struct BenchSummary {
     /// Smallest time to collision with a person, s (as `min_person_distance`).
     #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
     pub min_time_to_collision_s: Option<Option<MetricStats>>,
+    /// Turning per cell driven (turn-while-travel): outer `None` (key
+    /// skipped) when no run drove by pure pursuit.
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "present")]
+    pub curvature_mean: Option<Option<MetricStats>>,
 }
 
 impl BenchSummary {
@@ -235,7 +239,7 @@ impl BenchSummary {
     }
 
     /// Every numeric metric with its statistics, in record key order.
-    pub fn metrics(&self) -> [(&'static str, Option<&MetricStats>); 22] {
+    pub fn metrics(&self) -> [(&'static str, Option<&MetricStats>); 23] {
         [
             ("plans", self.plans.as_ref()),
             ("control_points", self.control_points.as_ref()),
@@ -259,6 +263,7 @@ impl BenchSummary {
             ("personal_space_time_s", self.personal_space_time_s.as_ref().and_then(Option::as_ref)),
             ("intimate_space_time_s", self.intimate_space_time_s.as_ref().and_then(Option::as_ref)),
             ("min_time_to_collision_s", self.min_time_to_collision_s.as_ref().and_then(Option::as_ref)),
+            ("curvature_mean", self.curvature_mean.as_ref().and_then(Option::as_ref)),
         ]
     }
 }
@@ -277,6 +282,7 @@ struct GroupTally {
     any_metric_map: bool,
     any_path_metrics: bool,
     any_stops: bool,
+    any_curvature: bool,
     any_people: bool,
     /// One column per [`RunMetrics::numeric_metrics`] entry, successful runs only.
     columns: Vec<Vec<f64>>,
@@ -304,6 +310,7 @@ impl GroupTally {
             any_metric_map: false,
             any_path_metrics: false,
             any_stops: false,
+            any_curvature: false,
             any_people: false,
             columns: Vec::new(),
             spl_sum: Some(0.0),
@@ -318,6 +325,7 @@ impl GroupTally {
         self.any_metric_map |= run.distance_m.is_some();
         self.any_path_metrics |= run.clearance_min.is_some();
         self.any_stops |= run.stops.is_some();
+        self.any_curvature |= run.curvature_mean.is_some();
         self.any_people |= run.personal_space_time_s.is_some();
         if !run.status.is_success() {
             return;
@@ -370,6 +378,7 @@ impl GroupTally {
             personal_space_time_s: gated(&mut next, people),
             intimate_space_time_s: gated(&mut next, people),
             min_time_to_collision_s: gated(&mut next, people),
+            curvature_mean: gated(&mut next, self.any_curvature),
             spl: if path_metrics && self.runs > 0 { self.spl_sum.map(|sum| sum / self.runs as f64) } else { None },
         }
     }

@@ -280,7 +280,7 @@ pub fn first_mover_contact_on(mover: &MovingObstacle, radius: Real, segment: &Mo
 /// along `segment` with any of `bodies`, each a disc `(id, centre at
 /// time_s, velocity, radius)` moving linearly on `[from, to]` — the people
 /// of one social-force step.
-pub(crate) fn first_body_contact(
+pub fn first_body_contact(
     segment: &MotionSegment,
     radius: Real,
     bodies: impl Iterator<Item = (usize, Point, Vector, Real)>,

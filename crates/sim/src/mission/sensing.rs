@@ -155,6 +155,9 @@ mod hidden_corner {
             max_time_s: 3600.0,
             checker: CheckerKind::default(),
             record_trees: false,
+            motion: crate::MotionModel::TurnAndTravel,
+            actuator_noise: indoorsim_core::kinematics::noise::ActuatorNoise::OFF,
+            waypoint_tolerance: 1.0,
         };
         let start = Point::new(10.9, 11.2);
         let goal = start + Vector::new(3f64.to_radians().cos(), 3f64.to_radians().sin()) * 45.0;

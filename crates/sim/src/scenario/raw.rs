@@ -8,7 +8,7 @@ use toml::Spanned;
 
 use indoorsim_core::people::WalkMode;
 
-use super::{MoverShapeKind, PathMode, SensorModel};
+use super::{MotionKind, MoverShapeKind, PathMode, SensorModel};
 
 /// A spanned number (cells, cells/s, rad/s, seconds or metres).
 type Num = Option<Spanned<f64>>;
@@ -74,6 +74,24 @@ pub struct RobotConfig {
     pub track_width: Num,
     /// `track_width_m`, metres.
     pub track_width_m: Num,
+    /// `motion`: `"turn_and_travel"` or `"turn_while_travel"` (SPEC §13).
+    pub motion: Option<Spanned<MotionKind>>,
+    /// `lookahead`, cells (pure pursuit).
+    pub lookahead: Num,
+    /// `lookahead_m`, metres.
+    pub lookahead_m: Num,
+    /// `control_hz`, control steps per simulated second.
+    pub control_hz: Num,
+    /// `turn_sigma`, rad per rad turned.
+    pub turn_sigma: Num,
+    /// `travel_sigma`, fraction of the speed.
+    pub travel_sigma: Num,
+    /// `heading_drift`, rad per cell driven.
+    pub heading_drift: Num,
+    /// `waypoint_tolerance`, cells.
+    pub waypoint_tolerance: Num,
+    /// `waypoint_tolerance_m`, metres.
+    pub waypoint_tolerance_m: Num,
 }
 
 /// The `[sensor]` table.

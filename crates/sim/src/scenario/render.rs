@@ -86,6 +86,38 @@ impl Out {
     }
 }
 
+/// The `[robot]` motion keys (SPEC §13): written only when not the seed
+/// mode's (which keeps its canonical rendering and hash); `--show` names
+/// the defaults in comments and prints the effective lookahead.
+fn render_motion(o: &mut Out, s: &Scenario, comments: bool) {
+    let (m, d) = (&s.motion, &super::DEFAULTS.motion);
+    let pursuit = m.model == super::MotionKind::TurnWhileTravel;
+    if m.model != d.model {
+        o.line("motion", string(m.model.as_str()), "\"turn_and_travel\" | \"turn_while_travel\"");
+    } else if comments {
+        o.comment("motion = \"turn_and_travel\" (or \"turn_while_travel\": pure pursuit, exact arcs)");
+    }
+    if pursuit || m.lookahead.is_some() {
+        o.line("lookahead", float(m.lookahead_for(s.planner.range)), "pure-pursuit lookahead L, cells (default λ/2)");
+    }
+    if pursuit || m.control_hz != d.control_hz {
+        o.line("control_hz", float(m.control_hz), "control steps per simulated second");
+    }
+    let keys = [
+        ("turn_sigma", m.turn_sigma, d.turn_sigma, "turn noise, rad per rad turned"),
+        ("travel_sigma", m.travel_sigma, d.travel_sigma, "speed noise, fraction"),
+        ("heading_drift", m.heading_drift, d.heading_drift, "heading drift, rad per cell driven"),
+        ("waypoint_tolerance", m.waypoint_tolerance, d.waypoint_tolerance, "control point reached within, cells"),
+    ];
+    for (key, value, default, comment) in keys {
+        if value != default {
+            o.line(key, float(value), comment);
+        } else if comments {
+            o.comment(&format!("{key} = {} ({comment})", float(default)));
+        }
+    }
+}
+
 /// See [`Scenario::to_toml`] (`comments = true`) and [`Scenario::canonical_toml`].
 pub(super) fn render(s: &Scenario, comments: bool) -> String {
     render_with_map(s, &s.map, comments)
@@ -109,6 +141,7 @@ pub(super) fn render_with_map(s: &Scenario, map: &str, comments: bool) -> String
     o.line("speed", float(s.robot.speed), "linear speed v, cells/s");
     o.line("angular_speed", float(s.robot.angular_speed), "turning in place ω, rad/s");
     o.line("track_width", float(s.robot.track_width), "W, cells");
+    render_motion(&mut o, s, comments);
 
     o.header("[sensor]");
     o.line("model", string(s.sensor.model.as_str()), "\"beams\" | \"bins\"");

@@ -11,8 +11,8 @@ use toml::Spanned;
 use super::bounds::{Bound, MAX_MOVERS, MAX_WAYPOINTS, bound_of};
 use super::raw::{MoverConfig, PersonConfig, ScenarioConfig, SpeedValue};
 use super::{
-    DEFAULTS, LimitsSpec, MoverShapeKind, MoverSpec, PlacementLines, PlannerSpec, RobotSpec, Scenario, ScenarioFile,
-    SensorSpec, line_of,
+    DEFAULTS, LimitsSpec, MotionSpec, MoverShapeKind, MoverSpec, PlacementLines, PlannerSpec, RobotSpec, Scenario,
+    ScenarioFile, SensorSpec, line_of,
 };
 use crate::error::ScenarioError;
 
@@ -36,6 +36,8 @@ pub(super) fn uses_metres(c: &ScenarioConfig) -> bool {
         &c.sensor.sense_every_m,
         &c.sensor.range_sigma_m,
         &c.planner.range_m,
+        &c.robot.lookahead_m,
+        &c.robot.waypoint_tolerance_m,
     ];
     top.iter().any(|v| v.is_some())
         || c.movers.iter().map(Spanned::get_ref).any(|m| {
@@ -374,6 +376,25 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         max_time_s: ctx.plain("limits.max_time_s", &l.max_time_s, d.limits.max_time_s)?,
     };
 
+    let dm = &d.motion;
+    let motion = MotionSpec {
+        model: r.motion.as_ref().map_or(dm.model, |m| *m.get_ref()),
+        lookahead: match (&r.lookahead, &r.lookahead_m) {
+            (None, None) => None,
+            _ => Some(ctx.cells("robot.lookahead", &r.lookahead, &r.lookahead_m, 0.0)?),
+        },
+        control_hz: ctx.plain("robot.control_hz", &r.control_hz, dm.control_hz)?,
+        turn_sigma: ctx.plain("robot.turn_sigma", &r.turn_sigma, dm.turn_sigma)?,
+        travel_sigma: ctx.plain("robot.travel_sigma", &r.travel_sigma, dm.travel_sigma)?,
+        heading_drift: ctx.plain("robot.heading_drift", &r.heading_drift, dm.heading_drift)?,
+        waypoint_tolerance: ctx.cells(
+            "robot.waypoint_tolerance",
+            &r.waypoint_tolerance,
+            &r.waypoint_tolerance_m,
+            dm.waypoint_tolerance,
+        )?,
+    };
+
     let lines = PlacementLines {
         radius: r.radius.as_ref().or(r.radius_m.as_ref()).and_then(|v| ctx.line(v.span())),
         start: c.start.as_ref().and_then(|v| ctx.line(v.span())),
@@ -396,6 +417,7 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         limits,
         movers,
         people,
+        motion,
         lines,
     })
 }
