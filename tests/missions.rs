@@ -312,3 +312,79 @@ fn issue_14_sensing_while_moving_with_noise_is_deterministic_and_collision_free_
     let plain = PreparedScenario::load("B").unwrap().run(&PlannerChoice::named("rrt"), 0, 1, &mut NoObserver).unwrap();
     assert_eq!(plain.stops, None);
 }
+
+/// Issue 14: turn-while-travel (or turn-and-travel) with actuator noise,
+/// sensing while moving and sensor noise gives the same records on 1 and
+/// 2 threads on A and B.
+#[test]
+fn issue_14_turn_while_travel_with_actuator_noise_is_deterministic_on_one_and_two_threads() {
+    use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, MotionKind, run_bench};
+    let noisy = |name: &str, motion: MotionKind| {
+        let seed_mode = PreparedScenario::load(name).unwrap();
+        let mut scenario = seed_mode.scenario().clone();
+        (scenario.sensor.rate_hz, scenario.sensor.range_sigma, scenario.sensor.dropout) = (Some(10.0), 0.5, 0.01);
+        scenario.motion.model = motion;
+        (scenario.motion.turn_sigma, scenario.motion.travel_sigma, scenario.motion.heading_drift) = (0.02, 0.02, 0.001);
+        PreparedScenario::new(scenario, seed_mode.world().grid().clone()).unwrap()
+    };
+    let (a, b) = (noisy("A", MotionKind::TurnWhileTravel), noisy("B", MotionKind::TurnAndTravel));
+    let spec = BenchSpec {
+        scenarios: vec![&a, &b],
+        planners: ["rrt", "rrt-connect", "rrt-dynamic"].map(|n| BenchPlanner::Registry(PlannerChoice::named(n))).into(),
+        runs: 4,
+        base_seed: 0,
+    };
+    let one = run_bench(&spec, &BenchOptions::new(1)).unwrap();
+    let two = run_bench(&spec, &BenchOptions::new(2)).unwrap();
+    assert_eq!(untimed_runs(&one.output.runs), untimed_runs(&two.output.runs));
+    for r in &one.output.runs {
+        assert_eq!(r.curvature_mean.is_some(), r.scenario == "A", "{r:?}");
+    }
+}
+
+/// Every driven (true, noisy) segment of a mission.
+#[derive(Debug, Default)]
+struct Driven(Vec<indoorsim_core::MotionSegment>);
+
+impl MissionObserver for Driven {
+    fn on_event(&mut self, event: &MissionEvent<'_>) {
+        if let MissionEvent::Moved { segment } = event {
+            self.0.push(**segment);
+        }
+    }
+}
+
+/// Issue 14: with actuator noise the judge judges the true motion: re-judged
+/// segment by segment, a run's driven trajectory is clear everywhere except
+/// where a collision is reported, and there it touches at the very end.
+#[test]
+fn issue_14_actuator_noise_collisions_are_confirmed_on_the_true_trajectory() {
+    use indoorsim_sim::MotionKind;
+    let mut collisions = 0;
+    for motion in [MotionKind::TurnAndTravel, MotionKind::TurnWhileTravel] {
+        let seed_mode = PreparedScenario::load("A").unwrap();
+        let mut scenario = seed_mode.scenario().clone();
+        scenario.motion.model = motion;
+        (scenario.motion.turn_sigma, scenario.motion.travel_sigma, scenario.motion.heading_drift) = (0.1, 0.1, 0.02);
+        let prepared = PreparedScenario::new(scenario, seed_mode.world().grid().clone()).unwrap();
+        let judge = indoorsim_core::CollisionJudge::new(prepared.config().robot_radius).unwrap();
+        let choice = PlannerChoice::named("rrt");
+        for i in 0..12 {
+            let mut driven = Driven::default();
+            let record = prepared.run(&choice, i, run_seed(5, i), &mut driven).unwrap();
+            let (last, before) = driven.0.split_last().unwrap();
+            for s in before {
+                assert_eq!(judge.first_collision(prepared.world(), s), None, "{motion:?} run {i}: {s:?}");
+            }
+            let end = judge.first_collision(prepared.world(), last);
+            if record.status == RunStatus::Collision {
+                collisions += 1;
+                let hit = end.unwrap_or_else(|| panic!("{motion:?} run {i}: unconfirmed collision"));
+                assert!((hit.time_s - last.end_s()).abs() < 1e-6, "{motion:?} run {i}: {hit:?} vs {last:?}");
+            } else {
+                assert_eq!(end, None, "{motion:?} run {i}");
+            }
+        }
+    }
+    eprintln!("{collisions} collisions confirmed");
+}

@@ -311,6 +311,100 @@ impl PyScenario {
         self.rebuild(py, "sensor_false_hit", |s| s.sensor.false_hit = false_hit)
     }
 
+    /// Motion model (SPEC §13): ``"turn_and_travel"`` (the seed mode) or
+    /// ``"turn_while_travel"`` (pure pursuit, exact arcs).
+    #[getter]
+    fn get_robot_motion(&self) -> &'static str {
+        self.scenario().motion.model.as_str()
+    }
+
+    /// Replaces the motion model.
+    #[setter]
+    fn set_robot_motion(&mut self, py: Python<'_>, motion: &str) -> PyResult<()> {
+        let model = match motion {
+            "turn_and_travel" => indoorsim_sim::MotionKind::TurnAndTravel,
+            "turn_while_travel" => indoorsim_sim::MotionKind::TurnWhileTravel,
+            _ => {
+                return Err(value_error(format!(
+                    "robot_motion must be \"turn_and_travel\" or \"turn_while_travel\", got {motion:?}"
+                )));
+            }
+        };
+        self.rebuild(py, "robot_motion", |s| s.motion.model = model)
+    }
+
+    /// Pure-pursuit lookahead, cells (``None`` = λ/2).
+    #[getter]
+    fn get_robot_lookahead(&self) -> Option<Real> {
+        self.scenario().motion.lookahead
+    }
+
+    /// Replaces the lookahead (cells, ``None`` = λ/2).
+    #[setter]
+    fn set_robot_lookahead(&mut self, py: Python<'_>, lookahead: Option<Real>) -> PyResult<()> {
+        self.rebuild(py, "robot_lookahead", |s| s.motion.lookahead = lookahead)
+    }
+
+    /// Turn-while-travel control steps per simulated second.
+    #[getter]
+    fn get_robot_control_hz(&self) -> Real {
+        self.scenario().motion.control_hz
+    }
+
+    /// Replaces the control rate (Hz).
+    #[setter]
+    fn set_robot_control_hz(&mut self, py: Python<'_>, control_hz: Real) -> PyResult<()> {
+        self.rebuild(py, "robot_control_hz", |s| s.motion.control_hz = control_hz)
+    }
+
+    /// Turn noise, rad per rad turned (standard deviation; 0 = exact).
+    #[getter]
+    fn get_robot_turn_sigma(&self) -> Real {
+        self.scenario().motion.turn_sigma
+    }
+
+    /// Replaces the turn noise.
+    #[setter]
+    fn set_robot_turn_sigma(&mut self, py: Python<'_>, sigma: Real) -> PyResult<()> {
+        self.rebuild(py, "robot_turn_sigma", |s| s.motion.turn_sigma = sigma)
+    }
+
+    /// Speed noise, fraction of the commanded speed (standard deviation; 0 = exact).
+    #[getter]
+    fn get_robot_travel_sigma(&self) -> Real {
+        self.scenario().motion.travel_sigma
+    }
+
+    /// Replaces the speed noise.
+    #[setter]
+    fn set_robot_travel_sigma(&mut self, py: Python<'_>, sigma: Real) -> PyResult<()> {
+        self.rebuild(py, "robot_travel_sigma", |s| s.motion.travel_sigma = sigma)
+    }
+
+    /// Heading drift while driving, rad per cell (standard deviation; 0 = exact).
+    #[getter]
+    fn get_robot_heading_drift(&self) -> Real {
+        self.scenario().motion.heading_drift
+    }
+
+    /// Replaces the heading drift.
+    #[setter]
+    fn set_robot_heading_drift(&mut self, py: Python<'_>, drift: Real) -> PyResult<()> {
+        self.rebuild(py, "robot_heading_drift", |s| s.motion.heading_drift = drift)
+    }
+
+    /// Distance within which a control point counts as reached, cells.
+    #[getter]
+    fn get_robot_waypoint_tolerance(&self) -> Real {
+        self.scenario().motion.waypoint_tolerance
+    }
+
+    /// Replaces the waypoint tolerance (cells).
+    #[setter]
+    fn set_robot_waypoint_tolerance(&mut self, py: Python<'_>, tolerance: Real) -> PyResult<()> {
+        self.rebuild(py, "robot_waypoint_tolerance", |s| s.motion.waypoint_tolerance = tolerance)
+    }
+
     /// Planner edge length λ, cells.
     #[getter]
     fn get_planner_range(&self) -> Real {

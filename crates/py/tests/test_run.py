@@ -304,6 +304,13 @@ SETTABLE: list[tuple[str, Any, Any]] = [
     ("goal_bias", 0.2, 1.5),
     ("max_samples", 5000, 0),
     ("refine_samples", 0, -1),
+    ("robot_motion", "turn_while_travel", "wiggle"),
+    ("robot_lookahead", 30.0, 0.0),
+    ("robot_control_hz", 10.0, 0.0),
+    ("robot_turn_sigma", 0.02, -0.1),
+    ("robot_travel_sigma", 0.02, 2.0),
+    ("robot_heading_drift", 0.001, math.nan),
+    ("robot_waypoint_tolerance", 2.0, 0.0),
 ]
 
 
@@ -432,3 +439,18 @@ def test_sensor_noise_is_reproducible_and_adds_no_record_keys() -> None:
     noisy = untimed(indoorsim.run(b, "rrt-connect", seed=3).metrics)
     assert noisy == untimed(indoorsim.run(b, "rrt-connect", seed=3).metrics)
     assert set(noisy) == set(untimed(exact)), "noise adds no record keys"
+
+
+def test_turn_while_travel_adds_curvature_and_stops_to_the_records() -> None:
+    b = indoorsim.scenario("B")
+    assert b.robot_motion == "turn_and_travel"
+    assert b.robot_lookahead is None
+    plain = indoorsim.run(b, "rrt-connect", seed=3).metrics
+    assert "curvature_mean" not in plain
+    b.robot_motion = "turn_while_travel"
+    b.robot_turn_sigma = 0.02
+    pursuing = indoorsim.run(b, "rrt-connect", seed=3).metrics
+    assert pursuing["status"] == "reached"
+    assert pursuing["curvature_mean"] == pytest.approx(pursuing["rotation_rad"] / pursuing["distance"])
+    assert pursuing["stops"] >= 0
+

@@ -88,8 +88,17 @@ impl<'a, O: MissionObserver + ?Sized> TravelRecorder<'a, O> {
 
 impl<O: MissionObserver + ?Sized> MissionObserver for TravelRecorder<'_, O> {
     fn on_event(&mut self, event: &MissionEvent<'_>) {
-        if let MissionEvent::Moved { segment: MotionSegment::Straight { start, end, .. } } = event {
-            self.travels.push((*start, *end));
+        match event {
+            MissionEvent::Moved { segment: MotionSegment::Straight { start, end, .. } } => {
+                self.travels.push((*start, *end));
+            }
+            // A turn-while-travel step (or a noisy travel) is measured along
+            // its chord: off the arc by its sagitta, 4·10⁻⁴ cells for a
+            // 1-cell step at π/2 rad/s and 20 cells/s.
+            MissionEvent::Moved { segment: segment @ MotionSegment::Arc { .. } } if segment.distance() > 0.0 => {
+                self.travels.push((segment.start_pose().position(), segment.end_pose().position()));
+            }
+            _ => {}
         }
         self.inner.on_event(event);
     }

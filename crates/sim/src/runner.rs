@@ -342,6 +342,17 @@ impl PreparedScenario {
     }
 }
 
+/// The mission's motion model from the scenario's `[robot]` motion keys.
+fn motion_model(scenario: &Scenario) -> MotionModel {
+    match scenario.motion.model {
+        MotionKind::TurnAndTravel => MotionModel::TurnAndTravel,
+        MotionKind::TurnWhileTravel => MotionModel::TurnWhileTravel(PurePursuit {
+            lookahead: scenario.motion.lookahead_for(scenario.planner.range),
+            control_hz: scenario.motion.control_hz,
+        }),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use indoorsim_planners::{PlanError, PlannerParams, RrtParams, RrtStarParams};
@@ -415,16 +426,5 @@ mod tests {
         let s = prepared.scenario();
         let direct = crate::optimal_path_length(prepared.world().grid(), s.robot.radius, s.start, s.goal);
         assert_eq!(Some(length), direct.unwrap());
-    }
-}
-
-/// The mission's motion model from the scenario's `[robot]` motion keys.
-fn motion_model(scenario: &Scenario) -> MotionModel {
-    match scenario.motion.model {
-        MotionKind::TurnAndTravel => MotionModel::TurnAndTravel,
-        MotionKind::TurnWhileTravel => MotionModel::TurnWhileTravel(PurePursuit {
-            lookahead: scenario.motion.lookahead_for(scenario.planner.range),
-            control_hz: scenario.motion.control_hz,
-        }),
     }
 }

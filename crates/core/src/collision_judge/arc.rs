@@ -348,11 +348,11 @@ fn advance(gap: impl Fn(Real) -> (Real, Real), accel: Real, from: Real, to: Real
         }
         // Root of g + slope·h − accel·h²/2 = 0, cancellation-free.
         let denominator = -slope + (slope * slope + 2.0 * accel * g).sqrt();
-        if denominator <= 0.0 {
+        if denominator.is_nan() || denominator <= 0.0 {
             return None;
         }
         let h = 2.0 * g / denominator;
-        if t >= to || !(t + h <= to) {
+        if t >= to || t + h > to {
             // No contact before `to`; the end itself is checked exactly.
             return (t < to && gap(to).0 <= CONTACT_GAP).then_some(to);
         }

@@ -70,24 +70,29 @@ impl PurePursuit {
     }
 
     /// How many route points from `route[next]` on the robot at `p` has
-    /// reached (within `tolerance`) or passed (it is nearer the following
-    /// segment than the one it was on, and beyond that segment's start).
+    /// passed or reached. Passed: the route segment nearest the robot,
+    /// among those starting within `2L` of path ahead of its projection, lies
+    /// beyond them (so a robot that cut a corner, or a hairpin it cannot
+    /// turn into, moves on). Reached: the robot is within `tolerance` of the
+    /// point. The goal is only ever reached, never passed.
     pub fn passed(&self, route: &[Point], next: usize, p: Point, tolerance: Real) -> usize {
-        let mut k = next;
-        while k < route.len() {
-            let cp = route[k];
-            let reached = (p - cp).norm() <= tolerance;
-            let beyond = k + 1 < route.len() && {
-                let after = route[k + 1];
-                projection(cp, after, p) > 0.0
-                    && segment_distance(cp, after, p) <= segment_distance(route[k - 1], cp, p)
-            };
-            if !(reached || beyond) {
-                break;
+        let (a, b) = (route[next - 1], route[next]);
+        let mut ahead = (b - (a + (b - a) * projection(a, b, p))).norm();
+        let mut nearest = (segment_distance(a, b, p), next);
+        let mut k = next + 1;
+        while k < route.len() && ahead <= 2.0 * self.lookahead {
+            let d = segment_distance(route[k - 1], route[k], p);
+            if d < nearest.0 {
+                nearest = (d, k);
             }
+            ahead += (route[k] - route[k - 1]).norm();
             k += 1;
         }
-        k - next
+        let mut reached = nearest.1;
+        while reached < route.len() && (p - route[reached]).norm() <= tolerance {
+            reached += 1;
+        }
+        reached - next
     }
 
     /// The next control step from `pose` at simulated time `start_s` toward

@@ -190,6 +190,41 @@ class Scenario:
     @sensor_false_hit.setter
     def sensor_false_hit(self, value: float) -> None: ...
     @property
+    def robot_motion(self) -> str:
+        """``"turn_and_travel"`` (the seed mode) or ``"turn_while_travel"`` (pure pursuit)."""
+    @robot_motion.setter
+    def robot_motion(self, value: str) -> None: ...
+    @property
+    def robot_lookahead(self) -> float | None:
+        """Pure-pursuit lookahead, cells (``None`` = λ/2)."""
+    @robot_lookahead.setter
+    def robot_lookahead(self, value: float | None) -> None: ...
+    @property
+    def robot_control_hz(self) -> float:
+        """Turn-while-travel control steps per simulated second."""
+    @robot_control_hz.setter
+    def robot_control_hz(self, value: float) -> None: ...
+    @property
+    def robot_turn_sigma(self) -> float:
+        """Turn noise, rad per rad turned (0 = exact)."""
+    @robot_turn_sigma.setter
+    def robot_turn_sigma(self, value: float) -> None: ...
+    @property
+    def robot_travel_sigma(self) -> float:
+        """Speed noise, fraction of the commanded speed (0 = exact)."""
+    @robot_travel_sigma.setter
+    def robot_travel_sigma(self, value: float) -> None: ...
+    @property
+    def robot_heading_drift(self) -> float:
+        """Heading drift while driving, rad per cell (0 = exact)."""
+    @robot_heading_drift.setter
+    def robot_heading_drift(self, value: float) -> None: ...
+    @property
+    def robot_waypoint_tolerance(self) -> float:
+        """Distance within which a control point counts as reached, cells."""
+    @robot_waypoint_tolerance.setter
+    def robot_waypoint_tolerance(self, value: float) -> None: ...
+    @property
     def planner_range(self) -> float:
         """Planner edge length λ, cells."""
     @planner_range.setter

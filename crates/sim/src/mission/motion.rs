@@ -23,8 +23,9 @@
 //! 4. The step is driven (with actuator noise when on) and judged exactly
 //!    against the ground truth.
 //! 5. Route points the robot came within `waypoint_tolerance` of, or passed
-//!    (it is nearer the following segment and beyond its start), count as
-//!    reached. The goal counts only within the tolerance.
+//!    (the route segment nearest the robot, among those starting within
+//!    `2L` of path ahead, lies beyond them), count as reached. The goal
+//!    counts only within the tolerance.
 //! 6. The robot senses after reaching a route point (the seed mode's "after
 //!    every travel"), after `sense_every` cells since the last scan, and —
 //!    with `[sensor] rate_hz` — at the first step boundary at or after a
