@@ -21,7 +21,7 @@
 //!   over a contact, and converges quadratically onto one). Contact is
 //!   declared once the gap is below [`CONTACT_GAP`] cells.
 
-use super::{CollisionWith, first_static_contact};
+use super::CollisionWith;
 use crate::grid::Occupancy;
 use crate::kinematics::MotionSegment;
 use crate::kinematics::arc::pose_after;
@@ -75,10 +75,7 @@ pub fn first_static_contact_arc<O: Occupancy + ?Sized>(
         }
         from = pose_after(from, speed, omega, length_s);
     }
-    // A contact exactly at the end can be lost to rounding; the stationary
-    // test at the end point is exact comparisons.
-    let end = pose_after(start, speed, omega, duration_s).position();
-    first_static_contact(grid, end, end, radius).map(|_| duration_s)
+    None
 }
 
 /// `value` (already rounded) clamped to a valid index `0..len` (`len > 0`).
@@ -210,9 +207,14 @@ impl ArcPiece {
         for (axis, k) in [(0, radius), (0, w - radius), (1, radius), (1, h - radius)] {
             keep(self.on_line(axis, k, all.0, all.1));
         }
+        // A contact exactly at the end can be lost to rounding in the roots;
+        // the end point's own test is exact comparisons.
+        let end = self.point(self.sigma_end);
+        if end.x <= radius || end.x >= w - radius || end.y <= radius || end.y >= h - radius {
+            keep(Some(self.sigma_end));
+        }
         if grid.width() > 0 && grid.height() > 0 {
             // The piece lies in the triangle of its ends and its tangents' meeting point.
-            let end = self.point(self.sigma_end);
             let apex = a + self.heading * self.sigma_end;
             let (lo, hi) = (a.inf(&end).inf(&apex), a.sup(&end).sup(&apex));
             let slack = 1e-9;
@@ -228,6 +230,9 @@ impl ArcPiece {
                     let (x0, y0) = (col as Real, row as Real);
                     if square_distance(a, x0, y0) <= radius {
                         return Some(0.0);
+                    }
+                    if square_distance(end, x0, y0) <= radius {
+                        keep(Some(self.sigma_end));
                     }
                     keep(self.on_line(0, x0 - radius, y0, y0 + 1.0));
                     keep(self.on_line(0, x0 + 1.0 + radius, y0, y0 + 1.0));
