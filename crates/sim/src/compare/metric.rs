@@ -88,7 +88,7 @@ mod tests {
     #[test]
     fn every_default_is_a_choice_and_every_choice_has_values() {
         let choices = CompareMetric::choices();
-        assert_eq!(choices.len(), 23);
+        assert_eq!(choices.len(), 24);
         for metric in CompareMetric::DEFAULT {
             assert_eq!(CompareMetric::from_key(metric.key()), Ok(metric));
         }
@@ -97,10 +97,17 @@ mod tests {
         run.plans = 3;
         for key in choices {
             let metric = CompareMetric::from_key(key).unwrap();
-            let optional =
-                ["optimality_ratio", "distance_m", "clearance_min", "clearance_mean", "path_irregularity", "stops"]
-                    .contains(&key)
-                    || RunMetrics::SOCIAL_KEYS.contains(&key);
+            let optional = [
+                "optimality_ratio",
+                "distance_m",
+                "clearance_min",
+                "clearance_mean",
+                "path_irregularity",
+                "stops",
+                "curvature_mean",
+            ]
+            .contains(&key)
+                || RunMetrics::SOCIAL_KEYS.contains(&key);
             assert_eq!(metric.value(&run).is_some(), !optional, "{key}");
         }
         assert_eq!(CompareMetric::from_key("plans").unwrap().value(&run), Some(3.0));

@@ -97,8 +97,13 @@ fn render_motion(o: &mut Out, s: &Scenario, comments: bool) {
     } else if comments {
         o.comment("motion = \"turn_and_travel\" (or \"turn_while_travel\": pure pursuit, exact arcs)");
     }
-    if pursuit || m.lookahead.is_some() {
-        o.line("lookahead", float(m.lookahead_for(s.planner.range)), "pure-pursuit lookahead L, cells (default λ/2)");
+    match m.lookahead {
+        Some(l) => o.line("lookahead", float(l), "pure-pursuit lookahead L, cells"),
+        None if comments => {
+            let effective = float(m.lookahead_for(s.planner.range));
+            o.comment(&format!("lookahead = {effective} (pure-pursuit lookahead L, cells; default λ/2)"));
+        }
+        None => {}
     }
     if pursuit || m.control_hz != d.control_hz {
         o.line("control_hz", float(m.control_hz), "control steps per simulated second");
