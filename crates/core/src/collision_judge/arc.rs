@@ -7,11 +7,13 @@
 //!   bounded by four straight sides and four corner quarter-circles. The
 //!   centre's path is a circle, so the first contact is the earliest of the
 //!   circle's intersections with those sides (circle ∩ line) and corner
-//!   circles (circle ∩ circle), each turned into a time by its angle around
-//!   the arc's centre — closed-form, no sampling. Only cells in the arc's
-//!   bounding box grown by `r` are tested. An arc whose sagitta is below
-//!   [`STRAIGHT_SAGITTA`] (a near-zero `ω`, where the circle's centre lies
-//!   so far away that its coordinates lose precision) is judged as its chord.
+//!   circles (circle ∩ circle) — closed-form, no sampling. The arc is cut
+//!   into pieces of at most a quarter turn, each written in the rational
+//!   parametrisation of its circle through its start point
+//!   (`σ = tan(φ/2)/κ`, `κ = ω/v`), so each intersection is one quadratic
+//!   in `σ` whose coefficients stay exact as `ω → 0` (a circle centre far
+//!   away never enters the arithmetic; a straight step is the case
+//!   `κ = 0`). Only cells near each piece are tested.
 //! - *Movers and people*: the gap `g(t)` between the robot's disc and a
 //!   mover moving linearly (one leg at a time) is a convex function of the
 //!   relative position, so along the arc `g'' ≥ −|v·ω|` (the robot's
