@@ -156,6 +156,9 @@ mod hidden_corner {
             checker: CheckerKind::default(),
             record_trees: false,
             local_map: indoorsim_core::LocalMapModel::Hits,
+            motion: crate::MotionModel::TurnAndTravel,
+            actuator_noise: indoorsim_core::kinematics::noise::ActuatorNoise::OFF,
+            waypoint_tolerance: 1.0,
         };
         let start = Point::new(10.9, 11.2);
         let goal = start + Vector::new(3f64.to_radians().cos(), 3f64.to_radians().sin()) * 45.0;
