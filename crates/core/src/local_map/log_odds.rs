@@ -31,9 +31,9 @@
 //! thresholds are exact and the same on every machine.
 
 use crate::grid::CellState;
-use crate::math::{Point, Real};
+use crate::math::{Point, Real, Vector};
 use crate::sensor::Scan;
-use crate::traverse::{CellWalk, clip_to_box};
+use crate::traverse::{CellWalk, clip_to_box, crossing, simple_axis_at};
 
 /// Stored steps per unit of natural log-odds (one step is 0.05).
 pub const STEPS_PER_UNIT: Real = 20.0;
@@ -73,17 +73,41 @@ pub(crate) struct LogOdds {
     /// Cells whose state changed at least once during the current scan,
     /// with their state before it.
     touched: Vec<(usize, CellState)>,
+    /// Blocks of [`BLOCK`] × [`BLOCK`] cells per row of blocks.
+    blocks_per_row: usize,
+    /// Per block: its cells whose value is not the free clamp. A beam
+    /// crosses a block where this is 0 without visiting its cells, since
+    /// carving a cell at the clamp changes nothing.
+    unsettled: Vec<u16>,
 }
+
+/// Side of the blocks whose settled state lets beams skip them, cells (a
+/// power of two, at most 16 so a count fits `u16`).
+const BLOCK_SHIFT: usize = 4;
+const BLOCK: usize = 1 << BLOCK_SHIFT;
+
+/// How far before a block's far edge a skip stops, in units of the ray
+/// parameter: the resumed walk then starts inside the block, whatever the
+/// rounding of the edge's crossing time.
+const SKIP_MARGIN: Real = 1e-7;
 
 impl LogOdds {
     /// All cells at 0 (unknown).
     pub(crate) fn new(width: usize, height: usize) -> Self {
+        let blocks_per_row = width.div_ceil(BLOCK);
+        let block_rows = height.div_ceil(BLOCK);
+        let extent = |index: usize, cells: usize| (cells - index * BLOCK).min(BLOCK);
+        let unsettled = (0..block_rows)
+            .flat_map(|by| (0..blocks_per_row).map(move |bx| (extent(bx, width) * extent(by, height)) as u16))
+            .collect();
         Self {
             width,
             height,
             values: vec![0; width * height],
             listed: vec![false; width * height],
             touched: Vec::new(),
+            blocks_per_row,
+            unsettled,
         }
     }
 
@@ -92,14 +116,29 @@ impl LogOdds {
         Real::from(self.values[index]) / STEPS_PER_UNIT
     }
 
+    /// The block of cell `(col, row)`.
     #[inline(always)]
-    fn add(&mut self, index: usize, delta: i8) {
+    fn block_of(&self, col: usize, row: usize) -> usize {
+        (row >> BLOCK_SHIFT) * self.blocks_per_row + (col >> BLOCK_SHIFT)
+    }
+
+    /// Adds `delta` to cell `(col, row)` (row-major `index`), clamped.
+    #[inline(always)]
+    fn add(&mut self, index: usize, col: usize, row: usize, delta: i8) {
         let old = self.values[index];
         let new = old.saturating_add(delta).clamp(L_MIN, L_MAX);
         if new == old {
             return;
         }
         self.values[index] = new;
+        if old == L_MIN || new == L_MIN {
+            let block = self.block_of(col, row);
+            if new == L_MIN {
+                self.unsettled[block] -= 1;
+            } else {
+                self.unsettled[block] += 1;
+            }
+        }
         let before = state_of(old);
         if before != state_of(new) && !self.listed[index] {
             self.listed[index] = true;
@@ -123,7 +162,7 @@ impl LogOdds {
                 let dy = (row as Real - centre.y).max(centre.y - (row + 1) as Real).max(0.0);
                 if dx * dx + dy * dy <= radius * radius {
                     let index = row * self.width + col;
-                    self.add(index, L_MIN - self.values[index]);
+                    self.add(index, col, row, L_MIN - self.values[index]);
                 }
             }
         }
@@ -144,21 +183,10 @@ impl LogOdds {
             };
             let hit_index = hit.map(|(c, r)| r * width + c);
             if let Some((t0, t1)) = clip_to_box(origin, dir, end, width, height) {
-                for touch in CellWalk::new(origin, dir, t0, t1) {
-                    if touch.t >= end {
-                        break;
-                    }
-                    if touch.col < 0 || touch.row < 0 || touch.col as usize >= width || touch.row as usize >= height {
-                        continue;
-                    }
-                    let index = touch.row as usize * width + touch.col as usize;
-                    if Some(index) != hit_index {
-                        self.add(index, L_FREE);
-                    }
-                }
+                self.carve(origin, dir, t0, t1, end, hit_index);
             }
-            if let Some(index) = hit_index {
-                self.add(index, L_OCC);
+            if let Some((c, r)) = hit {
+                self.add(r * width + c, c, r, L_OCC);
             }
         }
         self.clear_footprint(origin, radius);
@@ -167,6 +195,108 @@ impl LogOdds {
             let now = state_of(self.values[index]);
             if now != before {
                 changed(index, now);
+            }
+        }
+    }
+
+    /// Carves one beam: `l_free` for every cell of the map the walk over
+    /// `[t0, t1]` touches with an entry before `end`, but the hit cell.
+    ///
+    /// The usual one-cell steps follow the [`CellWalk`] arithmetic (same
+    /// crossing times, same cells); a block whose cells all sit at the free
+    /// clamp is crossed in one step (carving them would change nothing),
+    /// and at a grid corner or for a ray along a grid line the walk itself
+    /// takes over ([`LogOdds::carve_walk`]). A unit test compares every
+    /// value with the plain walk's.
+    fn carve(&mut self, origin: Point, dir: Vector, t0: Real, t1: Real, end: Real, hit: Option<usize>) {
+        let (w, h) = (self.width as i64, self.height as i64);
+        let step_x = if dir.x > 0.0 { 1 } else { -1 };
+        let step_y = if dir.y > 0.0 { 1 } else { -1 };
+        let mut t_now = t0;
+        'restart: loop {
+            let (Some((mut col, x_start, mut tx)), Some((mut row, y_start, mut ty))) =
+                (simple_axis_at(origin.x, dir.x, t_now), simple_axis_at(origin.y, dir.y, t_now))
+            else {
+                return self.carve_walk(origin, dir, (t0, t_now, t1), end, hit, None);
+            };
+            // `+ 0.0` as in the walk: a `-0.0` entry becomes `0.0`.
+            let mut t_cell = t0.max(x_start).max(y_start) + 0.0;
+            loop {
+                if t_cell >= end {
+                    return;
+                }
+                if col >= 0 && row >= 0 && col < w && row < h {
+                    let (c, r) = (col as usize, row as usize);
+                    let index = r * self.width + c;
+                    let settled = self.values[index] == L_MIN;
+                    if settled && self.unsettled[self.block_of(c, r)] == 0 {
+                        let far = |cell: i64, step: i64| {
+                            let first = (cell >> BLOCK_SHIFT) << BLOCK_SHIFT;
+                            if step > 0 { first + BLOCK as i64 } else { first }
+                        };
+                        let t_exit = crossing(far(col, step_x), origin.x, dir.x)
+                            .min(crossing(far(row, step_y), origin.y, dir.y))
+                            - SKIP_MARGIN;
+                        if t_exit > t_now {
+                            if t_exit >= end || t_exit > t1 {
+                                return;
+                            }
+                            t_now = t_exit;
+                            continue 'restart;
+                        }
+                    }
+                    if !settled && Some(index) != hit {
+                        self.add(index, c, r, L_FREE);
+                    }
+                }
+                if tx == ty {
+                    return self.carve_walk(origin, dir, (t0, tx, t1), end, hit, Some((col, row)));
+                }
+                let t = tx.min(ty);
+                if t.is_nan() || t > t1 {
+                    return;
+                }
+                if tx < ty {
+                    col += step_x;
+                    tx = crossing(if step_x > 0 { col + 1 } else { col }, origin.x, dir.x);
+                } else {
+                    row += step_y;
+                    ty = crossing(if step_y > 0 { row + 1 } else { row }, origin.y, dir.y);
+                }
+                (t_now, t_cell) = (t, t);
+            }
+        }
+    }
+
+    /// The rest of a beam by the walk itself, resumed at `t_at` of
+    /// `(t0, t_at, t1)`: every cell active at `t_at` or later with an entry
+    /// before `end`, but the hit cell and `done` (a cell [`LogOdds::carve`]
+    /// has carved already; the others active at `t_at` are untouched or
+    /// settled).
+    fn carve_walk(
+        &mut self,
+        origin: Point,
+        dir: Vector,
+        (t0, t_at, t1): (Real, Real, Real),
+        end: Real,
+        hit: Option<usize>,
+        done: Option<(i64, i64)>,
+    ) {
+        for touch in CellWalk::resume(origin, dir, t0, t_at, t1) {
+            if touch.t >= end {
+                break;
+            }
+            let outside = touch.col < 0 || touch.row < 0;
+            if outside || touch.col as usize >= self.width || touch.row as usize >= self.height {
+                continue;
+            }
+            if done == Some((touch.col, touch.row)) {
+                continue;
+            }
+            let (c, r) = (touch.col as usize, touch.row as usize);
+            let index = r * self.width + c;
+            if Some(index) != hit {
+                self.add(index, c, r, L_FREE);
             }
         }
     }
@@ -209,5 +339,125 @@ mod tests {
         assert_eq!(states, [F, F, F, F, F, F, O, U, U]);
         assert_eq!(changes.len(), 7, "each changed cell listed once");
         assert!(odds.values[..6].iter().all(|&v| v < 0) && odds.value(6) >= 0.85);
+    }
+}
+
+/// The fast carving against the plain walk, value for value.
+#[cfg(test)]
+mod carve_tests {
+    use super::*;
+    use crate::grid::{Occupancy, OccupancyGrid};
+    use crate::math::Pose;
+    use crate::sensor::{RangeSensor, SensorModel, SensorNoise};
+    use proptest::prelude::*;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    /// [`LogOdds::integrate`] with every beam walked cell by cell by the
+    /// [`CellWalk`] (the definition of the model, module docs).
+    fn integrate_plainly(odds: &mut LogOdds, scan: &Scan, radius: Real, changed: &mut Vec<(usize, CellState)>) {
+        let origin = scan.pose().position();
+        let (width, height) = (odds.width, odds.height);
+        for i in 0..scan.readings().len() {
+            let dir = scan.direction(i);
+            let (end, hit) = match scan.reading(i) {
+                Some(hit) => (hit.distance, hit.cell().filter(|&(c, r)| c < width && r < height)),
+                None => (scan.max_range(), None),
+            };
+            if let Some((t0, t1)) = clip_to_box(origin, dir, end, width, height) {
+                for touch in CellWalk::new(origin, dir, t0, t1) {
+                    if touch.t >= end {
+                        break;
+                    }
+                    if touch.col < 0 || touch.row < 0 || touch.col as usize >= width || touch.row as usize >= height {
+                        continue;
+                    }
+                    let (c, r) = (touch.col as usize, touch.row as usize);
+                    if hit != Some((c, r)) {
+                        odds.add(r * width + c, c, r, L_FREE);
+                    }
+                }
+            }
+            if let Some((c, r)) = hit {
+                odds.add(r * width + c, c, r, L_OCC);
+            }
+        }
+        odds.clear_footprint(origin, radius);
+        for (index, before) in std::mem::take(&mut odds.touched) {
+            odds.listed[index] = false;
+            let now = state_of(odds.values[index]);
+            if now != before {
+                changed.push((index, now));
+            }
+        }
+    }
+
+    /// A seeded map of scattered blocked cells and a few walls.
+    fn map(w: usize, h: usize, seed: u64) -> OccupancyGrid {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut cells = vec![0u8; w * h];
+        for cell in cells.iter_mut() {
+            *cell = u8::from(rand::RngExt::random_bool(&mut rng, 0.002));
+        }
+        for _ in 0..3 {
+            let row = rand::RngExt::random_range(&mut rng, 0..h);
+            let (from, to) = (rand::RngExt::random_range(&mut rng, 0..w), rand::RngExt::random_range(&mut rng, 0..w));
+            for col in from.min(to)..from.max(to) {
+                cells[row * w + col] = 1;
+            }
+        }
+        OccupancyGrid::from_cells(w, h, cells).unwrap()
+    }
+
+    /// Scans a walk of poses (some on cell centres and corners, where beams
+    /// pass exact grid corners), noisy so that phantoms come and go, and
+    /// checks after each scan that both integrations agree on every value,
+    /// every reported change and every block count.
+    /// Returns how many blocks ended settled.
+    fn check(seed: u64, poses: usize) -> usize {
+        let (w, h) = (90, 70);
+        let grid = map(w, h, seed);
+        let sensor = RangeSensor::new(&grid, 60.0, SensorModel::Beams).unwrap();
+        let noise = SensorNoise::new(0.5, 0.02, 0.03).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5eed);
+        let (mut fast, mut plain) = (LogOdds::new(w, h), LogOdds::new(w, h));
+        let mut scan = Scan::new();
+        for k in 0..poses {
+            let (x, y) = (
+                rand::RngExt::random_range(&mut rng, 20..70) as Real,
+                rand::RngExt::random_range(&mut rng, 15..55) as Real,
+            );
+            let pose = match k % 3 {
+                0 => Pose::new(x + 0.5, y + 0.5, 0.0),
+                1 => Pose::new(x, y, std::f64::consts::FRAC_PI_4),
+                _ => Pose::new(x + rand::RngExt::random::<f64>(&mut rng), y + 0.3, rand::RngExt::random::<f64>(&mut rng) * 6.0),
+            };
+            if grid.is_blocked(pose.x as usize, pose.y as usize) {
+                continue;
+            }
+            sensor.sweep(pose, &[], &mut scan);
+            noise.apply(&mut scan, w, h, &mut rng);
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            fast.integrate(&scan, 1.5, |i, s| a.push((i, s)));
+            integrate_plainly(&mut plain, &scan, 1.5, &mut b);
+            assert_eq!(a, b, "seed {seed}, scan {k} at {pose:?}: reported changes");
+            assert!(fast.values == plain.values, "seed {seed}, scan {k} at {pose:?}: values");
+            assert_eq!(fast.unsettled, plain.unsettled, "seed {seed}, scan {k}: block counts");
+        }
+        fast.unsettled.iter().filter(|&&n| n == 0).count()
+    }
+
+    #[test]
+    fn fast_carving_equals_the_plain_walk_on_seeded_maps() {
+        let settled: usize = (0..12).map(|seed| check(seed, 40)).sum();
+        assert!(settled >= 12, "the skips were exercised: {settled} settled blocks");
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(24))]
+        #[test]
+        fn fast_carving_equals_the_plain_walk(seed in any::<u64>()) {
+            check(seed, 25);
+        }
     }
 }
