@@ -857,7 +857,17 @@ fn run_counts_beyond_what_a_call_can_hold_are_bad_input_at_once() {
 #[test]
 fn preset_realistic_fills_unset_keys_on_show_run_and_bench() {
     let shown = stdout(&run(&["scenarios", "--show", "B", "--preset", "realistic"]));
-    for needle in ["preset = \"realistic\"", "rate_hz = 10.0", "range_sigma = 0.5", "dropout = 0.01"] {
+    let needles = [
+        "preset = \"realistic\"",
+        "rate_hz = 10.0",
+        "range_sigma = 0.5",
+        "dropout = 0.01",
+        "model = \"log_odds\"",
+        "turn_sigma = 0.02",
+        "travel_sigma = 0.02",
+        "heading_drift = 0.001",
+    ];
+    for needle in needles {
         assert!(shown.contains(needle), "scenarios --show B --preset realistic lacks {needle}:\n{shown}");
     }
     assert!(!stdout(&run(&["scenarios", "--show", "B"])).contains("preset"), "the seed mode shows no preset");

@@ -80,8 +80,9 @@ pub(crate) struct BenchArgs {
     /// Scenario: a built-in name (A, B, …) or a path to a .toml file; repeatable.
     #[arg(long = "scenario", required = true, value_name = "NAME|FILE")]
     pub(crate) scenarios: Vec<String>,
-    /// Impose a preset on the scenario: `realistic` (sensing at 10 Hz, range noise σ = 0.5 cell, 1 % dropouts; see
-    /// docs/model.md) or `seed` (every round-2 behaviour off). Keys the scenario sets keep their values.
+    /// Impose a preset on the scenario: `realistic` (sensing at 10 Hz, range noise σ = 0.5 cell, 1 % dropouts, log-odds
+    /// map, actuator noise; see docs/model.md) or `seed` (every round-2 behaviour off). Keys the scenario sets keep
+    /// their values.
     #[arg(long, value_name = "NAME", value_parser = parse_preset)]
     pub(crate) preset: Option<Preset>,
     /// Missions per planner and scenario: 1 to 1e9 (records stream out), 1 to 100000 with --report.
@@ -138,8 +139,9 @@ pub(crate) struct MissionArgs {
     /// Scenario: a built-in name or a path to a .toml file.
     #[arg(long, value_name = "NAME|FILE")]
     pub(crate) scenario: String,
-    /// Impose a preset on the scenario: `realistic` (sensing at 10 Hz, range noise σ = 0.5 cell, 1 % dropouts; see
-    /// docs/model.md) or `seed` (every round-2 behaviour off). Keys the scenario sets keep their values.
+    /// Impose a preset on the scenario: `realistic` (sensing at 10 Hz, range noise σ = 0.5 cell, 1 % dropouts, log-odds
+    /// map, actuator noise; see docs/model.md) or `seed` (every round-2 behaviour off). Keys the scenario sets keep
+    /// their values.
     #[arg(long, value_name = "NAME", value_parser = parse_preset)]
     pub(crate) preset: Option<Preset>,
     /// Planner name (see `indoorsim planners`).
@@ -285,8 +287,9 @@ pub(crate) struct ShowArgs {
     /// Show this one in full.
     #[arg(long, value_name = "NAME")]
     pub(crate) show: Option<String>,
-    /// Impose a preset on the scenario: `realistic` (sensing at 10 Hz, range noise σ = 0.5 cell, 1 % dropouts; see
-    /// docs/model.md) or `seed` (every round-2 behaviour off). Keys the scenario sets keep their values.
+    /// Impose a preset on the scenario: `realistic` (sensing at 10 Hz, range noise σ = 0.5 cell, 1 % dropouts, log-odds
+    /// map, actuator noise; see docs/model.md) or `seed` (every round-2 behaviour off). Keys the scenario sets keep
+    /// their values.
     #[arg(long, value_name = "NAME", value_parser = parse_preset)]
     pub(crate) preset: Option<Preset>,
 }

@@ -12,8 +12,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 use indoorsim_sim::{
-    LocalMapKind, OccupancyGrid, PreparedScenario, Preset, Real, SensorModel, SimError, UnknownCells,
-    builtin_scenarios,
+    LocalMapKind, OccupancyGrid, PreparedScenario, Preset, Real, SensorModel, SimError, UnknownCells, builtin_scenarios,
 };
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;

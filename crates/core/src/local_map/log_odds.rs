@@ -234,9 +234,11 @@ impl LogOdds {
                             let first = (cell >> BLOCK_SHIFT) << BLOCK_SHIFT;
                             if step > 0 { first + BLOCK as i64 } else { first }
                         };
-                        let t_exit = crossing(far(col, step_x), origin.x, dir.x)
-                            .min(crossing(far(row, step_y), origin.y, dir.y))
-                            - SKIP_MARGIN;
+                        let t_exit = crossing(far(col, step_x), origin.x, dir.x).min(crossing(
+                            far(row, step_y),
+                            origin.y,
+                            dir.y,
+                        )) - SKIP_MARGIN;
                         if t_exit > t_now {
                             if t_exit >= end || t_exit > t1 {
                                 return;
@@ -430,7 +432,11 @@ mod carve_tests {
             let pose = match k % 3 {
                 0 => Pose::new(x + 0.5, y + 0.5, 0.0),
                 1 => Pose::new(x, y, std::f64::consts::FRAC_PI_4),
-                _ => Pose::new(x + rand::RngExt::random::<f64>(&mut rng), y + 0.3, rand::RngExt::random::<f64>(&mut rng) * 6.0),
+                _ => Pose::new(
+                    x + rand::RngExt::random::<f64>(&mut rng),
+                    y + 0.3,
+                    rand::RngExt::random::<f64>(&mut rng) * 6.0,
+                ),
             };
             if grid.is_blocked(pose.x as usize, pose.y as usize) {
                 continue;

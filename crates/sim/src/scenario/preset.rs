@@ -3,7 +3,7 @@
 //! A preset changes only what a scenario leaves unsaid: every key the file
 //! sets explicitly keeps its value. `seed` (the default) is the source
 //! study's robot, `realistic` the robot of SPEC §13's realistic setting
-//! (sensing at 10 Hz, a noisy sensor). A scenario picks one with the
+//! (sensing at 10 Hz, a noisy sensor, a log-odds local map, a noisy drive). A scenario picks one with the
 //! top-level key `preset = "realistic"`; the faces can impose one on any
 //! scenario ([`super::ScenarioFile::set_preset`], `--preset` in the CLI),
 //! which takes precedence over the file's key.
@@ -12,6 +12,8 @@ use std::fmt;
 
 use indoorsim_core::Real;
 
+use super::LocalMapKind;
+
 /// A named set of defaults; see the module docs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum Preset {
@@ -19,7 +21,9 @@ pub enum Preset {
     #[default]
     Seed,
     /// SPEC §13's realistic robot: sensing while moving at 10 Hz, range
-    /// noise σ = 0.5 cell and 1 % dropouts.
+    /// noise σ = 0.5 cell and 1 % dropouts, the log-odds local map, and
+    /// actuator noise (turns 0.02 rad per rad, travel 2 %, heading drift
+    /// 0.001 rad per cell).
     Realistic,
 }
 
@@ -32,6 +36,14 @@ pub(super) struct PresetDefaults {
     pub(super) range_sigma: Real,
     /// `sensor.dropout`, probability per reading.
     pub(super) dropout: Real,
+    /// `local_map.model`.
+    pub(super) local_map: LocalMapKind,
+    /// `robot.turn_sigma`, rad per rad.
+    pub(super) turn_sigma: Real,
+    /// `robot.travel_sigma`, fraction.
+    pub(super) travel_sigma: Real,
+    /// `robot.heading_drift`, rad per cell.
+    pub(super) heading_drift: Real,
 }
 
 impl Preset {
@@ -64,12 +76,26 @@ impl Preset {
 
     /// The defaults this preset gives (the seed preset: those of [`super::DEFAULTS`]).
     pub(super) fn defaults(self) -> PresetDefaults {
-        let seed = super::DEFAULTS.sensor;
+        let (sensor, motion) = (super::DEFAULTS.sensor, super::DEFAULTS.motion);
         match self {
-            Preset::Seed => {
-                PresetDefaults { rate_hz: seed.rate_hz, range_sigma: seed.range_sigma, dropout: seed.dropout }
-            }
-            Preset::Realistic => PresetDefaults { rate_hz: Some(10.0), range_sigma: 0.5, dropout: 0.01 },
+            Preset::Seed => PresetDefaults {
+                rate_hz: sensor.rate_hz,
+                range_sigma: sensor.range_sigma,
+                dropout: sensor.dropout,
+                local_map: super::DEFAULTS.local_map.model,
+                turn_sigma: motion.turn_sigma,
+                travel_sigma: motion.travel_sigma,
+                heading_drift: motion.heading_drift,
+            },
+            Preset::Realistic => PresetDefaults {
+                rate_hz: Some(10.0),
+                range_sigma: 0.5,
+                dropout: 0.01,
+                local_map: LocalMapKind::LogOdds,
+                turn_sigma: 0.02,
+                travel_sigma: 0.02,
+                heading_drift: 0.001,
+            },
         }
     }
 }
@@ -92,7 +118,12 @@ mod tests {
         assert_eq!(Preset::from_name("noisy"), None);
         assert_eq!(Preset::choices(), "\"seed\" | \"realistic\"");
         let seed = Preset::Seed.defaults();
-        let d = super::super::DEFAULTS.sensor;
+        let (d, m) = (super::super::DEFAULTS.sensor, super::super::DEFAULTS.motion);
         assert_eq!((seed.rate_hz, seed.range_sigma, seed.dropout), (d.rate_hz, d.range_sigma, d.dropout));
+        assert_eq!(seed.local_map, super::super::DEFAULTS.local_map.model);
+        assert_eq!(
+            (seed.turn_sigma, seed.travel_sigma, seed.heading_drift),
+            (m.turn_sigma, m.travel_sigma, m.heading_drift)
+        );
     }
 }

@@ -436,7 +436,7 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
         max_time_s: p.max_time_s.as_ref().map(|t| ctx.number("planner.max_time_s", t)).transpose()?,
         unknown: p.unknown.as_ref().map_or(d.planner.unknown, |u| *u.get_ref()),
     };
-    let local_map = LocalMapSpec { model: c.local_map.model.as_ref().map_or(d.local_map.model, |m| *m.get_ref()) };
+    let local_map = LocalMapSpec { model: c.local_map.model.as_ref().map_or(pd.local_map, |m| *m.get_ref()) };
     if let (Some(unknown), Some(expected)) = (&p.unknown, unknown_problem(local_map.model, planner.unknown)) {
         let value = format!("{:?}", planner.unknown.name());
         return Err(ctx.invalid(unknown.span(), "planner.unknown", expected, value));
@@ -456,9 +456,9 @@ pub(super) fn resolve(file: &ScenarioFile, resolution: Option<Real>) -> Result<S
             _ => Some(ctx.cells("robot.lookahead", &r.lookahead, &r.lookahead_m, 0.0)?),
         },
         control_hz: ctx.plain("robot.control_hz", &r.control_hz, dm.control_hz)?,
-        turn_sigma: ctx.plain("robot.turn_sigma", &r.turn_sigma, dm.turn_sigma)?,
-        travel_sigma: ctx.plain("robot.travel_sigma", &r.travel_sigma, dm.travel_sigma)?,
-        heading_drift: ctx.plain("robot.heading_drift", &r.heading_drift, dm.heading_drift)?,
+        turn_sigma: ctx.plain("robot.turn_sigma", &r.turn_sigma, pd.turn_sigma)?,
+        travel_sigma: ctx.plain("robot.travel_sigma", &r.travel_sigma, pd.travel_sigma)?,
+        heading_drift: ctx.plain("robot.heading_drift", &r.heading_drift, pd.heading_drift)?,
         waypoint_tolerance: ctx.cells(
             "robot.waypoint_tolerance",
             &r.waypoint_tolerance,
@@ -531,6 +531,9 @@ mod tests {
         assert_eq!(realistic.sensor.rate_hz, Some(10.0));
         assert_eq!(realistic.sensor.range_sigma, 0.5);
         assert_eq!(realistic.sensor.dropout, 0.2, "an explicit key keeps its value");
+        assert_eq!(realistic.local_map.model, crate::LocalMapKind::LogOdds);
+        let m = realistic.motion;
+        assert_eq!((m.turn_sigma, m.travel_sigma, m.heading_drift), (0.02, 0.02, 0.001));
         // A preset imposed by the caller wins over the file's key.
         let mut imposed = named.clone();
         imposed.set_preset(Preset::Seed);
