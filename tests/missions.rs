@@ -417,3 +417,27 @@ fn issue_14_actuator_noise_collisions_are_confirmed_on_the_true_trajectory() {
     }
     eprintln!("{collisions} collisions confirmed");
 }
+
+/// Issue 14 acceptance, in brief: the realistic preset (sensing at 10 Hz,
+/// range noise, dropouts, the log-odds map, actuator noise) drives every
+/// planner of the source study to the goal without a static collision on
+/// A, B and the two cluttered real buildings. The test runs 8 seeds of
+/// each; the README's figures (30 seeds each, all reached) come from
+/// `bench --preset realistic` in release mode.
+#[test]
+fn issue_14_the_realistic_robot_reaches_the_goal_on_a_b_the_warehouse_and_the_depot() {
+    let maps = format!("{}/maps", env!("CARGO_MANIFEST_DIR"));
+    let names = ["A".to_string(), "B".into(), format!("{maps}/real_warehouse.toml"), format!("{maps}/real_depot.toml")];
+    for name in &names {
+        let scenario = PreparedScenario::load_with_preset(name, Some(indoorsim_sim::Preset::Realistic)).unwrap();
+        assert_eq!(scenario.scenario().sensor.rate_hz, Some(10.0));
+        for planner in planner_names() {
+            let records = bench(&scenario, planner, 8);
+            for r in &records {
+                assert_eq!(r.collisions, 0, "{name} {planner} run {}: {r:?}", r.run_index);
+            }
+            let reached = records.iter().filter(|r| r.status == RunStatus::Reached).count();
+            assert!(reached >= 7, "{name} {planner}: {reached} of 8 reached");
+        }
+    }
+}

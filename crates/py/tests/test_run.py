@@ -499,7 +499,7 @@ def test_issue_15_traces_among_people_hold_their_positions_per_scan(tmp_path: Pa
 def test_log_odds_and_unknown_blocked_are_scenario_properties() -> None:
     b = indoorsim.scenario("B")
     assert (b.local_map_model, b.planner_unknown) == ("hits", "free")
-    with pytest.raises(ValueError, match="planner.unknown must be"):
+    with pytest.raises(ValueError, match=re.escape("planner.unknown must be")):
         b.planner_unknown = "blocked"
     assert b.planner_unknown == "free"
     plain = indoorsim.run(b, "rrt-connect", seed=3).metrics
@@ -510,9 +510,10 @@ def test_log_odds_and_unknown_blocked_are_scenario_properties() -> None:
     assert set(carved) == set(plain), "no new record keys"
     with pytest.raises(ValueError, match="planner_unknown must be"):
         b.planner_unknown = "maybe"
-    with pytest.raises(ValueError, match="planner.unknown must be"):
+    with pytest.raises(ValueError, match=re.escape("planner.unknown must be")):
         b.local_map_model = "hits"
-    assert "unknown = \"blocked\"" in b.to_toml() and "model = \"log_odds\"" in b.to_toml()
+    assert 'unknown = "blocked"' in b.to_toml()
+    assert 'model = "log_odds"' in b.to_toml()
 
 
 def test_turn_while_travel_adds_curvature_and_stops_to_the_records() -> None:
@@ -527,4 +528,3 @@ def test_turn_while_travel_adds_curvature_and_stops_to_the_records() -> None:
     assert pursuing["status"] == "reached"
     assert pursuing["curvature_mean"] == pytest.approx(pursuing["rotation_rad"] / pursuing["distance"])
     assert pursuing["stops"] >= 0
-

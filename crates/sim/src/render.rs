@@ -190,7 +190,6 @@ pub fn render_mission(scene: &MissionScene<'_>, scale: Real) -> Result<RgbImage,
 /// let scene = MissionScene {
 ///     global: &global, local_map: &local, poses: &[], routes: &[], tree: None, beams: None,
 ///     movers: &[], people: &[], start: Point::new(0.5, 0.5), goal: Point::new(3.5, 2.5), robot_radius: 0.5, time_s: 0.0,
-///     movers: &[], start: Point::new(0.5, 0.5), goal: Point::new(3.5, 2.5), robot_radius: 0.5, time_s: 0.0,
 ///     stops: &[],
 /// };
 /// let image = render_picture(&scene, 100.0, "a caption").unwrap();
