@@ -9,6 +9,17 @@ pub type Real = f64;
 /// A position in the map frame, in cells (`x` = column axis, `y` = row axis, down).
 pub type Point = nalgebra::Point2<Real>;
 
+/// One draw of N(0, 1) by the Box–Muller transform from two uniforms: the
+/// one Gaussian of the sensor and actuator noise models, so both draw the
+/// same way from their streams.
+pub(crate) fn standard_normal(rng: &mut dyn rand::Rng) -> Real {
+    use rand::RngExt as _;
+    // 1 − u lies in (0, 1], so the logarithm is finite.
+    let u = 1.0 - rng.random::<Real>();
+    let v: Real = rng.random();
+    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+}
+
 /// A displacement in the map frame, in cells.
 pub type Vector = nalgebra::Vector2<Real>;
 

@@ -15,11 +15,9 @@
 //! stays one with constant (perturbed) speeds, so the true motion is an
 //! exact [`MotionSegment::Arc`] the collision judge can judge exactly.
 
-use rand::RngExt;
-
 use crate::error::CoreError;
 use crate::kinematics::MotionSegment;
-use crate::math::Real;
+use crate::math::{Real, standard_normal};
 
 /// Actuator noise parameters (see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -85,14 +83,6 @@ impl ActuatorNoise {
             duration_s: segment.duration_s(),
         }
     }
-}
-
-/// One draw of N(0, 1) by the Box–Muller transform from two uniforms.
-fn standard_normal(rng: &mut dyn rand::Rng) -> Real {
-    // 1 − u lies in (0, 1], so the logarithm is finite.
-    let u = 1.0 - rng.random::<Real>();
-    let v: Real = rng.random();
-    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
 }
 
 #[cfg(test)]

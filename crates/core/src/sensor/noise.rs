@@ -19,7 +19,7 @@ use rand::RngExt;
 
 use super::{Hit, HitKind, Scan};
 use crate::error::CoreError;
-use crate::math::Real;
+use crate::math::{Real, standard_normal};
 
 /// The noise of one range sensor. [`SensorNoise::OFF`] changes nothing.
 ///
@@ -121,14 +121,6 @@ impl SensorNoise {
             scan.readings_mut()[i] = noisy;
         }
     }
-}
-
-/// One draw of N(0, 1) by the Box–Muller transform from two uniforms.
-fn standard_normal(rng: &mut dyn rand::Rng) -> Real {
-    // 1 − u lies in (0, 1], so the logarithm is finite.
-    let u = 1.0 - rng.random::<Real>();
-    let v: Real = rng.random();
-    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
 }
 
 #[cfg(test)]
