@@ -373,6 +373,15 @@ impl JobPool {
                     })
                     .collect()
             });
+            // A failure makes the other threads skip the jobs they had not
+            // started, earlier ones included: the first gap or failure in job
+            // order then ends the benchmark with the earliest error, not as a
+            // cancellation.
+            let mut round = round;
+            let mut failure = round.iter_mut().find_map(|(_, result)| match result {
+                Some(Err(_)) => result.take().and_then(Result::err),
+                _ => None,
+            });
             for (job, result) in round {
                 match result {
                     // After the first skipped job nothing more reaches the
@@ -384,7 +393,10 @@ impl JobPool {
                         finished += 1;
                         sink(&job, record)?;
                     }
-                    None => cancelled = true,
+                    None => match failure.take() {
+                        Some(error) => return Err(error),
+                        None => cancelled = true,
+                    },
                 }
             }
             if cancelled {
@@ -447,6 +459,28 @@ mod tests {
         for threads in [1, 2] {
             assert_eq!(run_jobs(&jobs, &BenchOptions::new(threads), run).unwrap_err(), SimError::NoPlanner);
         }
+    }
+
+    #[test]
+    fn a_failure_that_makes_earlier_jobs_skip_is_an_error_not_a_cancellation() {
+        // The early jobs are slow, so the other thread's failure lands while
+        // they still have jobs to start.
+        let jobs = make_jobs(&["A"], &["rrt"], 40, 3);
+        let run = |job: &Job| {
+            if job.index >= 5 {
+                return Err(SimError::NoPlanner);
+            }
+            std::thread::sleep(std::time::Duration::from_millis(20));
+            ok_mission(job)
+        };
+        let mut sunk = Vec::new();
+        let pool = JobPool::new(2).unwrap();
+        let end = pool.stream(jobs.as_slice(), &BenchOptions::new(2), run, |job, _| {
+            sunk.push(job.index);
+            Ok(())
+        });
+        assert_eq!(end.unwrap_err(), SimError::NoPlanner);
+        assert!(sunk.iter().copied().eq(0..sunk.len()), "records are a prefix: {sunk:?}");
     }
 
     #[test]
