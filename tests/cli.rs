@@ -762,16 +762,21 @@ fn map_info_and_convert() {
 fn ctrl_c_stops_a_bench_whose_streamed_records_stand() {
     let dir = scratch("cli/ctrl_c");
     let out_file = dir.join("bench.jsonl");
-    let child = bin()
+    let mut child = bin()
         .args(["bench", "--scenario", "B", "--runs", "100000", "--json", "--out", out_file.to_str().unwrap()])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    // Give it time to install its handler and start missions, then interrupt.
-    std::thread::sleep(std::time::Duration::from_millis(1500));
+    // The meta line comes after the handler is installed, however loaded the
+    // machine; then let a few missions run and interrupt.
+    let mut records = std::io::BufReader::new(child.stdout.take().unwrap());
+    let mut text = String::new();
+    std::io::BufRead::read_line(&mut records, &mut text).unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(300));
     let status = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
     assert!(status.success());
+    std::io::Read::read_to_string(&mut records, &mut text).unwrap();
     let out = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "stderr: {err}");
@@ -779,7 +784,7 @@ fn ctrl_c_stops_a_bench_whose_streamed_records_stand() {
     // The records streamed before the interrupt stand: whole lines, the meta
     // line first, then the first runs in order, no summaries.
     let lines: Vec<serde_json::Value> =
-        stdout(&out).lines().map(|l| serde_json::from_str(l).expect("whole JSON lines")).collect();
+        text.lines().map(|l| serde_json::from_str(l).expect("whole JSON lines")).collect();
     assert_eq!(lines.first().map(|l| l["type"].clone()), Some("meta".into()), "stderr: {err}");
     let runs: Vec<u64> = lines[1..].iter().map(|l| l["run_index"].as_u64().expect("run records only")).collect();
     assert_eq!(runs, (0..runs.len() as u64).collect::<Vec<_>>(), "a prefix of the runs");
