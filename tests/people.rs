@@ -165,6 +165,20 @@ fn issue_15_lobby_crowd_rrt_dynamic_copes_where_rrt_collides() {
         .collect();
     let mean = differences.iter().sum::<f64>() / differences.len() as f64;
     assert!(mean < 0.0, "mean paired difference of personal_space_time_s {mean} s");
+    // Over all pairs RRT's early collisions cut its time short; over the pairs
+    // where both reached the goal the paired test (`indoorsim compare`:
+    // Wilcoxon signed-rank) finds rrt-dynamic's time lower, significantly.
+    use indoorsim_sim::compare::{CompareMetric, CompareSpec, compare_runs};
+    let spec = CompareSpec {
+        baseline: Some("rrt".into()),
+        metrics: vec![CompareMetric::from_key("personal_space_time_s").unwrap()],
+        ..CompareSpec::default()
+    };
+    let report = compare_runs(&runs, &spec).unwrap();
+    let [personal] = report.comparisons.as_slice() else { panic!("one comparison: {report:?}") };
+    assert!(personal.n >= 20, "{} pairs where both reached the goal", personal.n);
+    let median = personal.difference.unwrap();
+    assert!(median < 0.0 && personal.p_value < 0.05, "median paired difference {median} s, p {}", personal.p_value);
     // Every mission among people lasts over a minute of simulated time unless it ends early.
     assert!(dynamic.iter().filter(|r| r.status == RunStatus::Reached).all(|r| r.mission_time_s >= 60.0));
 }
