@@ -180,7 +180,7 @@ pub(crate) struct RenderArgs {
     #[arg(long, default_value_t = 1.0)]
     pub(crate) scale: f64,
     /// GIF only: one frame every K motion commands (the last command always gets one;
-    /// K is raised when a mission would exceed 750 frames).
+    /// K is raised when a mission would exceed 250 frames).
     #[arg(long, value_name = "K", value_parser = clap::value_parser!(u64).range(1..))]
     pub(crate) every: Option<u64>,
 }

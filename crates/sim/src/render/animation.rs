@@ -17,7 +17,7 @@ use super::{
 };
 
 /// Most frames an animation has; longer missions get a larger frame step.
-pub const MAX_FRAMES: usize = 750;
+pub const MAX_FRAMES: usize = 250;
 
 /// Shortest and longest frame delay, hundredths of a second.
 const DELAY_CS: (u16, u16) = (2, 500);
@@ -31,7 +31,7 @@ const TARGET_CS: f64 = 1000.0;
 /// ```
 /// use indoorsim_sim::render::animation::frame_step;
 /// assert_eq!(frame_step(100, 1), Ok(1));
-/// assert_eq!(frame_step(1600, 1), Ok(3));
+/// assert_eq!(frame_step(1600, 1), Ok(7));
 /// assert!(frame_step(10, 0).is_err());
 /// ```
 pub fn frame_step(motion_commands: usize, every: usize) -> Result<usize, RenderError> {
