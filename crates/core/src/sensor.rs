@@ -178,6 +178,8 @@ pub struct Scan {
     pose: Pose,
     max_range: Real,
     readings: [Option<Hit>; READINGS],
+    /// Bit `i` set: reading `i` is a dropout (module [`noise`]).
+    dropouts: [u64; READINGS.div_ceil(64)],
     stats: SweepStats,
 }
 
@@ -194,6 +196,7 @@ impl Scan {
             pose: Pose::new(0.0, 0.0, 0.0),
             max_range: 0.0,
             readings: [None; READINGS],
+            dropouts: [0; READINGS.div_ceil(64)],
             stats: SweepStats::default(),
         }
     }
@@ -213,9 +216,35 @@ impl Scan {
         &self.readings
     }
 
-    /// Reading `i` (`None` for nothing within range, or `i ≥ 360`).
+    /// Reading `i` (`None` for nothing within range, a dropout, or `i ≥ 360`).
     pub fn reading(&self, i: usize) -> Option<Hit> {
         self.readings.get(i).copied().flatten()
+    }
+
+    /// Whether reading `i` is a dropout of the sensor noise: an invalid
+    /// measurement that says nothing about the beam (ROS REP 117's NaN),
+    /// unlike a `None` reading that is not a dropout, which says that
+    /// nothing lies within the max range (REP 117's +∞). Both read `None`.
+    ///
+    /// ```
+    /// use indoorsim_core::OccupancyGrid;
+    /// use indoorsim_core::{Pose, sensor::{RangeSensor, Scan, SensorModel, SensorNoise}};
+    /// use rand::SeedableRng;
+    /// let sensor = RangeSensor::new(&OccupancyGrid::from_ascii(".....#").unwrap(), 10.0, SensorModel::Beams).unwrap();
+    /// let mut scan = Scan::new();
+    /// sensor.sweep(Pose::new(0.5, 0.5, 0.0), &[], &mut scan);
+    /// assert!(scan.reading(359).is_some() && !scan.is_dropout(359));
+    /// let every_reading_lost = SensorNoise::new(0.0, 1.0, 0.0).unwrap();
+    /// every_reading_lost.apply(&mut scan, 6, 1, &mut rand_chacha::ChaCha8Rng::seed_from_u64(0));
+    /// assert!(scan.reading(359).is_none() && scan.is_dropout(359));
+    /// ```
+    pub fn is_dropout(&self, i: usize) -> bool {
+        i < READINGS && self.dropouts[i / 64] >> (i % 64) & 1 == 1
+    }
+
+    /// Marks reading `i` (< 360) as a dropout, for the noise wrapper.
+    pub(crate) fn mark_dropout(&mut self, i: usize) {
+        self.dropouts[i / 64] |= 1 << (i % 64);
     }
 
     /// Work counters of the latest sweep.
@@ -262,6 +291,7 @@ impl Scan {
         self.pose = pose;
         self.max_range = max_range;
         self.readings = [None; READINGS];
+        self.dropouts = [0; READINGS.div_ceil(64)];
         self.stats = SweepStats::default();
     }
 }

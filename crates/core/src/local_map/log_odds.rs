@@ -7,11 +7,11 @@
 //! to `[−2, +3.5]`. A cell is *occupied* at `≥ +0.85`, *free* at `≤ −0.4`,
 //! *unknown* in between (every cell starts at 0, unknown).
 //!
-//! - A reading with no return (`None`: nothing within the max range, or a
-//!   dropout) carves its whole beam up to the max range: "nothing there" is
-//!   what a no-return says. A dropout in front of a wall therefore carves
-//!   the wall cell once (−0.4); a wall seen by several beams stays occupied,
-//!   one seen once becomes unknown until the next hit.
+//! - A reading with no return (`None`: nothing within the max range) carves
+//!   its whole beam up to the max range: "nothing there" is what a no-return
+//!   says. A dropout ([`Scan::is_dropout`]: an invalid measurement, ROS
+//!   REP 117's NaN where a no-return is +∞) changes nothing: carving it
+//!   would draw free rays through the walls in front of it.
 //! - A mover's return carves up to the mover and marks nothing (no ghost
 //!   trails, SPEC §12).
 //! - Beams are applied one after another in reading order, so a cell near
@@ -176,6 +176,9 @@ impl LogOdds {
         let origin = scan.pose().position();
         let (width, height) = (self.width, self.height);
         for i in 0..scan.readings().len() {
+            if scan.is_dropout(i) {
+                continue;
+            }
             let dir = scan.direction(i);
             let (end, hit) = match scan.reading(i) {
                 Some(hit) => (hit.distance, hit.cell().filter(|&(c, r)| c < width && r < height)),
@@ -342,6 +345,29 @@ mod tests {
         assert_eq!(changes.len(), 7, "each changed cell listed once");
         assert!(odds.values[..6].iter().all(|&v| v < 0) && odds.value(6) >= 0.85);
     }
+    #[test]
+    fn a_no_return_carves_to_the_max_range_and_a_dropout_changes_nothing() {
+        use crate::sensor::SensorNoise;
+        use rand::SeedableRng;
+        // A free row; the beam along +x sees nothing within range 4.
+        let grid = OccupancyGrid::from_ascii("........").unwrap();
+        let sensor = RangeSensor::new(&grid, 4.0, SensorModel::Beams).unwrap();
+        let mut scan = Scan::new();
+        sensor.sweep(Pose::new(0.5, 0.5, 0.0), &[], &mut scan);
+        assert!(scan.reading(359).is_none() && !scan.is_dropout(359));
+        let mut odds = LogOdds::new(8, 1);
+        odds.integrate(&scan, 0.0, |_, _| {});
+        let states: Vec<CellState> = (0..8).map(|i| state_of(odds.values[i])).collect();
+        use CellState::{Free as F, Unknown as U};
+        assert_eq!(states, [F, F, F, F, F, U, U, U], "carved up to the max range, x = 4.5");
+        // Every reading lost: nothing changes (no footprint here, radius 0).
+        SensorNoise::new(0.0, 1.0, 0.0).unwrap().apply(&mut scan, 8, 1, &mut rand_chacha::ChaCha8Rng::seed_from_u64(3));
+        assert!((0..360).all(|i| scan.is_dropout(i)));
+        let before = odds.clone();
+        let mut changes = 0;
+        odds.integrate(&scan, 0.0, |_, _| changes += 1);
+        assert_eq!((odds.values == before.values, changes), (true, 0));
+    }
 }
 
 /// The fast carving against the plain walk, value for value.
@@ -361,6 +387,9 @@ mod carve_tests {
         let origin = scan.pose().position();
         let (width, height) = (odds.width, odds.height);
         for i in 0..scan.readings().len() {
+            if scan.is_dropout(i) {
+                continue;
+            }
             let dir = scan.direction(i);
             let (end, hit) = match scan.reading(i) {
                 Some(hit) => (hit.distance, hit.cell().filter(|&(c, r)| c < width && r < height)),

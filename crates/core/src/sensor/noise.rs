@@ -3,7 +3,8 @@
 //!
 //! Per reading, in this order:
 //!
-//! 1. with probability `dropout` the reading is lost (`None`);
+//! 1. with probability `dropout` the reading is lost (`None`, and
+//!    [`Scan::is_dropout`] tells it from a beam that saw nothing);
 //! 2. else with probability `false_hit` it is a spurious return at a uniform
 //!    distance in `[0, d)`, `d` the true distance (the max range when the
 //!    beam saw nothing): a static hit in the cell at that distance;
@@ -100,6 +101,7 @@ impl SensorNoise {
         for i in 0..scan.readings().len() {
             let reading = scan.readings()[i];
             let noisy = if self.dropout > 0.0 && rng.random::<Real>() < self.dropout {
+                scan.mark_dropout(i);
                 None
             } else if self.false_hit > 0.0 && rng.random::<Real>() < self.false_hit {
                 let true_distance = reading.map_or(max_range, |hit| hit.distance);
