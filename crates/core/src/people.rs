@@ -23,6 +23,7 @@
 pub mod crowd;
 pub mod flow;
 mod neighbours;
+mod pairs;
 pub mod social;
 pub mod social_force;
 pub mod walls;

@@ -5,7 +5,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use super::flow::{FlowClock, MAX_CROWD, SPAWN_TRIES};
-use super::neighbours::CellList;
+use super::pairs::PairForces;
 use super::social::Relative;
 use super::{Body, People, PersonSpec, STEP_S, SocialTally, WalkMode};
 use crate::collision_judge::arc::first_body_contact;
@@ -129,8 +129,10 @@ pub struct Crowd<'p> {
     accelerations: Vec<Vector>,
     social: SocialTally,
     relative: Vec<Relative>,
-    /// The people near each other, rebuilt every step.
-    cells: CellList,
+    /// The people as bodies, refilled every step.
+    bodies: Vec<Body>,
+    /// The pushes among the people and from the robot, every step.
+    pairs: PairForces,
     /// Per flow, when it spawns next.
     clocks: Vec<FlowClock>,
     /// The flows' stream (seeded from the people's stream; `None` without flows).
@@ -169,7 +171,8 @@ impl<'p> Crowd<'p> {
             accelerations: Vec::new(),
             social: SocialTally::new(),
             relative: Vec::new(),
-            cells: CellList::default(),
+            bodies: Vec::new(),
+            pairs: PairForces::default(),
             clocks,
             flow_rng,
             next_id: first_id + walkers.len(),
@@ -251,21 +254,14 @@ impl<'p> Crowd<'p> {
     fn update_velocities(&mut self, robot: Option<Body>) {
         let model = self.people.model();
         let walls = self.people.walls();
-        self.cells.rebuild(self.people.reach(), self.walkers.iter().map(|w| w.position));
+        self.bodies.clear();
+        self.bodies.extend(self.walkers.iter().map(Walker::body));
+        let walkers = &self.walkers;
+        self.pairs.evaluate(model, self.people.reach(), &self.bodies, robot, |i| !walkers[i].ignores_robot);
         self.accelerations.clear();
         for (a, walker) in self.walkers.iter().enumerate() {
-            let me = walker.body();
-            let mut force = model.driving(walker.heading() * walker.desired_speed, walker.velocity);
-            self.cells.near(walker.position, |b| {
-                if a != b {
-                    force += model.person_repulsion(&me, &self.walkers[b].body());
-                }
-            });
-            if let Some(robot) = robot
-                && !walker.ignores_robot
-            {
-                force += model.person_repulsion(&me, &robot);
-            }
+            let driving = model.driving(walker.heading() * walker.desired_speed, walker.velocity);
+            let mut force = self.pairs.add_to(a, driving);
             if let Some(nearest) = walls.nearest(walker.position) {
                 force += model.wall_repulsion(walker.position, walker.radius, nearest);
             }

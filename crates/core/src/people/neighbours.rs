@@ -3,9 +3,11 @@
 //! Repulsions vanish beyond a reach (the model's cutoff plus two radii), so
 //! with square cells of that side every body that can act on a person lies
 //! in the person's cell or one of its 8 neighbours. The list sorts the
-//! bodies by cell key once per step (a few dozen keys) and answers each
-//! query with three binary searches, one per row of neighbour cells; no
-//! per-map buffer, so its cost does not depend on the map's size.
+//! bodies by cell key once per step (a few dozen keys); a body's place in
+//! that order is its rank. Each body's later neighbours (higher ranks) are
+//! the rest of its own row of cells and the next row, found with one binary
+//! search, so every neighbouring pair is visited once; no per-map buffer, so
+//! the cost does not depend on the map's size.
 
 use crate::math::{Point, Real};
 
@@ -37,20 +39,37 @@ impl CellList {
         self.keys.sort_unstable();
     }
 
-    /// Calls `visit` with the index of every body in the 3 × 3 cells around
-    /// `p`, in key order (so the same bodies come in the same order).
-    pub(crate) fn near(&self, p: Point, mut visit: impl FnMut(usize)) {
-        let (c, r) = (bin(p.x, self.side), bin(p.y, self.side));
+    /// The body of `rank`: ranks are places in cell order (rows, then
+    /// columns, then body index), so the bodies of the 3 × 3 cells around a
+    /// body come in ascending rank.
+    pub(crate) fn body(&self, rank: usize) -> usize {
+        self.keys[rank].1 as usize
+    }
+
+    /// Calls `visit` with every rank above `rank` whose body lies in the
+    /// 3 × 3 cells around the body of `rank`, ascending: the rest of its own
+    /// row of cells, then the next row (one binary search). Over all ranks
+    /// this visits each pair of neighbouring bodies once.
+    pub(crate) fn later(&self, rank: usize, mut visit: impl FnMut(usize)) {
+        let k = self.keys[rank].0;
+        let (c, r) = (k as u32, (k >> 32) as u32);
         let (c0, c1) = (c.saturating_sub(1), c.saturating_add(1));
-        for row in r.saturating_sub(1)..=r.saturating_add(1) {
-            let (lo, hi) = (key(c0, row), key(c1, row));
-            let start = self.keys.partition_point(|&(k, _)| k < lo);
-            for &(k, i) in &self.keys[start..] {
-                if k > hi {
-                    break;
-                }
-                visit(i as usize);
+        let mut next = rank + 1;
+        let hi = key(c1, r);
+        while next < self.keys.len() && self.keys[next].0 <= hi {
+            visit(next);
+            next += 1;
+        }
+        if r == u32::MAX {
+            return;
+        }
+        let (lo, hi) = (key(c0, r + 1), key(c1, r + 1));
+        let start = next + self.keys[next..].partition_point(|&(k, _)| k < lo);
+        for (j, &(k, _)) in self.keys.iter().enumerate().skip(start) {
+            if k > hi {
+                break;
             }
+            visit(j);
         }
     }
 }
@@ -63,26 +82,46 @@ mod tests {
 
     proptest! {
         #[test]
-        fn near_finds_every_body_within_one_side(
+        fn later_visits_the_pairs_of_an_all_pairs_search_once_in_rank_order(
             xy in proptest::collection::vec((0.0..200.0f64, 0.0..200.0f64), 1..40),
             side in 1.0..30.0f64,
         ) {
             let points: Vec<Point> = xy.iter().map(|&(x, y)| Point::new(x, y)).collect();
             let mut list = CellList::default();
             list.rebuild(side, points.iter().copied());
-            for p in &points {
-                let mut found = Vec::new();
-                list.near(*p, |i| found.push(i));
-                let mut sorted = found.clone();
-                sorted.sort_unstable();
-                sorted.dedup();
-                prop_assert_eq!(sorted.len(), found.len(), "a body was visited twice");
-                for (i, q) in points.iter().enumerate() {
+            let mut found = Vec::new();
+            for rank in 0..points.len() {
+                let mut previous = rank;
+                list.later(rank, |j| {
+                    assert!(j > previous, "rank {j} after {previous}");
+                    previous = j;
+                    let (a, b) = (list.body(rank), list.body(j));
+                    found.push((a.min(b), a.max(b)));
+                });
+            }
+            let mut sorted = found.clone();
+            sorted.sort_unstable();
+            sorted.dedup();
+            prop_assert_eq!(sorted.len(), found.len(), "a pair was visited twice");
+            // The plain search: every pair whose cells are at most one apart in both axes.
+            let cell = |p: &Point| (bin(p.x, side), bin(p.y, side));
+            let mut plain = Vec::new();
+            for (a, p) in points.iter().enumerate() {
+                for (b, q) in points.iter().enumerate().skip(a + 1) {
+                    let ((pc, pr), (qc, qr)) = (cell(p), cell(q));
+                    if pc.abs_diff(qc) <= 1 && pr.abs_diff(qr) <= 1 {
+                        plain.push((a, b));
+                    }
                     if (p - q).norm() <= side {
-                        prop_assert!(found.contains(&i), "missed body {} at {}", i, (p - q).norm());
+                        prop_assert!(plain.last() == Some(&(a, b)), "missed a pair {} apart", (p - q).norm());
                     }
                 }
             }
+            prop_assert_eq!(sorted, plain);
+            // Ranks follow the cell keys, then the body index.
+            let keys: Vec<(u64, usize)> =
+                (0..points.len()).map(|r| (key(cell(&points[list.body(r)]).0, cell(&points[list.body(r)]).1), list.body(r))).collect();
+            prop_assert!(keys.windows(2).all(|w| w[0] < w[1]));
         }
     }
 }

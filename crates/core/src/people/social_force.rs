@@ -95,6 +95,30 @@ const CUTOFF_RANGES: Real = 8.0;
 /// Distances below this (cells) have no direction; such pairs exert nothing.
 const DIRECTION_EPS: Real = 1e-9;
 
+/// `L` pedestrian pairs for [`SocialForce::interactions`], one field per
+/// argument of [`SocialForce::interaction`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Encounters<const L: usize> {
+    /// From the other's centre to mine, cells.
+    pub(crate) away_x: [Real; L],
+    /// From the other's centre to mine, cells.
+    pub(crate) away_y: [Real; L],
+    /// Squared centre distance, cells².
+    pub(crate) centres2: [Real; L],
+    /// The other's velocity minus mine, cells/s.
+    pub(crate) relative_x: [Real; L],
+    /// The other's velocity minus mine, cells/s.
+    pub(crate) relative_y: [Real; L],
+    /// Sum of the radii, cells.
+    pub(crate) radii: [Real; L],
+}
+
+/// `L` lanes of `f(lane)`.
+#[inline(always)]
+fn lanes<const L: usize>(f: impl FnMut(usize) -> Real) -> [Real; L] {
+    std::array::from_fn(f)
+}
+
 /// Another body a person avoids: a pedestrian or the robot.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Body {
@@ -163,37 +187,76 @@ impl SocialForce {
     /// assert!((f.x + expected).abs() < 1e-9 && f.y.abs() < 1e-12);
     /// ```
     pub fn person_repulsion(&self, me: &Body, other: &Body) -> Vector {
-        let m = self.metres_per_cell;
         let away = me.position - other.position;
         let centres2 = away.norm_squared();
-        let reach = self.person_cutoff + me.radius + other.radius;
-        if centres2 > reach * reach || centres2 < (DIRECTION_EPS / m) * (DIRECTION_EPS / m) {
+        if !self.in_reach(centres2, me.radius, other.radius) {
             return Vector::zeros();
         }
-        let centres = centres2.sqrt();
-        let u = away / centres;
-        let d = ((centres - (me.radius + other.radius)) * m).max(0.0);
-        let w = (other.velocity - me.velocity) * (self.lambda * m) + u;
-        let w_len = w.norm();
-        let b = self.gamma_m * w_len;
-        if b <= 0.0 || d > CUTOFF_RANGES * b {
-            return Vector::zeros();
-        }
-        let w_hat = w / w_len;
-        let theta = fast_atan2(u.x * w_hat.y - u.y * w_hat.x, u.dot(&w_hat));
-        // e^(−d/B − (nBθ)²) and e^(−d/B − (n′Bθ)²) from two exponentials.
-        let q = (b * theta).powi(2);
-        let turning = fast_exp(-d / b - self.n * self.n * q);
-        let slowing = turning * fast_exp(-(self.n_prime * self.n_prime - self.n * self.n) * q);
-        let left = Vector::new(-w_hat.y, w_hat.x);
-        let sign = if theta > 0.0 {
-            1.0
-        } else if theta < 0.0 {
-            -1.0
-        } else {
-            0.0
+        self.interaction(away, centres2, other.velocity - me.velocity, me.radius + other.radius)
+            .unwrap_or_else(Vector::zeros)
+    }
+
+    /// Whether a pedestrian of radius `me` can feel one of radius `other`
+    /// whose centre is `centres2` (squared, cells²) away: within
+    /// [`SocialForce::person_cutoff`] edge to edge, and not on the same spot.
+    /// The first test of [`SocialForce::person_repulsion`], which is zero
+    /// where this is `false`.
+    #[inline]
+    pub(crate) fn in_reach(&self, centres2: Real, me: Real, other: Real) -> bool {
+        let m = self.metres_per_cell;
+        let reach = self.person_cutoff + me + other;
+        !(centres2 > reach * reach || centres2 < (DIRECTION_EPS / m) * (DIRECTION_EPS / m))
+    }
+
+    /// The rest of [`SocialForce::person_repulsion`] for a pair in reach:
+    /// `away` from the other's centre to mine (cells, `centres2` its squared
+    /// length), `relative` the other's velocity minus mine (cells/s),
+    /// `radii` the two radii summed (cells); `None` where the push is cut
+    /// (below e⁻⁸ of its strength), which is the same both ways.
+    #[inline]
+    pub(crate) fn interaction(&self, away: Vector, centres2: Real, relative: Vector, radii: Real) -> Option<Vector> {
+        let one = Encounters {
+            away_x: [away.x],
+            away_y: [away.y],
+            centres2: [centres2],
+            relative_x: [relative.x],
+            relative_y: [relative.y],
+            radii: [radii],
         };
-        (w_hat * slowing - left * (sign * turning)) * (self.interaction_mps2 / m)
+        let [push] = self.interactions(&one);
+        push
+    }
+
+    /// [`SocialForce::interaction`] of `L` pairs at once, lane by lane with
+    /// the same operations (so the same bits). Without branches (the cut
+    /// and the signs are selects), the lanes' long chains of arithmetic
+    /// (two square roots, four divisions, an arctangent, two exponentials)
+    /// overlap, and the compiler packs pairs of lanes into vector registers.
+    #[inline]
+    pub(crate) fn interactions<const L: usize>(&self, e: &Encounters<L>) -> [Option<Vector>; L] {
+        let m = self.metres_per_cell;
+        let lambda_m = self.lambda * m;
+        let nn = self.n * self.n;
+        let widths = self.n_prime * self.n_prime - self.n * self.n;
+        let strength = self.interaction_mps2 / m;
+        let centres = lanes::<L>(|l| e.centres2[l].sqrt());
+        let (ux, uy) = (lanes::<L>(|l| e.away_x[l] / centres[l]), lanes::<L>(|l| e.away_y[l] / centres[l]));
+        let d = lanes::<L>(|l| ((centres[l] - e.radii[l]) * m).max(0.0));
+        let (wx, wy) =
+            (lanes::<L>(|l| e.relative_x[l] * lambda_m + ux[l]), lanes::<L>(|l| e.relative_y[l] * lambda_m + uy[l]));
+        let w_len = lanes::<L>(|l| (wx[l] * wx[l] + wy[l] * wy[l]).sqrt());
+        let b = lanes::<L>(|l| self.gamma_m * w_len[l]);
+        let (hx, hy) = (lanes::<L>(|l| wx[l] / w_len[l]), lanes::<L>(|l| wy[l] / w_len[l]));
+        let theta = lanes::<L>(|l| fast_atan2(ux[l] * hy[l] - uy[l] * hx[l], ux[l] * hx[l] + uy[l] * hy[l]));
+        // e^(−d/B − (nBθ)²) and e^(−d/B − (n′Bθ)²) from two exponentials.
+        let q = lanes::<L>(|l| (b[l] * theta[l]).powi(2));
+        let turning = lanes::<L>(|l| fast_exp(-d[l] / b[l] - nn * q[l]));
+        let slowing = lanes::<L>(|l| turning[l] * fast_exp(-widths * q[l]));
+        let side = lanes::<L>(|l| select(theta[l] > 0.0, 1.0, select(theta[l] < 0.0, -1.0, 0.0)) * turning[l]);
+        // ŵ·slowing − ŵ⊥·side, ŵ⊥ = (−ŵy, ŵx) the left normal.
+        let fx = lanes::<L>(|l| (hx[l] * slowing[l] - -hy[l] * side[l]) * strength);
+        let fy = lanes::<L>(|l| (hy[l] * slowing[l] - hx[l] * side[l]) * strength);
+        std::array::from_fn(|l| (!(b[l] <= 0.0 || d[l] > CUTOFF_RANGES * b[l])).then(|| Vector::new(fx[l], fy[l])))
     }
 
     /// The repulsion (cells/s²) of a wall whose nearest point to a person
@@ -234,17 +297,39 @@ impl SocialForce {
 /// assert!((fast_exp(-1.0) / (-1.0_f64).exp() - 1.0).abs() < 1e-9);
 /// assert_eq!(fast_exp(-800.0), 0.0);
 /// ```
+#[inline]
 pub fn fast_exp(x: Real) -> Real {
-    if x < -700.0 {
-        return 0.0;
-    }
-    let k = (x * std::f64::consts::LOG2_E).round();
-    let r = x - k * std::f64::consts::LN_2;
+    let underflow = x < -700.0;
+    let x = select(underflow, -700.0, x);
+    let k = round_half_away(x * std::f64::consts::LOG2_E);
+    let r = x - k as Real * std::f64::consts::LN_2;
     let mut p = 1.0 / 362_880.0;
     for c in [1.0 / 40_320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0] {
         p = p * r + c;
     }
-    p * Real::from_bits(((k as i64 + 1023) as u64) << 52)
+    select(underflow, 0.0, p * Real::from_bits(((k + 1023) as u64) << 52))
+}
+
+/// `if condition { yes } else { no }` for two values already computed: a
+/// select rather than a branch, so data-dependent conditions (the signs of
+/// an angle, the cut of a pair) cost no misprediction.
+#[inline(always)]
+fn select(condition: bool, yes: Real, no: Real) -> Real {
+    // A mask of all ones or all zeros picks the bits of one side.
+    let mask = u64::from(condition).wrapping_neg();
+    Real::from_bits((yes.to_bits() & mask) | (no.to_bits() & !mask))
+}
+
+/// `y.round()` (half away from zero) as an integer, for `|y| < 2⁶³`, in
+/// integer arithmetic: the same value as `f64::round`, which on the baseline
+/// x86-64 target is a call into libm (no `roundsd` before SSE4.1).
+#[inline]
+fn round_half_away(y: Real) -> i64 {
+    let magnitude = y.abs();
+    let whole = magnitude as i64;
+    // Exact: `magnitude − whole` is the fractional part (Sterbenz for `whole ≥ 1`).
+    let rounded = whole + i64::from(magnitude - whole as Real >= 0.5);
+    if y < 0.0 { -rounded } else { rounded }
 }
 
 /// `atan2(y, x)` within 1e-5 rad, from a minimax polynomial of `atan` on
@@ -256,28 +341,155 @@ pub fn fast_exp(x: Real) -> Real {
 /// assert!((fast_atan2(1.0, -1.0) - 0.75 * std::f64::consts::PI).abs() < 1e-5);
 /// assert_eq!(fast_atan2(0.0, 0.0), 0.0);
 /// ```
+#[inline]
 pub fn fast_atan2(y: Real, x: Real) -> Real {
     use std::f64::consts::{FRAC_PI_2, PI};
     let (ax, ay) = (x.abs(), y.abs());
-    if ax == 0.0 && ay == 0.0 {
-        return 0.0;
-    }
     let a = ax.min(ay) / ax.max(ay);
     let s = a * a;
     let mut r = ((((-0.0117212 * s + 0.05265332) * s - 0.11643287) * s + 0.19354346) * s - 0.33262347) * s + 0.99997726;
     r *= a;
-    if ay > ax {
-        r = FRAC_PI_2 - r;
-    }
-    if x < 0.0 {
-        r = PI - r;
-    }
-    if y < 0.0 { -r } else { r }
+    r = select(ay > ax, FRAC_PI_2 - r, r);
+    r = select(x < 0.0, PI - r, r);
+    r = select(y < 0.0, -r, r);
+    select(ax == 0.0 && ay == 0.0, 0.0, r)
 }
 
 #[cfg(test)]
 mod tests {
+    use proptest::prelude::*;
+
     use super::*;
+
+    /// The interaction as first written (branches, `f64::round`), the
+    /// reference the branch-free lanes must match bit for bit.
+    fn reference_repulsion(model: &SocialForce, me: &Body, other: &Body) -> Vector {
+        fn exp(x: Real) -> Real {
+            if x < -700.0 {
+                return 0.0;
+            }
+            let k = (x * std::f64::consts::LOG2_E).round();
+            let r = x - k * std::f64::consts::LN_2;
+            let mut p = 1.0 / 362_880.0;
+            for c in [1.0 / 40_320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0] {
+                p = p * r + c;
+            }
+            p * Real::from_bits(((k as i64 + 1023) as u64) << 52)
+        }
+        fn atan2(y: Real, x: Real) -> Real {
+            use std::f64::consts::{FRAC_PI_2, PI};
+            let (ax, ay) = (x.abs(), y.abs());
+            if ax == 0.0 && ay == 0.0 {
+                return 0.0;
+            }
+            let a = ax.min(ay) / ax.max(ay);
+            let s = a * a;
+            let mut r =
+                ((((-0.0117212 * s + 0.05265332) * s - 0.11643287) * s + 0.19354346) * s - 0.33262347) * s + 0.99997726;
+            r *= a;
+            if ay > ax {
+                r = FRAC_PI_2 - r;
+            }
+            if x < 0.0 {
+                r = PI - r;
+            }
+            if y < 0.0 { -r } else { r }
+        }
+        let m = model.metres_per_cell;
+        let away = me.position - other.position;
+        let centres2 = away.norm_squared();
+        let reach = model.person_cutoff + me.radius + other.radius;
+        if centres2 > reach * reach || centres2 < (DIRECTION_EPS / m) * (DIRECTION_EPS / m) {
+            return Vector::zeros();
+        }
+        let centres = centres2.sqrt();
+        let u = away / centres;
+        let d = ((centres - (me.radius + other.radius)) * m).max(0.0);
+        let w = (other.velocity - me.velocity) * (model.lambda * m) + u;
+        let w_len = w.norm();
+        let b = model.gamma_m * w_len;
+        if b <= 0.0 || d > CUTOFF_RANGES * b {
+            return Vector::zeros();
+        }
+        let w_hat = w / w_len;
+        let theta = atan2(u.x * w_hat.y - u.y * w_hat.x, u.dot(&w_hat));
+        let q = (b * theta).powi(2);
+        let turning = exp(-d / b - model.n * model.n * q);
+        let slowing = turning * exp(-(model.n_prime * model.n_prime - model.n * model.n) * q);
+        let left = Vector::new(-w_hat.y, w_hat.x);
+        let sign = if theta > 0.0 {
+            1.0
+        } else if theta < 0.0 {
+            -1.0
+        } else {
+            0.0
+        };
+        (w_hat * slowing - left * (sign * turning)) * (model.interaction_mps2 / m)
+    }
+
+    /// A body on a coarse lattice (so coordinates and velocities often
+    /// coincide exactly, the cases where signs of zero matter).
+    fn lattice_body() -> impl Strategy<Value = Body> {
+        (-40i32..40, -40i32..40, -8i32..8, -8i32..8, 1i32..4).prop_map(|(x, y, vx, vy, r)| Body {
+            position: Point::new(x as Real * 1.5, y as Real * 1.5),
+            velocity: Vector::new(vx as Real * 2.5, vy as Real * 2.5),
+            radius: r as Real * 1.25,
+        })
+    }
+
+    fn bits(v: Vector) -> (u64, u64) {
+        (v.x.to_bits(), v.y.to_bits())
+    }
+
+    proptest! {
+        #[test]
+        fn person_repulsion_matches_the_reference_bit_for_bit(
+            me in lattice_body(),
+            other in lattice_body(),
+            jitter in proptest::collection::vec(-1.0..1.0f64, 4),
+            metres in 0.03..0.2f64,
+        ) {
+            let model = SocialForce::new(metres);
+            let moved = Body {
+                position: other.position + Vector::new(jitter[0], jitter[1]),
+                velocity: other.velocity + Vector::new(jitter[2], jitter[3]),
+                ..other
+            };
+            for other in [other, moved] {
+                prop_assert_eq!(bits(model.person_repulsion(&me, &other)), bits(reference_repulsion(&model, &me, &other)));
+            }
+        }
+
+        #[test]
+        fn four_lanes_match_one_lane_bit_for_bit(
+            pairs in proptest::collection::vec((lattice_body(), lattice_body()), 4),
+            metres in 0.03..0.2f64,
+        ) {
+            let model = SocialForce::new(metres);
+            let away: Vec<Vector> = pairs.iter().map(|(me, other)| me.position - other.position).collect();
+            let relative: Vec<Vector> = pairs.iter().map(|(me, other)| other.velocity - me.velocity).collect();
+            let batch = Encounters::<4> {
+                away_x: std::array::from_fn(|l| away[l].x),
+                away_y: std::array::from_fn(|l| away[l].y),
+                centres2: std::array::from_fn(|l| away[l].norm_squared()),
+                relative_x: std::array::from_fn(|l| relative[l].x),
+                relative_y: std::array::from_fn(|l| relative[l].y),
+                radii: std::array::from_fn(|l| pairs[l].0.radius + pairs[l].1.radius),
+            };
+            let four = model.interactions(&batch);
+            for l in 0..4 {
+                let one = model.interaction(away[l], batch.centres2[l], relative[l], batch.radii[l]);
+                prop_assert_eq!(four[l].map(bits), one.map(bits));
+            }
+        }
+
+        #[test]
+        fn round_half_away_matches_f64_round(whole in -2000i64..2000, frac in 0.0..1.0f64) {
+            for y in [whole as Real + frac, whole as Real + 0.5, whole as Real - 0.5, 0.5 - Real::EPSILON / 4.0] {
+                prop_assert_eq!(round_half_away(y) as Real, y.round(), "{}", y);
+            }
+        }
+    }
 
     #[test]
     fn fast_exp_is_within_1e_9_of_exp() {
