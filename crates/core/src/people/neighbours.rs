@@ -50,6 +50,7 @@ impl CellList {
     /// 3 × 3 cells around the body of `rank`, ascending: the rest of its own
     /// row of cells, then the next row (one binary search). Over all ranks
     /// this visits each pair of neighbouring bodies once.
+    #[inline]
     pub(crate) fn later(&self, rank: usize, mut visit: impl FnMut(usize)) {
         let k = self.keys[rank].0;
         let (c, r) = (k as u32, (k >> 32) as u32);

@@ -23,7 +23,7 @@ use super::{Body, SocialForce};
 use crate::math::{Real, Vector};
 
 /// Pairs evaluated side by side.
-const LANES: usize = 4;
+const LANES: usize = 8;
 
 /// Two neighbouring people (cell-list ranks `low < high`) and their pushes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -95,15 +95,11 @@ pub(crate) struct PairForces {
     results: Vec<Option<Vector>>,
 }
 
-/// The evaluation of `me` feeling `other` (in reach) for `target`.
-fn job(me: &Body, other: &Body, target: Target) -> Job {
-    let away = me.position - other.position;
-    Job {
-        away,
-        centres2: away.norm_squared(),
-        relative: other.velocity - me.velocity,
-        radii: me.radius + other.radius,
-        target,
+impl Job {
+    /// The evaluation of `me` feeling `other` (in reach) for `target`, with
+    /// `away = me − other` and `centres2` its squared length.
+    fn new(away: Vector, centres2: Real, me: &Body, other: &Body, target: Target) -> Self {
+        Job { away, centres2, relative: other.velocity - me.velocity, radii: me.radius + other.radius, target }
     }
 }
 
@@ -137,24 +133,30 @@ impl PairForces {
             self.upper.push(self.pairs.len() as u32);
             let (sorted, pairs, jobs, zero_push) = (&self.sorted, &mut self.pairs, &mut self.jobs, &mut self.zero_push);
             let low = &sorted[i];
+            let mut low_zero = false;
             self.cells.later(i, |j| {
                 let high = &sorted[j];
-                let centres2 = (low.position - high.position).norm_squared();
+                let away = low.position - high.position;
+                let centres2 = away.norm_squared();
                 let down = model.in_reach(centres2, low.radius, high.radius);
                 let up =
                     if low.radius == high.radius { down } else { model.in_reach(centres2, high.radius, low.radius) };
-                zero_push[i] |= !down;
+                low_zero |= !down;
                 zero_push[j] |= !up;
+                if !(down || up) {
+                    return;
+                }
                 let p = pairs.len() as u32;
                 let job = match (down, up) {
-                    (true, true) => job(low, high, Target::Both(p)),
-                    (true, false) => job(low, high, Target::Low(p)),
-                    (false, true) => job(high, low, Target::High(p)),
-                    (false, false) => return,
+                    (true, true) => Job::new(away, centres2, low, high, Target::Both(p)),
+                    (true, false) => Job::new(away, centres2, low, high, Target::Low(p)),
+                    // Recomputed rather than negated: equal coordinates give +0 both ways.
+                    _ => Job::new(high.position - low.position, centres2, high, low, Target::High(p)),
                 };
                 pairs.push(Pair { low: i as u32, high: j as u32, on_low: Vector::zeros(), on_high: Vector::zeros() });
                 jobs.push(job);
             });
+            zero_push[i] |= low_zero;
         }
         self.upper.push(self.pairs.len() as u32);
         self.robot.clear();
@@ -164,8 +166,9 @@ impl PairForces {
                 if feels_robot(i) {
                     self.robot[i] = Some(Vector::zeros());
                     let away = me.position - robot.position;
-                    if model.in_reach(away.norm_squared(), me.radius, robot.radius) {
-                        self.jobs.push(job(me, &robot, Target::Robot(i as u32)));
+                    let centres2 = away.norm_squared();
+                    if model.in_reach(centres2, me.radius, robot.radius) {
+                        self.jobs.push(Job::new(away, centres2, me, &robot, Target::Robot(i as u32)));
                     }
                 }
             }
