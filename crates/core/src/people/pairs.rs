@@ -10,9 +10,10 @@
 //! the order of the two people, so a pair of unequal radii that passes it
 //! only one way is evaluated only that way.
 //!
-//! The evaluations are gathered first and run in one loop without branches
-//! between them, so the processor overlaps their long arithmetic chains
-//! (square roots, divisions, two exponentials). Each person's pushes are then
+//! The evaluations are gathered first and run eight at a time, lane by lane
+//! without branches ([`SocialForce::interactions`]), so the processor
+//! overlaps their long arithmetic chains (square roots, divisions, two
+//! exponentials); eight measured faster than four and sixteen. Each person's pushes are then
 //! summed in ascending rank of the cell list, the order in which a search of
 //! the 3 × 3 cells around the person visits them: the same sums, bit for bit,
 //! as evaluating each person's neighbours one by one.
