@@ -3,10 +3,10 @@
 //! `unknown = "blocked"` on scenario A, and the same records on 1 and 2
 //! threads with every option of the map on.
 
+use crate::util::{bench_runs, untimed};
 use indoorsim_core::{CellState, LocalMapModel, Occupancy as _, OccupancyGrid, UnknownCells};
 use indoorsim_sim::{
-    BenchOptions, BenchPlanner, BenchSpec, CollisionKind, LocalMapKind, MissionEvent, MissionObserver, PlannerChoice,
-    PreparedScenario, RunMetrics, RunStatus, run_bench, run_seed,
+    CollisionKind, LocalMapKind, MissionEvent, MissionObserver, PlannerChoice, PreparedScenario, RunStatus, run_seed,
 };
 
 /// Built-in scenario `name` with a log-odds map, `unknown` cells, and
@@ -20,27 +20,11 @@ fn log_odds(name: &str, unknown: UnknownCells, edit: impl Fn(&mut indoorsim_sim:
     PreparedScenario::new(scenario, seed_mode.world().grid().clone()).unwrap()
 }
 
-fn bench(scenarios: Vec<&PreparedScenario>, planners: &[&str], runs: u64, threads: usize) -> Vec<RunMetrics> {
-    let spec = BenchSpec {
-        scenarios,
-        planners: planners.iter().map(|n| BenchPlanner::Registry(PlannerChoice::named(*n))).collect(),
-        runs,
-        base_seed: 0,
-    };
-    run_bench(&spec, &BenchOptions::new(threads)).unwrap().output.runs
-}
-
-/// `record` without its wall-time fields.
-fn untimed(mut record: RunMetrics) -> RunMetrics {
-    (record.planning_time_s, record.map_update_time_s, record.wall_time_s) = (0.0, 0.0, 0.0);
-    record
-}
-
 #[test]
 fn issue_14_unknown_blocked_on_a_reaches_the_goal_in_95_of_100_seeds() {
     let a = log_odds("A", UnknownCells::Blocked, |_| {});
     assert_eq!(a.config().local_map, LocalMapModel::LogOdds { unknown: UnknownCells::Blocked });
-    let runs = bench(vec![&a], &["rrt-connect"], 100, 2);
+    let runs = bench_runs(vec![&a], &["rrt-connect"], 100, 0, 2);
     let reached = runs.iter().filter(|r| r.status == RunStatus::Reached).count();
     assert!(reached >= 95, "{reached} of 100 reached");
     assert!(runs.iter().all(|r| r.collision_with != Some(CollisionKind::Static)));
@@ -54,8 +38,8 @@ fn issue_14_log_odds_with_noise_and_rate_gives_the_same_records_on_1_and_2_threa
     let a = log_odds("A", UnknownCells::Blocked, realistic);
     let b = log_odds("B", UnknownCells::Free, realistic);
     let planners = ["rrt-connect", "d-star-lite", "rrt-dynamic"];
-    let one = bench(vec![&a, &b], &planners, 3, 1);
-    let two = bench(vec![&a, &b], &planners, 3, 2);
+    let one = bench_runs(vec![&a, &b], &planners, 3, 0, 1);
+    let two = bench_runs(vec![&a, &b], &planners, 3, 0, 2);
     assert_eq!(one.into_iter().map(untimed).collect::<Vec<_>>(), two.into_iter().map(untimed).collect::<Vec<_>>());
 }
 

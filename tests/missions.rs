@@ -1,6 +1,7 @@
 //! Missions end to end on the built-in scenarios (SPEC §6–8, §12): the
 //! acceptance figures of the mission-simulator issue, over 100 seeds.
 
+use crate::util::untimed;
 use indoorsim_core::Occupancy as _;
 use indoorsim_planners::planner_names;
 use indoorsim_sim::{
@@ -96,15 +97,6 @@ fn scenario_a_first_route_crosses_an_unseen_wall_and_is_replanned() {
     });
     assert!(crosses, "the first route of A should run through walls the robot has not seen yet");
     assert!(grid.width() >= 600, "scenario A is a floor plan");
-}
-
-/// `record` with its wall-time fields zeroed (the only fields that differ
-/// between two runs of one mission).
-fn untimed(mut record: RunMetrics) -> RunMetrics {
-    record.planning_time_s = 0.0;
-    record.map_update_time_s = 0.0;
-    record.wall_time_s = 0.0;
-    record
 }
 
 /// [`untimed`] of every record.

@@ -1,6 +1,7 @@
 //! People (issue 15): scenario keys, a mission among people walking across
 //! the robot's route, collisions with people, replay by seed.
 
+use crate::util::{bench_runs, untimed};
 use indoorsim_core::OccupancyGrid;
 use indoorsim_core::people::{DesiredSpeed, WalkMode};
 use indoorsim_sim::{CollisionKind, NoObserver, PlannerChoice, PreparedScenario, RunStatus, ScenarioFile};
@@ -69,12 +70,7 @@ fn missions_among_people_replay_by_seed_and_see_the_people() {
     for seed in 0..5 {
         let a = prepared.run(&choice, 0, seed, &mut NoObserver).unwrap();
         let b = prepared.run(&choice, 0, seed, &mut NoObserver).unwrap();
-        let mask = |r: &indoorsim_sim::RunMetrics| {
-            let mut r = r.clone();
-            (r.planning_time_s, r.map_update_time_s, r.wall_time_s) = (0.0, 0.0, 0.0);
-            r
-        };
-        assert_eq!(mask(&a), mask(&b), "seed {seed} does not replay");
+        assert_eq!(untimed(a.clone()), untimed(b), "seed {seed} does not replay");
         assert!(a.collision_with != Some(CollisionKind::Mover), "people are not scripted movers");
     }
 }
@@ -101,21 +97,10 @@ fn people_who_ignore_the_robot_walk_into_it_and_the_record_says_person() {
 
 #[test]
 fn records_among_people_are_identical_on_1_and_2_threads() {
-    use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, RunMetrics, run_bench};
+    use indoorsim_sim::RunMetrics;
     let prepared = hall(CROSSING);
-    let spec = BenchSpec {
-        scenarios: vec![&prepared],
-        planners: ["rrt", "rrt-dynamic"].map(|n| BenchPlanner::Registry(PlannerChoice::named(n))).into(),
-        runs: 6,
-        base_seed: 15,
-    };
-    let mask = |r: &RunMetrics| {
-        let mut r = r.clone();
-        (r.planning_time_s, r.map_update_time_s, r.wall_time_s) = (0.0, 0.0, 0.0);
-        r
-    };
     let runs = |threads| -> Vec<RunMetrics> {
-        run_bench(&spec, &BenchOptions::new(threads)).unwrap().output.runs.iter().map(mask).collect()
+        bench_runs(vec![&prepared], &["rrt", "rrt-dynamic"], 6, 15, threads).into_iter().map(untimed).collect()
     };
     let one = runs(1);
     assert_eq!(one, runs(2));
@@ -125,15 +110,7 @@ fn records_among_people_are_identical_on_1_and_2_threads() {
 /// The runs of `planners` on built-in `name`, `runs` each from base seed 0
 /// (as `indoorsim bench --scenario NAME --runs RUNS`), on 2 threads.
 fn bench_builtin(name: &str, planners: &[&str], runs: u64) -> Vec<indoorsim_sim::RunMetrics> {
-    use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, run_bench};
-    let prepared = PreparedScenario::load_builtin(name).unwrap();
-    let spec = BenchSpec {
-        scenarios: vec![&prepared],
-        planners: planners.iter().map(|n| BenchPlanner::Registry(PlannerChoice::named(*n))).collect(),
-        runs,
-        base_seed: 0,
-    };
-    run_bench(&spec, &BenchOptions::new(2)).unwrap().output.runs
+    bench_runs(vec![&PreparedScenario::load_builtin(name).unwrap()], planners, runs, 0, 2)
 }
 
 #[test]
@@ -218,27 +195,16 @@ fn issue_15_lobby_crowd_holds_15_to_25_people_and_replays() {
 
 #[test]
 fn issue_15_lobby_crowd_records_are_identical_on_1_and_2_threads() {
-    use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, RunMetrics, run_bench};
+    use indoorsim_sim::RunMetrics;
     let prepared = PreparedScenario::load_builtin("lobby-crowd").unwrap();
-    let spec = BenchSpec {
-        scenarios: vec![&prepared],
-        planners: ["rrt-connect", "rrt-dynamic"].map(|n| BenchPlanner::Registry(PlannerChoice::named(n))).into(),
-        runs: 6,
-        base_seed: 15,
-    };
-    let mask = |r: &RunMetrics| {
-        let mut r = r.clone();
-        (r.planning_time_s, r.map_update_time_s, r.wall_time_s) = (0.0, 0.0, 0.0);
-        r
-    };
     let runs = |threads| -> Vec<RunMetrics> {
-        run_bench(&spec, &BenchOptions::new(threads)).unwrap().output.runs.iter().map(mask).collect()
+        bench_runs(vec![&prepared], &["rrt-connect", "rrt-dynamic"], 6, 15, threads).into_iter().map(untimed).collect()
     };
     let one = runs(1);
     assert_eq!(one, runs(2));
     // Replay by seed: run i alone gives its bench record.
     let alone = prepared.run(&PlannerChoice::named("rrt-dynamic"), 2, one[8].seed, &mut NoObserver).unwrap();
-    assert_eq!(mask(&alone), one[8]);
+    assert_eq!(untimed(alone), one[8]);
 }
 
 #[test]

@@ -59,3 +59,29 @@ pub(crate) fn assert_bad_input_writes_nothing(args: &[&str], needle: &str, outpu
     assert_bad_input(args, needle);
     assert!(!output.exists(), "{args:?}: nothing is written");
 }
+
+/// `record` with its wall-time fields zeroed (the only fields that differ
+/// between two runs of one mission).
+pub(crate) fn untimed(mut record: indoorsim_sim::RunMetrics) -> indoorsim_sim::RunMetrics {
+    (record.planning_time_s, record.map_update_time_s, record.wall_time_s) = (0.0, 0.0, 0.0);
+    record
+}
+
+/// The run records of `planners` (registry names) on `scenarios`, `runs`
+/// each from `base_seed`, on `threads` threads (as `indoorsim bench`).
+pub(crate) fn bench_runs(
+    scenarios: Vec<&indoorsim_sim::PreparedScenario>,
+    planners: &[&str],
+    runs: u64,
+    base_seed: u64,
+    threads: usize,
+) -> Vec<indoorsim_sim::RunMetrics> {
+    use indoorsim_sim::{BenchOptions, BenchPlanner, BenchSpec, PlannerChoice, run_bench};
+    let spec = BenchSpec {
+        scenarios,
+        planners: planners.iter().map(|n| BenchPlanner::Registry(PlannerChoice::named(*n))).collect(),
+        runs,
+        base_seed,
+    };
+    run_bench(&spec, &BenchOptions::new(threads)).unwrap().output.runs
+}

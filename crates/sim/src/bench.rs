@@ -352,7 +352,7 @@ impl JobPool {
         let mut finished = 0;
         let mut cancelled = false;
         for start in (0..total).step_by(ROUND_JOBS) {
-            let round: Vec<(Job, Option<Result<RunMetrics, SimError>>)> = self.pool.install(|| {
+            let mut round: Vec<(Job, Option<Result<RunMetrics, SimError>>)> = self.pool.install(|| {
                 (start..total.min(start + ROUND_JOBS))
                     .into_par_iter()
                     .with_max_len(1)
@@ -377,7 +377,6 @@ impl JobPool {
             // started, earlier ones included: the first gap or failure in job
             // order then ends the benchmark with the earliest error, not as a
             // cancellation.
-            let mut round = round;
             let mut failure = round.iter_mut().find_map(|(_, result)| match result {
                 Some(Err(_)) => result.take().and_then(Result::err),
                 _ => None,
@@ -447,17 +446,23 @@ mod tests {
         Ok(fake_mission(job))
     }
 
-    #[test]
-    fn run_jobs_stops_at_the_first_failure_and_returns_its_error() {
-        let jobs = make_jobs(&["A"], &["rrt"], 40, 3);
-        let run = |job: &Job| {
+    /// Jobs from index 5 on fail at once; the earlier ones take `delay`.
+    fn failing_from_job_5(delay: std::time::Duration) -> impl Fn(&Job) -> Result<RunMetrics, SimError> + Sync {
+        move |job| {
             if job.index >= 5 {
                 return Err(SimError::NoPlanner);
             }
+            std::thread::sleep(delay);
             ok_mission(job)
-        };
+        }
+    }
+
+    #[test]
+    fn run_jobs_stops_at_the_first_failure_and_returns_its_error() {
+        let jobs = make_jobs(&["A"], &["rrt"], 40, 3);
+        let run = failing_from_job_5(std::time::Duration::ZERO);
         for threads in [1, 2] {
-            assert_eq!(run_jobs(&jobs, &BenchOptions::new(threads), run).unwrap_err(), SimError::NoPlanner);
+            assert_eq!(run_jobs(&jobs, &BenchOptions::new(threads), &run).unwrap_err(), SimError::NoPlanner);
         }
     }
 
@@ -466,13 +471,7 @@ mod tests {
         // The early jobs are slow, so the other thread's failure lands while
         // they still have jobs to start.
         let jobs = make_jobs(&["A"], &["rrt"], 40, 3);
-        let run = |job: &Job| {
-            if job.index >= 5 {
-                return Err(SimError::NoPlanner);
-            }
-            std::thread::sleep(std::time::Duration::from_millis(20));
-            ok_mission(job)
-        };
+        let run = failing_from_job_5(std::time::Duration::from_millis(20));
         let mut sunk = Vec::new();
         let pool = JobPool::new(2).unwrap();
         let end = pool.stream(jobs.as_slice(), &BenchOptions::new(2), run, |job, _| {

@@ -91,6 +91,24 @@ const BLOCK: usize = 1 << BLOCK_SHIFT;
 /// rounding of the edge's crossing time.
 const SKIP_MARGIN: Real = 1e-7;
 
+/// A reading's beam: direction, carving end (cells), static hit cell.
+type Beam = (Vector, Real, Option<(usize, usize)>);
+
+/// What reading `i` of `scan` asks of a map of `width × height` cells: its
+/// direction, how far it carves (the hit's distance, or the max range for
+/// a no-return) and its static hit cell on the map; `None` for a dropout,
+/// which changes nothing (module docs).
+fn beam(scan: &Scan, i: usize, width: usize, height: usize) -> Option<Beam> {
+    if scan.is_dropout(i) {
+        return None;
+    }
+    let (end, hit) = match scan.reading(i) {
+        Some(hit) => (hit.distance, hit.cell().filter(|&(c, r)| c < width && r < height)),
+        None => (scan.max_range(), None),
+    };
+    Some((scan.direction(i), end, hit))
+}
+
 impl LogOdds {
     /// All cells at 0 (unknown).
     pub(crate) fn new(width: usize, height: usize) -> Self {
@@ -172,18 +190,10 @@ impl LogOdds {
     /// `changed(index, new_state)` once for every cell whose tri-state
     /// differs from before the scan, in the order of their first change.
     /// `radius` is the robot's footprint radius, cells (module docs).
-    pub(crate) fn integrate(&mut self, scan: &Scan, radius: Real, mut changed: impl FnMut(usize, CellState)) {
+    pub(crate) fn integrate(&mut self, scan: &Scan, radius: Real, changed: impl FnMut(usize, CellState)) {
         let origin = scan.pose().position();
         let (width, height) = (self.width, self.height);
-        for i in 0..scan.readings().len() {
-            if scan.is_dropout(i) {
-                continue;
-            }
-            let dir = scan.direction(i);
-            let (end, hit) = match scan.reading(i) {
-                Some(hit) => (hit.distance, hit.cell().filter(|&(c, r)| c < width && r < height)),
-                None => (scan.max_range(), None),
-            };
+        for (dir, end, hit) in (0..scan.readings().len()).filter_map(|i| beam(scan, i, width, height)) {
             let hit_index = hit.map(|(c, r)| r * width + c);
             if let Some((t0, t1)) = clip_to_box(origin, dir, end, width, height) {
                 self.carve(origin, dir, t0, t1, end, hit_index);
@@ -193,6 +203,13 @@ impl LogOdds {
             }
         }
         self.clear_footprint(origin, radius);
+        self.report_changes(changed);
+    }
+
+    /// Calls `changed(index, new_state)` for every cell listed in
+    /// `touched` whose tri-state differs from before the scan, and empties
+    /// the list.
+    fn report_changes(&mut self, mut changed: impl FnMut(usize, CellState)) {
         for (index, before) in std::mem::take(&mut self.touched) {
             self.listed[index] = false;
             let now = state_of(self.values[index]);
@@ -386,15 +403,7 @@ mod carve_tests {
     fn integrate_plainly(odds: &mut LogOdds, scan: &Scan, radius: Real, changed: &mut Vec<(usize, CellState)>) {
         let origin = scan.pose().position();
         let (width, height) = (odds.width, odds.height);
-        for i in 0..scan.readings().len() {
-            if scan.is_dropout(i) {
-                continue;
-            }
-            let dir = scan.direction(i);
-            let (end, hit) = match scan.reading(i) {
-                Some(hit) => (hit.distance, hit.cell().filter(|&(c, r)| c < width && r < height)),
-                None => (scan.max_range(), None),
-            };
+        for (dir, end, hit) in (0..scan.readings().len()).filter_map(|i| beam(scan, i, width, height)) {
             if let Some((t0, t1)) = clip_to_box(origin, dir, end, width, height) {
                 for touch in CellWalk::new(origin, dir, t0, t1) {
                     if touch.t >= end {
@@ -414,13 +423,7 @@ mod carve_tests {
             }
         }
         odds.clear_footprint(origin, radius);
-        for (index, before) in std::mem::take(&mut odds.touched) {
-            odds.listed[index] = false;
-            let now = state_of(odds.values[index]);
-            if now != before {
-                changed.push((index, now));
-            }
-        }
+        odds.report_changes(|index, now| changed.push((index, now)));
     }
 
     /// A seeded map of scattered blocked cells and a few walls.
