@@ -4,7 +4,8 @@
 #   apt-get update && apt-get install -y libompl-dev
 #
 # Usage: benches/compare_ompl.sh MAP X0,Y0 X1,Y1 [SEEDS] [REPEATS]
-# (RRT, RRT-Connect and RRT* first; then Informed RRT* and BIT*, see below)
+# (RRT, RRT-Connect and RRT* first; then Informed RRT* and BIT*, see below;
+# INFORMED=0 skips the second part)
 #
 # Both sides do the same work (see benches/ompl/README.md): the map as a
 # 0/255 ground-truth grid (unknown = blocked), a point robot, range 50 cells,
@@ -69,20 +70,6 @@ for planner in rrt rrt-connect rrt-star; do
         > "$work/$planner.jsonl"
 done
 
-bench_toml="$work/pair.toml"
-printf 'map = "map.pgm"\nstart = [%s]\ngoal = [%s]\n' "$start" "$goal" > "$bench_toml"
-optimum=$("$indoorsim" bench --scenario "$bench_toml" --runs 1 --planner rrt-connect --json |
-    python3 -c 'import json, sys; r = [json.loads(l) for l in sys.stdin if "\"type\":\"run\"" in l][0]; print(r["distance"] / r["optimality_ratio"])')
-target=$(python3 -c "print(1.05 * $optimum)")
-"$work/grid_bench" "$work/map.pgm" "$work/pair.json" "$seeds" InformedRRTstar,BITstar 3 "$repeats" "$target" \
-    > "$work/ompl-informed.csv"
-for planner in informed-rrt-star bit-star; do
-    step=$([[ $planner == bit-star ]] && echo 200 || echo 250)
-    "$indoorsim" plan --map "$work/map.pgm" --start "$start" --goal "$goal" --planner "$planner" \
-        --runs "$seeds" --repeats "$repeats" --radius 0 --json \
-        --param "$planner.refine_samples=$(seq -s, 0 "$step" 10000)" > "$work/$planner.jsonl"
-done
-
 python3 - "$work" <<'PY'
 import csv, json, statistics, sys
 work = sys.argv[1]
@@ -104,6 +91,23 @@ for ours, theirs in ompl_names.items():
           f"| {mean([p['tree_size'] for p in solved]):.0f} / {mean([float(r['vertices']) for r in exact]):.0f} "
           f"| {mean([p['checks'] for p in solved]):.0f} / {mean([float(r['checks']) for r in exact]):.0f} |")
 PY
+
+# INFORMED=0 stops here (the informed part takes about 45 budgets per seed).
+[[ ${INFORMED:-1} == 0 ]] && exit 0
+
+bench_toml="$work/pair.toml"
+printf 'map = "map.pgm"\nstart = [%s]\ngoal = [%s]\n' "$start" "$goal" > "$bench_toml"
+optimum=$("$indoorsim" bench --scenario "$bench_toml" --runs 1 --planner rrt-connect --json |
+    python3 -c 'import json, sys; r = [json.loads(l) for l in sys.stdin if "\"type\":\"run\"" in l][0]; print(r["distance"] / r["optimality_ratio"])')
+target=$(python3 -c "print(1.05 * $optimum)")
+"$work/grid_bench" "$work/map.pgm" "$work/pair.json" "$seeds" InformedRRTstar,BITstar 3 "$repeats" "$target" \
+    > "$work/ompl-informed.csv"
+for planner in informed-rrt-star bit-star; do
+    step=$([[ $planner == bit-star ]] && echo 200 || echo 250)
+    "$indoorsim" plan --map "$work/map.pgm" --start "$start" --goal "$goal" --planner "$planner" \
+        --runs "$seeds" --repeats "$repeats" --radius 0 --json \
+        --param "$planner.refine_samples=$(seq -s, 0 "$step" 10000)" > "$work/$planner.jsonl"
+done
 
 python3 - "$work" "$seeds" "$target" <<'PY'
 import csv, json, statistics, sys
