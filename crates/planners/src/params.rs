@@ -15,6 +15,32 @@ use serde::{Deserialize, Serialize};
 
 use crate::planner::PlanError;
 
+/// The [`ParamSpec`] of the field `$field` of kind `$kind`: its name,
+/// reader and writer all come from the field, so a row cannot name one
+/// field and read another.
+macro_rules! spec {
+    ($field:ident, Count, $unit:expr, $doc:expr) => {
+        ParamSpec {
+            name: stringify!($field),
+            kind: ParamKind::Count,
+            unit: $unit,
+            doc: $doc,
+            get: |p| ParamValue::Count(p.$field),
+            set: |p, v| p.$field = count(v),
+        }
+    };
+    ($field:ident, $kind:ident, $unit:expr, $doc:expr) => {
+        ParamSpec {
+            name: stringify!($field),
+            kind: ParamKind::$kind,
+            unit: $unit,
+            doc: $doc,
+            get: |p| ParamValue::Real(p.$field),
+            set: |p, v| p.$field = real(v),
+        }
+    };
+}
+
 mod informed;
 
 pub use informed::{BitStarParams, InformedRrtStarParams};
@@ -232,14 +258,7 @@ impl Default for RrtParams {
 }
 
 impl Params for RrtParams {
-    const SPECS: &'static [ParamSpec<Self>] = &[ParamSpec {
-        name: "goal_bias",
-        kind: ParamKind::Probability,
-        unit: "",
-        doc: GOAL_BIAS_DOC,
-        get: |p| ParamValue::Real(p.goal_bias),
-        set: |p, v| p.goal_bias = real(v),
-    }];
+    const SPECS: &'static [ParamSpec<Self>] = &[spec!(goal_bias, Probability, "", GOAL_BIAS_DOC)];
 }
 
 /// Parameters of RRT* (SPEC §5, §12); RRT-Dynamic uses the same set.
@@ -304,30 +323,9 @@ impl Default for RrtStarParams {
 
 impl Params for RrtStarParams {
     const SPECS: &'static [ParamSpec<Self>] = &[
-        ParamSpec {
-            name: "goal_bias",
-            kind: ParamKind::Probability,
-            unit: "",
-            doc: GOAL_BIAS_DOC,
-            get: |p| ParamValue::Real(p.goal_bias),
-            set: |p, v| p.goal_bias = real(v),
-        },
-        ParamSpec {
-            name: "refine_samples",
-            kind: ParamKind::Count,
-            unit: "samples",
-            doc: REFINE_DOC,
-            get: |p| ParamValue::Count(p.refine_samples),
-            set: |p, v| p.refine_samples = count(v),
-        },
-        ParamSpec {
-            name: "rewire_factor",
-            kind: ParamKind::Factor,
-            unit: "",
-            doc: REWIRE_DOC,
-            get: |p| ParamValue::Real(p.rewire_factor),
-            set: |p, v| p.rewire_factor = real(v),
-        },
+        spec!(goal_bias, Probability, "", GOAL_BIAS_DOC),
+        spec!(refine_samples, Count, "samples", REFINE_DOC),
+        spec!(rewire_factor, Factor, "", REWIRE_DOC),
     ];
 }
 

@@ -68,30 +68,9 @@ impl Default for InformedRrtStarParams {
 
 impl Params for InformedRrtStarParams {
     const SPECS: &'static [ParamSpec<Self>] = &[
-        ParamSpec {
-            name: "goal_bias",
-            kind: ParamKind::Probability,
-            unit: "",
-            doc: GOAL_BIAS_DOC,
-            get: |p| ParamValue::Real(p.goal_bias),
-            set: |p, v| p.goal_bias = real(v),
-        },
-        ParamSpec {
-            name: "refine_samples",
-            kind: ParamKind::Count,
-            unit: "samples",
-            doc: REFINE_DOC,
-            get: |p| ParamValue::Count(p.refine_samples),
-            set: |p, v| p.refine_samples = count(v),
-        },
-        ParamSpec {
-            name: "rewire_factor",
-            kind: ParamKind::Factor,
-            unit: "",
-            doc: INFORMED_REWIRE_DOC,
-            get: |p| ParamValue::Real(p.rewire_factor),
-            set: |p, v| p.rewire_factor = real(v),
-        },
+        spec!(goal_bias, Probability, "", GOAL_BIAS_DOC),
+        spec!(refine_samples, Count, "samples", REFINE_DOC),
+        spec!(rewire_factor, Factor, "", INFORMED_REWIRE_DOC),
     ];
 }
 
@@ -144,22 +123,6 @@ impl Default for BitStarParams {
 }
 
 impl Params for BitStarParams {
-    const SPECS: &'static [ParamSpec<Self>] = &[
-        ParamSpec {
-            name: "refine_samples",
-            kind: ParamKind::Count,
-            unit: "samples",
-            doc: REFINE_DOC,
-            get: |p| ParamValue::Count(p.refine_samples),
-            set: |p, v| p.refine_samples = count(v),
-        },
-        ParamSpec {
-            name: "rewire_factor",
-            kind: ParamKind::Factor,
-            unit: "",
-            doc: INFORMED_REWIRE_DOC,
-            get: |p| ParamValue::Real(p.rewire_factor),
-            set: |p, v| p.rewire_factor = real(v),
-        },
-    ];
+    const SPECS: &'static [ParamSpec<Self>] =
+        &[spec!(refine_samples, Count, "samples", REFINE_DOC), spec!(rewire_factor, Factor, "", INFORMED_REWIRE_DOC)];
 }
