@@ -19,7 +19,7 @@
 //! as evaluating each person's neighbours one by one.
 
 use super::neighbours::CellList;
-use super::social_force::Encounters;
+use super::social_force::{Encounters, pair_path};
 use super::{Body, SocialForce};
 use crate::math::{Real, Vector};
 
@@ -175,6 +175,7 @@ impl PairForces {
             }
         }
         self.results.clear();
+        let path = pair_path();
         for chunk in self.jobs.chunks(LANES) {
             // A short last chunk repeats its last job; the copies are dropped.
             let job = |l: usize| &chunk[l.min(chunk.len() - 1)];
@@ -186,7 +187,7 @@ impl PairForces {
                 relative_y: std::array::from_fn(|l| job(l).relative.y),
                 radii: std::array::from_fn(|l| job(l).radii),
             };
-            self.results.extend_from_slice(&model.interactions::<LANES>(&batch)[..chunk.len()]);
+            self.results.extend_from_slice(&model.interactions8(path, &batch)[..chunk.len()]);
         }
         for (job, &f) in self.jobs.iter().zip(&self.results) {
             match job.target {

@@ -26,7 +26,13 @@
 //! interaction's lengths are in metres as fitted; [`SocialForce::new`]
 //! takes the map's metres per cell and everything else here is in cells.
 
+use std::sync::LazyLock;
+
 use crate::math::{Point, Real, Vector};
+use crate::sensor::jump_simd::{SimdPath, portable_forced};
+
+#[cfg(target_arch = "x86_64")]
+mod avx2;
 
 /// Parameters of the social force model: cells and seconds unless named.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -227,6 +233,21 @@ impl SocialForce {
         push
     }
 
+    /// The constants of [`SocialForce::interactions`], computed once per
+    /// batch the same way on every path.
+    #[inline]
+    pub(crate) fn coefficients(&self) -> Coefficients {
+        let m = self.metres_per_cell;
+        Coefficients {
+            m,
+            lambda_m: self.lambda * m,
+            gamma_m: self.gamma_m,
+            nn: self.n * self.n,
+            widths: self.n_prime * self.n_prime - self.n * self.n,
+            strength: self.interaction_mps2 / m,
+        }
+    }
+
     /// [`SocialForce::interaction`] of `L` pairs at once, lane by lane with
     /// the same operations (so the same bits). Without branches (the cut
     /// and the signs are selects), the lanes' long chains of arithmetic
@@ -234,29 +255,22 @@ impl SocialForce {
     /// overlap, and the compiler packs pairs of lanes into vector registers.
     #[inline]
     pub(crate) fn interactions<const L: usize>(&self, e: &Encounters<L>) -> [Option<Vector>; L] {
-        let m = self.metres_per_cell;
-        let lambda_m = self.lambda * m;
-        let nn = self.n * self.n;
-        let widths = self.n_prime * self.n_prime - self.n * self.n;
-        let strength = self.interaction_mps2 / m;
-        let centres = lanes::<L>(|l| e.centres2[l].sqrt());
-        let (ux, uy) = (lanes::<L>(|l| e.away_x[l] / centres[l]), lanes::<L>(|l| e.away_y[l] / centres[l]));
-        let d = lanes::<L>(|l| ((centres[l] - e.radii[l]) * m).max(0.0));
-        let (wx, wy) =
-            (lanes::<L>(|l| e.relative_x[l] * lambda_m + ux[l]), lanes::<L>(|l| e.relative_y[l] * lambda_m + uy[l]));
-        let w_len = lanes::<L>(|l| (wx[l] * wx[l] + wy[l] * wy[l]).sqrt());
-        let b = lanes::<L>(|l| self.gamma_m * w_len[l]);
-        let (hx, hy) = (lanes::<L>(|l| wx[l] / w_len[l]), lanes::<L>(|l| wy[l] / w_len[l]));
-        let theta = lanes::<L>(|l| fast_atan2(ux[l] * hy[l] - uy[l] * hx[l], ux[l] * hx[l] + uy[l] * hy[l]));
-        // e^(−d/B − (nBθ)²) and e^(−d/B − (n′Bθ)²) from two exponentials.
-        let q = lanes::<L>(|l| (b[l] * theta[l]).powi(2));
-        let turning = lanes::<L>(|l| fast_exp(-d[l] / b[l] - nn * q[l]));
-        let slowing = lanes::<L>(|l| turning[l] * fast_exp(-widths * q[l]));
-        let side = lanes::<L>(|l| select(theta[l] > 0.0, 1.0, select(theta[l] < 0.0, -1.0, 0.0)) * turning[l]);
-        // ŵ·slowing − ŵ⊥·side, ŵ⊥ = (−ŵy, ŵx) the left normal.
-        let fx = lanes::<L>(|l| (hx[l] * slowing[l] - -hy[l] * side[l]) * strength);
-        let fy = lanes::<L>(|l| (hy[l] * slowing[l] - hx[l] * side[l]) * strength);
-        std::array::from_fn(|l| (!(b[l] <= 0.0 || d[l] > CUTOFF_RANGES * b[l])).then(|| Vector::new(fx[l], fy[l])))
+        interactions_portable(&self.coefficients(), e)
+    }
+
+    /// [`SocialForce::interactions`] of eight pairs on `path`: the AVX2
+    /// kernel when `path` asks for it and the CPU has it, else the portable
+    /// lanes; the same bits either way.
+    #[inline]
+    pub(crate) fn interactions8(&self, path: SimdPath, e: &Encounters<8>) -> [Option<Vector>; 8] {
+        let k = self.coefficients();
+        #[cfg(target_arch = "x86_64")]
+        if path == SimdPath::Avx2 && SimdPath::supported().contains(&SimdPath::Avx2) {
+            // SAFETY: the CPU has AVX2 (`supported` detected it).
+            return unsafe { avx2::interactions8(&k, e) };
+        }
+        let _ = path;
+        interactions_portable(&k, e)
     }
 
     /// The repulsion (cells/s²) of a wall whose nearest point to a person
@@ -288,6 +302,66 @@ impl SocialForce {
     }
 }
 
+/// The path [`SocialForce::interactions8`] takes in this process's step:
+/// AVX2 when the CPU has it and `INDOORSIM_FORCE_PORTABLE` is not `1`
+/// (as the sensor's [`crate::sensor::jump_simd::jump_path`]), else portable.
+/// Decided on the first call.
+pub(crate) fn pair_path() -> SimdPath {
+    static PATH: LazyLock<SimdPath> = LazyLock::new(|| {
+        if SimdPath::supported().contains(&SimdPath::Avx2) && !portable_forced() {
+            SimdPath::Avx2
+        } else {
+            SimdPath::Portable
+        }
+    });
+    *PATH
+}
+
+/// Per-batch constants of the pair interaction (cells, seconds).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Coefficients {
+    /// Metres per cell.
+    m: Real,
+    /// `λ` times metres per cell (relative velocities are in cells/s).
+    lambda_m: Real,
+    /// `γ`, m.
+    gamma_m: Real,
+    /// `n²`.
+    nn: Real,
+    /// `n′² − n²`.
+    widths: Real,
+    /// `A` in cells/s².
+    strength: Real,
+}
+
+/// The portable lanes of [`SocialForce::interactions`].
+#[inline]
+fn interactions_portable<const L: usize>(k: &Coefficients, e: &Encounters<L>) -> [Option<Vector>; L] {
+    let m = k.m;
+    let centres = lanes::<L>(|l| e.centres2[l].sqrt());
+    let (ux, uy) = (lanes::<L>(|l| e.away_x[l] / centres[l]), lanes::<L>(|l| e.away_y[l] / centres[l]));
+    let d = lanes::<L>(|l| ((centres[l] - e.radii[l]) * m).max(0.0));
+    let (wx, wy) =
+        (lanes::<L>(|l| e.relative_x[l] * k.lambda_m + ux[l]), lanes::<L>(|l| e.relative_y[l] * k.lambda_m + uy[l]));
+    let w_len = lanes::<L>(|l| (wx[l] * wx[l] + wy[l] * wy[l]).sqrt());
+    let b = lanes::<L>(|l| k.gamma_m * w_len[l]);
+    let (hx, hy) = (lanes::<L>(|l| wx[l] / w_len[l]), lanes::<L>(|l| wy[l] / w_len[l]));
+    let theta = lanes::<L>(|l| fast_atan2(ux[l] * hy[l] - uy[l] * hx[l], ux[l] * hx[l] + uy[l] * hy[l]));
+    // e^(−d/B − (nBθ)²) and e^(−d/B − (n′Bθ)²) from two exponentials.
+    let q = lanes::<L>(|l| (b[l] * theta[l]).powi(2));
+    let turning = lanes::<L>(|l| fast_exp(-d[l] / b[l] - k.nn * q[l]));
+    let slowing = lanes::<L>(|l| turning[l] * fast_exp(-k.widths * q[l]));
+    let side = lanes::<L>(|l| select(theta[l] > 0.0, 1.0, select(theta[l] < 0.0, -1.0, 0.0)) * turning[l]);
+    // ŵ·slowing − ŵ⊥·side, ŵ⊥ = (−ŵy, ŵx) the left normal.
+    let fx = lanes::<L>(|l| (hx[l] * slowing[l] - -hy[l] * side[l]) * k.strength);
+    let fy = lanes::<L>(|l| (hy[l] * slowing[l] - hx[l] * side[l]) * k.strength);
+    std::array::from_fn(|l| (!(b[l] <= 0.0 || d[l] > CUTOFF_RANGES * b[l])).then(|| Vector::new(fx[l], fy[l])))
+}
+
+/// The coefficients of the degree-9 Taylor polynomial of `eʳ`, highest first.
+const EXP_TAYLOR: [Real; 10] =
+    [1.0 / 362_880.0, 1.0 / 40_320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0];
+
 /// `eˣ` within a relative 1e-9 for `x ≤ 0` (0 below −700): `2ᵏ · p(r)` with
 /// `r = x − k ln 2`, `|r| ≤ ln 2 / 2`, and `p` the degree-9 Taylor polynomial;
 /// plain arithmetic, so the same bits on every platform.
@@ -303,8 +377,8 @@ pub fn fast_exp(x: Real) -> Real {
     let x = select(underflow, -700.0, x);
     let k = round_half_away(x * std::f64::consts::LOG2_E);
     let r = x - k as Real * std::f64::consts::LN_2;
-    let mut p = 1.0 / 362_880.0;
-    for c in [1.0 / 40_320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0] {
+    let mut p = EXP_TAYLOR[0];
+    for &c in &EXP_TAYLOR[1..] {
         p = p * r + c;
     }
     select(underflow, 0.0, p * Real::from_bits(((k + 1023) as u64) << 52))
@@ -484,11 +558,54 @@ mod tests {
         }
 
         #[test]
+        fn eight_lanes_match_one_lane_bit_for_bit_on_every_path(
+            pairs in proptest::collection::vec((lattice_body(), lattice_body()), 8),
+            jitter in proptest::collection::vec(-3.0..3.0f64, 8),
+            metres in 0.03..0.2f64,
+        ) {
+            let model = SocialForce::new(metres);
+            // Lattice pairs (exact zeros and ties), half of them moved off the lattice.
+            let away: Vec<Vector> = pairs
+                .iter()
+                .enumerate()
+                .map(|(l, (me, other))| me.position - other.position + Vector::new(jitter[l], 0.0) * (l % 2) as Real)
+                .collect();
+            let relative: Vec<Vector> = pairs
+                .iter()
+                .enumerate()
+                .map(|(l, (me, other))| other.velocity - me.velocity + Vector::new(0.0, jitter[l]) * (l % 2) as Real)
+                .collect();
+            let batch = Encounters::<8> {
+                away_x: std::array::from_fn(|l| away[l].x),
+                away_y: std::array::from_fn(|l| away[l].y),
+                centres2: std::array::from_fn(|l| away[l].norm_squared()),
+                relative_x: std::array::from_fn(|l| relative[l].x),
+                relative_y: std::array::from_fn(|l| relative[l].y),
+                radii: std::array::from_fn(|l| pairs[l].0.radius + pairs[l].1.radius),
+            };
+            for &path in SimdPath::supported() {
+                let eight = model.interactions8(path, &batch);
+                for l in 0..8 {
+                    let one = model.interaction(away[l], batch.centres2[l], relative[l], batch.radii[l]);
+                    prop_assert_eq!(eight[l].map(bits), one.map(bits), "{:?} lane {}", path, l);
+                }
+            }
+        }
+
+        #[test]
         fn round_half_away_matches_f64_round(whole in -2000i64..2000, frac in 0.0..1.0f64) {
             for y in [whole as Real + frac, whole as Real + 0.5, whole as Real - 0.5, 0.5 - Real::EPSILON / 4.0] {
                 prop_assert_eq!(round_half_away(y) as Real, y.round(), "{}", y);
             }
         }
+    }
+
+    #[test]
+    fn the_pair_path_follows_the_cpu_and_the_environment() {
+        let path = pair_path();
+        let avx2 = SimdPath::supported().contains(&SimdPath::Avx2);
+        eprintln!("pair interactions run on {path:?}");
+        assert_eq!(path == SimdPath::Avx2, avx2 && !portable_forced());
     }
 
     #[test]
