@@ -256,16 +256,16 @@ impl<'p> Crowd<'p> {
         let walls = self.people.walls();
         self.bodies.clear();
         self.bodies.extend(self.walkers.iter().map(Walker::body));
-        let walkers = &self.walkers;
-        self.pairs.evaluate(model, self.people.reach(), &self.bodies, robot, |i| !walkers[i].ignores_robot);
         self.accelerations.clear();
-        for (a, walker) in self.walkers.iter().enumerate() {
-            let driving = model.driving(walker.heading() * walker.desired_speed, walker.velocity);
-            let mut force = self.pairs.add_to(a, driving);
+        self.accelerations
+            .extend(self.walkers.iter().map(|w| model.driving(w.heading() * w.desired_speed, w.velocity)));
+        let walkers = &self.walkers;
+        let feels_robot = |i: usize| !walkers[i].ignores_robot;
+        self.pairs.add_pushes(model, self.people.reach(), &self.bodies, robot, feels_robot, &mut self.accelerations);
+        for (force, walker) in self.accelerations.iter_mut().zip(&self.walkers) {
             if let Some(nearest) = walls.nearest(walker.position) {
-                force += model.wall_repulsion(walker.position, walker.radius, nearest);
+                *force += model.wall_repulsion(walker.position, walker.radius, nearest);
             }
-            self.accelerations.push(force);
         }
         for (walker, force) in self.walkers.iter_mut().zip(&self.accelerations) {
             walker.velocity = model.cap_speed(walker.velocity + force * STEP_S, walker.desired_speed);

@@ -21,8 +21,10 @@ pub(crate) struct CellList {
 }
 
 /// The cell column or row of a coordinate (negative and huge values saturate).
+/// The conversion truncates, which is the floor here: it differs from the
+/// floor only on negative quotients, and those all saturate to 0 either way.
 fn bin(v: Real, side: Real) -> u32 {
-    (v / side).floor() as u32
+    (v / side) as u32
 }
 
 /// The key of cell `(column, row)`: row-major, so one row's cells are a run.
@@ -31,12 +33,34 @@ fn key(column: u32, row: u32) -> u64 {
 }
 
 impl CellList {
-    /// Indexes `positions` (body `i` at `positions[i]`) in cells of `side`.
-    pub(crate) fn rebuild(&mut self, side: Real, positions: impl Iterator<Item = Point>) {
+    /// Indexes the `n` bodies (body `i` at `position(i)`) in cells of `side`.
+    ///
+    /// With as many bodies as last time the previous order is re-keyed and
+    /// sorted by insertion: people move little in a step, so it is nearly
+    /// sorted already and costs a few comparisons per body. The keys are
+    /// distinct (they end in the body index), so any sort gives the same order.
+    pub(crate) fn rebuild(&mut self, side: Real, n: usize, position: impl Fn(usize) -> Point) {
+        let key_of = |i: usize| {
+            let p = position(i);
+            key(bin(p.x, side), bin(p.y, side))
+        };
         self.side = side;
-        self.keys.clear();
-        self.keys.extend(positions.enumerate().map(|(i, p)| (key(bin(p.x, side), bin(p.y, side)), i as u32)));
-        self.keys.sort_unstable();
+        if self.keys.len() != n {
+            self.keys.clear();
+            self.keys.extend((0..n).map(|i| (0, i as u32)));
+        }
+        for entry in &mut self.keys {
+            entry.0 = key_of(entry.1 as usize);
+        }
+        for i in 1..n {
+            let entry = self.keys[i];
+            let mut j = i;
+            while j > 0 && self.keys[j - 1] > entry {
+                self.keys[j] = self.keys[j - 1];
+                j -= 1;
+            }
+            self.keys[j] = entry;
+        }
     }
 
     /// The body of `rank`: ranks are places in cell order (rows, then
@@ -83,13 +107,21 @@ mod tests {
 
     proptest! {
         #[test]
+        fn bin_is_the_saturated_floor(v in -1e4..1e4f64, side in 0.5..200.0f64) {
+            prop_assert_eq!(bin(v, side), (v / side).floor() as u32);
+        }
+
+        #[test]
         fn later_visits_the_pairs_of_an_all_pairs_search_once_in_rank_order(
             xy in proptest::collection::vec((0.0..200.0f64, 0.0..200.0f64), 1..40),
             side in 1.0..30.0f64,
         ) {
             let points: Vec<Point> = xy.iter().map(|&(x, y)| Point::new(x, y)).collect();
             let mut list = CellList::default();
-            list.rebuild(side, points.iter().copied());
+            // Rebuilt twice: from scratch, then from the first order with the points reversed.
+            let reversed: Vec<Point> = points.iter().rev().copied().collect();
+            list.rebuild(side, points.len(), |i| reversed[i]);
+            list.rebuild(side, points.len(), |i| points[i]);
             let mut found = Vec::new();
             for rank in 0..points.len() {
                 let mut previous = rank;

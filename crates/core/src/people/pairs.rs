@@ -26,42 +26,16 @@ use crate::math::{Real, Vector};
 /// Pairs evaluated side by side.
 const LANES: usize = 8;
 
-/// Two neighbouring people (cell-list ranks `low < high`) and their pushes.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Pair {
-    low: u32,
-    high: u32,
-    /// Push of `high` on `low`, cells/s².
-    on_low: Vector,
-    /// Push of `low` on `high`, cells/s².
-    on_high: Vector,
-}
-
-/// Where an evaluation's result goes.
+/// Where an evaluation's result goes (body indices).
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Target {
-    /// Both pushes of pair `p`: the result is `on_low`, its negation `on_high`.
-    Both(u32),
-    /// Only `on_low` of pair `p` (the other way is out of reach).
-    Low(u32),
-    /// Only `on_high` of pair `p`.
-    High(u32),
-    /// The robot's push on person `i` (body index).
-    Robot(u32),
-}
-
-/// One pending evaluation of [`SocialForce::interaction`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Job {
-    /// From the other's centre to mine, cells.
-    away: Vector,
-    /// `away`'s squared length, cells².
-    centres2: Real,
-    /// The other's velocity minus mine, cells/s.
-    relative: Vector,
-    /// Sum of the radii, cells.
-    radii: Real,
-    target: Target,
+    /// The push of `high` on `low` (the result) and of `low` on `high` (its
+    /// negation), bodies of cell-list ranks `low < high`.
+    Both { low: u32, high: u32 },
+    /// Only the push on body `on` (the other way is out of reach).
+    One { on: u32 },
+    /// The robot's push on body `on`.
+    Robot { on: u32 },
 }
 
 /// The pushes between people (and from the robot) of one step; buffers are
@@ -71,184 +45,149 @@ pub(crate) struct PairForces {
     cells: CellList,
     /// The bodies in rank order.
     sorted: Vec<Body>,
-    /// Rank of each body.
-    rank: Vec<u32>,
-    /// Every pair in neighbouring cells and in reach at least one way,
-    /// sorted by `(low, high)`.
-    pairs: Vec<Pair>,
-    /// Per rank, where its pairs as `low` start in `pairs` (one more entry
-    /// than ranks).
-    upper: Vec<u32>,
-    /// Per rank, where its pairs as `high` start in `lower` (one more entry
-    /// than ranks).
-    lower_start: Vec<u32>,
-    /// Pair indices grouped by `high`, each group in ascending `low`.
-    lower: Vec<u32>,
-    /// Scratch of [`PairForces::index_lower`]: the next free slot per rank.
-    fill: Vec<u32>,
-    /// Per rank, whether a neighbour out of reach pushes it by `+0`. Adding
-    /// `+0` only turns a `−0` sum into `+0` and commutes with every other
-    /// addition, so such pairs are left out and one `+0` is added instead.
+    /// Per rank, whether a neighbour (or the robot) out of reach pushes it
+    /// by `+0`. Adding `+0` only turns a `−0` sum into `+0` and commutes
+    /// with every other addition, so such pushes are left out and one `+0`
+    /// is added at the end instead.
     zero_push: Vec<bool>,
-    /// Per body, the robot's push, if the body reacts to a robot.
-    robot: Vec<Option<Vector>>,
-    jobs: Vec<Job>,
-    results: Vec<Option<Vector>>,
+    /// The pending evaluations of [`SocialForce::interaction`], [`LANES`]
+    /// per batch (the last batch's unused lanes are zeros, a cut push).
+    batches: Vec<Encounters<LANES>>,
+    /// Where each pending evaluation's result goes, in batch order: the
+    /// pairs by ascending `(low, high)` rank, then the robot's pushes.
+    targets: Vec<Target>,
+    /// The results of `batches`, lane by lane.
+    pushes: Vec<Option<Vector>>,
 }
 
-impl Job {
-    /// The evaluation of `me` feeling `other` (in reach) for `target`, with
-    /// `away = me − other` and `centres2` its squared length.
-    fn new(away: Vector, centres2: Real, me: &Body, other: &Body, target: Target) -> Self {
-        Job { away, centres2, relative: other.velocity - me.velocity, radii: me.radius + other.radius, target }
+/// Queues the evaluation of `me` feeling `other` (in reach) for `target`,
+/// with `away = me − other` and `centres2` its squared length, in the next
+/// free lane.
+#[inline]
+fn push_job(
+    batches: &mut Vec<Encounters<LANES>>,
+    targets: &mut Vec<Target>,
+    away: Vector,
+    centres2: Real,
+    me: &Body,
+    other: &Body,
+    target: Target,
+) {
+    let lane = targets.len() % LANES;
+    if lane == 0 {
+        batches.push(Encounters::zeroed());
     }
+    let Some(batch) = batches.last_mut() else { unreachable!("a batch was pushed for lane 0") };
+    let relative = other.velocity - me.velocity;
+    batch.away_x[lane] = away.x;
+    batch.away_y[lane] = away.y;
+    batch.centres2[lane] = centres2;
+    batch.relative_x[lane] = relative.x;
+    batch.relative_y[lane] = relative.y;
+    batch.radii[lane] = me.radius + other.radius;
+    targets.push(target);
 }
 
 impl PairForces {
-    /// Evaluates every push among `bodies` (people culled by cells of side
-    /// `reach`, see [`super::People::reach`]) and of `robot` on every body
-    /// `i` for which `feels_robot(i)`.
-    pub(crate) fn evaluate(
+    /// Adds to `forces[i]` the pushes on body `i` of the other `bodies`
+    /// (people culled by cells of side `reach`, see [`super::People::reach`])
+    /// and then of `robot` if `feels_robot(i)`: the sums, bit for bit, of a
+    /// one-by-one search of the 3 × 3 cells around each body in cell order.
+    ///
+    /// The pairs are listed in ascending `(low, high)` rank, so streaming
+    /// their pushes in that order gives each body first its pushes as
+    /// `high` (ascending `low`), then as `low` (ascending `high`): ascending
+    /// rank, the order of the search.
+    pub(crate) fn add_pushes(
         &mut self,
         model: &SocialForce,
         reach: Real,
         bodies: &[Body],
         robot: Option<Body>,
         feels_robot: impl Fn(usize) -> bool,
+        forces: &mut [Vector],
     ) {
         let n = bodies.len();
-        self.cells.rebuild(reach, bodies.iter().map(|b| b.position));
+        self.cells.rebuild(reach, n, |i| bodies[i].position);
         self.sorted.clear();
-        self.rank.clear();
-        self.rank.resize(n, 0);
-        for i in 0..n {
-            self.sorted.push(bodies[self.cells.body(i)]);
-            self.rank[self.cells.body(i)] = i as u32;
-        }
-        self.pairs.clear();
-        self.upper.clear();
-        self.jobs.clear();
+        self.sorted.extend((0..n).map(|r| bodies[self.cells.body(r)]));
+        self.batches.clear();
+        self.targets.clear();
         self.zero_push.clear();
         self.zero_push.resize(n, false);
+        let reach_test = model.reach_test();
         for i in 0..n {
-            self.upper.push(self.pairs.len() as u32);
-            let (sorted, pairs, jobs, zero_push) = (&self.sorted, &mut self.pairs, &mut self.jobs, &mut self.zero_push);
+            let (sorted, cells, zero_push) = (&self.sorted, &self.cells, &mut self.zero_push);
+            let (batches, targets) = (&mut self.batches, &mut self.targets);
             let low = &sorted[i];
+            let low_body = cells.body(i) as u32;
             let mut low_zero = false;
-            self.cells.later(i, |j| {
+            cells.later(i, |j| {
                 let high = &sorted[j];
                 let away = low.position - high.position;
                 let centres2 = away.norm_squared();
-                let down = model.in_reach(centres2, low.radius, high.radius);
+                let down = reach_test.passes(centres2, low.radius, high.radius);
                 let up =
-                    if low.radius == high.radius { down } else { model.in_reach(centres2, high.radius, low.radius) };
+                    if low.radius == high.radius { down } else { reach_test.passes(centres2, high.radius, low.radius) };
                 low_zero |= !down;
                 zero_push[j] |= !up;
-                if !(down || up) {
-                    return;
-                }
-                let p = pairs.len() as u32;
-                let job = match (down, up) {
-                    (true, true) => Job::new(away, centres2, low, high, Target::Both(p)),
-                    (true, false) => Job::new(away, centres2, low, high, Target::Low(p)),
+                let high_body = cells.body(j) as u32;
+                match (down, up) {
+                    (true, true) => {
+                        let target = Target::Both { low: low_body, high: high_body };
+                        push_job(batches, targets, away, centres2, low, high, target);
+                    }
+                    (true, false) => {
+                        push_job(batches, targets, away, centres2, low, high, Target::One { on: low_body })
+                    }
                     // Recomputed rather than negated: equal coordinates give +0 both ways.
-                    _ => Job::new(high.position - low.position, centres2, high, low, Target::High(p)),
-                };
-                pairs.push(Pair { low: i as u32, high: j as u32, on_low: Vector::zeros(), on_high: Vector::zeros() });
-                jobs.push(job);
+                    (false, true) => {
+                        let target = Target::One { on: high_body };
+                        push_job(batches, targets, high.position - low.position, centres2, high, low, target);
+                    }
+                    (false, false) => {}
+                }
             });
             zero_push[i] |= low_zero;
         }
-        self.upper.push(self.pairs.len() as u32);
-        self.robot.clear();
-        self.robot.resize(n, None);
         if let Some(robot) = robot {
-            for (i, me) in bodies.iter().enumerate() {
+            for r in 0..n {
+                let i = self.cells.body(r);
                 if feels_robot(i) {
-                    self.robot[i] = Some(Vector::zeros());
+                    let me = &self.sorted[r];
                     let away = me.position - robot.position;
                     let centres2 = away.norm_squared();
-                    if model.in_reach(centres2, me.radius, robot.radius) {
-                        self.jobs.push(Job::new(away, centres2, me, &robot, Target::Robot(i as u32)));
+                    if reach_test.passes(centres2, me.radius, robot.radius) {
+                        let target = Target::Robot { on: i as u32 };
+                        push_job(&mut self.batches, &mut self.targets, away, centres2, me, &robot, target);
+                    } else {
+                        self.zero_push[r] = true;
                     }
                 }
             }
         }
-        self.results.clear();
-        let path = pair_path();
-        for chunk in self.jobs.chunks(LANES) {
-            // A short last chunk repeats its last job; the copies are dropped.
-            let job = |l: usize| &chunk[l.min(chunk.len() - 1)];
-            let batch = Encounters {
-                away_x: std::array::from_fn(|l| job(l).away.x),
-                away_y: std::array::from_fn(|l| job(l).away.y),
-                centres2: std::array::from_fn(|l| job(l).centres2),
-                relative_x: std::array::from_fn(|l| job(l).relative.x),
-                relative_y: std::array::from_fn(|l| job(l).relative.y),
-                radii: std::array::from_fn(|l| job(l).radii),
-            };
-            self.results.extend_from_slice(&model.interactions8(path, &batch)[..chunk.len()]);
-        }
-        for (job, &f) in self.jobs.iter().zip(&self.results) {
-            match job.target {
-                Target::Both(p) => {
-                    let pair = &mut self.pairs[p as usize];
-                    if let Some(f) = f {
-                        pair.on_low = f;
-                        pair.on_high = if f.x != 0.0 && f.y != 0.0 {
-                            -f
-                        } else {
-                            model.person_repulsion(&self.sorted[pair.high as usize], &self.sorted[pair.low as usize])
-                        };
-                    }
+        self.pushes.clear();
+        model.interactions_all(pair_path(), &self.batches, &mut self.pushes);
+        for (&target, &f) in self.targets.iter().zip(&self.pushes) {
+            match target {
+                Target::Both { low, high } => {
+                    let (low, high) = (low as usize, high as usize);
+                    let (on_low, on_high) = match f {
+                        Some(f) if f.x != 0.0 && f.y != 0.0 => (f, -f),
+                        Some(f) => (f, model.person_repulsion(&bodies[high], &bodies[low])),
+                        None => (Vector::zeros(), Vector::zeros()),
+                    };
+                    forces[low] += on_low;
+                    forces[high] += on_high;
                 }
-                Target::Low(p) => self.pairs[p as usize].on_low = f.unwrap_or_else(Vector::zeros),
-                Target::High(p) => self.pairs[p as usize].on_high = f.unwrap_or_else(Vector::zeros),
-                Target::Robot(i) => self.robot[i as usize] = Some(f.unwrap_or_else(Vector::zeros)),
+                Target::One { on } | Target::Robot { on } => forces[on as usize] += f.unwrap_or_else(Vector::zeros),
             }
         }
-        self.index_lower(n);
-    }
-    /// Groups the pairs by their `high` rank (a counting sort, so each group
-    /// keeps the pairs' ascending `low`).
-    fn index_lower(&mut self, n: usize) {
-        self.lower_start.clear();
-        self.lower_start.resize(n + 1, 0);
-        for pair in &self.pairs {
-            self.lower_start[pair.high as usize + 1] += 1;
+        for (r, &zero) in self.zero_push.iter().enumerate() {
+            if zero {
+                forces[self.cells.body(r)] += Vector::zeros();
+            }
         }
-        for r in 0..n {
-            self.lower_start[r + 1] += self.lower_start[r];
-        }
-        self.lower.clear();
-        self.lower.resize(self.pairs.len(), 0);
-        self.fill.clear();
-        self.fill.extend_from_slice(&self.lower_start[..n]);
-        for (p, pair) in self.pairs.iter().enumerate() {
-            let slot = &mut self.fill[pair.high as usize];
-            self.lower[*slot as usize] = p as u32;
-            *slot += 1;
-        }
-    }
-
-    /// `force` plus the pushes on body `i` of the other people, in the order
-    /// of the cell list, then of the robot: the sum a one-by-one search
-    /// gives.
-    pub(crate) fn add_to(&self, i: usize, mut force: Vector) -> Vector {
-        let r = self.rank[i] as usize;
-        for &p in &self.lower[self.lower_start[r] as usize..self.lower_start[r + 1] as usize] {
-            force += self.pairs[p as usize].on_high;
-        }
-        for pair in &self.pairs[self.upper[r] as usize..self.upper[r + 1] as usize] {
-            force += pair.on_low;
-        }
-        if self.zero_push[r] {
-            force += Vector::zeros();
-        }
-        if let Some(push) = self.robot[i] {
-            force += push;
-        }
-        force
     }
 }
 
@@ -304,11 +243,12 @@ mod tests {
             let model = SocialForce::new(0.05);
             let reach = model.person_cutoff + 12.0;
             let mut pairs = PairForces::default();
-            pairs.evaluate(&model, reach, &bodies, Some(robot), |i| !i.is_multiple_of(3));
             // Start from ±0 as well as other values: the sign of a zero sum must match too.
             let start = Vector::new(start[0] as Real * 0.5, -(start[1] as Real) * 0.0);
-            for i in 0..bodies.len() {
-                let (fast, plain) = (pairs.add_to(i, start), one_by_one(&model, reach, &bodies, &robot, i, start));
+            let mut forces = vec![start; bodies.len()];
+            pairs.add_pushes(&model, reach, &bodies, Some(robot), |i| !i.is_multiple_of(3), &mut forces);
+            for (i, &fast) in forces.iter().enumerate() {
+                let plain = one_by_one(&model, reach, &bodies, &robot, i, start);
                 prop_assert_eq!((fast.x.to_bits(), fast.y.to_bits()), (plain.x.to_bits(), plain.y.to_bits()), "person {}", i);
             }
         }

@@ -119,6 +119,33 @@ pub(crate) struct Encounters<const L: usize> {
     pub(crate) radii: [Real; L],
 }
 
+impl<const L: usize> Encounters<L> {
+    /// `L` lanes of zeros (a cut push: zero `centres2`).
+    pub(crate) fn zeroed() -> Self {
+        let zero = [0.0; L];
+        Self { away_x: zero, away_y: zero, centres2: zero, relative_x: zero, relative_y: zero, radii: zero }
+    }
+}
+
+/// The constants of [`SocialForce::in_reach`] (see [`SocialForce::reach_test`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ReachTest {
+    /// [`SocialForce::person_cutoff`], cells.
+    cutoff: Real,
+    /// Squared centre distances below this (cells²) have no direction.
+    coincide2: Real,
+}
+
+impl ReachTest {
+    /// [`SocialForce::in_reach`] of radii `me` and `other` at squared centre
+    /// distance `centres2` (cells²).
+    #[inline]
+    pub(crate) fn passes(&self, centres2: Real, me: Real, other: Real) -> bool {
+        let reach = self.cutoff + me + other;
+        !(centres2 > reach * reach || centres2 < self.coincide2)
+    }
+}
+
 /// `L` lanes of `f(lane)`.
 #[inline(always)]
 fn lanes<const L: usize>(f: impl FnMut(usize) -> Real) -> [Real; L] {
@@ -209,9 +236,15 @@ impl SocialForce {
     /// where this is `false`.
     #[inline]
     pub(crate) fn in_reach(&self, centres2: Real, me: Real, other: Real) -> bool {
+        self.reach_test().passes(centres2, me, other)
+    }
+
+    /// [`SocialForce::in_reach`] with its constants computed once, for
+    /// testing many pairs.
+    #[inline]
+    pub(crate) fn reach_test(&self) -> ReachTest {
         let m = self.metres_per_cell;
-        let reach = self.person_cutoff + me + other;
-        !(centres2 > reach * reach || centres2 < (DIRECTION_EPS / m) * (DIRECTION_EPS / m))
+        ReachTest { cutoff: self.person_cutoff, coincide2: (DIRECTION_EPS / m) * (DIRECTION_EPS / m) }
     }
 
     /// The rest of [`SocialForce::person_repulsion`] for a pair in reach:
@@ -258,19 +291,21 @@ impl SocialForce {
         interactions_portable(&self.coefficients(), e)
     }
 
-    /// [`SocialForce::interactions`] of eight pairs on `path`: the AVX2
-    /// kernel when `path` asks for it and the CPU has it, else the portable
-    /// lanes; the same bits either way.
-    #[inline]
-    pub(crate) fn interactions8(&self, path: SimdPath, e: &Encounters<8>) -> [Option<Vector>; 8] {
+    /// [`SocialForce::interactions`] of every pair of `batches`, appended to
+    /// `out` lane by lane, on `path`: the AVX2 kernel when `path` asks for it
+    /// and the CPU has it, else the portable lanes; the same bits either way.
+    pub(crate) fn interactions_all(&self, path: SimdPath, batches: &[Encounters<8>], out: &mut Vec<Option<Vector>>) {
         let k = self.coefficients();
         #[cfg(target_arch = "x86_64")]
         if path == SimdPath::Avx2 && SimdPath::supported().contains(&SimdPath::Avx2) {
             // SAFETY: the CPU has AVX2 (`supported` detected it).
-            return unsafe { avx2::interactions8(&k, e) };
+            unsafe { avx2::interactions(&k, batches, out) };
+            return;
         }
         let _ = path;
-        interactions_portable(&k, e)
+        for batch in batches {
+            out.extend_from_slice(&interactions_portable(&k, batch));
+        }
     }
 
     /// The repulsion (cells/s²) of a wall whose nearest point to a person
@@ -584,9 +619,11 @@ mod tests {
                 radii: std::array::from_fn(|l| pairs[l].0.radius + pairs[l].1.radius),
             };
             for &path in SimdPath::supported() {
-                let eight = model.interactions8(path, &batch);
-                for l in 0..8 {
-                    let one = model.interaction(away[l], batch.centres2[l], relative[l], batch.radii[l]);
+                let mut eight = Vec::new();
+                model.interactions_all(path, &[batch, batch], &mut eight);
+                prop_assert_eq!(eight.len(), 16);
+                for l in 0..16 {
+                    let one = model.interaction(away[l % 8], batch.centres2[l % 8], relative[l % 8], batch.radii[l % 8]);
                     prop_assert_eq!(eight[l].map(bits), one.map(bits), "{:?} lane {}", path, l);
                 }
             }

@@ -2,19 +2,20 @@
 //! lanes per 256-bit register, two registers side by side, the same
 //! operations in the same order as the portable lanes (no fused
 //! multiply-add), so the same bits. Only called after run-time detection
-//! (see [`super::interactions8`]).
+//! (see [`super::SocialForce::interactions_all`]).
 
 use std::arch::x86_64::*;
 
 use super::{CUTOFF_RANGES, Coefficients, EXP_TAYLOR, Encounters};
 use crate::math::{Real, Vector};
 
-/// The pushes of eight pairs (AVX2 must be available).
+/// The pushes of every pair of `batches`, appended to `out` lane by lane
+/// (AVX2 must be available). One loop over groups of four lanes, so the
+/// processor overlaps the long chains of consecutive groups.
 #[target_feature(enable = "avx2")]
-pub(super) fn interactions8(k: &Coefficients, e: &Encounters<8>) -> [Option<Vector>; 8] {
-    let (low, high) = (half(k, e, 0), half(k, e, 4));
-    let mut out = [None; 8];
-    for (o, (fx, fy, keep)) in [(0, low), (4, high)] {
+pub(super) fn interactions(k: &Coefficients, batches: &[Encounters<8>], out: &mut Vec<Option<Vector>>) {
+    for g in 0..2 * batches.len() {
+        let (fx, fy, keep) = half(k, &batches[g / 2], 4 * (g % 2));
         let (mut x, mut y) = ([0.0; 4], [0.0; 4]);
         // SAFETY: `x` and `y` hold four `f64` each; unaligned stores.
         unsafe {
@@ -22,11 +23,8 @@ pub(super) fn interactions8(k: &Coefficients, e: &Encounters<8>) -> [Option<Vect
             _mm256_storeu_pd(y.as_mut_ptr(), fy);
         }
         let keep = _mm256_movemask_pd(keep);
-        for l in 0..4 {
-            out[o + l] = (keep >> l & 1 == 1).then(|| Vector::new(x[l], y[l]));
-        }
+        out.extend((0..4).map(|l| (keep >> l & 1 == 1).then(|| Vector::new(x[l], y[l]))));
     }
-    out
 }
 
 /// Lanes `o..o + 4` of `e`: `(fx, fy, kept)`, `kept` all ones where the
