@@ -19,23 +19,83 @@
 //! as evaluating each person's neighbours one by one.
 
 use super::neighbours::CellList;
-use super::social_force::{Encounters, pair_path};
+use super::social_force::{Encounters, Push, pair_path, select};
 use super::{Body, SocialForce};
 use crate::math::{Real, Vector};
 
 /// Pairs evaluated side by side.
 const LANES: usize = 8;
 
+/// No second body: the [`Target`] of a one-way push.
+const ALONE: u32 = u32::MAX;
+
 /// Where an evaluation's result goes (body indices).
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Target {
-    /// The push of `high` on `low` (the result) and of `low` on `high` (its
-    /// negation), bodies of cell-list ranks `low < high`.
-    Both { low: u32, high: u32 },
-    /// Only the push on body `on` (the other way is out of reach).
-    One { on: u32 },
-    /// The robot's push on body `on`.
-    Robot { on: u32 },
+struct Target {
+    /// The body the result pushes.
+    on: u32,
+    /// The body pushed the opposite way (the other of the pair), or [`ALONE`]
+    /// (the other way is out of reach, or the push is the robot's).
+    also: u32,
+}
+
+/// The pending evaluations of [`SocialForce::interaction`], [`LANES`] per
+/// batch, with where each result goes: the pairs by ascending `(low, high)`
+/// rank, then the robot's pushes. Candidates are written whether or not
+/// they are in reach and only counted if they are, so the listing has no
+/// data-dependent branch; the lanes past `len` hold rejects and are ignored.
+#[derive(Debug, Clone, Default, PartialEq)]
+struct Queue {
+    batches: Vec<Encounters<LANES>>,
+    targets: Vec<[Target; LANES]>,
+    /// Evaluations queued.
+    len: usize,
+}
+
+impl Queue {
+    /// Empties the queue (keeping one batch to write into).
+    fn clear(&mut self) {
+        self.batches.clear();
+        self.targets.clear();
+        self.len = 0;
+        self.grow();
+    }
+
+    fn grow(&mut self) {
+        self.batches.push(Encounters::zeroed());
+        self.targets.push([Target { on: 0, also: ALONE }; LANES]);
+    }
+
+    /// Writes the evaluation of a body feeling another (`away` from the
+    /// other's centre, `centres2` its squared length, `relative` the other's
+    /// velocity minus the body's, `radii` summed) for `target` into the next
+    /// free lane, and queues it if `keep`.
+    #[inline(always)]
+    fn offer(&mut self, away: Vector, centres2: Real, relative: Vector, radii: Real, target: Target, keep: bool) {
+        let (b, l) = (self.len / LANES, self.len % LANES);
+        let batch = &mut self.batches[b];
+        batch.away_x[l] = away.x;
+        batch.away_y[l] = away.y;
+        batch.centres2[l] = centres2;
+        batch.relative_x[l] = relative.x;
+        batch.relative_y[l] = relative.y;
+        batch.radii[l] = radii;
+        self.targets[b][l] = target;
+        self.len += usize::from(keep);
+        if self.len == self.batches.len() * LANES {
+            self.grow();
+        }
+    }
+
+    /// The batches holding queued evaluations.
+    fn batches(&self) -> &[Encounters<LANES>] {
+        &self.batches[..self.len.div_ceil(LANES)]
+    }
+
+    /// The targets of the queued evaluations, in order.
+    fn targets(&self) -> impl Iterator<Item = &Target> {
+        self.targets.iter().flatten().take(self.len)
+    }
 }
 
 /// The pushes between people (and from the robot) of one step; buffers are
@@ -50,42 +110,16 @@ pub(crate) struct PairForces {
     /// with every other addition, so such pushes are left out and one `+0`
     /// is added at the end instead.
     zero_push: Vec<bool>,
-    /// The pending evaluations of [`SocialForce::interaction`], [`LANES`]
-    /// per batch (the last batch's unused lanes are zeros, a cut push).
-    batches: Vec<Encounters<LANES>>,
-    /// Where each pending evaluation's result goes, in batch order: the
-    /// pairs by ascending `(low, high)` rank, then the robot's pushes.
-    targets: Vec<Target>,
-    /// The results of `batches`, lane by lane.
-    pushes: Vec<Option<Vector>>,
+    queue: Queue,
+    /// The results of the queue's batches, lane by lane.
+    pushes: Vec<Push>,
 }
 
-/// Queues the evaluation of `me` feeling `other` (in reach) for `target`,
-/// with `away = me − other` and `centres2` its squared length, in the next
-/// free lane.
-#[inline]
-fn push_job(
-    batches: &mut Vec<Encounters<LANES>>,
-    targets: &mut Vec<Target>,
-    away: Vector,
-    centres2: Real,
-    me: &Body,
-    other: &Body,
-    target: Target,
-) {
-    let lane = targets.len() % LANES;
-    if lane == 0 {
-        batches.push(Encounters::zeroed());
-    }
-    let Some(batch) = batches.last_mut() else { unreachable!("a batch was pushed for lane 0") };
-    let relative = other.velocity - me.velocity;
-    batch.away_x[lane] = away.x;
-    batch.away_y[lane] = away.y;
-    batch.centres2[lane] = centres2;
-    batch.relative_x[lane] = relative.x;
-    batch.relative_y[lane] = relative.y;
-    batch.radii[lane] = me.radius + other.radius;
-    targets.push(target);
+/// `if condition { yes } else { no }` for two vectors already computed,
+/// without a branch.
+#[inline(always)]
+fn pick(condition: bool, yes: Vector, no: Vector) -> Vector {
+    Vector::new(select(condition, yes.x, no.x), select(condition, yes.y, no.y))
 }
 
 impl PairForces {
@@ -111,14 +145,12 @@ impl PairForces {
         self.cells.rebuild(reach, n, |i| bodies[i].position);
         self.sorted.clear();
         self.sorted.extend((0..n).map(|r| bodies[self.cells.body(r)]));
-        self.batches.clear();
-        self.targets.clear();
+        self.queue.clear();
         self.zero_push.clear();
         self.zero_push.resize(n, false);
         let reach_test = model.reach_test();
         for i in 0..n {
-            let (sorted, cells, zero_push) = (&self.sorted, &self.cells, &mut self.zero_push);
-            let (batches, targets) = (&mut self.batches, &mut self.targets);
+            let (sorted, cells, zero_push, queue) = (&self.sorted, &self.cells, &mut self.zero_push, &mut self.queue);
             let low = &sorted[i];
             let low_body = cells.body(i) as u32;
             let mut low_zero = false;
@@ -132,55 +164,48 @@ impl PairForces {
                 low_zero |= !down;
                 zero_push[j] |= !up;
                 let high_body = cells.body(j) as u32;
-                match (down, up) {
-                    (true, true) => {
-                        let target = Target::Both { low: low_body, high: high_body };
-                        push_job(batches, targets, away, centres2, low, high, target);
-                    }
-                    (true, false) => {
-                        push_job(batches, targets, away, centres2, low, high, Target::One { on: low_body })
-                    }
-                    // Recomputed rather than negated: equal coordinates give +0 both ways.
-                    (false, true) => {
-                        let target = Target::One { on: high_body };
-                        push_job(batches, targets, high.position - low.position, centres2, high, low, target);
-                    }
-                    (false, false) => {}
-                }
+                // `low` feeling `high` if in reach that way, else `high`
+                // feeling `low`, recomputed rather than negated (equal
+                // coordinates give +0 both ways).
+                let away = pick(down, away, high.position - low.position);
+                let relative = pick(down, high.velocity - low.velocity, low.velocity - high.velocity);
+                let target = Target {
+                    on: if down { low_body } else { high_body },
+                    also: if down & up { high_body } else { ALONE },
+                };
+                queue.offer(away, centres2, relative, low.radius + high.radius, target, down | up);
             });
             zero_push[i] |= low_zero;
         }
         if let Some(robot) = robot {
-            for r in 0..n {
+            for (r, me) in self.sorted.iter().enumerate() {
                 let i = self.cells.body(r);
                 if feels_robot(i) {
-                    let me = &self.sorted[r];
                     let away = me.position - robot.position;
                     let centres2 = away.norm_squared();
-                    if reach_test.passes(centres2, me.radius, robot.radius) {
-                        let target = Target::Robot { on: i as u32 };
-                        push_job(&mut self.batches, &mut self.targets, away, centres2, me, &robot, target);
-                    } else {
-                        self.zero_push[r] = true;
-                    }
+                    let keep = reach_test.passes(centres2, me.radius, robot.radius);
+                    let target = Target { on: i as u32, also: ALONE };
+                    let relative = robot.velocity - me.velocity;
+                    self.queue.offer(away, centres2, relative, me.radius + robot.radius, target, keep);
+                    self.zero_push[r] |= !keep;
                 }
             }
         }
         self.pushes.clear();
-        model.interactions_all(pair_path(), &self.batches, &mut self.pushes);
-        for (&target, &f) in self.targets.iter().zip(&self.pushes) {
-            match target {
-                Target::Both { low, high } => {
-                    let (low, high) = (low as usize, high as usize);
-                    let (on_low, on_high) = match f {
-                        Some(f) if f.x != 0.0 && f.y != 0.0 => (f, -f),
-                        Some(f) => (f, model.person_repulsion(&bodies[high], &bodies[low])),
-                        None => (Vector::zeros(), Vector::zeros()),
-                    };
-                    forces[low] += on_low;
-                    forces[high] += on_high;
-                }
-                Target::One { on } | Target::Robot { on } => forces[on as usize] += f.unwrap_or_else(Vector::zeros),
+        model.interactions_all(pair_path(), self.queue.batches(), &mut self.pushes);
+        for (target, push) in self.queue.targets().zip(&self.pushes) {
+            let (on, f) = (target.on as usize, push.force);
+            forces[on] += f;
+            if target.also != ALONE {
+                let also = target.also as usize;
+                // A push with a zero component is evaluated the other way
+                // (the sign of a zero may differ); a cut push is +0 both ways.
+                let nonzero = (f.x != 0.0) & (f.y != 0.0);
+                forces[also] += if push.kept & !nonzero {
+                    model.person_repulsion(&bodies[also], &bodies[on])
+                } else {
+                    pick(nonzero, -f, Vector::zeros())
+                };
             }
         }
         for (r, &zero) in self.zero_push.iter().enumerate() {

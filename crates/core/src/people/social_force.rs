@@ -127,6 +127,15 @@ impl<const L: usize> Encounters<L> {
     }
 }
 
+/// A pair's push from [`SocialForce::interactions_all`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Push {
+    /// The push (cells/s²), `+0` where it is cut.
+    pub(crate) force: Vector,
+    /// Whether the push is not cut ([`SocialForce::interaction`] is `Some`).
+    pub(crate) kept: bool,
+}
+
 /// The constants of [`SocialForce::in_reach`] (see [`SocialForce::reach_test`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct ReachTest {
@@ -294,7 +303,7 @@ impl SocialForce {
     /// [`SocialForce::interactions`] of every pair of `batches`, appended to
     /// `out` lane by lane, on `path`: the AVX2 kernel when `path` asks for it
     /// and the CPU has it, else the portable lanes; the same bits either way.
-    pub(crate) fn interactions_all(&self, path: SimdPath, batches: &[Encounters<8>], out: &mut Vec<Option<Vector>>) {
+    pub(crate) fn interactions_all(&self, path: SimdPath, batches: &[Encounters<8>], out: &mut Vec<Push>) {
         let k = self.coefficients();
         #[cfg(target_arch = "x86_64")]
         if path == SimdPath::Avx2 && SimdPath::supported().contains(&SimdPath::Avx2) {
@@ -304,7 +313,10 @@ impl SocialForce {
         }
         let _ = path;
         for batch in batches {
-            out.extend_from_slice(&interactions_portable(&k, batch));
+            out.extend(
+                interactions_portable(&k, batch)
+                    .map(|f| Push { force: f.unwrap_or_else(Vector::zeros), kept: f.is_some() }),
+            );
         }
     }
 
@@ -423,7 +435,7 @@ pub fn fast_exp(x: Real) -> Real {
 /// select rather than a branch, so data-dependent conditions (the signs of
 /// an angle, the cut of a pair) cost no misprediction.
 #[inline(always)]
-fn select(condition: bool, yes: Real, no: Real) -> Real {
+pub(crate) fn select(condition: bool, yes: Real, no: Real) -> Real {
     // A mask of all ones or all zeros picks the bits of one side.
     let mask = u64::from(condition).wrapping_neg();
     Real::from_bits((yes.to_bits() & mask) | (no.to_bits() & !mask))
@@ -622,9 +634,10 @@ mod tests {
                 let mut eight = Vec::new();
                 model.interactions_all(path, &[batch, batch], &mut eight);
                 prop_assert_eq!(eight.len(), 16);
-                for l in 0..16 {
+                for (l, push) in eight.iter().enumerate() {
                     let one = model.interaction(away[l % 8], batch.centres2[l % 8], relative[l % 8], batch.radii[l % 8]);
-                    prop_assert_eq!(eight[l].map(bits), one.map(bits), "{:?} lane {}", path, l);
+                    prop_assert_eq!(push.kept, one.is_some(), "{:?} lane {}", path, l);
+                    prop_assert_eq!(bits(push.force), bits(one.unwrap_or_else(Vector::zeros)), "{:?} lane {}", path, l);
                 }
             }
         }

@@ -6,24 +6,24 @@
 
 use std::arch::x86_64::*;
 
-use super::{CUTOFF_RANGES, Coefficients, EXP_TAYLOR, Encounters};
+use super::{CUTOFF_RANGES, Coefficients, EXP_TAYLOR, Encounters, Push};
 use crate::math::{Real, Vector};
 
 /// The pushes of every pair of `batches`, appended to `out` lane by lane
-/// (AVX2 must be available). One loop over groups of four lanes, so the
+/// (`+0` where cut; AVX2 must be available). One loop over groups of four lanes, so the
 /// processor overlaps the long chains of consecutive groups.
 #[target_feature(enable = "avx2")]
-pub(super) fn interactions(k: &Coefficients, batches: &[Encounters<8>], out: &mut Vec<Option<Vector>>) {
+pub(super) fn interactions(k: &Coefficients, batches: &[Encounters<8>], out: &mut Vec<Push>) {
     for g in 0..2 * batches.len() {
         let (fx, fy, keep) = half(k, &batches[g / 2], 4 * (g % 2));
         let (mut x, mut y) = ([0.0; 4], [0.0; 4]);
         // SAFETY: `x` and `y` hold four `f64` each; unaligned stores.
         unsafe {
-            _mm256_storeu_pd(x.as_mut_ptr(), fx);
-            _mm256_storeu_pd(y.as_mut_ptr(), fy);
+            _mm256_storeu_pd(x.as_mut_ptr(), _mm256_and_pd(fx, keep));
+            _mm256_storeu_pd(y.as_mut_ptr(), _mm256_and_pd(fy, keep));
         }
         let keep = _mm256_movemask_pd(keep);
-        out.extend((0..4).map(|l| (keep >> l & 1 == 1).then(|| Vector::new(x[l], y[l]))));
+        out.extend((0..4).map(|l| Push { force: Vector::new(x[l], y[l]), kept: keep >> l & 1 == 1 }));
     }
 }
 
