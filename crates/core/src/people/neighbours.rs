@@ -5,9 +5,11 @@
 //! in the person's cell or one of its 8 neighbours. The list sorts the
 //! bodies by cell key once per step (a few dozen keys); a body's place in
 //! that order is its rank. Each body's later neighbours (higher ranks) are
-//! the rest of its own row of cells and the next row, found with one binary
-//! search, so every neighbouring pair is visited once; no per-map buffer, so
+//! the rest of its own row of cells and the next row, found with binary
+//! searches, so every neighbouring pair is visited once; no per-map buffer, so
 //! the cost does not depend on the map's size.
+
+use std::ops::Range;
 
 use crate::math::{Point, Real};
 
@@ -70,32 +72,22 @@ impl CellList {
         self.keys[rank].1 as usize
     }
 
-    /// Calls `visit` with every rank above `rank` whose body lies in the
-    /// 3 × 3 cells around the body of `rank`, ascending: the rest of its own
-    /// row of cells, then the next row (one binary search). Over all ranks
-    /// this visits each pair of neighbouring bodies once.
+    /// Every rank above `rank` whose body lies in the 3 × 3 cells around the
+    /// body of `rank`, ascending: the rest of its own row of cells, then the
+    /// next row (one binary search each). Over all ranks this lists each pair
+    /// of neighbouring bodies once.
     #[inline]
-    pub(crate) fn later(&self, rank: usize, mut visit: impl FnMut(usize)) {
+    pub(crate) fn later(&self, rank: usize) -> std::iter::Chain<Range<usize>, Range<usize>> {
         let k = self.keys[rank].0;
         let (c, r) = (k as u32, (k >> 32) as u32);
         let (c0, c1) = (c.saturating_sub(1), c.saturating_add(1));
-        let mut next = rank + 1;
-        let hi = key(c1, r);
-        while next < self.keys.len() && self.keys[next].0 <= hi {
-            visit(next);
-            next += 1;
-        }
+        let own = rank + 1 + self.keys[rank + 1..].partition_point(|&(k, _)| k <= key(c1, r));
         if r == u32::MAX {
-            return;
+            return (rank + 1..own).chain(own..own);
         }
-        let (lo, hi) = (key(c0, r + 1), key(c1, r + 1));
-        let start = next + self.keys[next..].partition_point(|&(k, _)| k < lo);
-        for (j, &(k, _)) in self.keys.iter().enumerate().skip(start) {
-            if k > hi {
-                break;
-            }
-            visit(j);
-        }
+        let start = own + self.keys[own..].partition_point(|&(k, _)| k < key(c0, r + 1));
+        let end = start + self.keys[start..].partition_point(|&(k, _)| k <= key(c1, r + 1));
+        (rank + 1..own).chain(start..end)
     }
 }
 
@@ -125,12 +117,12 @@ mod tests {
             let mut found = Vec::new();
             for rank in 0..points.len() {
                 let mut previous = rank;
-                list.later(rank, |j| {
+                for j in list.later(rank) {
                     assert!(j > previous, "rank {j} after {previous}");
                     previous = j;
                     let (a, b) = (list.body(rank), list.body(j));
                     found.push((a.min(b), a.max(b)));
-                });
+                }
             }
             let mut sorted = found.clone();
             sorted.sort_unstable();

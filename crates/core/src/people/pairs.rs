@@ -10,12 +10,15 @@
 //! the order of the two people, so a pair of unequal radii that passes it
 //! only one way is evaluated only that way.
 //!
-//! The evaluations are gathered first and run eight at a time, lane by lane
-//! without branches ([`SocialForce::interactions`]), so the processor
-//! overlaps their long arithmetic chains (square roots, divisions, two
-//! exponentials); eight measured faster than four and sixteen. Each person's pushes are then
-//! summed in ascending rank of the cell list, the order in which a search of
-//! the 3 × 3 cells around the person visits them: the same sums, bit for bit,
+//! The evaluations are gathered first, without data-dependent branches
+//! (every neighbour is written to the next lane and counted only if in
+//! reach), and run eight at a time ([`SocialForce::interactions_all`]:
+//! AVX2 when the CPU has it, else portable lanes, the same bits), so the
+//! processor overlaps their long arithmetic chains (square roots,
+//! divisions, two exponentials). The pairs come in ascending `(low, high)`
+//! rank of the cell list, so adding their pushes in that order gives each
+//! person its pushes in ascending rank, the order in which a search of the
+//! 3 × 3 cells around the person visits them: the same sums, bit for bit,
 //! as evaluating each person's neighbours one by one.
 
 use super::neighbours::CellList;
@@ -154,7 +157,7 @@ impl PairForces {
             let low = &sorted[i];
             let low_body = cells.body(i) as u32;
             let mut low_zero = false;
-            cells.later(i, |j| {
+            for j in cells.later(i) {
                 let high = &sorted[j];
                 let away = low.position - high.position;
                 let centres2 = away.norm_squared();
@@ -164,17 +167,24 @@ impl PairForces {
                 low_zero |= !down;
                 zero_push[j] |= !up;
                 let high_body = cells.body(j) as u32;
-                // `low` feeling `high` if in reach that way, else `high`
-                // feeling `low`, recomputed rather than negated (equal
-                // coordinates give +0 both ways).
-                let away = pick(down, away, high.position - low.position);
-                let relative = pick(down, high.velocity - low.velocity, low.velocity - high.velocity);
-                let target = Target {
-                    on: if down { low_body } else { high_body },
-                    also: if down & up { high_body } else { ALONE },
-                };
-                queue.offer(away, centres2, relative, low.radius + high.radius, target, down | up);
-            });
+                let radii = low.radius + high.radius;
+                let target = Target { on: low_body, also: if up { high_body } else { ALONE } };
+                queue.offer(away, centres2, high.velocity - low.velocity, radii, target, down);
+                if !down & up {
+                    // Only `high` feels `low` (unequal radii; rare): over the
+                    // same lane, recomputed rather than negated (equal
+                    // coordinates give +0 both ways).
+                    let target = Target { on: high_body, also: ALONE };
+                    queue.offer(
+                        high.position - low.position,
+                        centres2,
+                        low.velocity - high.velocity,
+                        radii,
+                        target,
+                        true,
+                    );
+                }
+            }
             zero_push[i] |= low_zero;
         }
         if let Some(robot) = robot {

@@ -151,7 +151,8 @@ impl ReachTest {
     #[inline]
     pub(crate) fn passes(&self, centres2: Real, me: Real, other: Real) -> bool {
         let reach = self.cutoff + me + other;
-        !(centres2 > reach * reach || centres2 < self.coincide2)
+        // `|` rather than `||`: no branch on data that flips pair to pair.
+        !((centres2 > reach * reach) | (centres2 < self.coincide2))
     }
 }
 
