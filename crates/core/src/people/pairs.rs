@@ -268,6 +268,37 @@ mod tests {
         })
     }
 
+    #[test]
+    fn a_pair_in_reach_one_way_only_matches_the_one_by_one_search() {
+        let model = SocialForce::new(0.05);
+        let (reach, test) = (model.person_cutoff + 12.0, model.reach_test());
+        let far = Body { position: Point::new(900.0, 900.0), velocity: Vector::zeros(), radius: 5.0 };
+        // Radii whose sums with the cutoff round differently in the two
+        // orders, at a distance between the two reaches.
+        let mut found = 0;
+        for i in 1..400 {
+            let (a, b) = (i as Real * 0.0137, 6.0 - i as Real * 0.0091);
+            let low = Body { position: Point::new(10.0, 10.0), velocity: Vector::new(15.0, 2.0), radius: a };
+            let x = (model.person_cutoff + a + b).max(model.person_cutoff + b + a);
+            let high = Body { position: Point::new(10.0 + x, 10.0), velocity: Vector::new(-15.0, 0.0), radius: b };
+            let centres2 = (low.position - high.position).norm_squared();
+            if test.passes(centres2, a, b) == test.passes(centres2, b, a) {
+                continue;
+            }
+            found += 1;
+            for bodies in [[low, high], [high, low]] {
+                let mut forces = vec![Vector::zeros(); 2];
+                PairForces::default().add_pushes(&model, reach, &bodies, Some(far), |i| i % 3 != 0, &mut forces);
+                for (i, fast) in forces.iter().enumerate() {
+                    let plain = one_by_one(&model, reach, &bodies, &far, i, Vector::zeros());
+                    assert_eq!((fast.x.to_bits(), fast.y.to_bits()), (plain.x.to_bits(), plain.y.to_bits()));
+                }
+                assert!(forces.iter().any(|f| *f != Vector::zeros()), "one of them is pushed");
+            }
+        }
+        assert!(found > 0, "no pair in reach one way only");
+    }
+
     proptest! {
         #[test]
         fn sums_match_the_one_by_one_search_bit_for_bit(

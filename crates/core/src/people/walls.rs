@@ -32,6 +32,9 @@ pub struct WallField {
     height: usize,
     /// Per cell (row-major), the index of the nearest blocked cell or [`NONE`].
     site: Vec<u32>,
+    /// Per cell (row-major), whether it or one of its 8 neighbours stores a
+    /// blocked cell: elsewhere a query finds nothing with one look-up.
+    near: Vec<bool>,
 }
 
 impl WallField {
@@ -75,7 +78,17 @@ impl WallField {
                 }
             }
         }
-        Self { width: w, height: h, site }
+        let mut near = vec![false; w * h];
+        for r in 0..h {
+            for c in 0..w {
+                if site[r * w + c] != NONE {
+                    for nr in r.saturating_sub(1)..(r + 2).min(h) {
+                        near[nr * w + c.saturating_sub(1)..nr * w + (c + 2).min(w)].fill(true);
+                    }
+                }
+            }
+        }
+        Self { width: w, height: h, site, near }
     }
 
     /// The nearest point of a blocked square to `p` (cells), or `None` when
@@ -85,7 +98,7 @@ impl WallField {
             return None;
         }
         let (c, r) = (p.x as usize, p.y as usize);
-        if c >= self.width || r >= self.height {
+        if c >= self.width || r >= self.height || !self.near[r * self.width + c] {
             return None;
         }
         let mut best: Option<(Real, Point)> = None;
