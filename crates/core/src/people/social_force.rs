@@ -29,10 +29,12 @@
 use std::sync::LazyLock;
 
 use crate::math::{Point, Real, Vector};
-use crate::sensor::jump_simd::{SimdPath, portable_forced};
+use crate::sensor::jump_simd::portable_forced;
 
 #[cfg(target_arch = "x86_64")]
 mod avx2;
+#[cfg(target_arch = "x86_64")]
+mod avx512;
 
 /// Parameters of the social force model: cells and seconds unless named.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -302,15 +304,23 @@ impl SocialForce {
     }
 
     /// [`SocialForce::interactions`] of every pair of `batches`, appended to
-    /// `out` lane by lane, on `path`: the AVX2 kernel when `path` asks for it
-    /// and the CPU has it, else the portable lanes; the same bits either way.
-    pub(crate) fn interactions_all(&self, path: SimdPath, batches: &[Encounters<8>], out: &mut Vec<Push>) {
+    /// `out` lane by lane, on `path`: its kernel if the CPU runs it, else
+    /// the portable lanes; the same bits on every path.
+    pub(crate) fn interactions_all(&self, path: PairPath, batches: &[Encounters<8>], out: &mut Vec<Push>) {
         let k = self.coefficients();
         #[cfg(target_arch = "x86_64")]
-        if path == SimdPath::Avx2 && SimdPath::supported().contains(&SimdPath::Avx2) {
-            // SAFETY: the CPU has AVX2 (`supported` detected it).
-            unsafe { avx2::interactions(&k, batches, out) };
-            return;
+        match path {
+            PairPath::Avx512 if avx512_available() => {
+                // SAFETY: the CPU has AVX-512 F and DQ (detected).
+                unsafe { avx512::interactions(&k, batches, out) };
+                return;
+            }
+            PairPath::Avx2 if avx2_available() => {
+                // SAFETY: the CPU has AVX2 (detected).
+                unsafe { avx2::interactions(&k, batches, out) };
+                return;
+            }
+            _ => {}
         }
         let _ = path;
         for batch in batches {
@@ -350,18 +360,58 @@ impl SocialForce {
     }
 }
 
-/// The path [`SocialForce::interactions8`] takes in this process's step:
-/// AVX2 when the CPU has it and `INDOORSIM_FORCE_PORTABLE` is not `1`
-/// (as the sensor's [`crate::sensor::jump_simd::jump_path`]), else portable.
-/// Decided on the first call.
-pub(crate) fn pair_path() -> SimdPath {
-    static PATH: LazyLock<SimdPath> = LazyLock::new(|| {
-        if SimdPath::supported().contains(&SimdPath::Avx2) && !portable_forced() {
-            SimdPath::Avx2
-        } else {
-            SimdPath::Portable
+/// The instruction set the pair batches run on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum PairPath {
+    /// 512-bit AVX-512 F and DQ, one register per batch (x86-64, detected at run time).
+    Avx512,
+    /// 256-bit AVX2, two registers per batch (x86-64, detected at run time).
+    Avx2,
+    /// Portable code for the build's baseline target (SSE2 on x86-64).
+    Portable,
+}
+
+impl PairPath {
+    /// The paths this CPU can run, fastest first (tests of "every path"
+    /// iterate over these).
+    pub(crate) fn supported() -> Vec<PairPath> {
+        let mut paths = Vec::new();
+        if avx512_available() {
+            paths.push(PairPath::Avx512);
         }
-    });
+        if avx2_available() {
+            paths.push(PairPath::Avx2);
+        }
+        paths.push(PairPath::Portable);
+        paths
+    }
+}
+
+/// Whether this CPU runs AVX-512 F and DQ (the standard library caches the detection).
+fn avx512_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") && std::arch::is_x86_feature_detected!("avx512dq") {
+        return true;
+    }
+    false
+}
+
+/// Whether this CPU runs AVX2.
+fn avx2_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        return true;
+    }
+    false
+}
+
+/// The path of [`SocialForce::interactions_all`] in this process's steps:
+/// the fastest the CPU runs, or portable when `INDOORSIM_FORCE_PORTABLE` is
+/// `1` (as for the sensor, [`crate::sensor::jump_simd::jump_path`]).
+/// Decided on the first call.
+pub(crate) fn pair_path() -> PairPath {
+    static PATH: LazyLock<PairPath> =
+        LazyLock::new(|| if portable_forced() { PairPath::Portable } else { PairPath::supported()[0] });
     *PATH
 }
 
@@ -631,7 +681,7 @@ mod tests {
                 relative_y: std::array::from_fn(|l| relative[l].y),
                 radii: std::array::from_fn(|l| pairs[l].0.radius + pairs[l].1.radius),
             };
-            for &path in SimdPath::supported() {
+            for path in PairPath::supported() {
                 let mut eight = Vec::new();
                 model.interactions_all(path, &[batch, batch], &mut eight);
                 prop_assert_eq!(eight.len(), 16);
@@ -654,9 +704,9 @@ mod tests {
     #[test]
     fn the_pair_path_follows_the_cpu_and_the_environment() {
         let path = pair_path();
-        let avx2 = SimdPath::supported().contains(&SimdPath::Avx2);
-        eprintln!("pair interactions run on {path:?}");
-        assert_eq!(path == SimdPath::Avx2, avx2 && !portable_forced());
+        eprintln!("pair interactions run on {path:?} (this CPU: {:?})", PairPath::supported());
+        let fastest = PairPath::supported()[0];
+        assert_eq!(path, if portable_forced() { PairPath::Portable } else { fastest });
     }
 
     #[test]
