@@ -13,9 +13,9 @@
 //! The evaluations are gathered first, without data-dependent branches
 //! (every neighbour is written to the next lane and counted only if in
 //! reach), and run eight at a time ([`SocialForce::interactions_all`]:
-//! AVX2 when the CPU has it, else portable lanes, the same bits), so the
-//! processor overlaps their long arithmetic chains (square roots,
-//! divisions, two exponentials). The pairs come in ascending `(low, high)`
+//! AVX-512 or AVX2 when the CPU has it, else portable lanes, the same
+//! bits), so the processor overlaps their long arithmetic chains (square
+//! roots, divisions, two exponentials). The pairs come in ascending `(low, high)`
 //! rank of the cell list, so adding their pushes in that order gives each
 //! person its pushes in ascending rank, the order in which a search of the
 //! 3 × 3 cells around the person visits them: the same sums, bit for bit,
