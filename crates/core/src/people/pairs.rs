@@ -10,58 +10,95 @@
 //! the order of the two people, so a pair of unequal radii that passes it
 //! only one way is evaluated only that way.
 //!
-//! The evaluations are gathered first and run eight at a time, lane by lane
-//! without branches ([`SocialForce::interactions`]), so the processor
-//! overlaps their long arithmetic chains (square roots, divisions, two
-//! exponentials); eight measured faster than four and sixteen. Each person's pushes are then
-//! summed in ascending rank of the cell list, the order in which a search of
-//! the 3 × 3 cells around the person visits them: the same sums, bit for bit,
+//! The evaluations are gathered first, without data-dependent branches
+//! (every neighbour is written to the next lane and counted only if in
+//! reach), and run eight at a time ([`SocialForce::interactions_all`]:
+//! AVX-512 or AVX2 when the CPU has it, else portable lanes, the same
+//! bits), so the processor overlaps their long arithmetic chains (square
+//! roots, divisions, two exponentials). The pairs come in ascending `(low, high)`
+//! rank of the cell list, so adding their pushes in that order gives each
+//! person its pushes in ascending rank, the order in which a search of the
+//! 3 × 3 cells around the person visits them: the same sums, bit for bit,
 //! as evaluating each person's neighbours one by one.
 
 use super::neighbours::CellList;
-use super::social_force::Encounters;
+use super::social_force::{Encounters, Push, pair_path, select};
 use super::{Body, SocialForce};
 use crate::math::{Real, Vector};
 
 /// Pairs evaluated side by side.
 const LANES: usize = 8;
 
-/// Two neighbouring people (cell-list ranks `low < high`) and their pushes.
+/// No second body: the [`Target`] of a one-way push.
+const ALONE: u32 = u32::MAX;
+
+/// Where an evaluation's result goes (body indices).
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Pair {
-    low: u32,
-    high: u32,
-    /// Push of `high` on `low`, cells/s².
-    on_low: Vector,
-    /// Push of `low` on `high`, cells/s².
-    on_high: Vector,
+struct Target {
+    /// The body the result pushes.
+    on: u32,
+    /// The body pushed the opposite way (the other of the pair), or [`ALONE`]
+    /// (the other way is out of reach, or the push is the robot's).
+    also: u32,
 }
 
-/// Where an evaluation's result goes.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Target {
-    /// Both pushes of pair `p`: the result is `on_low`, its negation `on_high`.
-    Both(u32),
-    /// Only `on_low` of pair `p` (the other way is out of reach).
-    Low(u32),
-    /// Only `on_high` of pair `p`.
-    High(u32),
-    /// The robot's push on person `i` (body index).
-    Robot(u32),
+/// The pending evaluations of [`SocialForce::interaction`], [`LANES`] per
+/// batch, with where each result goes: the pairs by ascending `(low, high)`
+/// rank, then the robot's pushes. Candidates are written whether or not
+/// they are in reach and only counted if they are, so the listing has no
+/// data-dependent branch; the lanes past `len` hold rejects and are ignored.
+#[derive(Debug, Clone, Default, PartialEq)]
+struct Queue {
+    batches: Vec<Encounters<LANES>>,
+    targets: Vec<[Target; LANES]>,
+    /// Evaluations queued.
+    len: usize,
 }
 
-/// One pending evaluation of [`SocialForce::interaction`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Job {
-    /// From the other's centre to mine, cells.
-    away: Vector,
-    /// `away`'s squared length, cells².
-    centres2: Real,
-    /// The other's velocity minus mine, cells/s.
-    relative: Vector,
-    /// Sum of the radii, cells.
-    radii: Real,
-    target: Target,
+impl Queue {
+    /// Empties the queue (keeping one batch to write into).
+    fn clear(&mut self) {
+        self.batches.clear();
+        self.targets.clear();
+        self.len = 0;
+        self.grow();
+    }
+
+    fn grow(&mut self) {
+        self.batches.push(Encounters::zeroed());
+        self.targets.push([Target { on: 0, also: ALONE }; LANES]);
+    }
+
+    /// Writes the evaluation of a body feeling another (`away` from the
+    /// other's centre, `centres2` its squared length, `relative` the other's
+    /// velocity minus the body's, `radii` summed) for `target` into the next
+    /// free lane, and queues it if `keep`.
+    #[inline(always)]
+    fn offer(&mut self, away: Vector, centres2: Real, relative: Vector, radii: Real, target: Target, keep: bool) {
+        let (b, l) = (self.len / LANES, self.len % LANES);
+        let batch = &mut self.batches[b];
+        batch.away_x[l] = away.x;
+        batch.away_y[l] = away.y;
+        batch.centres2[l] = centres2;
+        batch.relative_x[l] = relative.x;
+        batch.relative_y[l] = relative.y;
+        batch.radii[l] = radii;
+        self.targets[b][l] = target;
+        self.len += usize::from(keep);
+        if self.len == self.batches.len() * LANES {
+            self.grow();
+        }
+    }
+
+    /// The batches holding queued evaluations.
+    fn batches(&self) -> &[Encounters<LANES>] {
+        &self.batches[..self.len.div_ceil(LANES)]
+    }
+
+    /// The targets of the queued evaluations, in order.
+    fn targets(&self) -> impl Iterator<Item = &Target> {
+        self.targets.iter().flatten().take(self.len)
+    }
 }
 
 /// The pushes between people (and from the robot) of one step; buffers are
@@ -71,183 +108,121 @@ pub(crate) struct PairForces {
     cells: CellList,
     /// The bodies in rank order.
     sorted: Vec<Body>,
-    /// Rank of each body.
-    rank: Vec<u32>,
-    /// Every pair in neighbouring cells and in reach at least one way,
-    /// sorted by `(low, high)`.
-    pairs: Vec<Pair>,
-    /// Per rank, where its pairs as `low` start in `pairs` (one more entry
-    /// than ranks).
-    upper: Vec<u32>,
-    /// Per rank, where its pairs as `high` start in `lower` (one more entry
-    /// than ranks).
-    lower_start: Vec<u32>,
-    /// Pair indices grouped by `high`, each group in ascending `low`.
-    lower: Vec<u32>,
-    /// Scratch of [`PairForces::index_lower`]: the next free slot per rank.
-    fill: Vec<u32>,
-    /// Per rank, whether a neighbour out of reach pushes it by `+0`. Adding
-    /// `+0` only turns a `−0` sum into `+0` and commutes with every other
-    /// addition, so such pairs are left out and one `+0` is added instead.
+    /// Per rank, whether a neighbour (or the robot) out of reach pushes it
+    /// by `+0`. Adding `+0` only turns a `−0` sum into `+0` and commutes
+    /// with every other addition, so such pushes are left out and one `+0`
+    /// is added at the end instead.
     zero_push: Vec<bool>,
-    /// Per body, the robot's push, if the body reacts to a robot.
-    robot: Vec<Option<Vector>>,
-    jobs: Vec<Job>,
-    results: Vec<Option<Vector>>,
+    queue: Queue,
+    /// The results of the queue's batches, lane by lane.
+    pushes: Vec<Push>,
 }
 
-impl Job {
-    /// The evaluation of `me` feeling `other` (in reach) for `target`, with
-    /// `away = me − other` and `centres2` its squared length.
-    fn new(away: Vector, centres2: Real, me: &Body, other: &Body, target: Target) -> Self {
-        Job { away, centres2, relative: other.velocity - me.velocity, radii: me.radius + other.radius, target }
-    }
+/// `if condition { yes } else { no }` for two vectors already computed,
+/// without a branch.
+#[inline(always)]
+fn pick(condition: bool, yes: Vector, no: Vector) -> Vector {
+    Vector::new(select(condition, yes.x, no.x), select(condition, yes.y, no.y))
 }
 
 impl PairForces {
-    /// Evaluates every push among `bodies` (people culled by cells of side
-    /// `reach`, see [`super::People::reach`]) and of `robot` on every body
-    /// `i` for which `feels_robot(i)`.
-    pub(crate) fn evaluate(
+    /// Adds to `forces[i]` the pushes on body `i` of the other `bodies`
+    /// (people culled by cells of side `reach`, see [`super::People::reach`])
+    /// and then of `robot` if `feels_robot(i)`: the sums, bit for bit, of a
+    /// one-by-one search of the 3 × 3 cells around each body in cell order.
+    ///
+    /// The pairs are listed in ascending `(low, high)` rank, so streaming
+    /// their pushes in that order gives each body first its pushes as
+    /// `high` (ascending `low`), then as `low` (ascending `high`): ascending
+    /// rank, the order of the search.
+    pub(crate) fn add_pushes(
         &mut self,
         model: &SocialForce,
         reach: Real,
         bodies: &[Body],
         robot: Option<Body>,
         feels_robot: impl Fn(usize) -> bool,
+        forces: &mut [Vector],
     ) {
         let n = bodies.len();
-        self.cells.rebuild(reach, bodies.iter().map(|b| b.position));
+        self.cells.rebuild(reach, n, |i| bodies[i].position);
         self.sorted.clear();
-        self.rank.clear();
-        self.rank.resize(n, 0);
-        for i in 0..n {
-            self.sorted.push(bodies[self.cells.body(i)]);
-            self.rank[self.cells.body(i)] = i as u32;
-        }
-        self.pairs.clear();
-        self.upper.clear();
-        self.jobs.clear();
+        self.sorted.extend((0..n).map(|r| bodies[self.cells.body(r)]));
+        self.queue.clear();
         self.zero_push.clear();
         self.zero_push.resize(n, false);
+        let reach_test = model.reach_test();
         for i in 0..n {
-            self.upper.push(self.pairs.len() as u32);
-            let (sorted, pairs, jobs, zero_push) = (&self.sorted, &mut self.pairs, &mut self.jobs, &mut self.zero_push);
+            let (sorted, cells, zero_push, queue) = (&self.sorted, &self.cells, &mut self.zero_push, &mut self.queue);
             let low = &sorted[i];
+            let low_body = cells.body(i) as u32;
             let mut low_zero = false;
-            self.cells.later(i, |j| {
+            for j in cells.later(i) {
                 let high = &sorted[j];
                 let away = low.position - high.position;
                 let centres2 = away.norm_squared();
-                let down = model.in_reach(centres2, low.radius, high.radius);
+                let down = reach_test.passes(centres2, low.radius, high.radius);
                 let up =
-                    if low.radius == high.radius { down } else { model.in_reach(centres2, high.radius, low.radius) };
+                    if low.radius == high.radius { down } else { reach_test.passes(centres2, high.radius, low.radius) };
                 low_zero |= !down;
                 zero_push[j] |= !up;
-                if !(down || up) {
-                    return;
+                let high_body = cells.body(j) as u32;
+                let radii = low.radius + high.radius;
+                let target = Target { on: low_body, also: if up { high_body } else { ALONE } };
+                queue.offer(away, centres2, high.velocity - low.velocity, radii, target, down);
+                if !down & up {
+                    // Only `high` feels `low` (unequal radii; rare): over the
+                    // same lane, recomputed rather than negated (equal
+                    // coordinates give +0 both ways).
+                    let target = Target { on: high_body, also: ALONE };
+                    queue.offer(
+                        high.position - low.position,
+                        centres2,
+                        low.velocity - high.velocity,
+                        radii,
+                        target,
+                        true,
+                    );
                 }
-                let p = pairs.len() as u32;
-                let job = match (down, up) {
-                    (true, true) => Job::new(away, centres2, low, high, Target::Both(p)),
-                    (true, false) => Job::new(away, centres2, low, high, Target::Low(p)),
-                    // Recomputed rather than negated: equal coordinates give +0 both ways.
-                    _ => Job::new(high.position - low.position, centres2, high, low, Target::High(p)),
-                };
-                pairs.push(Pair { low: i as u32, high: j as u32, on_low: Vector::zeros(), on_high: Vector::zeros() });
-                jobs.push(job);
-            });
+            }
             zero_push[i] |= low_zero;
         }
-        self.upper.push(self.pairs.len() as u32);
-        self.robot.clear();
-        self.robot.resize(n, None);
         if let Some(robot) = robot {
-            for (i, me) in bodies.iter().enumerate() {
+            for (r, me) in self.sorted.iter().enumerate() {
+                let i = self.cells.body(r);
                 if feels_robot(i) {
-                    self.robot[i] = Some(Vector::zeros());
                     let away = me.position - robot.position;
                     let centres2 = away.norm_squared();
-                    if model.in_reach(centres2, me.radius, robot.radius) {
-                        self.jobs.push(Job::new(away, centres2, me, &robot, Target::Robot(i as u32)));
-                    }
+                    let keep = reach_test.passes(centres2, me.radius, robot.radius);
+                    let target = Target { on: i as u32, also: ALONE };
+                    let relative = robot.velocity - me.velocity;
+                    self.queue.offer(away, centres2, relative, me.radius + robot.radius, target, keep);
+                    self.zero_push[r] |= !keep;
                 }
             }
         }
-        self.results.clear();
-        for chunk in self.jobs.chunks(LANES) {
-            // A short last chunk repeats its last job; the copies are dropped.
-            let job = |l: usize| &chunk[l.min(chunk.len() - 1)];
-            let batch = Encounters {
-                away_x: std::array::from_fn(|l| job(l).away.x),
-                away_y: std::array::from_fn(|l| job(l).away.y),
-                centres2: std::array::from_fn(|l| job(l).centres2),
-                relative_x: std::array::from_fn(|l| job(l).relative.x),
-                relative_y: std::array::from_fn(|l| job(l).relative.y),
-                radii: std::array::from_fn(|l| job(l).radii),
-            };
-            self.results.extend_from_slice(&model.interactions::<LANES>(&batch)[..chunk.len()]);
-        }
-        for (job, &f) in self.jobs.iter().zip(&self.results) {
-            match job.target {
-                Target::Both(p) => {
-                    let pair = &mut self.pairs[p as usize];
-                    if let Some(f) = f {
-                        pair.on_low = f;
-                        pair.on_high = if f.x != 0.0 && f.y != 0.0 {
-                            -f
-                        } else {
-                            model.person_repulsion(&self.sorted[pair.high as usize], &self.sorted[pair.low as usize])
-                        };
-                    }
-                }
-                Target::Low(p) => self.pairs[p as usize].on_low = f.unwrap_or_else(Vector::zeros),
-                Target::High(p) => self.pairs[p as usize].on_high = f.unwrap_or_else(Vector::zeros),
-                Target::Robot(i) => self.robot[i as usize] = Some(f.unwrap_or_else(Vector::zeros)),
+        self.pushes.clear();
+        model.interactions_all(pair_path(), self.queue.batches(), &mut self.pushes);
+        for (target, push) in self.queue.targets().zip(&self.pushes) {
+            let (on, f) = (target.on as usize, push.force);
+            forces[on] += f;
+            if target.also != ALONE {
+                let also = target.also as usize;
+                // A push with a zero component is evaluated the other way
+                // (the sign of a zero may differ); a cut push is +0 both ways.
+                let nonzero = (f.x != 0.0) & (f.y != 0.0);
+                forces[also] += if push.kept & !nonzero {
+                    model.person_repulsion(&bodies[also], &bodies[on])
+                } else {
+                    pick(nonzero, -f, Vector::zeros())
+                };
             }
         }
-        self.index_lower(n);
-    }
-    /// Groups the pairs by their `high` rank (a counting sort, so each group
-    /// keeps the pairs' ascending `low`).
-    fn index_lower(&mut self, n: usize) {
-        self.lower_start.clear();
-        self.lower_start.resize(n + 1, 0);
-        for pair in &self.pairs {
-            self.lower_start[pair.high as usize + 1] += 1;
+        for (r, &zero) in self.zero_push.iter().enumerate() {
+            if zero {
+                forces[self.cells.body(r)] += Vector::zeros();
+            }
         }
-        for r in 0..n {
-            self.lower_start[r + 1] += self.lower_start[r];
-        }
-        self.lower.clear();
-        self.lower.resize(self.pairs.len(), 0);
-        self.fill.clear();
-        self.fill.extend_from_slice(&self.lower_start[..n]);
-        for (p, pair) in self.pairs.iter().enumerate() {
-            let slot = &mut self.fill[pair.high as usize];
-            self.lower[*slot as usize] = p as u32;
-            *slot += 1;
-        }
-    }
-
-    /// `force` plus the pushes on body `i` of the other people, in the order
-    /// of the cell list, then of the robot: the sum a one-by-one search
-    /// gives.
-    pub(crate) fn add_to(&self, i: usize, mut force: Vector) -> Vector {
-        let r = self.rank[i] as usize;
-        for &p in &self.lower[self.lower_start[r] as usize..self.lower_start[r + 1] as usize] {
-            force += self.pairs[p as usize].on_high;
-        }
-        for pair in &self.pairs[self.upper[r] as usize..self.upper[r + 1] as usize] {
-            force += pair.on_low;
-        }
-        if self.zero_push[r] {
-            force += Vector::zeros();
-        }
-        if let Some(push) = self.robot[i] {
-            force += push;
-        }
-        force
     }
 }
 
@@ -293,6 +268,37 @@ mod tests {
         })
     }
 
+    #[test]
+    fn a_pair_in_reach_one_way_only_matches_the_one_by_one_search() {
+        let model = SocialForce::new(0.05);
+        let (reach, test) = (model.person_cutoff + 12.0, model.reach_test());
+        let far = Body { position: Point::new(900.0, 900.0), velocity: Vector::zeros(), radius: 5.0 };
+        // Radii whose sums with the cutoff round differently in the two
+        // orders, at a distance between the two reaches.
+        let mut found = 0;
+        for i in 1..400 {
+            let (a, b) = (i as Real * 0.0137, 6.0 - i as Real * 0.0091);
+            let low = Body { position: Point::new(10.0, 10.0), velocity: Vector::new(15.0, 2.0), radius: a };
+            let x = (model.person_cutoff + a + b).max(model.person_cutoff + b + a);
+            let high = Body { position: Point::new(10.0 + x, 10.0), velocity: Vector::new(-15.0, 0.0), radius: b };
+            let centres2 = (low.position - high.position).norm_squared();
+            if test.passes(centres2, a, b) == test.passes(centres2, b, a) {
+                continue;
+            }
+            found += 1;
+            for bodies in [[low, high], [high, low]] {
+                let mut forces = vec![Vector::zeros(); 2];
+                PairForces::default().add_pushes(&model, reach, &bodies, Some(far), |i| i % 3 != 0, &mut forces);
+                for (i, fast) in forces.iter().enumerate() {
+                    let plain = one_by_one(&model, reach, &bodies, &far, i, Vector::zeros());
+                    assert_eq!((fast.x.to_bits(), fast.y.to_bits()), (plain.x.to_bits(), plain.y.to_bits()));
+                }
+                assert!(forces.iter().any(|f| *f != Vector::zeros()), "one of them is pushed");
+            }
+        }
+        assert!(found > 0, "no pair in reach one way only");
+    }
+
     proptest! {
         #[test]
         fn sums_match_the_one_by_one_search_bit_for_bit(
@@ -303,11 +309,12 @@ mod tests {
             let model = SocialForce::new(0.05);
             let reach = model.person_cutoff + 12.0;
             let mut pairs = PairForces::default();
-            pairs.evaluate(&model, reach, &bodies, Some(robot), |i| !i.is_multiple_of(3));
             // Start from ±0 as well as other values: the sign of a zero sum must match too.
             let start = Vector::new(start[0] as Real * 0.5, -(start[1] as Real) * 0.0);
-            for i in 0..bodies.len() {
-                let (fast, plain) = (pairs.add_to(i, start), one_by_one(&model, reach, &bodies, &robot, i, start));
+            let mut forces = vec![start; bodies.len()];
+            pairs.add_pushes(&model, reach, &bodies, Some(robot), |i| !i.is_multiple_of(3), &mut forces);
+            for (i, &fast) in forces.iter().enumerate() {
+                let plain = one_by_one(&model, reach, &bodies, &robot, i, start);
                 prop_assert_eq!((fast.x.to_bits(), fast.y.to_bits()), (plain.x.to_bits(), plain.y.to_bits()), "person {}", i);
             }
         }

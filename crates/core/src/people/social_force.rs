@@ -26,7 +26,15 @@
 //! interaction's lengths are in metres as fitted; [`SocialForce::new`]
 //! takes the map's metres per cell and everything else here is in cells.
 
+use std::sync::LazyLock;
+
 use crate::math::{Point, Real, Vector};
+use crate::sensor::jump_simd::portable_forced;
+
+#[cfg(target_arch = "x86_64")]
+mod avx2;
+#[cfg(target_arch = "x86_64")]
+mod avx512;
 
 /// Parameters of the social force model: cells and seconds unless named.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -111,6 +119,43 @@ pub(crate) struct Encounters<const L: usize> {
     pub(crate) relative_y: [Real; L],
     /// Sum of the radii, cells.
     pub(crate) radii: [Real; L],
+}
+
+impl<const L: usize> Encounters<L> {
+    /// `L` lanes of zeros (a cut push: zero `centres2`).
+    pub(crate) fn zeroed() -> Self {
+        let zero = [0.0; L];
+        Self { away_x: zero, away_y: zero, centres2: zero, relative_x: zero, relative_y: zero, radii: zero }
+    }
+}
+
+/// A pair's push from [`SocialForce::interactions_all`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Push {
+    /// The push (cells/s²), `+0` where it is cut.
+    pub(crate) force: Vector,
+    /// Whether the push is not cut ([`SocialForce::interaction`] is `Some`).
+    pub(crate) kept: bool,
+}
+
+/// The constants of [`SocialForce::in_reach`] (see [`SocialForce::reach_test`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ReachTest {
+    /// [`SocialForce::person_cutoff`], cells.
+    cutoff: Real,
+    /// Squared centre distances below this (cells²) have no direction.
+    coincide2: Real,
+}
+
+impl ReachTest {
+    /// [`SocialForce::in_reach`] of radii `me` and `other` at squared centre
+    /// distance `centres2` (cells²).
+    #[inline]
+    pub(crate) fn passes(&self, centres2: Real, me: Real, other: Real) -> bool {
+        let reach = self.cutoff + me + other;
+        // `|` rather than `||`: no branch on data that flips pair to pair.
+        !((centres2 > reach * reach) | (centres2 < self.coincide2))
+    }
 }
 
 /// `L` lanes of `f(lane)`.
@@ -203,9 +248,15 @@ impl SocialForce {
     /// where this is `false`.
     #[inline]
     pub(crate) fn in_reach(&self, centres2: Real, me: Real, other: Real) -> bool {
+        self.reach_test().passes(centres2, me, other)
+    }
+
+    /// [`SocialForce::in_reach`] with its constants computed once, for
+    /// testing many pairs.
+    #[inline]
+    pub(crate) fn reach_test(&self) -> ReachTest {
         let m = self.metres_per_cell;
-        let reach = self.person_cutoff + me + other;
-        !(centres2 > reach * reach || centres2 < (DIRECTION_EPS / m) * (DIRECTION_EPS / m))
+        ReachTest { cutoff: self.person_cutoff, coincide2: (DIRECTION_EPS / m) * (DIRECTION_EPS / m) }
     }
 
     /// The rest of [`SocialForce::person_repulsion`] for a pair in reach:
@@ -227,6 +278,21 @@ impl SocialForce {
         push
     }
 
+    /// The constants of [`SocialForce::interactions`], computed once per
+    /// batch the same way on every path.
+    #[inline]
+    pub(crate) fn coefficients(&self) -> Coefficients {
+        let m = self.metres_per_cell;
+        Coefficients {
+            m,
+            lambda_m: self.lambda * m,
+            gamma_m: self.gamma_m,
+            nn: self.n * self.n,
+            widths: self.n_prime * self.n_prime - self.n * self.n,
+            strength: self.interaction_mps2 / m,
+        }
+    }
+
     /// [`SocialForce::interaction`] of `L` pairs at once, lane by lane with
     /// the same operations (so the same bits). Without branches (the cut
     /// and the signs are selects), the lanes' long chains of arithmetic
@@ -234,29 +300,35 @@ impl SocialForce {
     /// overlap, and the compiler packs pairs of lanes into vector registers.
     #[inline]
     pub(crate) fn interactions<const L: usize>(&self, e: &Encounters<L>) -> [Option<Vector>; L] {
-        let m = self.metres_per_cell;
-        let lambda_m = self.lambda * m;
-        let nn = self.n * self.n;
-        let widths = self.n_prime * self.n_prime - self.n * self.n;
-        let strength = self.interaction_mps2 / m;
-        let centres = lanes::<L>(|l| e.centres2[l].sqrt());
-        let (ux, uy) = (lanes::<L>(|l| e.away_x[l] / centres[l]), lanes::<L>(|l| e.away_y[l] / centres[l]));
-        let d = lanes::<L>(|l| ((centres[l] - e.radii[l]) * m).max(0.0));
-        let (wx, wy) =
-            (lanes::<L>(|l| e.relative_x[l] * lambda_m + ux[l]), lanes::<L>(|l| e.relative_y[l] * lambda_m + uy[l]));
-        let w_len = lanes::<L>(|l| (wx[l] * wx[l] + wy[l] * wy[l]).sqrt());
-        let b = lanes::<L>(|l| self.gamma_m * w_len[l]);
-        let (hx, hy) = (lanes::<L>(|l| wx[l] / w_len[l]), lanes::<L>(|l| wy[l] / w_len[l]));
-        let theta = lanes::<L>(|l| fast_atan2(ux[l] * hy[l] - uy[l] * hx[l], ux[l] * hx[l] + uy[l] * hy[l]));
-        // e^(−d/B − (nBθ)²) and e^(−d/B − (n′Bθ)²) from two exponentials.
-        let q = lanes::<L>(|l| (b[l] * theta[l]).powi(2));
-        let turning = lanes::<L>(|l| fast_exp(-d[l] / b[l] - nn * q[l]));
-        let slowing = lanes::<L>(|l| turning[l] * fast_exp(-widths * q[l]));
-        let side = lanes::<L>(|l| select(theta[l] > 0.0, 1.0, select(theta[l] < 0.0, -1.0, 0.0)) * turning[l]);
-        // ŵ·slowing − ŵ⊥·side, ŵ⊥ = (−ŵy, ŵx) the left normal.
-        let fx = lanes::<L>(|l| (hx[l] * slowing[l] - -hy[l] * side[l]) * strength);
-        let fy = lanes::<L>(|l| (hy[l] * slowing[l] - hx[l] * side[l]) * strength);
-        std::array::from_fn(|l| (!(b[l] <= 0.0 || d[l] > CUTOFF_RANGES * b[l])).then(|| Vector::new(fx[l], fy[l])))
+        interactions_portable(&self.coefficients(), e)
+    }
+
+    /// [`SocialForce::interactions`] of every pair of `batches`, appended to
+    /// `out` lane by lane, on `path`: its kernel if the CPU runs it, else
+    /// the portable lanes; the same bits on every path.
+    pub(crate) fn interactions_all(&self, path: PairPath, batches: &[Encounters<8>], out: &mut Vec<Push>) {
+        let k = self.coefficients();
+        #[cfg(target_arch = "x86_64")]
+        match path {
+            PairPath::Avx512 if avx512_available() => {
+                // SAFETY: the CPU has AVX-512 F and DQ (detected).
+                unsafe { avx512::interactions(&k, batches, out) };
+                return;
+            }
+            PairPath::Avx2 if avx2_available() => {
+                // SAFETY: the CPU has AVX2 (detected).
+                unsafe { avx2::interactions(&k, batches, out) };
+                return;
+            }
+            _ => {}
+        }
+        let _ = path;
+        for batch in batches {
+            out.extend(
+                interactions_portable(&k, batch)
+                    .map(|f| Push { force: f.unwrap_or_else(Vector::zeros), kept: f.is_some() }),
+            );
+        }
     }
 
     /// The repulsion (cells/s²) of a wall whose nearest point to a person
@@ -288,6 +360,106 @@ impl SocialForce {
     }
 }
 
+/// The instruction set the pair batches run on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum PairPath {
+    /// 512-bit AVX-512 F and DQ, one register per batch (x86-64, detected at run time).
+    Avx512,
+    /// 256-bit AVX2, two registers per batch (x86-64, detected at run time).
+    Avx2,
+    /// Portable code for the build's baseline target (SSE2 on x86-64).
+    Portable,
+}
+
+impl PairPath {
+    /// The paths this CPU can run, fastest first (tests of "every path"
+    /// iterate over these).
+    pub(crate) fn supported() -> Vec<PairPath> {
+        let mut paths = Vec::new();
+        if avx512_available() {
+            paths.push(PairPath::Avx512);
+        }
+        if avx2_available() {
+            paths.push(PairPath::Avx2);
+        }
+        paths.push(PairPath::Portable);
+        paths
+    }
+}
+
+/// Whether this CPU runs AVX-512 F and DQ (the standard library caches the detection).
+fn avx512_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") && std::arch::is_x86_feature_detected!("avx512dq") {
+        return true;
+    }
+    false
+}
+
+/// Whether this CPU runs AVX2.
+fn avx2_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        return true;
+    }
+    false
+}
+
+/// The path of [`SocialForce::interactions_all`] in this process's steps:
+/// the fastest the CPU runs, or portable when `INDOORSIM_FORCE_PORTABLE` is
+/// `1` (as for the sensor, [`crate::sensor::jump_simd::jump_path`]).
+/// Decided on the first call.
+pub(crate) fn pair_path() -> PairPath {
+    static PATH: LazyLock<PairPath> =
+        LazyLock::new(|| if portable_forced() { PairPath::Portable } else { PairPath::supported()[0] });
+    *PATH
+}
+
+/// Per-batch constants of the pair interaction (cells, seconds).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Coefficients {
+    /// Metres per cell.
+    m: Real,
+    /// `λ` times metres per cell (relative velocities are in cells/s).
+    lambda_m: Real,
+    /// `γ`, m.
+    gamma_m: Real,
+    /// `n²`.
+    nn: Real,
+    /// `n′² − n²`.
+    widths: Real,
+    /// `A` in cells/s².
+    strength: Real,
+}
+
+/// The portable lanes of [`SocialForce::interactions`].
+#[inline]
+fn interactions_portable<const L: usize>(k: &Coefficients, e: &Encounters<L>) -> [Option<Vector>; L] {
+    let m = k.m;
+    let centres = lanes::<L>(|l| e.centres2[l].sqrt());
+    let (ux, uy) = (lanes::<L>(|l| e.away_x[l] / centres[l]), lanes::<L>(|l| e.away_y[l] / centres[l]));
+    let d = lanes::<L>(|l| ((centres[l] - e.radii[l]) * m).max(0.0));
+    let (wx, wy) =
+        (lanes::<L>(|l| e.relative_x[l] * k.lambda_m + ux[l]), lanes::<L>(|l| e.relative_y[l] * k.lambda_m + uy[l]));
+    let w_len = lanes::<L>(|l| (wx[l] * wx[l] + wy[l] * wy[l]).sqrt());
+    let b = lanes::<L>(|l| k.gamma_m * w_len[l]);
+    let (hx, hy) = (lanes::<L>(|l| wx[l] / w_len[l]), lanes::<L>(|l| wy[l] / w_len[l]));
+    let theta = lanes::<L>(|l| fast_atan2(ux[l] * hy[l] - uy[l] * hx[l], ux[l] * hx[l] + uy[l] * hy[l]));
+    // e^(−d/B − (nBθ)²) and e^(−d/B − (n′Bθ)²) from two exponentials.
+    let q = lanes::<L>(|l| (b[l] * theta[l]).powi(2));
+    let turning = lanes::<L>(|l| fast_exp(-d[l] / b[l] - k.nn * q[l]));
+    let slowing = lanes::<L>(|l| turning[l] * fast_exp(-k.widths * q[l]));
+    let side = lanes::<L>(|l| select(theta[l] > 0.0, 1.0, select(theta[l] < 0.0, -1.0, 0.0)) * turning[l]);
+    // ŵ·slowing − ŵ⊥·side, ŵ⊥ = (−ŵy, ŵx) the left normal.
+    let fx = lanes::<L>(|l| (hx[l] * slowing[l] - -hy[l] * side[l]) * k.strength);
+    let fy = lanes::<L>(|l| (hy[l] * slowing[l] - hx[l] * side[l]) * k.strength);
+    std::array::from_fn(|l| (!(b[l] <= 0.0 || d[l] > CUTOFF_RANGES * b[l])).then(|| Vector::new(fx[l], fy[l])))
+}
+
+/// The coefficients of the degree-9 Taylor polynomial of `eʳ`, highest first.
+const EXP_TAYLOR: [Real; 10] =
+    [1.0 / 362_880.0, 1.0 / 40_320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0];
+
 /// `eˣ` within a relative 1e-9 for `x ≤ 0` (0 below −700): `2ᵏ · p(r)` with
 /// `r = x − k ln 2`, `|r| ≤ ln 2 / 2`, and `p` the degree-9 Taylor polynomial;
 /// plain arithmetic, so the same bits on every platform.
@@ -303,8 +475,8 @@ pub fn fast_exp(x: Real) -> Real {
     let x = select(underflow, -700.0, x);
     let k = round_half_away(x * std::f64::consts::LOG2_E);
     let r = x - k as Real * std::f64::consts::LN_2;
-    let mut p = 1.0 / 362_880.0;
-    for c in [1.0 / 40_320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0] {
+    let mut p = EXP_TAYLOR[0];
+    for &c in &EXP_TAYLOR[1..] {
         p = p * r + c;
     }
     select(underflow, 0.0, p * Real::from_bits(((k + 1023) as u64) << 52))
@@ -314,7 +486,7 @@ pub fn fast_exp(x: Real) -> Real {
 /// select rather than a branch, so data-dependent conditions (the signs of
 /// an angle, the cut of a pair) cost no misprediction.
 #[inline(always)]
-fn select(condition: bool, yes: Real, no: Real) -> Real {
+pub(crate) fn select(condition: bool, yes: Real, no: Real) -> Real {
     // A mask of all ones or all zeros picks the bits of one side.
     let mask = u64::from(condition).wrapping_neg();
     Real::from_bits((yes.to_bits() & mask) | (no.to_bits() & !mask))
@@ -484,11 +656,57 @@ mod tests {
         }
 
         #[test]
+        fn eight_lanes_match_one_lane_bit_for_bit_on_every_path(
+            pairs in proptest::collection::vec((lattice_body(), lattice_body()), 8),
+            jitter in proptest::collection::vec(-3.0..3.0f64, 8),
+            metres in 0.03..0.2f64,
+        ) {
+            let model = SocialForce::new(metres);
+            // Lattice pairs (exact zeros and ties), half of them moved off the lattice.
+            let away: Vec<Vector> = pairs
+                .iter()
+                .enumerate()
+                .map(|(l, (me, other))| me.position - other.position + Vector::new(jitter[l], 0.0) * (l % 2) as Real)
+                .collect();
+            let relative: Vec<Vector> = pairs
+                .iter()
+                .enumerate()
+                .map(|(l, (me, other))| other.velocity - me.velocity + Vector::new(0.0, jitter[l]) * (l % 2) as Real)
+                .collect();
+            let batch = Encounters::<8> {
+                away_x: std::array::from_fn(|l| away[l].x),
+                away_y: std::array::from_fn(|l| away[l].y),
+                centres2: std::array::from_fn(|l| away[l].norm_squared()),
+                relative_x: std::array::from_fn(|l| relative[l].x),
+                relative_y: std::array::from_fn(|l| relative[l].y),
+                radii: std::array::from_fn(|l| pairs[l].0.radius + pairs[l].1.radius),
+            };
+            for path in PairPath::supported() {
+                let mut eight = Vec::new();
+                model.interactions_all(path, &[batch, batch], &mut eight);
+                prop_assert_eq!(eight.len(), 16);
+                for (l, push) in eight.iter().enumerate() {
+                    let one = model.interaction(away[l % 8], batch.centres2[l % 8], relative[l % 8], batch.radii[l % 8]);
+                    prop_assert_eq!(push.kept, one.is_some(), "{:?} lane {}", path, l);
+                    prop_assert_eq!(bits(push.force), bits(one.unwrap_or_else(Vector::zeros)), "{:?} lane {}", path, l);
+                }
+            }
+        }
+
+        #[test]
         fn round_half_away_matches_f64_round(whole in -2000i64..2000, frac in 0.0..1.0f64) {
             for y in [whole as Real + frac, whole as Real + 0.5, whole as Real - 0.5, 0.5 - Real::EPSILON / 4.0] {
                 prop_assert_eq!(round_half_away(y) as Real, y.round(), "{}", y);
             }
         }
+    }
+
+    #[test]
+    fn the_pair_path_follows_the_cpu_and_the_environment() {
+        let path = pair_path();
+        eprintln!("pair interactions run on {path:?} (this CPU: {:?})", PairPath::supported());
+        let fastest = PairPath::supported()[0];
+        assert_eq!(path, if portable_forced() { PairPath::Portable } else { fastest });
     }
 
     #[test]
