@@ -192,23 +192,20 @@ impl Search<'_, '_> {
         if v == self.s() {
             return self.start.links.iter().map(|&(n, c)| add(c, vertices[n].g)).min().unwrap_or(INF);
         }
-        if !self.graph.is_free(v) {
-            return INF;
-        }
         let mut best = self.goal.link_cost(v).unwrap_or(INF);
-        self.graph.for_each_move(v, |n, c| best = best.min(add(c, vertices[n].g)));
-        best
+        let free = self.graph.for_each_move_if_free(v, |n, c| best = best.min(add(c, vertices[n].g)));
+        if free { best } else { INF }
     }
 
     /// Calls `f(pred, c(pred, u))` for every predecessor of `u`.
     fn predecessors(&self, u: usize, mut f: impl FnMut(usize, u64)) {
         if u == self.t() {
             self.goal.links.iter().for_each(|&(n, c)| f(n, c));
-        } else if u < self.s() && self.graph.is_free(u) {
-            self.graph.for_each_move(u, &mut f);
-            if let Some(c) = self.start.link_cost(u) {
-                f(self.s(), c);
-            }
+        } else if u < self.s()
+            && self.graph.for_each_move_if_free(u, &mut f)
+            && let Some(c) = self.start.link_cost(u)
+        {
+            f(self.s(), c);
         }
     }
 

@@ -93,12 +93,19 @@ pub(crate) struct Graph<'a> {
     pub(crate) width: usize,
     /// Rows.
     pub(crate) height: usize,
+    /// The vertex offset of each move, in [`MOVES`] order (`dc + dr · width`).
+    steps: [isize; 8],
+    /// Rows of vertices by a multiplication, not a division (every cell
+    /// lookup needs one).
+    rows: Divisor,
 }
 
 impl<'a> Graph<'a> {
     /// The graph of `cells`.
     pub(crate) fn new(cells: &'a dyn GridCells) -> Self {
-        Self { cells, bits: cells.blocked_bits(), width: cells.width(), height: cells.height() }
+        let width = cells.width();
+        let steps = MOVES.map(|(dc, dr)| dc as isize + dr as isize * width as isize);
+        Self { cells, bits: cells.blocked_bits(), width, height: cells.height(), steps, rows: Divisor::new(width) }
     }
 
     /// Number of cell vertices.
@@ -112,8 +119,10 @@ impl<'a> Graph<'a> {
     }
 
     /// The cell `(col, row)` of vertex `v`.
+    #[inline]
     pub(crate) fn cell(&self, v: usize) -> (usize, usize) {
-        (v % self.width, v / self.width)
+        let row = self.rows.quotient(v);
+        (v - row * self.width, row)
     }
 
     /// The centre of vertex `v`'s cell, cells.
@@ -143,8 +152,33 @@ impl<'a> Graph<'a> {
     /// Calls `f(neighbour, cost)` for every move out of the free vertex `v`,
     /// in [`MOVES`] order.
     #[inline]
-    pub(crate) fn for_each_move(&self, v: usize, mut f: impl FnMut(usize, u64)) {
-        self.for_each_move_at(v, |n, cost, _| f(n, cost));
+    pub(crate) fn for_each_move(&self, v: usize, f: impl FnMut(usize, u64)) {
+        let (c, r) = self.cell(v);
+        self.each_move(v, moves_of(self.free_around(c, r)), f);
+    }
+
+    /// [`Graph::for_each_move`] when `v` is free; whether it is (a blocked
+    /// vertex has no moves). One read of the cells for both.
+    #[inline]
+    pub(crate) fn for_each_move_if_free(&self, v: usize, f: impl FnMut(usize, u64)) -> bool {
+        let (c, r) = self.cell(v);
+        let around = self.free_around(c, r);
+        if around & CENTRE == 0 {
+            return false;
+        }
+        self.each_move(v, moves_of(around), f);
+        true
+    }
+
+    /// Calls `f(neighbour, cost)` for the moves `moves` ([`moves_of`]) out
+    /// of `v`, in [`MOVES`] order.
+    #[inline]
+    fn each_move(&self, v: usize, mut moves: u32, mut f: impl FnMut(usize, u64)) {
+        while moves != 0 {
+            let k = moves.trailing_zeros() as usize;
+            moves &= moves - 1;
+            f(v.wrapping_add_signed(self.steps[k]), if k < 4 { STRAIGHT } else { DIAGONAL });
+        }
     }
 
     /// [`Graph::for_each_move`] that also passes the neighbour's cell (no
@@ -158,7 +192,7 @@ impl<'a> Graph<'a> {
             moves &= moves - 1;
             let (dc, dr) = MOVES[k];
             let (nc, nr) = (c.wrapping_add_signed(dc as isize), r.wrapping_add_signed(dr as isize));
-            f(self.index(nc, nr), if k < 4 { STRAIGHT } else { DIAGONAL }, (nc, nr));
+            f(v.wrapping_add_signed(self.steps[k]), if k < 4 { STRAIGHT } else { DIAGONAL }, (nc, nr));
         }
     }
 
@@ -183,6 +217,34 @@ impl<'a> Graph<'a> {
         (0..9).filter(|&i| self.free(c + i % 3 - 1, r + i / 3 - 1)).fold(0, |m, i| m | 1 << i)
     }
 }
+
+/// Division by a fixed divisor `d ≥ 1` as a multiplication: for `n < 2³²`
+/// and `2 ≤ d < 2³²`, `⌊n / d⌋ = ⌊m · n / 2⁶⁴⌋` with `m = ⌊(2⁶⁴ − 1) / d⌋ + 1`
+/// (Lemire, Kaser & Kurz 2019); other operands divide.
+#[derive(Debug, Clone, Copy)]
+struct Divisor {
+    d: usize,
+    /// `m`, or 0 when the multiplication does not apply (`d = 1` or
+    /// `d ≥ 2³²`).
+    m: u64,
+}
+
+impl Divisor {
+    fn new(d: usize) -> Self {
+        let d = d.max(1);
+        let m = if (2..1 << 32).contains(&(d as u64)) { u64::MAX / d as u64 + 1 } else { 0 };
+        Self { d, m }
+    }
+
+    /// `⌊n / d⌋`.
+    #[inline]
+    fn quotient(self, n: usize) -> usize {
+        if self.m != 0 && n >> 32 == 0 { ((u128::from(self.m) * n as u128) >> 64) as usize } else { n / self.d }
+    }
+}
+
+/// The bit of the cell itself in [`Graph::free_around`].
+const CENTRE: u32 = 1 << 4;
 
 /// The moves allowed out of a free cell whose 3 × 3 block has the free
 /// cells `around` ([`Graph::free_around`]): bit `k` for move `MOVES[k]`; a
@@ -456,6 +518,27 @@ impl BitSet {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    proptest::proptest! {
+        /// The multiplication agrees with the division for every divisor
+        /// and numerator size, at the 2³² boundaries too.
+        #[test]
+        fn divisor_quotient_is_the_division(
+            d in proptest::prop_oneof![1usize..2000, 1usize..1 << 33],
+            n in proptest::prop_oneof![0usize..1 << 20, 0usize..1 << 34, (1usize << 32) - 3..(1 << 32) + 3],
+        ) {
+            proptest::prop_assert_eq!(Divisor::new(d).quotient(n), n / d);
+        }
+    }
+
+    #[test]
+    fn divisor_extremes() {
+        for d in [1, 2, 3, 7, 800, (1 << 32) - 1, 1 << 32] {
+            for n in [0, 1, d - 1, d, d + 1, (1 << 32) - 1, 1 << 32, usize::MAX] {
+                assert_eq!(Divisor::new(d).quotient(n), n / d, "{n} / {d}");
+            }
+        }
+    }
 
     #[test]
     fn diagonal_cost_is_root_two_rounded() {
