@@ -55,9 +55,11 @@ pub struct AStar {
     /// Cost to the goal per vertex (the start is vertex `width · height`),
     /// reached and expanded sets.
     labels: Labels,
-    /// Open vertices by `f = g + h` (never decreasing from pop to pop) with
-    /// their cost and vertex; an entry of an expanded vertex is stale.
-    open: RadixHeap<(u64, u32)>,
+    /// Open vertices by `f = g + h` (never decreasing from pop to pop); an
+    /// entry of an expanded vertex is stale. A vertex's first entry to pop
+    /// is its latest (a cost is only ever lowered, so `f` with it), so its
+    /// cost is read from the labels, not stored.
+    open: RadixHeap<u32>,
     path: Vec<usize>,
 }
 
@@ -91,7 +93,7 @@ impl AStar {
         // The start is not queued: every vertex of `f` up to its cost comes
         // before it (ties by smaller `g`, then by vertex, and it is the last
         // vertex), so the search ends at the first larger `f`.
-        while let Some((f, (cost, v))) = self.open.pop() {
+        while let Some((f, v)) = self.open.pop() {
             if f > self.labels.cost(s) {
                 break;
             }
@@ -99,6 +101,7 @@ impl AStar {
             if self.labels.closed.contains(v) {
                 continue;
             }
+            let cost = self.labels.g[v];
             if watch.out_of_time(&req.budget, expanded) {
                 return Err(Stopwatch::time_limit(&req.budget, expanded));
             }
@@ -169,7 +172,7 @@ impl Labels {
 #[inline]
 fn relax(
     labels: &mut Labels,
-    open: &mut RadixHeap<(u64, u32)>,
+    open: &mut RadixHeap<u32>,
     v: usize,
     cost: u64,
     h: impl FnOnce() -> u64,
@@ -184,7 +187,7 @@ fn relax(
         return;
     }
     labels.g[v] = cost;
-    open.push(add(cost, h()), (cost, v as u32));
+    open.push(add(cost, h()), v as u32);
 }
 
 impl Planner for AStar {
