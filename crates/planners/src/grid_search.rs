@@ -213,6 +213,15 @@ impl<'a> Graph<'a> {
                 return word(row - 1) | word(row) << 3 | word(row + 1) << 6;
             }
         }
+        self.free_around_cell_by_cell(col, row)
+    }
+
+    /// [`Graph::free_around`] asking cell by cell: blocks across a word
+    /// boundary or the map's edge, views without bits. Kept out of line so
+    /// the common case stays small enough to inline.
+    #[cold]
+    #[inline(never)]
+    fn free_around_cell_by_cell(&self, col: usize, row: usize) -> u32 {
         let (c, r) = (col as i64, row as i64);
         (0..9).filter(|&i| self.free(c + i % 3 - 1, r + i / 3 - 1)).fold(0, |m, i| m | 1 << i)
     }
