@@ -613,6 +613,19 @@ mod tests {
         (v.x.to_bits(), v.y.to_bits())
     }
 
+    /// The batch of `L` encounters with these offsets (`me − other`),
+    /// relative velocities (`other − me`) and pairs (for the radii).
+    fn batch_of<const L: usize>(away: &[Vector], relative: &[Vector], pairs: &[(Body, Body)]) -> Encounters<L> {
+        Encounters::<L> {
+            away_x: std::array::from_fn(|l| away[l].x),
+            away_y: std::array::from_fn(|l| away[l].y),
+            centres2: std::array::from_fn(|l| away[l].norm_squared()),
+            relative_x: std::array::from_fn(|l| relative[l].x),
+            relative_y: std::array::from_fn(|l| relative[l].y),
+            radii: std::array::from_fn(|l| pairs[l].0.radius + pairs[l].1.radius),
+        }
+    }
+
     proptest! {
         #[test]
         fn person_repulsion_matches_the_reference_bit_for_bit(
@@ -640,14 +653,7 @@ mod tests {
             let model = SocialForce::new(metres);
             let away: Vec<Vector> = pairs.iter().map(|(me, other)| me.position - other.position).collect();
             let relative: Vec<Vector> = pairs.iter().map(|(me, other)| other.velocity - me.velocity).collect();
-            let batch = Encounters::<4> {
-                away_x: std::array::from_fn(|l| away[l].x),
-                away_y: std::array::from_fn(|l| away[l].y),
-                centres2: std::array::from_fn(|l| away[l].norm_squared()),
-                relative_x: std::array::from_fn(|l| relative[l].x),
-                relative_y: std::array::from_fn(|l| relative[l].y),
-                radii: std::array::from_fn(|l| pairs[l].0.radius + pairs[l].1.radius),
-            };
+            let batch = batch_of::<4>(&away, &relative, &pairs);
             let four = model.interactions(&batch);
             for l in 0..4 {
                 let one = model.interaction(away[l], batch.centres2[l], relative[l], batch.radii[l]);
@@ -673,14 +679,7 @@ mod tests {
                 .enumerate()
                 .map(|(l, (me, other))| other.velocity - me.velocity + Vector::new(0.0, jitter[l]) * (l % 2) as Real)
                 .collect();
-            let batch = Encounters::<8> {
-                away_x: std::array::from_fn(|l| away[l].x),
-                away_y: std::array::from_fn(|l| away[l].y),
-                centres2: std::array::from_fn(|l| away[l].norm_squared()),
-                relative_x: std::array::from_fn(|l| relative[l].x),
-                relative_y: std::array::from_fn(|l| relative[l].y),
-                radii: std::array::from_fn(|l| pairs[l].0.radius + pairs[l].1.radius),
-            };
+            let batch = batch_of::<8>(&away, &relative, &pairs);
             for path in PairPath::supported() {
                 let mut eight = Vec::new();
                 model.interactions_all(path, &[batch, batch], &mut eight);
