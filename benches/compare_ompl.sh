@@ -43,11 +43,6 @@ if [[ $# -lt 3 ]]; then
 fi
 map=$1 start=$2 goal=$3 seeds=${4:-100} repeats=${5:-5}
 root=$(cd "$(dirname "$0")/.." && pwd)
-harness=${OMPL_BENCH_DIR:-$root/benches/ompl}
-[[ -f $harness/grid_bench.cpp ]] || { echo "error: no grid_bench.cpp in $harness (set OMPL_BENCH_DIR)" >&2; exit 2; }
-ompl_include=$(ls -d /usr/include/ompl-* 2>/dev/null | tail -n1)
-[[ -n $ompl_include ]] || { echo "error: OMPL headers not found; apt-get install -y libompl-dev" >&2; exit 2; }
-
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -56,13 +51,10 @@ indoorsim=${CARGO_TARGET_DIR:-$root/target}/release/indoorsim
 
 "$indoorsim" map convert "$map" "$work/map.pgm" --format pgm >&2
 printf '{"start":[%s],"goal":[%s]}\n' "$start" "$goal" > "$work/pair.json"
-sed 's/auto q = std::make_shared<og::RRTstar>(si);/&\n        q->setKNearest(false);/' \
-    "$harness/grid_bench.cpp" > "$work/grid_bench.cpp"
-grep -q 'setKNearest(false)' "$work/grid_bench.cpp" || { echo "error: could not patch RRTstar" >&2; exit 1; }
-g++ -O2 -std=c++17 -I"$ompl_include" -I/usr/include/eigen3 "$work/grid_bench.cpp" -o "$work/grid_bench" -lompl
+grid_bench=$("$root/benches/ompl/build.sh" "$work")
 
 for planner in rrt rrt-connect rrt-star; do
-    "$work/grid_bench" "$work/map.pgm" "$work/pair.json" "$seeds" \
+    "$grid_bench" "$work/map.pgm" "$work/pair.json" "$seeds" \
         "$(case $planner in rrt) echo RRT;; rrt-connect) echo RRTConnect;; rrt-star) echo RRTstar;; esac)" \
         3 "$repeats" > "$work/ompl-$planner.csv"
     "$indoorsim" plan --map "$work/map.pgm" --start "$start" --goal "$goal" --planner "$planner" \
@@ -100,7 +92,7 @@ printf 'map = "map.pgm"\nstart = [%s]\ngoal = [%s]\n' "$start" "$goal" > "$bench
 optimum=$("$indoorsim" bench --scenario "$bench_toml" --runs 1 --planner rrt-connect --json |
     python3 -c 'import json, sys; r = [json.loads(l) for l in sys.stdin if "\"type\":\"run\"" in l][0]; print(r["distance"] / r["optimality_ratio"])')
 target=$(python3 -c "print(1.05 * $optimum)")
-"$work/grid_bench" "$work/map.pgm" "$work/pair.json" "$seeds" InformedRRTstar,BITstar 3 "$repeats" "$target" \
+"$grid_bench" "$work/map.pgm" "$work/pair.json" "$seeds" InformedRRTstar,BITstar 3 "$repeats" "$target" \
     > "$work/ompl-informed.csv"
 for planner in informed-rrt-star bit-star; do
     step=$([[ $planner == bit-star ]] && echo 200 || echo 250)

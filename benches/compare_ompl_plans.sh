@@ -7,7 +7,8 @@
 #
 # Usage: benches/compare_ompl_plans.sh [COUNT] [SEEDS] [REPEATS]
 # (defaults 10 plans, 100 seeds, 5 repeats; INFORMED=1 adds compare_ompl.sh's
-# Informed RRT* and BIT* part, which is slow)
+# Informed RRT* and BIT* part, which is slow; COUNT=instructions runs
+# compare_ompl_instructions.sh instead, with SEEDS seeds, REPEATS unused)
 set -euo pipefail
 count=${1:-10} seeds=${2:-100} repeats=${3:-5}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,8 +20,13 @@ for pair in "$work"/plan-*.pair; do
     plan=${pair%.pair}
     read -r start goal < "$pair"
     echo "## $(basename "$plan"): $start -> $goal"
-    INFORMED=${INFORMED:-0} "$root/benches/compare_ompl.sh" "$plan.pgm" "$start" "$goal" "$seeds" "$repeats" \
-        2> "$plan.log" | tee "$plan.table"
+    if [[ ${COUNT:-time} == instructions ]]; then
+        "$root/benches/compare_ompl_instructions.sh" "$plan.pgm" "$start" "$goal" "$seeds" 2> "$plan.log" |
+            tee "$plan.table"
+    else
+        INFORMED=${INFORMED:-0} "$root/benches/compare_ompl.sh" "$plan.pgm" "$start" "$goal" "$seeds" "$repeats" \
+            2> "$plan.log" | tee "$plan.table"
+    fi
     echo
 done
 
