@@ -98,6 +98,9 @@ pub(crate) struct NearestIndex {
     /// and answers every query (the buckets are no longer kept).
     crowded: bool,
     forest: KdForest,
+    /// [`NearestIndex::within`]'s hits as bits by point index (all zero
+    /// between calls), so they come out in index order without a sort.
+    found: Vec<u64>,
 }
 
 /// Points the arrays hold before their first reallocation (as the tree's:
@@ -427,7 +430,7 @@ impl NearestIndex {
 
     /// Appends to `out` (after clearing it) the indices of every point within
     /// distance `radius` of `q` (closed ball), in increasing index order.
-    pub(crate) fn within(&self, q: Point, radius: Real, out: &mut Vec<u32>) {
+    pub(crate) fn within(&mut self, q: Point, radius: Real, out: &mut Vec<u32>) {
         out.clear();
         if self.points.is_empty() || radius.is_nan() || radius < 0.0 {
             return;
@@ -440,18 +443,25 @@ impl NearestIndex {
         let r2 = radius * radius;
         let (c0, c1) = (self.col_of(q.x - radius), self.col_of(q.x + radius));
         let (r0, r1) = (self.row_of(q.y - radius), self.row_of(q.y + radius));
+        self.found.resize(self.points.len().div_ceil(64), 0);
+        let (found, mut first, mut last) = (&mut self.found, usize::MAX, 0);
         for r in r0..r1 + 1 {
             for_each_set(self.by_row[r], c0, c1, |c| {
                 let mut i = self.head[r * self.cols + c];
                 while i != END {
                     if (self.points[i as usize] - q).norm_squared() <= r2 {
-                        out.push(i);
+                        let word = i as usize >> 6;
+                        found[word] |= 1 << (i & 63);
+                        (first, last) = (first.min(word), last.max(word));
                     }
                     i = self.next[i as usize];
                 }
             });
         }
-        out.sort_unstable();
+        for (w, word) in found.iter_mut().enumerate().take(last + 1).skip(first) {
+            for_each_set(*word, 0, 63, |bit| out.push((w << 6 | bit) as u32));
+            *word = 0;
+        }
     }
 }
 
@@ -495,7 +505,7 @@ mod tests {
             points.push(Point::new(25.0, 30.0));
             points.push(Point::new((i % 100) as Real, 40.0));
         }
-        let index = build(&points, 5.0);
+        let mut index = build(&points, 5.0);
         let small = build(&points[..LINEAR_MAX], 5.0);
         let mut out = Vec::new();
         for q in [Point::new(25.0, 30.0), Point::new(26.0, 31.5), Point::new(-5.0, 40.0), Point::new(99.0, 0.0)] {
@@ -550,7 +560,7 @@ mod tests {
                 Point::new(((h >> 40) % 480) as Real * 0.025, ((h >> 16) % 480) as Real * 0.025)
             })
             .collect();
-        let index = build(&points, 10.0);
+        let mut index = build(&points, 10.0);
         assert!(index.crowded, "6,000 points in a few buckets should crowd the index");
         let mut out = Vec::new();
         for k in 0..300u64 {
@@ -582,7 +592,7 @@ mod tests {
         ) {
             // Rounded x: many ties on one coordinate and repeated points.
             let points: Vec<Point> = raw.iter().map(|&(x, y)| Point::new(x.round(), (y * 0.5).round())).collect();
-            let index = build(&points, cell);
+            let mut index = build(&points, cell);
             let q = Point::new(qx.round(), qy);
             let want = brute_nearest(&points, q);
             prop_assert_eq!(index.nearest(q), Some(want));

@@ -119,7 +119,7 @@ impl Tree {
     }
 
     /// Fills `out` with the vertices within `radius` of `q`, by index.
-    pub(crate) fn near(&self, q: Point, radius: Real, out: &mut Vec<u32>) {
+    pub(crate) fn near(&mut self, q: Point, radius: Real, out: &mut Vec<u32>) {
         self.index.within(q, radius, out);
     }
 
