@@ -42,15 +42,12 @@
 
 use crate::collision::{GridCells, GridRevision};
 use crate::grid_search::{
-    DIAGONAL, Endpoint, Graph, INF, Queue, add, canonical_path, grid_of, octile, one_point, route,
+    DIAGONAL, Endpoint, Graph, INF, Key, KeyQueue, add, canonical_path, grid_of, octile, one_point, route,
 };
 use crate::params::{GridParams, Params};
 use crate::planner::{Plan, PlanError, PlanRequest, PlanStats, Planner, PlannerInfo};
 use crate::steer::{Checks, Stopwatch};
 use indoorsim_core::Point;
-
-/// A D\* Lite key: `[k1, k2]`, compared lexicographically.
-type Key = (u64, u64);
 
 /// What one call did to the kept search (for tests and benchmarks).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -129,7 +126,7 @@ pub struct DStarLite {
     /// Every vertex's state, one slot each (a repair reads and writes a
     /// vertex's fields together, so they share a cache line).
     vertices: Vec<Vertex>,
-    open: Queue<Key>,
+    open: KeyQueue,
     /// Vertices with a finite `g`.
     finite: usize,
     call: u32,
@@ -186,15 +183,29 @@ impl Search<'_, '_> {
         }
     }
 
+    /// Sets `rhs(v)` and updates `v`; nothing to do when the value is
+    /// unchanged and `v` was already updated in this call (its queue state
+    /// then already matches its `g`, `rhs` and this call's `km`).
+    fn set_rhs(&mut self, v: usize, rhs: u64) {
+        let vertex = &mut self.d.vertices[v];
+        if vertex.rhs == rhs && vertex.touched_in == self.d.call {
+            return;
+        }
+        vertex.rhs = rhs;
+        self.update_vertex(v);
+    }
+
     /// `min over successors s' of c(v, s') + g(s')` (`v` not the goal).
     fn lookahead(&self, v: usize) -> u64 {
         let vertices = &self.d.vertices;
         if v == self.s() {
             return self.start.links.iter().map(|&(n, c)| add(c, vertices[n].g)).min().unwrap_or(INF);
         }
+        // `g ≤ INF = u64::MAX / 4` and a move is a few cells, so the sums
+        // cannot overflow: clamped once at the end, as `add` would each.
         let mut best = self.goal.link_cost(v).unwrap_or(INF);
-        let free = self.graph.for_each_move_if_free(v, |n, c| best = best.min(add(c, vertices[n].g)));
-        if free { best } else { INF }
+        let free = self.graph.for_each_move_if_free(v, |n, c| best = best.min(c + vertices[n].g));
+        if free { best.min(INF) } else { INF }
     }
 
     /// Calls `f(pred, c(pred, u))` for every predecessor of `u`.
@@ -259,18 +270,16 @@ impl Search<'_, '_> {
                 self.d.vertices[u].queued = false;
                 for &(p, c) in &preds {
                     if p != self.t() {
-                        self.d.vertices[p].rhs = self.d.vertices[p].rhs.min(add(c, g_u));
-                        self.update_vertex(p);
+                        self.set_rhs(p, self.d.vertices[p].rhs.min(add(c, g_u)));
                     }
                 }
             } else {
                 let g_old = self.d.vertices[u].g;
                 self.set_g(u, INF);
                 for &(p, c) in &preds {
-                    if p != self.t() && self.d.vertices[p].rhs == add(c, g_old) {
-                        self.d.vertices[p].rhs = self.lookahead(p);
-                    }
-                    self.update_vertex(p);
+                    let rhs = self.d.vertices[p].rhs;
+                    let rhs = if p != self.t() && rhs == add(c, g_old) { self.lookahead(p) } else { rhs };
+                    self.set_rhs(p, rhs);
                 }
                 self.update_vertex(u);
             }

@@ -35,7 +35,9 @@ use crate::planner::{Plan, PlanError, PlanRequest, PlanStats, Planner};
 use crate::shortcut::pieces;
 use crate::steer::{Checks, Stopwatch};
 
+mod key_queue;
 mod radix_heap;
+pub(crate) use key_queue::{Key, KeyQueue};
 pub(crate) use radix_heap::RadixHeap;
 
 /// One cell of length in cost units (2³²).
@@ -198,27 +200,34 @@ impl<'a> Graph<'a> {
 
     /// The free cells of the 3 × 3 block around cell `(col, row)`: bit
     /// `3 (dr + 1) + dc + 1` for the cell `(col + dc, row + dr)`. Three word
-    /// reads when the block lies inside one word of the bit plane per row.
+    /// reads of the bit plane (six when the block straddles two words of a
+    /// row) inside the cells whose footprint stays on the map.
     #[inline]
     fn free_around(&self, col: usize, row: usize) -> u32 {
-        if let Some(bits) = &self.bits {
-            let inner = col & 63;
-            if (1..63).contains(&inner)
-                && col > bits.cols.start
-                && col + 1 < bits.cols.end
-                && row > bits.rows.start
-                && row + 1 < bits.rows.end
-            {
-                let word = |r: usize| !(bits.words[r * bits.words_per_row + (col >> 6)] >> (inner - 1)) as u32 & 7;
-                return word(row - 1) | word(row) << 3 | word(row + 1) << 6;
-            }
+        if let Some(bits) = &self.bits
+            && col > bits.cols.start
+            && col + 1 < bits.cols.end
+            && row > bits.rows.start
+            && row + 1 < bits.rows.end
+        {
+            let (first, shift) = ((col - 1) >> 6, (col - 1) & 63);
+            let word = |r: usize| {
+                let i = r * bits.words_per_row + first;
+                let mut w = bits.words[i] >> shift;
+                if shift > 61 {
+                    // `col + 1 < cols.end`, so the next word is this row's.
+                    w |= bits.words[i + 1] << (64 - shift);
+                }
+                !w as u32 & 7
+            };
+            return word(row - 1) | word(row) << 3 | word(row + 1) << 6;
         }
         self.free_around_cell_by_cell(col, row)
     }
 
-    /// [`Graph::free_around`] asking cell by cell: blocks across a word
-    /// boundary or the map's edge, views without bits. Kept out of line so
-    /// the common case stays small enough to inline.
+    /// [`Graph::free_around`] asking cell by cell: blocks at the map's edge,
+    /// views without bits. Kept out of line so the common case stays small
+    /// enough to inline.
     #[cold]
     #[inline(never)]
     fn free_around_cell_by_cell(&self, col: usize, row: usize) -> u32 {
@@ -440,11 +449,6 @@ impl<K: Ord + Copy> Queue<K> {
     /// Adds `v` with `key`.
     pub(crate) fn push(&mut self, key: K, v: usize) {
         self.heap.push(Reverse((key, v as u32)));
-    }
-
-    /// The smallest entry, without removing it.
-    pub(crate) fn peek(&self) -> Option<(K, usize)> {
-        self.heap.peek().map(|&Reverse((k, v))| (k, v as usize))
     }
 
     /// Removes and returns the smallest entry.
