@@ -229,7 +229,7 @@ impl LogOdds {
     /// takes over ([`LogOdds::carve_walk`]). A unit test compares every
     /// value with the plain walk's.
     fn carve(&mut self, origin: Point, dir: Vector, t0: Real, t1: Real, end: Real, hit: Option<usize>) {
-        let (w, h) = (self.width as i64, self.height as i64);
+        let (w, h) = (self.width as u64, self.height as u64);
         let step_x = if dir.x > 0.0 { 1 } else { -1 };
         let step_y = if dir.y > 0.0 { 1 } else { -1 };
         let mut t_now = t0;
@@ -245,7 +245,9 @@ impl LogOdds {
                 if t_cell >= end {
                     return;
                 }
-                if col >= 0 && row >= 0 && col < w && row < h {
+                // One unsigned compare per axis: a negative index wraps
+                // to a huge one.
+                if (col as u64) < w && (row as u64) < h {
                     let (c, r) = (col as usize, row as usize);
                     let index = r * self.width + c;
                     let settled = self.values[index] == L_MIN;
