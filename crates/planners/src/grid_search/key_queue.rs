@@ -5,90 +5,66 @@
 //! monotone; only a repair's first updates and the keys a moved start makes
 //! stale fall below).
 //!
-//! The entries whose `k1` is at least the last popped `k1` sit in a radix
-//! heap over `k1` (as [`RadixHeap`](super::RadixHeap): bucket `i` when `k1`
-//! first differs from the last popped `k1` at bit `i − 1`), except that the
-//! entries equal to it — bucket 0, the ones that pop next — form a binary
-//! heap over `(k2, vertex)`. Entries below it go to a binary heap of their
-//! own, which pops first (all its `k1` are smaller). So any sequence of
-//! pushes pops exactly in the order of one binary heap over the triple.
+//! The entries whose `k1` is above the last popped `k1` wait in a
+//! [`RadixHeap`] over `k1`; the entries equal to it — the ones that pop
+//! next — form a binary heap over `(k2, vertex)`, refilled with the radix
+//! heap's whole smallest group when it runs dry. Entries below it go to a
+//! binary heap of their own, which pops first (all its `k1` are smaller).
+//! So any sequence of pushes pops exactly in the order of one binary heap
+//! over the triple.
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
-/// Buckets above bucket 0: one per bit of `k1`.
-const BUCKETS: usize = 64;
+use super::RadixHeap;
 
 /// A D\* Lite key `[k1, k2]`.
 pub(crate) type Key = (u64, u64);
 
 /// The queue (module docs).
-#[derive(Debug)]
+#[derive(Debug, Default)]
 pub(crate) struct KeyQueue {
-    /// The last popped `k1` of the radix part.
+    /// The last popped `k1` outside `below`.
     last: u64,
-    /// Bucket 0: entries of `k1 = last`, by `(k2, vertex)`.
+    /// Entries of `k1 = last`, by `(k2, vertex)`.
     equal: BinaryHeap<Reverse<(u64, u32)>>,
-    /// Bit `i − 1` set exactly when bucket `i ≥ 1` is non-empty.
-    occupied: u64,
-    /// Bucket `i ≥ 1` (module docs) at index `i − 1`: `(k1, k2, vertex)`.
-    above: [Vec<(u64, u64, u32)>; BUCKETS],
+    /// Entries of `k1 > last`: `(k2, vertex)` under key `k1`.
+    above: RadixHeap<(u64, u32)>,
     /// Entries of `k1 < last`, by the whole triple.
     below: BinaryHeap<Reverse<(Key, u32)>>,
-}
-
-impl Default for KeyQueue {
-    fn default() -> Self {
-        Self {
-            last: 0,
-            equal: BinaryHeap::new(),
-            occupied: 0,
-            above: std::array::from_fn(|_| Vec::new()),
-            below: BinaryHeap::new(),
-        }
-    }
 }
 
 impl KeyQueue {
     /// Empties the queue, keeping its memory.
     pub(crate) fn clear(&mut self) {
-        self.above.iter_mut().for_each(Vec::clear);
+        self.above.clear();
         self.equal.clear();
         self.below.clear();
-        (self.last, self.occupied) = (0, 0);
+        self.last = 0;
     }
 
     /// Adds vertex `v` with `key`.
     #[inline]
     pub(crate) fn push(&mut self, key: Key, v: usize) {
         let v = v as u32;
-        if key.0 < self.last {
-            self.below.push(Reverse((key, v)));
-        } else {
-            self.put(key.0, key.1, v);
+        match key.0.cmp(&self.last) {
+            std::cmp::Ordering::Less => self.below.push(Reverse((key, v))),
+            std::cmp::Ordering::Equal => self.equal.push(Reverse((key.1, v))),
+            std::cmp::Ordering::Greater => self.above.push(key.0, (key.1, v)),
         }
     }
 
-    /// Puts an entry of `k1 ≥ last` into its bucket.
-    #[inline]
-    fn put(&mut self, k1: u64, k2: u64, v: u32) {
-        let b = (u64::BITS - (k1 ^ self.last).leading_zeros()) as usize;
-        if b == 0 {
-            self.equal.push(Reverse((k2, v)));
-        } else {
-            self.above[b - 1].push((k1, k2, v));
-            self.occupied |= 1 << (b - 1);
-        }
-    }
-
-    /// The smallest entry, without removing it (it may move buckets).
+    /// The smallest entry, without removing it (it may move between heaps).
     #[inline]
     pub(crate) fn peek(&mut self) -> Option<(Key, usize)> {
         if let Some(&Reverse((key, v))) = self.below.peek() {
             return Some((key, v as usize));
         }
         if self.equal.is_empty() {
-            self.refill();
+            let equal = &mut self.equal;
+            if let Some(k1) = self.above.pop_all_smallest(|entry| equal.push(Reverse(entry))) {
+                self.last = k1;
+            }
         }
         self.equal.peek().map(|&Reverse((k2, v))| ((self.last, k2), v as usize))
     }
@@ -101,23 +77,6 @@ impl KeyQueue {
             self.equal.pop();
         }
         Some(top)
-    }
-
-    /// Moves the first non-empty bucket's entries down, its smallest `k1`
-    /// becoming the last popped one (so at least one lands in bucket 0).
-    fn refill(&mut self) {
-        if self.occupied == 0 {
-            return;
-        }
-        let i = self.occupied.trailing_zeros() as usize;
-        self.occupied &= self.occupied - 1;
-        let mut moving = std::mem::take(&mut self.above[i]);
-        self.last = moving.iter().map(|&(k1, _, _)| k1).min().unwrap_or(self.last);
-        for &(k1, k2, v) in &moving {
-            self.put(k1, k2, v);
-        }
-        moving.clear();
-        self.above[i] = moving;
     }
 }
 

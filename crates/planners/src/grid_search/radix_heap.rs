@@ -62,6 +62,20 @@ impl<T: Copy> RadixHeap<T> {
         }
     }
 
+    /// Removes every entry of the smallest key, passing each to `take`, and
+    /// returns that key (`None` when empty).
+    pub(crate) fn pop_all_smallest(&mut self, mut take: impl FnMut(T)) -> Option<u64> {
+        if self.len == 0 {
+            return None;
+        }
+        if self.buckets[0].is_empty() {
+            self.refill();
+        }
+        self.len -= self.buckets[0].len();
+        self.buckets[0].drain(..).for_each(|(_, item)| take(item));
+        Some(self.last)
+    }
+
     /// Removes and returns an entry of the smallest key.
     #[inline]
     pub(crate) fn pop(&mut self) -> Option<(u64, T)> {
