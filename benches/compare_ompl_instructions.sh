@@ -82,9 +82,10 @@ for ours, theirs in {"rrt": "RRT", "rrt-connect": "RRTConnect", "rrt-star": "RRT
         sys.exit(f"error: {ours}: {len(a)} / {len(b)} counted calls for {len(plans)} / {len(rows)} planner calls")
     # Solved calls only, as compare_ompl.sh's medians (under valgrind OMPL's
     # 5 s cap stops some slow seeds: those are not solutions).
-    a = [n for n, p in zip(a, plans) if p["status"] == "solved"]
-    b = [n for n, r in zip(b, rows) if r["exact"] == "1"]
-    ma, mb = statistics.median(a), statistics.median(b)
-    print(f"| {ours} | {ma:,.0f} | {mb:,.0f} | {mb / ma:.2f} | {len(a)} / {len(b)} "
-          f"| {statistics.fmean(p['checks'] for p in plans):.0f} / {statistics.fmean(float(r['checks']) for r in rows):.0f} |")
+    solved = [(n, p) for n, p in zip(a, plans) if p["status"] == "solved"]
+    exact = [(n, r) for n, r in zip(b, rows) if r["exact"] == "1"]
+    ma, mb = statistics.median(n for n, _ in solved), statistics.median(n for n, _ in exact)
+    checks = statistics.fmean(p["checks"] for _, p in solved), statistics.fmean(float(r["checks"]) for _, r in exact)
+    print(f"| {ours} | {ma:,.0f} | {mb:,.0f} | {mb / ma:.2f} | {len(solved)} / {len(exact)} "
+          f"| {checks[0]:.0f} / {checks[1]:.0f} |")
 PY
